@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.18)
+project(game LANGUAGES CXX VERSION 0.1.0)
+
+# GAME: learning explicit intertask mappings for transfer in RL (IEEE CEC 2023), in C++.
+# Layout follows the design card: envs (plain C++), src (RL substrate, data, mapping, search,
+# transfer, stats), models (LibTorch), tools (the `game` CLI), experiments, tests.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(GAME_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(GAME_BUILD_BENCHMARKS "Build experiments/bench" ON)
+
+find_package(Torch REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(box2d REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+add_subdirectory(src)
+add_subdirectory(envs)
+add_subdirectory(tools)
+
+if(GAME_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(experiments/bench)
+endif()
+
+if(GAME_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,4 @@
+# Environments: plain C++ (std, Eigen, Box2D), never torch.
+add_library(game_envs STATIC environment.cpp mountain_car.cpp registry.cpp)
+target_include_directories(game_envs PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(game_envs PUBLIC game_util fmt::fmt)

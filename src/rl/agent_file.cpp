@@ -1,0 +1,151 @@
+#include "rl/agent_file.h"
+
+#include <cstring>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "rl/task_json.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace game {
+
+namespace {
+
+constexpr char kMagic[8] = {'G', 'A', 'M', 'E', 'A', 'G', 'N', 'T'};
+
+std::uint64_t fnv1a(const char* data, std::size_t size) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (std::size_t i = 0; i < size; ++i) {
+    hash ^= static_cast<unsigned char>(data[i]);
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+// The last 8 bytes hold the FNV-1a checksum of everything before them.
+bool checksum_matches(const std::string& bytes) {
+  std::uint64_t stored = 0;
+  if (bytes.size() < sizeof(stored)) return false;
+  const std::size_t body = bytes.size() - sizeof(stored);
+  std::memcpy(&stored, bytes.data() + body, sizeof(stored));
+  return stored == fnv1a(bytes.data(), body);
+}
+
+template <typename T>
+void put(std::string& out, T value) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &value, sizeof(T));
+  out.append(bytes, sizeof(T));
+}
+
+// Reads fixed-size fields from a byte buffer, failing with the file's name on truncation.
+class Reader {
+ public:
+  Reader(const std::string& path, const std::string& bytes) : path_(path), bytes_(bytes) {}
+  template <typename T>
+  T get(const char* what) {
+    need(sizeof(T), what);
+    T value;
+    std::memcpy(&value, bytes_.data() + offset_, sizeof(T));
+    offset_ += sizeof(T);
+    return value;
+  }
+  std::string take(std::size_t size, const char* what) {
+    need(size, what);
+    std::string out = bytes_.substr(offset_, size);
+    offset_ += size;
+    return out;
+  }
+  std::size_t offset() const { return offset_; }
+  std::size_t remaining() const { return bytes_.size() - offset_; }
+
+ private:
+  void need(std::size_t size, const char* what) const {
+    if (bytes_.size() - offset_ < size)
+      throw IoError(fmt::format("{}: truncated agent file (ends inside the {})", path_, what));
+  }
+  const std::string& path_;
+  const std::string& bytes_;
+  std::size_t offset_ = 0;
+};
+
+}  // namespace
+
+void save_agent(const std::string& path, const SarsaLambda& agent, const AgentInfo& info) {
+  const TileCodingSpec& coding = agent.coder().spec();
+  const SarsaSettings& s = agent.settings();
+  const nlohmann::json header = {
+      {"task", task_to_json(info.task)},
+      {"tile_coding",
+       {{"layout", layout_name(coding.layout)}, {"tilings", coding.tilings}, {"tiles", coding.tiles}, {"table_size", coding.table_size}}},
+      {"sarsa",
+       {{"alpha", s.alpha}, {"lambda", s.lambda}, {"gamma", s.gamma}, {"epsilon", s.epsilon}, {"trace_cutoff", s.trace_cutoff}}},
+      {"seed", info.seed},
+      {"episodes_trained", info.episodes_trained}};
+  const std::string header_text = header.dump();
+
+  std::string bytes(kMagic, sizeof(kMagic));
+  put<std::uint32_t>(bytes, kAgentFormatVersion);
+  put<std::uint64_t>(bytes, header_text.size());
+  bytes += header_text;
+  put<std::uint64_t>(bytes, agent.weights().size());
+  bytes.append(reinterpret_cast<const char*>(agent.weights().data()), agent.weights().size() * sizeof(double));
+  put<std::uint64_t>(bytes, fnv1a(bytes.data(), bytes.size()));
+  write_file_atomically(path, bytes, /*binary=*/true);
+}
+
+LoadedAgent load_agent(const std::string& path, std::uint64_t seed) {
+  const std::string bytes = read_file(path);
+  Reader in(path, bytes);
+  if (in.take(sizeof(kMagic), "magic") != std::string(kMagic, sizeof(kMagic)))
+    throw IoError(fmt::format("{}: not a GAME agent file (bad magic)", path));
+  const auto version = in.get<std::uint32_t>("version");
+  if (version != kAgentFormatVersion)
+    throw IoError(fmt::format("{}: agent format version {} is not supported (this build reads {})", path, version, kAgentFormatVersion));
+  if (!checksum_matches(bytes)) throw IoError(fmt::format("{}: corrupt or truncated agent file (checksum mismatch)", path));
+
+  const auto header_size = in.get<std::uint64_t>("header length");
+  if (header_size > in.remaining()) throw IoError(fmt::format("{}: truncated agent file (header length {})", path, header_size));
+  LoadedAgent loaded;
+  TileCodingSpec coding;
+  SarsaSettings settings;
+  try {
+    const auto header = nlohmann::json::parse(in.take(header_size, "header"));
+    loaded.info.task = task_from_json(header.at("task"));
+    loaded.info.seed = header.at("seed").get<std::uint64_t>();
+    loaded.info.episodes_trained = header.at("episodes_trained").get<long>();
+    const auto& c = header.at("tile_coding");
+    coding.layout = parse_layout(c.at("layout").get<std::string>());
+    coding.tilings = c.at("tilings").get<int>();
+    coding.tiles = c.at("tiles").get<std::vector<int>>();
+    coding.table_size = c.at("table_size").get<std::size_t>();
+    const auto& s = header.at("sarsa");
+    settings.alpha = s.at("alpha").get<double>();
+    settings.lambda = s.at("lambda").get<double>();
+    settings.gamma = s.at("gamma").get<double>();
+    settings.epsilon = s.at("epsilon").get<double>();
+    settings.trace_cutoff = s.at("trace_cutoff").get<double>();
+    if (coding.num_variables() != loaded.info.task.num_state_variables())
+      throw InputError(fmt::format("tile coding covers {} variables but the task has {}", coding.num_variables(),
+                                   loaded.info.task.num_state_variables()));
+    loaded.agent = std::make_unique<SarsaLambda>(std::shared_ptr<const TileCoder>(make_tile_coder(coding)),
+                                                 loaded.info.task.num_actions(), settings, seed);
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError(fmt::format("{}: bad agent header: {}", path, e.what()));
+  } catch (const InputError& e) {
+    throw IoError(fmt::format("{}: bad agent header: {}", path, e.what()));
+  }
+
+  const auto count = in.get<std::uint64_t>("weight count");
+  auto& weights = loaded.agent->mutable_weights();
+  if (count != weights.size())
+    throw IoError(fmt::format("{}: {} weights stored, but its header describes {}", path, count, weights.size()));
+  const std::string data = in.take(count * sizeof(double), "weights");
+  std::memcpy(weights.data(), data.data(), data.size());
+  if (in.remaining() != sizeof(std::uint64_t)) throw IoError(fmt::format("{}: unexpected bytes after the weights", path));
+  return loaded;
+}
+
+}  // namespace game

@@ -1,0 +1,44 @@
+#pragma once
+// Saving and loading a tile-coded Sarsa(lambda) agent.
+//
+// File layout (little-endian), version 1:
+//   8 bytes   magic "GAMEAGNT"
+//   u32       format version
+//   u64       header length H, then H bytes of JSON: {"task": {name, state_variables,
+//             actions}, "tile_coding": {layout, tilings, tiles, table_size}, "sarsa": {alpha,
+//             lambda, gamma, epsilon, trace_cutoff}, "seed", "episodes_trained"}
+//   u64       weight count W (= actions x features), then W float64 weights
+//   u64       FNV-1a 64 checksum of every byte before it
+// The loader checks each part and names the file and what is wrong: not an agent file, a
+// version it does not know, a truncated or corrupt file, or a header that does not fit the
+// weights.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "envs/environment.h"
+#include "rl/sarsa_lambda.h"
+
+namespace game {
+
+inline constexpr std::uint32_t kAgentFormatVersion = 1;
+
+struct AgentInfo {
+  TaskSpec task;
+  std::uint64_t seed = 0;
+  long episodes_trained = 0;
+};
+
+struct LoadedAgent {
+  AgentInfo info;
+  std::unique_ptr<SarsaLambda> agent;
+};
+
+// Written atomically (temporary file, then rename).
+void save_agent(const std::string& path, const SarsaLambda& agent, const AgentInfo& info);
+
+// `seed` seeds the loaded agent's action selection. Throws IoError on any problem.
+LoadedAgent load_agent(const std::string& path, std::uint64_t seed = 0);
+
+}  // namespace game

@@ -1,0 +1,167 @@
+#include "rl/sarsa_lambda.h"
+
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "util/errors.h"
+
+namespace game {
+
+void SarsaSettings::validate() const {
+  auto in_range = [](const char* name, double value, double low, double high) {
+    if (!(value >= low && value <= high)) throw InputError(fmt::format("sarsa: {} must be in [{}, {}], got {}", name, low, high, value));
+  };
+  if (!(alpha > 0 && alpha <= 10)) throw InputError(fmt::format("sarsa: alpha must be in (0, 10], got {}", alpha));
+  in_range("lambda", lambda, 0, 1);
+  in_range("gamma", gamma, 0, 1);
+  in_range("epsilon", epsilon, 0, 1);
+  in_range("trace_cutoff", trace_cutoff, 0, 1);
+}
+
+SarsaLambda::SarsaLambda(std::shared_ptr<const TileCoder> coder, int num_actions, const SarsaSettings& settings,
+                         std::uint64_t seed)
+    : coder_(std::move(coder)), num_actions_(num_actions), settings_(settings), rng_(seed) {
+  if (!coder_) throw InputError("sarsa: no tile coder");
+  if (num_actions < 1) throw InputError(fmt::format("sarsa: num_actions must be >= 1, got {}", num_actions));
+  settings_.validate();
+  const std::size_t total = coder_->num_features() * static_cast<std::size_t>(num_actions);
+  if (total > std::numeric_limits<std::int32_t>::max())
+    throw InputError(fmt::format("sarsa: {} weights are too many; use fewer tiles or a hashed table", total));
+  weights_.assign(total, 0.0);
+  trace_slot_.assign(total, -1);
+  current_.resize(static_cast<std::size_t>(coder_->num_active()));
+  next_.resize(current_.size());
+  q_scratch_.resize(static_cast<std::size_t>(num_actions));
+}
+
+void SarsaLambda::set_epsilon(double epsilon) {
+  SarsaSettings changed = settings_;
+  changed.epsilon = epsilon;
+  changed.validate();
+  settings_ = changed;
+}
+
+double SarsaLambda::q_of(const FeatureIndex* features, int action) const {
+  const double* w = weights_.data() + static_cast<std::size_t>(action) * coder_->num_features();
+  double q = 0.0;
+  for (int i = 0, n = coder_->num_active(); i < n; ++i) q += w[features[i]];
+  return q;
+}
+
+double SarsaLambda::q_value(const double* scaled_state, int action) const {
+  std::vector<FeatureIndex> features(static_cast<std::size_t>(coder_->num_active()));
+  coder_->active_features(scaled_state, features.data());
+  return q_of(features.data(), action);
+}
+
+void SarsaLambda::q_values(const double* scaled_state, double* out) const {
+  std::vector<FeatureIndex> features(static_cast<std::size_t>(coder_->num_active()));
+  coder_->active_features(scaled_state, features.data());
+  for (int a = 0; a < num_actions_; ++a) out[a] = q_of(features.data(), a);
+}
+
+int SarsaLambda::choose_from_features(const FeatureIndex* features) {
+  if (settings_.epsilon > 0 && rng_.bernoulli(settings_.epsilon)) return static_cast<int>(rng_.below(static_cast<std::uint64_t>(num_actions_)));
+  double best = -std::numeric_limits<double>::infinity();
+  int best_action = 0;
+  int ties = 0;
+  for (int a = 0; a < num_actions_; ++a) {
+    const double q = q_of(features, a);
+    if (q > best) {
+      best = q;
+      best_action = a;
+      ties = 1;
+    } else if (q == best && rng_.below(static_cast<std::uint64_t>(++ties)) == 0) {
+      best_action = a;  // reservoir sampling: each tied action is kept with probability 1/ties
+    }
+  }
+  return best_action;
+}
+
+int SarsaLambda::choose_action(const double* scaled_state) {
+  coder_->active_features(scaled_state, next_.data());
+  return choose_from_features(next_.data());
+}
+
+void SarsaLambda::clear_traces() {
+  for (std::size_t k = 0; k < trace_count_; ++k) trace_slot_[trace_index_[k]] = -1;
+  trace_count_ = 0;
+}
+
+void SarsaLambda::set_traces(const FeatureIndex* features, int action) {
+  for (int i = 0, n = coder_->num_active(); i < n; ++i) {
+    const auto w = static_cast<std::uint32_t>(weight_index(action, features[i]));
+    const std::int32_t slot = trace_slot_[w];
+    if (slot >= 0) {
+      trace_value_[static_cast<std::size_t>(slot)] = 1.0;  // replacing trace
+      continue;
+    }
+    if (trace_count_ == trace_index_.size()) {
+      trace_index_.push_back(0);
+      trace_value_.push_back(0.0);
+    }
+    trace_index_[trace_count_] = w;
+    trace_value_[trace_count_] = 1.0;
+    trace_slot_[w] = static_cast<std::int32_t>(trace_count_);
+    ++trace_count_;
+  }
+}
+
+void SarsaLambda::update(double delta, double decay) {
+  const double step = settings_.alpha / coder_->num_active() * delta;
+  const double cutoff = settings_.trace_cutoff;
+  double* w = weights_.data();
+  std::size_t k = 0;
+  while (k < trace_count_) {
+    const std::uint32_t index = trace_index_[k];
+    w[index] += step * trace_value_[k];
+    const double decayed = trace_value_[k] * decay;
+    if (decayed < cutoff || decayed == 0.0) {
+      // Drop: move the last live trace into this slot and look at it next.
+      trace_slot_[index] = -1;
+      --trace_count_;
+      if (k < trace_count_) {
+        trace_index_[k] = trace_index_[trace_count_];
+        trace_value_[k] = trace_value_[trace_count_];
+        trace_slot_[trace_index_[k]] = static_cast<std::int32_t>(k);
+      }
+      continue;
+    }
+    trace_value_[k] = decayed;
+    ++k;
+  }
+}
+
+int SarsaLambda::begin_episode(const double* scaled_state) {
+  clear_traces();
+  coder_->active_features(scaled_state, current_.data());
+  current_action_ = choose_from_features(current_.data());
+  if (learning_) set_traces(current_.data(), current_action_);
+  return current_action_;
+}
+
+int SarsaLambda::step(double reward, const double* scaled_next, int duration) {
+  if (current_action_ < 0) throw InputError("sarsa: step() before begin_episode()");
+  coder_->active_features(scaled_next, next_.data());
+  const int next_action = choose_from_features(next_.data());
+  if (learning_) {
+    const double discount = duration == 1 ? settings_.gamma : std::pow(settings_.gamma, duration);
+    const double delta = reward + discount * q_of(next_.data(), next_action) - q_of(current_.data(), current_action_);
+    update(delta, discount * settings_.lambda);
+    set_traces(next_.data(), next_action);
+  }
+  current_.swap(next_);
+  current_action_ = next_action;
+  return next_action;
+}
+
+void SarsaLambda::end_episode(double reward, int duration) {
+  if (current_action_ < 0) throw InputError("sarsa: end_episode() before begin_episode()");
+  if (learning_) update(reward - q_of(current_.data(), current_action_), 0.0);
+  clear_traces();
+  current_action_ = -1;
+}
+
+}  // namespace game

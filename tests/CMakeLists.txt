@@ -1,0 +1,19 @@
+include(GoogleTest)
+
+# One test binary per unit keeps rebuilds small; all run under ctest.
+function(game_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+game_test(mountain_car_test game_envs)
+game_test(tile_coder_test game_rl)
+game_test(sarsa_lambda_test game_rl)
+game_test(agent_file_test game_rl)
+game_test(learning_test game_rl)
+
+# End to end: drives the real `game` binary.
+game_test(cli_test game_util nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>")
+add_dependencies(cli_test game)

@@ -1,0 +1,116 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "envs/registry.h"
+#include "rl/agent_file.h"
+#include "rl/episode_runner.h"
+#include "rl/learning_defaults.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace game {
+namespace {
+
+class AgentFileTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("game_agent_file_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+    env_ = make_environment("mc2d");
+    const auto d = learning_defaults(env_->spec());
+    agent_ = std::make_unique<SarsaLambda>(std::shared_ptr<const TileCoder>(make_tile_coder(d.tile_coding)), 3, d.sarsa, 1);
+    train_agent(*env_, *agent_, 3, 9);
+    path_ = (dir_ / "agent.bin").string();
+    save_agent(path_, *agent_, {env_->spec(), 9, 3});
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  std::string bytes() const { return read_file(path_); }
+  void write(const std::string& content) const {
+    std::ofstream out(path_, std::ios::binary | std::ios::trunc);
+    out << content;
+  }
+  std::string load_error() const {
+    try {
+      load_agent(path_);
+    } catch (const IoError& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  std::filesystem::path dir_;
+  std::unique_ptr<Environment> env_;
+  std::unique_ptr<SarsaLambda> agent_;
+  std::string path_;
+};
+
+TEST_F(AgentFileTest, RoundTripsWeightsSettingsAndTask) {
+  LoadedAgent loaded = load_agent(path_);
+  EXPECT_EQ(loaded.agent->weights(), agent_->weights());
+  EXPECT_EQ(loaded.info.task, env_->spec());
+  EXPECT_EQ(loaded.info.seed, 9u);
+  EXPECT_EQ(loaded.info.episodes_trained, 3);
+  EXPECT_TRUE(loaded.agent->coder().spec() == agent_->coder().spec());
+  EXPECT_EQ(loaded.agent->settings().alpha, agent_->settings().alpha);
+  EXPECT_EQ(loaded.agent->settings().lambda, agent_->settings().lambda);
+  bool nonzero = false;
+  for (double w : loaded.agent->weights()) nonzero |= w != 0.0;
+  EXPECT_TRUE(nonzero);
+  // No temporary files left beside it.
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir_)) files += entry.is_regular_file();
+  EXPECT_EQ(files, 1);
+}
+
+TEST_F(AgentFileTest, RefusesTruncatedFiles) {
+  const std::string full = bytes();
+  for (std::size_t keep : {std::size_t{0}, std::size_t{5}, std::size_t{20}, full.size() / 2, full.size() - 1}) {
+    write(full.substr(0, keep));
+    const std::string error = load_error();
+    EXPECT_NE(error.find(path_), std::string::npos) << error;
+    EXPECT_TRUE(error.find("truncated") != std::string::npos || error.find("not a GAME agent") != std::string::npos) << error;
+  }
+}
+
+TEST_F(AgentFileTest, RefusesCorruptFiles) {
+  std::string data = bytes();
+  data[data.size() / 2] ^= 0x5a;
+  write(data);
+  EXPECT_NE(load_error().find("checksum"), std::string::npos);
+}
+
+TEST_F(AgentFileTest, RefusesOtherFilesAndVersions) {
+  std::string data = bytes();
+  write("a plain text file, nothing like an agent");
+  EXPECT_NE(load_error().find("not a GAME agent file"), std::string::npos);
+  data[8] = 9;  // version 9
+  write(data);
+  EXPECT_NE(load_error().find("version 9"), std::string::npos);
+  std::filesystem::remove(path_);
+  EXPECT_NE(load_error().find("cannot open"), std::string::npos);
+}
+
+TEST(AtomicFile, FailedWriteLeavesTheOldFileAndNoTemporary) {
+  const auto dir = std::filesystem::temp_directory_path() / ("game_atomic_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "result.json").string();
+  write_file_atomically(path, std::string("old"));
+  EXPECT_THROW(write_file_atomically(path,
+                                     [](std::ostream& out) {
+                                       out << "half";
+                                       throw InputError("bad value");
+                                     }),
+               InputError);
+  EXPECT_EQ(read_file(path), "old");
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) files += entry.is_regular_file();
+  EXPECT_EQ(files, 1);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace game

@@ -1,0 +1,176 @@
+// End to end: the real `game` binary, as a user runs it.
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <algorithm>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "util/atomic_file.h"
+
+namespace {
+
+struct CommandRun {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() / ("game_cli_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  CommandRun game(const std::string& args) const {
+    const std::string err_path = (dir_ / "stderr.txt").string();
+    const std::string command = std::string(GAME_BINARY) + " " + args + " 2>" + err_path;
+    CommandRun run;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    char buffer[4096];
+    std::size_t n;
+    while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) run.out.append(buffer, n);
+    const int status = ::pclose(pipe);
+    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.err = game::read_file(err_path);
+    return run;
+  }
+  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // A failure: exit 2 and exactly one line on stderr that mentions `needle`.
+  void expect_error(const std::string& args, const std::string& needle) const {
+    const CommandRun r = game(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find(needle), std::string::npos) << "stderr: " << r.err;
+  }
+
+  std::filesystem::path dir_;
+};
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::stringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    std::vector<std::string> cells;
+    std::stringstream cellstream(line);
+    std::string cell;
+    while (std::getline(cellstream, cell, ',')) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+TEST_F(Cli, EnvInfoPrintsTheTaskAsJson) {
+  const CommandRun r = game("env info --env mc3d");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["name"], "mc3d");
+  ASSERT_EQ(j["state_variables"].size(), 4u);
+  EXPECT_EQ(j["state_variables"][3]["name"], "y_dot");
+  EXPECT_EQ(j["state_variables"][0]["low"], -1.2);
+  EXPECT_EQ(j["state_variables"][1]["high"], 0.07);
+  EXPECT_EQ(j["actions"], nlohmann::json({"Neutral", "West", "East", "South", "North"}));
+}
+
+TEST_F(Cli, RolloutWritesCsvWithExactValues) {
+  const CommandRun r = game("env rollout --env mc2d --start=-0.5,0 --actions Right,2,Right,Right,Right");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = csv_rows(r.out);
+  ASSERT_EQ(rows.size(), 7u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"step", "x", "x_dot", "action", "reward", "terminated", "truncated"}));
+  EXPECT_EQ(rows[1], (std::vector<std::string>{"0", "-0.5", "0", "", "", "0", "0"}));
+  EXPECT_EQ(rows[2][1], "-0.49917684300416926");
+  EXPECT_EQ(rows[2][3], "2");
+  EXPECT_EQ(rows[2][4], "-1");
+  EXPECT_EQ(std::stod(rows[6][1]), -0.4878667790130396);
+  EXPECT_EQ(std::stod(rows[6][2]), 0.0039936699885738235);
+}
+
+TEST_F(Cli, RolloutStopsAtTerminationAndHonoursSteps) {
+  CommandRun r = game("env rollout --env mc2d --start 0.45,0.06 --actions 2,2,2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto rows = csv_rows(r.out);
+  ASSERT_EQ(rows.size(), 3u);  // header, start, the step that reached the goal
+  EXPECT_EQ(rows[2][5], "1");
+  r = game("env rollout --env mc3d --policy random --steps 7 --seed 4");
+  ASSERT_EQ(r.status, 0) << r.err;
+  rows = csv_rows(r.out);
+  EXPECT_EQ(rows.size(), 9u);
+  EXPECT_EQ(game("env rollout --env mc3d --policy random --steps 7 --seed 4").out, r.out);
+  EXPECT_NE(game("env rollout --env mc3d --policy random --steps 7 --seed 5").out, r.out);
+}
+
+TEST_F(Cli, AgentTrainWritesAgentCurveAndSummary) {
+  const std::string agent = path("agent.bin"), curve = path("curve.csv");
+  const CommandRun r = game("agent train --env mc2d --episodes 30 --seed 3 --out " + agent + " --curve " + curve);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["episodes"], 30);
+  EXPECT_EQ(summary["sarsa"]["alpha"], 0.5);
+  EXPECT_EQ(summary["tile_coding"]["tilings"], 8);
+  EXPECT_NE(r.err.find("30 episodes"), std::string::npos);  // the progress line's last state
+  const auto rows = csv_rows(game::read_file(curve));
+  ASSERT_EQ(rows.size(), 31u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"episode", "steps", "return"}));
+  long total = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    total += std::stol(rows[i][1]);
+    EXPECT_EQ(std::stod(rows[i][2]), -std::stod(rows[i][1]));
+  }
+  EXPECT_EQ(summary["total_steps"], total);
+
+  const CommandRun e = game("agent eval --agent " + agent + " --episodes 3");
+  ASSERT_EQ(e.status, 0) << e.err;
+  EXPECT_EQ(nlohmann::json::parse(e.out)["steps"].size(), 3u);
+  // Same seed, same agent file, bit for bit.
+  const std::string again = path("again.bin");
+  ASSERT_EQ(game("agent train --env mc2d --episodes 30 --seed 3 --out " + again).status, 0);
+  EXPECT_EQ(game::read_file(agent), game::read_file(again));
+}
+
+TEST_F(Cli, HelpExitsZeroOnEveryCommand) {
+  for (const char* command : {"--help", "env --help", "env info --help", "env rollout --help", "agent train --help", "agent eval --help"}) {
+    const CommandRun r = game(command);
+    EXPECT_EQ(r.status, 0) << command;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
+  }
+}
+
+TEST_F(Cli, BadInputGivesOneLineAndExitTwo) {
+  expect_error("env info --env mc4d", "unknown environment 'mc4d'");
+  expect_error("env rollout --env mc2d --actions 0,3", "action 3 out of range");
+  expect_error("env rollout --env mc2d --actions Up", "'Up'");
+  expect_error("env rollout --env mc2d --start=-1.5,0", "start x = -1.5 is outside");
+  expect_error("env rollout --env mc2d --start=-0.5", "needs 2 values");
+  expect_error("env rollout --env mc2d --policy greedy", "unknown policy 'greedy'");
+  expect_error("agent train --env mc2d --episodes 1 --tiles 8,8,8", "--tiles");
+  expect_error("agent train --env mc2d --alpha 0", "alpha");
+  expect_error("agent train --env mc2d --frobnicate", "frobnicate");
+  expect_error("env", "subcommand");
+  expect_error("agent eval --agent " + path("missing.bin"), "missing.bin: cannot open");
+
+  const std::string agent = path("agent.bin");
+  ASSERT_EQ(game("agent train --env mc2d --episodes 2 --out " + agent).status, 0);
+  std::string bytes = game::read_file(agent);
+  game::write_file_atomically(agent, bytes.substr(0, bytes.size() / 2), true);
+  expect_error("agent eval --agent " + agent, "agent.bin: corrupt or truncated");
+}
+
+TEST_F(Cli, FailedTrainingLeavesNoOutput) {
+  const std::string agent = path("agent.bin");
+  EXPECT_EQ(game("agent train --env mc2d --episodes 2 --lambda 3 --out " + agent).status, 2);
+  EXPECT_FALSE(std::filesystem::exists(agent));
+}
+
+}  // namespace

@@ -1,0 +1,65 @@
+// Learning reaches the levels the literature reports: the RL substrate works end to end.
+
+#include <gtest/gtest.h>
+
+#include "envs/registry.h"
+#include "rl/episode_runner.h"
+#include "rl/learning_curve.h"
+#include "rl/learning_defaults.h"
+
+namespace game {
+namespace {
+
+std::vector<EpisodeResult> train(const std::string& env_name, int episodes, std::uint64_t seed) {
+  auto env = make_environment(env_name);
+  const auto d = learning_defaults(env->spec());
+  SarsaLambda agent(std::shared_ptr<const TileCoder>(make_tile_coder(d.tile_coding)), env->num_actions(), d.sarsa,
+                    derive_seed(seed, kAgentStream));
+  return train_agent(*env, agent, episodes, seed);
+}
+
+TEST(Learning, Mc2dReachesUnder200StepsWithin100Episodes) {
+  int successes = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const auto episodes = train("mc2d", 100, seed);
+    const double last10 = mean_steps(episodes, 100, 10);
+    EXPECT_LT(last10, 400) << "seed " << seed;
+    EXPECT_GT(episodes[0].steps, last10) << "seed " << seed;
+    successes += last10 < 200;
+  }
+  EXPECT_GE(successes, 4);
+}
+
+TEST(Learning, Mc3dPaperSettingsReachTheThreshold) {
+  int successes = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const auto episodes = train("mc3d", 300, seed);
+    successes += episodes_to_threshold(episodes, 1000).has_value();
+  }
+  EXPECT_GE(successes, 2);
+}
+
+TEST(Learning, SameSeedSameCurve) {
+  const auto a = train("mc2d", 20, 7), b = train("mc2d", 20, 7), c = train("mc2d", 20, 8);
+  std::vector<int> sa, sb, sc;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    sa.push_back(a[i].steps);
+    sb.push_back(b[i].steps);
+    sc.push_back(c[i].steps);
+  }
+  EXPECT_EQ(sa, sb);
+  EXPECT_NE(sa, sc);
+}
+
+TEST(LearningCurve, ThresholdAndMeans) {
+  std::vector<EpisodeResult> e;
+  for (int s : {5000, 3000, 1200, 900, 800}) e.push_back({s, -double(s), true});
+  EXPECT_EQ(episodes_to_threshold(e, 1000, 2), std::optional<int>(5));  // (1200 + 900) / 2 > 1000, (900 + 800) / 2 ok
+  EXPECT_EQ(episodes_to_threshold(e, 1000, 10), std::nullopt);
+  EXPECT_EQ(episodes_to_threshold(e, 100, 1), std::nullopt);
+  EXPECT_DOUBLE_EQ(mean_steps(e, 5, 2), 850);
+  EXPECT_DOUBLE_EQ(mean_steps(e, 2, 10), 4000);
+}
+
+}  // namespace
+}  // namespace game

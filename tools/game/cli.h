@@ -1,0 +1,43 @@
+#pragma once
+// Shared pieces of the `game` command line: global options, the table of subcommands, and
+// parsers for the comma-separated lists that options take.
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace game::cli {
+
+struct GlobalOptions {
+  int threads = 0;         // 0 = all cores
+  std::uint64_t seed = 0;  // base seed of everything stochastic in the command
+};
+
+// Each leaf subcommand registers what it runs; main() runs the one that was parsed.
+class CommandTable {
+ public:
+  void add(CLI::App* command, std::function<void()> run) { commands_.emplace_back(command, std::move(run)); }
+  // Runs the parsed command; returns false if none was.
+  bool run_parsed() const;
+
+ private:
+  std::vector<std::pair<CLI::App*, std::function<void()>>> commands_;
+};
+
+void register_env_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table);
+void register_agent_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table);
+
+// "1,2.5,-3" -> numbers; throws InputError naming `option` and the bad item.
+std::vector<double> parse_number_list(const std::string& text, const std::string& option);
+std::vector<int> parse_int_list(const std::string& text, const std::string& option);
+
+// Sets LibTorch's intra-op threads (0 = all cores); returns the count in force.
+int configure_threads(int requested);
+
+}  // namespace game::cli

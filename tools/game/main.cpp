@@ -1,0 +1,41 @@
+// game: learn explicit intertask mappings for transfer in reinforcement learning.
+// Every failure prints one line "game: error: ..." on stderr and exits with status 2.
+
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "game/cli.h"
+
+int main(int argc, char** argv) {
+  using namespace game::cli;
+  CLI::App app{"GAME: evolve intertask mappings for transfer in reinforcement learning (Mountain Car, Keepaway)", "game"};
+  app.set_help_all_flag("--help-all", "Show the help of every subcommand");
+  app.require_subcommand(1);
+  app.fallthrough();  // global options may follow the subcommand
+
+  GlobalOptions global;
+  app.add_option("--threads", global.threads, "LibTorch intra-op threads (0 = all cores)")->capture_default_str();
+  app.add_option("--seed", global.seed, "Base seed of everything stochastic in the command")->capture_default_str();
+
+  CommandTable table;
+  register_env_commands(app, global, table);
+  register_agent_commands(app, global, table);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "game: error: %s (see --help)\n", e.what());
+    return 2;
+  }
+  try {
+    configure_threads(global.threads);
+    table.run_parsed();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "game: error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}
