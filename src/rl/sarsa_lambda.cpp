@@ -88,14 +88,20 @@ int SarsaLambda::choose_action(const double* scaled_state) {
 void SarsaLambda::clear_traces() {
   for (std::size_t k = 0; k < trace_count_; ++k) trace_slot_[trace_index_[k]] = -1;
   trace_count_ = 0;
+  trace_scale_ = 1.0;
 }
 
 void SarsaLambda::set_traces(const FeatureIndex* features, int action) {
+  if (trace_scale_ < 1e-150) {  // fold the common factor back in before 1 / scale overflows
+    for (std::size_t k = 0; k < trace_count_; ++k) trace_value_[k] *= trace_scale_;
+    trace_scale_ = 1.0;
+  }
+  const double one = 1.0 / trace_scale_;  // a stored value that reads as trace 1
   for (int i = 0, n = coder_->num_active(); i < n; ++i) {
     const auto w = static_cast<std::uint32_t>(weight_index(action, features[i]));
     const std::int32_t slot = trace_slot_[w];
     if (slot >= 0) {
-      trace_value_[static_cast<std::size_t>(slot)] = 1.0;  // replacing trace
+      trace_value_[static_cast<std::size_t>(slot)] = one;  // replacing trace
       continue;
     }
     if (trace_count_ == trace_index_.size()) {
@@ -103,34 +109,48 @@ void SarsaLambda::set_traces(const FeatureIndex* features, int action) {
       trace_value_.push_back(0.0);
     }
     trace_index_[trace_count_] = w;
-    trace_value_[trace_count_] = 1.0;
+    trace_value_[trace_count_] = one;
     trace_slot_[w] = static_cast<std::int32_t>(trace_count_);
     ++trace_count_;
   }
 }
 
 void SarsaLambda::update(double delta, double decay) {
-  const double step = settings_.alpha / coder_->num_active() * delta;
-  const double cutoff = settings_.trace_cutoff;
-  double* w = weights_.data();
+  // Every live trace decays by the same factor, so the decay is one multiply of the common
+  // scale. The weight update is then a branch-free loop; traces that fall below the cut-off
+  // are dropped in a second pass, only when there are any.
+  const double step = settings_.alpha / coder_->num_active() * delta * trace_scale_;
+  const double next_scale = trace_scale_ * decay;
+  const double keep_from = next_scale > 0 ? settings_.trace_cutoff / next_scale : std::numeric_limits<double>::infinity();
+  double* const w = weights_.data();
+  const std::uint32_t* const index = trace_index_.data();
+  const double* const stored = trace_value_.data();
+  const std::size_t count = trace_count_;
+  std::size_t below = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    w[index[k]] += step * stored[k];
+    below += stored[k] < keep_from;
+  }
+  trace_scale_ = next_scale > 0 ? next_scale : 1.0;
+  if (below == 0) return;
+  if (below == count) {
+    clear_traces();
+    return;
+  }
   std::size_t k = 0;
   while (k < trace_count_) {
-    const std::uint32_t index = trace_index_[k];
-    w[index] += step * trace_value_[k];
-    const double decayed = trace_value_[k] * decay;
-    if (decayed < cutoff || decayed == 0.0) {
-      // Drop: move the last live trace into this slot and look at it next.
-      trace_slot_[index] = -1;
-      --trace_count_;
-      if (k < trace_count_) {
-        trace_index_[k] = trace_index_[trace_count_];
-        trace_value_[k] = trace_value_[trace_count_];
-        trace_slot_[trace_index_[k]] = static_cast<std::int32_t>(k);
-      }
+    if (trace_value_[k] >= keep_from) {
+      ++k;
       continue;
     }
-    trace_value_[k] = decayed;
-    ++k;
+    // Drop: move the last live trace into this slot and look at it next.
+    trace_slot_[trace_index_[k]] = -1;
+    --trace_count_;
+    if (k < trace_count_) {
+      trace_index_[k] = trace_index_[trace_count_];
+      trace_value_[k] = trace_value_[trace_count_];
+      trace_slot_[trace_index_[k]] = static_cast<std::int32_t>(k);
+    }
   }
 }
 

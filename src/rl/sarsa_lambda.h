@@ -84,12 +84,14 @@ class SarsaLambda {
   std::vector<double> q_scratch_;
   int current_action_ = -1;
 
-  // Sparse traces: the live ones as (weight index, value) arrays, and each weight's slot in
-  // them (-1 when not live), so replacing a trace and dropping one are O(1).
+  // Sparse traces: the live ones as (weight index, stored value) arrays, and each weight's
+  // slot in them (-1 when not live), so replacing a trace and dropping one are O(1). A trace
+  // is trace_scale_ * stored value: decaying all of them is one multiply.
   std::vector<std::uint32_t> trace_index_;
   std::vector<double> trace_value_;
   std::vector<std::int32_t> trace_slot_;
   std::size_t trace_count_ = 0;
+  double trace_scale_ = 1.0;
 };
 
 }  // namespace game

@@ -84,7 +84,7 @@ void run_train(const TrainOptions& o, const GlobalOptions& global) {
     });
   });
   const double seconds = progress.elapsed_seconds();
-  progress.finish(fmt::format("{} episodes, {} steps, mean(10) {:.1f}, {:.2f}s", o.episodes, total_steps,
+  progress.finish(fmt::format("{} episodes, {} steps, mean(10) {:.1f}, {:.3f}s", o.episodes, total_steps,
                               mean_steps(episodes, episodes.size(), 10), seconds));
 
   if (!o.out.empty()) save_agent(o.out, agent, {task, global.seed, o.episodes});
