@@ -7,3 +7,10 @@ add_library(game_rl STATIC
   rl/tile_coder.cpp rl/joint_tile_coder.cpp rl/per_variable_tile_coder.cpp
   rl/sarsa_lambda.cpp rl/episode_runner.cpp rl/agent_file.cpp rl/learning_defaults.cpp rl/task_json.cpp rl/learning_curve.cpp)
 target_link_libraries(game_rl PUBLIC game_envs game_util fmt::fmt nlohmann_json::nlohmann_json)
+
+# Transition datasets: collecting and splitting are plain C++; the file format and the
+# tensor view are the torch side.
+add_library(game_data STATIC data/transition_dataset.cpp data/collect.cpp data/split.cpp)
+target_link_libraries(game_data PUBLIC game_rl game_envs game_util fmt::fmt)
+add_library(game_data_torch STATIC data/dataset_file.cpp data/dataset_tensors.cpp)
+target_link_libraries(game_data_torch PUBLIC game_data ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)

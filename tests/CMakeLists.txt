@@ -4,6 +4,7 @@ include(GoogleTest)
 function(game_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -12,6 +13,10 @@ game_test(tile_coder_test game_rl)
 game_test(sarsa_lambda_test game_rl)
 game_test(agent_file_test game_rl)
 game_test(learning_test game_rl)
+game_test(dataset_test game_data_torch)
+game_test(batched_fit_test game_models)
+game_test(transition_trainer_test game_models)
+target_compile_definitions(transition_trainer_test PRIVATE GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # End to end: drives the real `game` binary.
 game_test(cli_test game_util nlohmann_json::nlohmann_json)

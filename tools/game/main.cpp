@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   CommandTable table;
   register_env_commands(app, global, table);
   register_agent_commands(app, global, table);
+  register_data_commands(app, global, table);
+  register_models_commands(app, global, table);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,127 @@
+#include "models/bank_file.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <torch/script.h>
+#include <torch/torch.h>
+
+#include <fmt/format.h>
+
+#include "rl/task_json.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace game {
+
+namespace {
+
+// TorchScript source of forward(): per chunk of samples, each group's stacked MLP, written
+// into its output rows.
+std::string forward_source(const TransitionBank& bank) {
+  const int v = bank.num_actions(), m = bank.num_state_variables();
+  std::ostringstream s;
+  s << "def forward(self, states: Tensor) -> Tensor:\n"
+    << "    n = states.size(0)\n"
+    << "    out = torch.zeros([" << v * m << ", n], dtype=states.dtype)\n"
+    << "    for start in range(0, n, " << TransitionBank::kChunk << "):\n"
+    << "        x = states[start:start + " << TransitionBank::kChunk << "]\n"
+    << "        c = x.size(0)\n";
+  for (std::size_t g = 0; g < bank.groups().size(); ++g) {
+    const StackedMlp& net = bank.groups()[g].networks;
+    s << "        h = x.unsqueeze(0).expand(" << net.count() << ", c, " << m << ")\n";
+    for (int l = 0; l < net.layers(); ++l) {
+      s << "        h = torch.baddbmm(self.g" << g << "_b" << l << ", h, self.g" << g << "_w" << l << ")\n";
+      if (l + 1 < net.layers()) s << "        h = " << activation_torchscript(net.architecture().activation) << "(h)\n";
+    }
+    s << "        out[:, start:start + c].index_copy_(0, self.g" << g << "_outputs, h.squeeze(2))\n";
+  }
+  s << "    return out.view([" << v << ", " << m << ", n]).permute([0, 2, 1]).contiguous()\n";
+  return s.str();
+}
+
+nlohmann::json bank_meta(const TransitionBank& bank) {
+  const int m = bank.num_state_variables();
+  nlohmann::json meta = task_to_json(bank.task());
+  meta["env"] = meta["name"];
+  meta.erase("name");
+  meta["format"] = "game.transition_bank";
+  meta["version"] = kBankFormatVersion;
+  nlohmann::json groups = nlohmann::json::array();
+  for (const auto& group : bank.groups()) {
+    nlohmann::json outputs = nlohmann::json::array();
+    for (int out : group.outputs) outputs.push_back({out / m, out % m});
+    groups.push_back({{"hidden", group.networks.architecture().hidden},
+                      {"activation", activation_name(group.networks.architecture().activation)},
+                      {"outputs", outputs}});
+  }
+  meta["groups"] = groups;
+  return meta;
+}
+
+}  // namespace
+
+void save_bank(const std::string& path, const TransitionBank& bank, const nlohmann::json& report) {
+  torch::jit::Module module("GameTransitionBank");
+  module.register_attribute("training", c10::BoolType::get(), false);
+  for (std::size_t g = 0; g < bank.groups().size(); ++g) {
+    const auto& group = bank.groups()[g];
+    for (int l = 0; l < group.networks.layers(); ++l) {
+      module.register_parameter(fmt::format("g{}_w{}", g, l), group.networks.weight(l).contiguous().clone(), false);
+      module.register_parameter(fmt::format("g{}_b{}", g, l), group.networks.bias(l).contiguous().clone(), false);
+    }
+    module.register_buffer(fmt::format("g{}_outputs", g),
+                           torch::tensor(std::vector<std::int64_t>(group.outputs.begin(), group.outputs.end()), torch::kInt64));
+  }
+  module.define(forward_source(bank));
+  const torch::jit::ExtraFilesMap extra{{"meta.json", bank_meta(bank).dump(2)}, {"report.json", report.dump(2)}};
+  write_file_atomically(path, [&](std::ostream& out) { module.save(out, extra); }, /*binary=*/true);
+}
+
+LoadedBank load_bank(const std::string& path) {
+  torch::jit::ExtraFilesMap extra{{"meta.json", ""}, {"report.json", ""}};
+  torch::jit::Module module;
+  if (!std::ifstream(path)) throw IoError(fmt::format("{}: cannot open for reading (missing file?)", path));
+  try {
+    module = torch::jit::load(path, c10::nullopt, extra);
+  } catch (const std::exception&) {
+    throw IoError(fmt::format("{}: not a TorchScript archive (truncated, or not a models bundle)", path));
+  }
+  if (extra["meta.json"].empty()) throw IoError(fmt::format("{}: no meta.json inside: not a GAME models bundle", path));
+  LoadedBank loaded;
+  try {
+    const auto meta = nlohmann::json::parse(extra["meta.json"]);
+    if (meta.value("format", "") != "game.transition_bank") throw IoError(fmt::format("{}: meta.format is not 'game.transition_bank'", path));
+    const int version = meta.at("version").get<int>();
+    if (version != kBankFormatVersion)
+      throw IoError(fmt::format("{}: meta.version {} is not supported (this build reads {})", path, version, kBankFormatVersion));
+    nlohmann::json task_json = meta;
+    task_json["name"] = meta.at("env");
+    const TaskSpec task = task_from_json(task_json);
+    const int m = task.num_state_variables();
+    std::vector<BankGroup> groups;
+    for (std::size_t g = 0; g < meta.at("groups").size(); ++g) {
+      const auto& gm = meta.at("groups")[g];
+      Architecture architecture{m, gm.at("hidden").get<std::vector<int>>(), parse_activation(gm.at("activation").get<std::string>())};
+      std::vector<torch::Tensor> weights, biases;
+      for (std::size_t l = 0; l <= architecture.hidden.size(); ++l) {
+        const auto w_name = fmt::format("g{}_w{}", g, l), b_name = fmt::format("g{}_b{}", g, l);
+        if (!module.hasattr(w_name) || !module.hasattr(b_name)) throw IoError(fmt::format("{}: parameter {} is missing", path, w_name));
+        weights.push_back(module.attr(w_name).toTensor().detach());
+        biases.push_back(module.attr(b_name).toTensor().detach());
+      }
+      BankGroup group{StackedMlp(architecture, weights, biases, path), {}};
+      for (const auto& pair : gm.at("outputs")) group.outputs.push_back(pair.at(0).get<int>() * m + pair.at(1).get<int>());
+      groups.push_back(std::move(group));
+    }
+    loaded.bank = TransitionBank(task, std::move(groups), path);
+    loaded.report = extra["report.json"].empty() ? nlohmann::json::object() : nlohmann::json::parse(extra["report.json"]);
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError(fmt::format("{}: bad meta.json: {}", path, e.what()));
+  } catch (const InputError& e) {
+    throw IoError(fmt::format("{}: bad meta.json: {}", path, e.what()));
+  }
+  return loaded;
+}
+
+}  // namespace game

@@ -1,0 +1,191 @@
+#include "models/batched_fit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include <torch/torch.h>
+
+#include <fmt/format.h>
+
+#include "models/batched_adam.h"
+#include "util/errors.h"
+#include "util/random.h"
+
+namespace game {
+
+namespace {
+
+std::int64_t batch_for(const std::vector<SamplePool>& train, const std::vector<FitJob>& jobs, int batch_size) {
+  std::int64_t smallest = std::numeric_limits<std::int64_t>::max();
+  for (const auto& job : jobs) smallest = std::min(smallest, train[static_cast<std::size_t>(job.pool)].size());
+  return std::max<std::int64_t>(1, std::min<std::int64_t>(batch_size, smallest));
+}
+
+// The seeded permutation of one pool, redrawn at each of its epochs.
+class PoolOrder {
+ public:
+  PoolOrder(const SamplePool& pool, std::int64_t batch) : pool_(pool), batch_(batch), steps_per_epoch_(std::max<std::int64_t>(1, pool.size() / batch)) {}
+  std::int64_t steps_per_epoch() const { return steps_per_epoch_; }
+  // Writes the pool rows of minibatch `step` into out[0..batch).
+  void rows(long step, std::int64_t offset, std::int64_t* out) {
+    const long epoch = step / steps_per_epoch_;
+    if (epoch != epoch_) {
+      epoch_ = epoch;
+      order_.resize(static_cast<std::size_t>(pool_.size()));
+      for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<std::int64_t>(i);
+      Rng rng(derive_seed(pool_.order_seed, 40, static_cast<std::uint64_t>(epoch)));
+      for (std::size_t i = order_.size(); i > 1; --i) std::swap(order_[i - 1], order_[rng.below(i)]);
+    }
+    const std::size_t first = static_cast<std::size_t>((step % steps_per_epoch_) * batch_);
+    for (std::int64_t b = 0; b < batch_; ++b) out[b] = offset + order_[(first + static_cast<std::size_t>(b)) % order_.size()];
+  }
+
+ private:
+  const SamplePool& pool_;
+  std::int64_t batch_;
+  std::int64_t steps_per_epoch_;
+  long epoch_ = -1;
+  std::vector<std::int64_t> order_;
+};
+
+}  // namespace
+
+long fit_steps(const std::vector<SamplePool>& train, const std::vector<FitJob>& jobs, int batch_size) {
+  if (jobs.empty()) return 0;
+  const std::int64_t batch = batch_for(train, jobs, batch_size);
+  long steps = 0;
+  for (const auto& job : jobs)
+    steps = std::max<long>(steps, job.epochs * std::max<std::int64_t>(1, train[static_cast<std::size_t>(job.pool)].size() / batch));
+  return steps;
+}
+
+std::vector<double> networks_mse(const StackedMlp& networks, const std::vector<SamplePool>& pools, const std::vector<int>& pool_of,
+                                 const std::vector<int>& target_of) {
+  torch::NoGradGuard no_grad;
+  constexpr std::int64_t kChunk = 16384;
+  std::vector<double> mse(pool_of.size(), std::numeric_limits<double>::quiet_NaN());
+  std::map<int, std::vector<std::int64_t>> rows_by_pool;
+  for (std::size_t k = 0; k < pool_of.size(); ++k) rows_by_pool[pool_of[k]].push_back(static_cast<std::int64_t>(k));
+  for (auto& [pool_index, rows] : rows_by_pool) {
+    const SamplePool& pool = pools[static_cast<std::size_t>(pool_index)];
+    const torch::Tensor row_tensor = torch::tensor(rows, torch::kInt64);
+    const StackedMlp subset = networks.select(row_tensor);
+    std::vector<std::int64_t> targets;
+    for (auto k : rows) targets.push_back(target_of[static_cast<std::size_t>(k)]);
+    const torch::Tensor target_columns = torch::tensor(targets, torch::kInt64);
+    torch::Tensor sum = torch::zeros({static_cast<std::int64_t>(rows.size())}, torch::kFloat64);
+    for (std::int64_t start = 0; start < pool.size(); start += kChunk) {
+      const std::int64_t count = std::min(kChunk, pool.size() - start);
+      const torch::Tensor predictions = subset.forward_shared(pool.inputs.narrow(0, start, count));  // [K, C]
+      const torch::Tensor truth = pool.targets.narrow(0, start, count).index_select(1, target_columns).t();
+      sum += (predictions - truth).to(torch::kFloat64).pow(2).sum(1);
+    }
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      mse[static_cast<std::size_t>(rows[i])] = sum[static_cast<std::int64_t>(i)].item<double>() / static_cast<double>(pool.size());
+  }
+  return mse;
+}
+
+FitResult fit_batched(const Architecture& architecture, const std::vector<SamplePool>& train, const std::vector<SamplePool>& validation,
+                      const std::vector<FitJob>& jobs, const FitOptions& options, const FitProgress& progress) {
+  if (jobs.empty()) throw InputError("fit: no networks to train");
+  const auto k_count = static_cast<std::int64_t>(jobs.size());
+  const std::int64_t batch = batch_for(train, jobs, options.batch_size);
+  const int m = architecture.inputs;
+
+  // Which pools are used, and where their tuples sit in one concatenated tensor.
+  std::vector<int> used;
+  for (const auto& job : jobs) {
+    if (job.pool < 0 || job.pool >= static_cast<int>(train.size())) throw InputError(fmt::format("fit: job pool {} does not exist", job.pool));
+    if (job.target < 0 || job.target >= m) throw InputError(fmt::format("fit: job target {} is not a variable", job.target));
+    if (job.epochs < 1) throw InputError(fmt::format("fit: epochs must be >= 1, got {}", job.epochs));
+    if (std::find(used.begin(), used.end(), job.pool) == used.end()) used.push_back(job.pool);
+  }
+  std::sort(used.begin(), used.end());
+  std::vector<torch::Tensor> inputs, targets;
+  std::vector<std::int64_t> offsets;
+  std::vector<PoolOrder> orders;
+  std::map<int, std::int64_t> slot_of_pool;
+  std::int64_t offset = 0;
+  for (int p : used) {
+    const SamplePool& pool = train[static_cast<std::size_t>(p)];
+    slot_of_pool[p] = static_cast<std::int64_t>(orders.size());
+    inputs.push_back(pool.inputs);
+    targets.push_back(pool.targets);
+    offsets.push_back(offset);
+    orders.emplace_back(pool, batch);
+    offset += pool.size();
+  }
+  const torch::Tensor all_inputs = torch::cat(inputs), all_targets = torch::cat(targets);
+  const auto pools_used = static_cast<std::int64_t>(used.size());
+
+  std::vector<std::int64_t> slot(jobs.size()), target(jobs.size());
+  std::vector<long> total_steps(jobs.size());
+  std::vector<float> learning_rates(jobs.size());
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    slot[k] = slot_of_pool[jobs[k].pool];
+    target[k] = jobs[k].target;
+    total_steps[k] = jobs[k].epochs * orders[static_cast<std::size_t>(slot[k])].steps_per_epoch();
+    learning_rates[k] = static_cast<float>(jobs[k].learning_rate);
+  }
+  const long steps = *std::max_element(total_steps.begin(), total_steps.end());
+  const torch::Tensor slot_index = torch::tensor(slot, torch::kInt64);
+  const torch::Tensor target_index = torch::tensor(target, torch::kInt64).view({k_count, 1, 1}).expand({k_count, batch, 1});
+
+  FitResult result;
+  result.networks = StackedMlp(architecture, k_count);
+  for (std::size_t k = 0; k < jobs.size(); ++k) result.networks.initialize(static_cast<std::int64_t>(k), jobs[k].init_seed);
+  result.networks.flat().set_requires_grad(true);
+  BatchedAdam adam(result.networks.flat(), torch::tensor(learning_rates, torch::kFloat32));
+  result.checkpoint_mse.assign(jobs.size(), std::vector<double>(options.checkpoints.size(), std::numeric_limits<double>::quiet_NaN()));
+
+  std::vector<std::int64_t> rows(static_cast<std::size_t>(pools_used * batch));
+  std::vector<std::uint8_t> active(jobs.size(), 1);
+  for (long step = 0; step < steps; ++step) {
+    for (std::int64_t s = 0; s < pools_used; ++s)
+      orders[static_cast<std::size_t>(s)].rows(step, offsets[static_cast<std::size_t>(s)], rows.data() + s * batch);
+    const torch::Tensor row_tensor = torch::from_blob(rows.data(), {pools_used * batch}, torch::kInt64);
+    const torch::Tensor x = all_inputs.index_select(0, row_tensor).view({pools_used, batch, m}).index_select(0, slot_index);
+    const torch::Tensor y = all_targets.index_select(0, row_tensor).view({pools_used, batch, m}).index_select(0, slot_index).gather(2, target_index).squeeze(2);
+    const torch::Tensor loss = (result.networks.forward(x) - y).pow(2).mean(1).sum();
+    adam.zero_grad();
+    loss.backward();
+    for (std::size_t k = 0; k < jobs.size(); ++k) active[k] = step < total_steps[k];
+    adam.step(torch::from_blob(active.data(), {k_count}, torch::kUInt8).to(torch::kBool));
+
+    // Score the jobs that have just completed a checkpoint epoch.
+    if (!options.checkpoints.empty() && !validation.empty()) {
+      std::vector<std::int64_t> due;
+      std::vector<std::size_t> which;
+      for (std::size_t k = 0; k < jobs.size(); ++k) {
+        const auto per_epoch = orders[static_cast<std::size_t>(slot[k])].steps_per_epoch();
+        if ((step + 1) % per_epoch != 0) continue;
+        const long epoch = (step + 1) / per_epoch;
+        for (std::size_t c = 0; c < options.checkpoints.size(); ++c)
+          if (options.checkpoints[c] == epoch && epoch <= jobs[k].epochs) {
+            due.push_back(static_cast<std::int64_t>(k));
+            which.push_back(c);
+          }
+      }
+      if (!due.empty()) {
+        const StackedMlp scored = result.networks.select(torch::tensor(due, torch::kInt64));
+        std::vector<int> pool_of, target_of;
+        for (auto k : due) {
+          pool_of.push_back(jobs[static_cast<std::size_t>(k)].pool);
+          target_of.push_back(jobs[static_cast<std::size_t>(k)].target);
+        }
+        const auto mse = networks_mse(scored, validation, pool_of, target_of);
+        for (std::size_t i = 0; i < due.size(); ++i) result.checkpoint_mse[static_cast<std::size_t>(due[i])][which[i]] = mse[i];
+      }
+    }
+    if (progress) progress(step + 1, steps);
+  }
+  result.networks.flat().set_requires_grad(false);
+  result.networks.flat() = result.networks.flat().detach();
+  result.steps = steps;
+  return result;
+}
+
+}  // namespace game

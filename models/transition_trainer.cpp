@@ -1,0 +1,200 @@
+#include "models/transition_trainer.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include <torch/torch.h>
+
+#include <fmt/format.h>
+
+#include "data/dataset_tensors.h"
+#include "data/split.h"
+#include "models/batched_fit.h"
+#include "rl/task_json.h"
+#include "util/errors.h"
+#include "util/random.h"
+
+namespace game {
+
+namespace {
+
+// Streams of derive_seed under the training seed.
+constexpr std::uint64_t kSplitStream = 50, kFoldOrderStream = 51, kFoldInitStream = 52, kRefitOrderStream = 53, kRefitInitStream = 54;
+
+SamplePool pool_of_rows(const ScaledTransitions& t, const RowIndices& rows, std::uint64_t order_seed) {
+  const torch::Tensor index = torch::tensor(rows, torch::kInt64);
+  return {t.states.index_select(0, index), t.next_states.index_select(0, index), order_seed};
+}
+
+nlohmann::json setting_json(const NetworkSetting& s) {
+  return {{"hidden", s.hidden}, {"activation", activation_name(s.activation)}, {"learning_rate", s.learning_rate}, {"epochs", s.epochs}};
+}
+
+}  // namespace
+
+TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOptions& options, const TrainerProgress& progress) {
+  const auto started = std::chrono::steady_clock::now();
+  const GridSpec& grid = options.grid;
+  grid.validate("grid");
+  if (options.folds == 0 && grid.settings() > 1)
+    throw InputError(fmt::format("a grid of {} settings needs cross-validation: folds must be >= 2", grid.settings()));
+  const int v = data.task.num_actions(), m = data.task.num_state_variables();
+  const int folds = options.folds;
+
+  ActionSplit split = split_by_action(data, options.test_fraction, folds, derive_seed(options.seed, kSplitStream), grid.max_tuples_per_action);
+  const ScaledTransitions tensors = scaled_transitions(data);
+
+  // Cross-validation pools: (action, fold) -> index a * folds + f.
+  std::vector<SamplePool> fold_train, fold_validation;
+  for (int a = 0; a < v; ++a)
+    for (int f = 0; f < folds; ++f) {
+      const auto seed = derive_seed(options.seed, kFoldOrderStream, static_cast<std::uint64_t>(a * folds + f));
+      fold_train.push_back(pool_of_rows(tensors, split.fold_training_rows(a, f), seed));
+      fold_validation.push_back(pool_of_rows(tensors, split.folds[static_cast<std::size_t>(a)][static_cast<std::size_t>(f)], 0));
+    }
+
+  // The work, for progress: CV steps per architecture, then the refit.
+  std::vector<Architecture> architectures;
+  for (const auto& hidden : grid.hidden_layers)
+    for (auto activation : grid.activations) architectures.push_back({m, hidden, activation});
+  const int max_epochs = grid.epochs.back();
+
+  // cv[(a * m + j)][setting] = sum over folds of validation MSE; setting = (arch, lr, epoch).
+  const std::size_t n_lr = grid.learning_rates.size(), n_ep = grid.epochs.size();
+  auto setting_index = [&](std::size_t arch, std::size_t lr, std::size_t ep) { return (arch * n_lr + lr) * n_ep + ep; };
+  std::vector<std::vector<double>> cv(static_cast<std::size_t>(v * m), std::vector<double>(architectures.size() * n_lr * n_ep, 0.0));
+
+  long steps_done = 0, steps_total = 0;
+  std::vector<std::vector<FitJob>> cv_jobs(architectures.size());
+  std::uint64_t job_id = 0;
+  for (std::size_t arch = 0; arch < architectures.size() && folds > 0; ++arch) {
+    for (int a = 0; a < v; ++a)
+      for (int f = 0; f < folds; ++f)
+        for (int j = 0; j < m; ++j)
+          for (double lr : grid.learning_rates)
+            cv_jobs[arch].push_back({a * folds + f, j, lr, max_epochs, derive_seed(options.seed, kFoldInitStream, job_id++)});
+    steps_total += fit_steps(fold_train, cv_jobs[arch], grid.batch_size);
+  }
+  // The refit trains every network once more (in a few batches) on the larger pools.
+  steps_total += static_cast<long>(static_cast<double>(steps_total) / static_cast<double>(architectures.size()) * 1.25) + 1;
+
+  for (std::size_t arch = 0; arch < architectures.size() && folds > 0; ++arch) {
+    const std::string stage = "cv " + architectures[arch].name();
+    const FitResult fit = fit_batched(architectures[arch], fold_train, fold_validation, cv_jobs[arch], {grid.batch_size, grid.epochs},
+                                      [&](long step, long) {
+                                        if (progress) progress(stage, static_cast<double>(steps_done + step) / static_cast<double>(steps_total));
+                                      });
+    steps_done += fit.steps;
+    for (std::size_t k = 0; k < cv_jobs[arch].size(); ++k) {
+      const FitJob& job = cv_jobs[arch][k];
+      const int a = job.pool / folds;
+      const std::size_t lr = static_cast<std::size_t>(std::find(grid.learning_rates.begin(), grid.learning_rates.end(), job.learning_rate) -
+                                                      grid.learning_rates.begin());
+      for (std::size_t ep = 0; ep < n_ep; ++ep) cv[static_cast<std::size_t>(a * m + job.target)][setting_index(arch, lr, ep)] += fit.checkpoint_mse[k][ep];
+    }
+  }
+
+  // Choose per network; refit grouped by architecture on each action's whole training part.
+  std::vector<NetworkReport> reports(static_cast<std::size_t>(v * m));
+  std::vector<SamplePool> refit_train, test;
+  for (int a = 0; a < v; ++a) {
+    refit_train.push_back(pool_of_rows(tensors, split.train[static_cast<std::size_t>(a)], derive_seed(options.seed, kRefitOrderStream, static_cast<std::uint64_t>(a))));
+    test.push_back(pool_of_rows(tensors, split.test[static_cast<std::size_t>(a)], 0));
+  }
+  std::map<std::size_t, std::vector<int>> outputs_by_arch;
+  nlohmann::json cv_table = nlohmann::json::array();
+  for (int out = 0; out < v * m; ++out) {
+    const auto& scores = cv[static_cast<std::size_t>(out)];
+    std::size_t best = 0;
+    for (std::size_t s = 1; s < scores.size(); ++s)
+      if (scores[s] < scores[best]) best = s;
+    const std::size_t arch = best / (n_lr * n_ep), lr = (best / n_ep) % n_lr, ep = best % n_ep;
+    NetworkReport& r = reports[static_cast<std::size_t>(out)];
+    r.action = out / m;
+    r.variable = out % m;
+    r.chosen = {architectures[arch].hidden, architectures[arch].activation, grid.learning_rates[lr], grid.epochs[ep]};
+    r.cv_mse = folds > 0 ? scores[best] / folds : std::numeric_limits<double>::quiet_NaN();
+    r.train_samples = static_cast<long>(split.train[static_cast<std::size_t>(r.action)].size());
+    r.test_samples = static_cast<long>(split.test[static_cast<std::size_t>(r.action)].size());
+    outputs_by_arch[arch].push_back(out);
+    for (std::size_t s = 0; s < scores.size() && folds > 0; ++s) {
+      const std::size_t sa = s / (n_lr * n_ep), sl = (s / n_ep) % n_lr, se = s % n_ep;
+      cv_table.push_back({{"action", data.task.actions[static_cast<std::size_t>(r.action)]},
+                          {"variable", data.task.state_variables[static_cast<std::size_t>(r.variable)].name},
+                          {"hidden", architectures[sa].hidden},
+                          {"activation", activation_name(architectures[sa].activation)},
+                          {"learning_rate", grid.learning_rates[sl]},
+                          {"epochs", grid.epochs[se]},
+                          {"cv_mse", scores[s] / folds}});
+    }
+  }
+
+  // The refit trains `refit_restarts` initialisations of each network side by side and keeps
+  // the one with the lowest MSE on its training data: a single unlucky start (dead ReLUs in a
+  // small net) otherwise spoils a setting that cross-validation found good.
+  const int restarts = grid.refit_restarts;
+  std::vector<BankGroup> groups;
+  for (const auto& [arch, outputs] : outputs_by_arch) {
+    std::vector<FitJob> jobs;
+    for (int out : outputs)
+      for (int r = 0; r < restarts; ++r) {
+        const auto& chosen = reports[static_cast<std::size_t>(out)].chosen;
+        jobs.push_back({out / m, out % m, chosen.learning_rate, chosen.epochs,
+                        derive_seed(options.seed, kRefitInitStream, static_cast<std::uint64_t>(out * restarts + r))});
+      }
+    const std::string stage = "refit " + architectures[arch].name();
+    const FitResult fit = fit_batched(architectures[arch], refit_train, {}, jobs, {grid.batch_size, {}}, [&](long step, long) {
+      if (progress) progress(stage, std::min(0.999, static_cast<double>(steps_done + step) / static_cast<double>(steps_total)));
+    });
+    steps_done += fit.steps;
+    std::vector<int> pool_of, target_of;
+    for (const auto& job : jobs) {
+      pool_of.push_back(job.pool);
+      target_of.push_back(job.target);
+    }
+    const auto train_mse = networks_mse(fit.networks, refit_train, pool_of, target_of);
+    std::vector<std::int64_t> kept;
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+      std::size_t best = i * static_cast<std::size_t>(restarts);
+      for (std::size_t k = best + 1; k < (i + 1) * static_cast<std::size_t>(restarts); ++k)
+        if (train_mse[k] < train_mse[best]) best = k;
+      kept.push_back(static_cast<std::int64_t>(best));
+    }
+    StackedMlp networks = fit.networks.select(torch::tensor(kept, torch::kInt64));
+    std::vector<int> kept_pool, kept_target;
+    for (auto k : kept) {
+      kept_pool.push_back(pool_of[static_cast<std::size_t>(k)]);
+      kept_target.push_back(target_of[static_cast<std::size_t>(k)]);
+    }
+    const auto test_mse = networks_mse(networks, test, kept_pool, kept_target);
+    for (std::size_t i = 0; i < outputs.size(); ++i) reports[static_cast<std::size_t>(outputs[i])].test_mse = test_mse[i];
+    groups.push_back({std::move(networks), outputs});
+  }
+  if (progress) progress("done", 1.0);
+
+  TrainedBank trained{TransitionBank(data.task, std::move(groups)), reports, {}};
+  nlohmann::json networks = nlohmann::json::array();
+  for (const auto& r : reports)
+    networks.push_back({{"action", data.task.actions[static_cast<std::size_t>(r.action)]},
+                        {"variable", data.task.state_variables[static_cast<std::size_t>(r.variable)].name},
+                        {"chosen", setting_json(r.chosen)},
+                        {"cv_mse", std::isnan(r.cv_mse) ? nlohmann::json(nullptr) : nlohmann::json(r.cv_mse)},
+                        {"test_mse", r.test_mse},
+                        {"test_one_minus_mse", 1.0 - r.test_mse},
+                        {"train_samples", r.train_samples},
+                        {"test_samples", r.test_samples}});
+  trained.report = {{"task", task_to_json(data.task)},
+                    {"dataset", {{"tuples", data.size()}, {"seed", data.seed}, {"collection", data.collection}, {"episodes", data.episodes}}},
+                    {"grid", grid_to_json(grid)},
+                    {"folds", folds},
+                    {"test_fraction", options.test_fraction},
+                    {"seed", options.seed},
+                    {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()},
+                    {"networks", networks},
+                    {"cv_results", cv_table}};
+  return trained;
+}
+
+}  // namespace game

@@ -1,0 +1,112 @@
+#include "data/dataset_file.h"
+
+#include <torch/serialize.h>
+#include <torch/torch.h>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <nlohmann/json.hpp>
+
+#include "rl/task_json.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace game {
+
+namespace {
+
+template <typename T>
+torch::Tensor to_tensor(const std::vector<T>& values, std::vector<std::int64_t> shape, torch::Dtype dtype) {
+  return torch::from_blob(const_cast<T*>(values.data()), shape, dtype).clone();
+}
+
+torch::Tensor field(const c10::impl::GenericDict& dict, const std::string& path, const char* key, torch::Dtype dtype,
+                    const std::vector<std::int64_t>& shape) {
+  if (!dict.contains(key)) throw IoError(fmt::format("{}: missing field '{}'", path, key));
+  const c10::IValue value = dict.at(key);
+  if (!value.isTensor()) throw IoError(fmt::format("{}: field '{}' is not a tensor", path, key));
+  torch::Tensor t = value.toTensor();
+  if (t.scalar_type() != dtype)
+    throw IoError(fmt::format("{}: field '{}' has dtype {}, expected {}", path, key, std::string(c10::toString(t.scalar_type())),
+                              std::string(c10::toString(dtype))));
+  if (t.sizes().vec() != shape)
+    throw IoError(fmt::format("{}: field '{}' has shape [{}], expected [{}]", path, key, fmt::join(t.sizes().vec(), ", "),
+                              fmt::join(shape, ", ")));
+  return t.contiguous();
+}
+
+template <typename T>
+std::vector<T> to_vector(const torch::Tensor& t) {
+  const T* data = t.data_ptr<T>();
+  return std::vector<T>(data, data + t.numel());
+}
+
+}  // namespace
+
+void save_dataset(const std::string& path, const TransitionDataset& data) {
+  data.validate(path);
+  const auto n = static_cast<std::int64_t>(data.size());
+  const std::int64_t m = data.num_state_variables();
+  nlohmann::json meta = task_to_json(data.task);
+  meta["env"] = meta["name"];
+  meta.erase("name");
+  meta["format"] = "game.transitions";
+  meta["version"] = kDatasetFormatVersion;
+  meta["seed"] = data.seed;
+  meta["collection"] = data.collection;
+  meta["episodes"] = data.episodes;
+
+  c10::impl::GenericDict dict(c10::StringType::get(), c10::AnyType::get());
+  dict.insert("states", to_tensor(data.states, {n, m}, torch::kFloat32));
+  dict.insert("actions", to_tensor(data.actions, {n}, torch::kInt64));
+  dict.insert("rewards", to_tensor(data.rewards, {n}, torch::kFloat32));
+  dict.insert("next_states", to_tensor(data.next_states, {n, m}, torch::kFloat32));
+  dict.insert("terminated", to_tensor(data.terminated, {n}, torch::kUInt8).to(torch::kBool));
+  dict.insert("meta", meta.dump());
+  const std::vector<char> bytes = torch::pickle_save(c10::IValue(dict));
+  write_file_atomically(path, std::string(bytes.begin(), bytes.end()), /*binary=*/true);
+}
+
+TransitionDataset load_dataset(const std::string& path) {
+  const std::string bytes = read_file(path);
+  c10::IValue value;
+  try {
+    value = torch::pickle_load(std::vector<char>(bytes.begin(), bytes.end()));
+  } catch (const std::exception& e) {
+    throw IoError(fmt::format("{}: not a readable torch pickle file (truncated or not a dataset)", path));
+  }
+  if (!value.isGenericDict()) throw IoError(fmt::format("{}: expected a dict of tensors and a meta string", path));
+  const auto dict = value.toGenericDict();
+  if (!dict.contains("meta") || !dict.at("meta").isString()) throw IoError(fmt::format("{}: missing field 'meta' (a JSON string)", path));
+
+  TransitionDataset data;
+  try {
+    const auto meta = nlohmann::json::parse(dict.at("meta").toStringRef());
+    if (meta.value("format", "") != "game.transitions") throw IoError(fmt::format("{}: meta.format is not 'game.transitions'", path));
+    const int version = meta.at("version").get<int>();
+    if (version != kDatasetFormatVersion)
+      throw IoError(fmt::format("{}: meta.version {} is not supported (this build reads {})", path, version, kDatasetFormatVersion));
+    nlohmann::json task = meta;
+    task["name"] = meta.at("env");
+    data.task = task_from_json(task);
+    data.seed = meta.at("seed").get<std::uint64_t>();
+    data.collection = meta.at("collection").get<std::string>();
+    data.episodes = meta.at("episodes").get<long>();
+  } catch (const nlohmann::json::exception& e) {
+    throw IoError(fmt::format("{}: bad meta: {}", path, e.what()));
+  }
+  if (!dict.contains("actions")) throw IoError(fmt::format("{}: missing field 'actions'", path));
+  const torch::Tensor actions = dict.at("actions").isTensor() ? dict.at("actions").toTensor() : torch::Tensor();
+  if (!actions.defined() || actions.dim() != 1) throw IoError(fmt::format("{}: field 'actions' must be a 1-D int64 tensor", path));
+  const std::int64_t n = actions.size(0);
+  const std::int64_t m = data.task.num_state_variables();
+  data.states = to_vector<float>(field(dict, path, "states", torch::kFloat32, {n, m}));
+  data.actions = to_vector<std::int64_t>(field(dict, path, "actions", torch::kInt64, {n}));
+  data.rewards = to_vector<float>(field(dict, path, "rewards", torch::kFloat32, {n}));
+  data.next_states = to_vector<float>(field(dict, path, "next_states", torch::kFloat32, {n, m}));
+  data.terminated = to_vector<std::uint8_t>(field(dict, path, "terminated", torch::kBool, {n}).to(torch::kUInt8));
+  data.validate(path);
+  return data;
+}
+
+}  // namespace game

@@ -1,0 +1,43 @@
+#pragma once
+// A dataset of transitions (s, a, r, s', terminated) of one task, in raw units, as the
+// paper's D_source and D_target. Plain C++ (the file format and the tensor view live in
+// dataset_file.h and dataset_tensors.h, on the torch side).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "envs/environment.h"
+
+namespace game {
+
+struct TransitionDataset {
+  TaskSpec task;
+  std::uint64_t seed = 0;
+  std::string collection;  // how it was collected: "random", "train", "agent"
+  long episodes = 0;
+
+  // Row-major [size() x m] for the two state arrays.
+  std::vector<float> states;
+  std::vector<std::int64_t> actions;
+  std::vector<float> rewards;
+  std::vector<float> next_states;
+  std::vector<std::uint8_t> terminated;
+
+  std::size_t size() const { return actions.size(); }
+  int num_state_variables() const { return task.num_state_variables(); }
+  float state(std::size_t row, int j) const { return states[row * static_cast<std::size_t>(num_state_variables()) + static_cast<std::size_t>(j)]; }
+  float next_state(std::size_t row, int j) const {
+    return next_states[row * static_cast<std::size_t>(num_state_variables()) + static_cast<std::size_t>(j)];
+  }
+
+  void add(const std::vector<double>& state, int action, double reward, const std::vector<double>& next_state, bool terminal);
+  // Tuples per action.
+  std::vector<long> action_counts() const;
+
+  // Throws IoError naming `origin`, the field and the row when a shape, an action or a value
+  // (NaN, infinite) is wrong. Loaders call it; so can anyone who builds a dataset by hand.
+  void validate(const std::string& origin) const;
+};
+
+}  // namespace game

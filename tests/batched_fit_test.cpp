@@ -1,0 +1,101 @@
+// The batched training engine: one batch of K networks computes what K separate runs would.
+
+#include <gtest/gtest.h>
+
+#include <torch/torch.h>
+
+#include "models/batched_adam.h"
+#include "models/batched_fit.h"
+#include "models/stacked_mlp.h"
+
+namespace game {
+namespace {
+
+SamplePool random_pool(std::int64_t n, std::uint64_t seed) {
+  torch::manual_seed(static_cast<std::uint64_t>(seed));
+  torch::Tensor x = torch::rand({n, 3});
+  torch::Tensor y = torch::stack({x.select(1, 0) * 0.5 + x.select(1, 1) * x.select(1, 2), torch::sin(3 * x.select(1, 1)), 1 - x.select(1, 2)}, 1);
+  return {x, y, seed * 7 + 1};
+}
+
+TEST(BatchedFit, BatchEqualsSeparateRuns) {
+  const std::vector<SamplePool> pools{random_pool(600, 1), random_pool(450, 2)};
+  const std::vector<FitJob> jobs{{0, 0, 0.01, 3, 11}, {0, 1, 0.1, 2, 12}, {1, 2, 0.001, 4, 13}, {1, 0, 0.05, 1, 14}, {0, 2, 0.2, 3, 15}};
+  const Architecture architecture{3, {6, 5}, Activation::Tanh};
+  const FitOptions options{100, {1, 2}};
+  const FitResult together = fit_batched(architecture, pools, pools, jobs, options);
+  for (std::size_t k = 0; k < jobs.size(); ++k) {
+    const FitResult alone = fit_batched(architecture, pools, pools, {jobs[k]}, options);
+    EXPECT_TRUE(torch::allclose(together.networks.flat()[static_cast<std::int64_t>(k)], alone.networks.flat()[0], 1e-5, 1e-6)) << "job " << k;
+    for (std::size_t c = 0; c < 2; ++c) {
+      if (std::isnan(alone.checkpoint_mse[0][c])) {
+        EXPECT_TRUE(std::isnan(together.checkpoint_mse[k][c]));
+      } else {
+        EXPECT_NEAR(together.checkpoint_mse[k][c], alone.checkpoint_mse[0][c], 1e-6);
+      }
+    }
+  }
+  EXPECT_TRUE(std::isnan(together.checkpoint_mse[3][1]));  // job 3 trains 1 epoch only
+  EXPECT_EQ(together.steps, 3 * (600 / 100));  // the longest job: 3 epochs of pool 0
+}
+
+TEST(BatchedFit, LearnsAndScoresOnValidation) {
+  const std::vector<SamplePool> train{random_pool(2000, 3)}, validation{random_pool(500, 4)};
+  const FitResult fit = fit_batched({3, {16}, Activation::Tanh}, train, validation, {{0, 2, 0.01, 20, 1}}, {50, {1, 20}});
+  EXPECT_LT(fit.checkpoint_mse[0][1], fit.checkpoint_mse[0][0]);
+  EXPECT_LT(fit.checkpoint_mse[0][1], 1e-3);  // 1 - x is linear: easy
+  const auto mse = networks_mse(fit.networks, validation, {0}, {2});
+  EXPECT_NEAR(mse[0], fit.checkpoint_mse[0][1], 1e-9);
+}
+
+TEST(BatchedAdam, MatchesTorchAdamOnOneNetwork) {
+  torch::manual_seed(5);
+  const torch::Tensor x = torch::rand({64, 4}), y = torch::rand({64});
+  StackedMlp ours({4, {8}, Activation::Relu}, 1);
+  ours.initialize(0, 3);
+  torch::Tensor reference = ours.flat().clone().requires_grad_(true);
+  ours.flat().set_requires_grad(true);
+  BatchedAdam adam(ours.flat(), torch::tensor({0.01}));
+  torch::optim::Adam torch_adam({reference}, torch::optim::AdamOptions(0.01));
+  StackedMlp view({4, {8}, Activation::Relu}, 1);
+  for (int step = 0; step < 25; ++step) {
+    adam.zero_grad();
+    (ours.forward(x.unsqueeze(0)) - y.unsqueeze(0)).pow(2).mean().backward();
+    adam.step(torch::tensor({true}));
+    torch_adam.zero_grad();
+    view.flat() = reference;
+    (view.forward(x.unsqueeze(0)) - y.unsqueeze(0)).pow(2).mean().backward();
+    torch_adam.step();
+  }
+  EXPECT_TRUE(torch::allclose(ours.flat(), reference, 1e-6, 1e-6));
+}
+
+TEST(BatchedAdam, InactiveNetworksDoNotMove) {
+  StackedMlp nets({2, {3}, Activation::Logistic}, 2);
+  nets.initialize(0, 1);
+  nets.initialize(1, 2);
+  const torch::Tensor before = nets.flat().clone();
+  nets.flat().set_requires_grad(true);
+  BatchedAdam adam(nets.flat(), torch::tensor({0.1, 0.1}));
+  for (int step = 0; step < 3; ++step) {
+    adam.zero_grad();
+    nets.forward(torch::rand({2, 5, 2})).pow(2).sum().backward();
+    adam.step(torch::tensor({true, false}));
+  }
+  EXPECT_FALSE(torch::equal(nets.flat()[0], before[0]));
+  EXPECT_TRUE(torch::equal(nets.flat()[1], before[1]));
+}
+
+TEST(StackedMlp, SharedAndPerNetworkForwardAgree) {
+  StackedMlp nets({3, {5, 4}, Activation::Tanh}, 4);
+  for (int k = 0; k < 4; ++k) nets.initialize(k, static_cast<std::uint64_t>(k) + 10);
+  const torch::Tensor x = torch::rand({7, 3});
+  EXPECT_TRUE(torch::allclose(nets.forward_shared(x), nets.forward(x.unsqueeze(0).expand({4, 7, 3}).contiguous()), 1e-6, 1e-6));
+  // Initialisation depends on the seed alone.
+  StackedMlp other({3, {5, 4}, Activation::Tanh}, 1);
+  other.initialize(0, 12);
+  EXPECT_TRUE(torch::equal(other.flat()[0], nets.flat()[2]));
+}
+
+}  // namespace
+}  // namespace game

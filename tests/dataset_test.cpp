@@ -1,0 +1,197 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include <torch/serialize.h>
+#include <torch/torch.h>
+
+#include "data/collect.h"
+#include "data/dataset_file.h"
+#include "data/dataset_tensors.h"
+#include "data/split.h"
+#include "envs/registry.h"
+#include "rl/learning_defaults.h"
+#include "test_support.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace game {
+namespace {
+
+using testing::ScratchDir;
+
+TEST(Collect, RandomTuplesFollowTheEnvironment) {
+  auto env = make_environment("mc3d", {200});
+  const TransitionDataset data = collect_random(*env, 3, 5);
+  ASSERT_EQ(data.size(), 600u);  // random actions never reach the goal in 200 steps
+  EXPECT_EQ(data.task, env->spec());
+  EXPECT_EQ(data.collection, "random");
+  for (std::size_t i = 0; i + 1 < data.size(); ++i) {
+    if (i % 200 == 199) continue;  // episode boundary
+    for (int j = 0; j < 4; ++j) EXPECT_EQ(data.next_state(i, j), data.state(i + 1, j));
+  }
+  // Replaying the recorded actions from the recorded start reproduces the next states.
+  env->reset_to({data.state(0, 0), data.state(0, 1), data.state(0, 2), data.state(0, 3)});
+  StepResult r = env->step(static_cast<int>(data.actions[0]));
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(r.observation[static_cast<std::size_t>(j)], data.next_state(0, j), 1e-6);
+  const auto counts = data.action_counts();
+  for (long c : counts) EXPECT_NEAR(c, 120, 40);
+  EXPECT_EQ(collect_random(*env, 3, 5).states, data.states);
+}
+
+TEST(Collect, TrainingWhileRecordingLearns) {
+  auto env = make_environment("mc2d");
+  auto d = learning_defaults(env->spec());
+  SarsaLambda agent(std::shared_ptr<const TileCoder>(make_tile_coder(d.tile_coding)), 3, d.sarsa, 1);
+  const TransitionDataset data = collect_with_agent(*env, agent, 30, 2);
+  EXPECT_EQ(data.collection, "train");
+  long terminal = 0;
+  for (auto t : data.terminated) terminal += t;
+  EXPECT_EQ(terminal, 30);  // every episode reached the goal
+  bool learned = false;
+  for (double w : agent.weights()) learned |= w != 0;
+  EXPECT_TRUE(learned);
+}
+
+TEST(DatasetFile, RoundTripsExactly) {
+  ScratchDir dir;
+  auto env = make_environment("mc3d", {300});
+  const TransitionDataset data = collect_random(*env, 2, 9);
+  save_dataset(dir.file("d.pt"), data);
+  const TransitionDataset back = load_dataset(dir.file("d.pt"));
+  EXPECT_EQ(back.task, data.task);
+  EXPECT_EQ(back.states, data.states);
+  EXPECT_EQ(back.next_states, data.next_states);
+  EXPECT_EQ(back.actions, data.actions);
+  EXPECT_EQ(back.rewards, data.rewards);
+  EXPECT_EQ(back.terminated, data.terminated);
+  EXPECT_EQ(back.seed, 9u);
+  EXPECT_EQ(back.episodes, 2);
+}
+
+TEST(DatasetTensors, ScaleByTheTaskBounds) {
+  const TransitionDataset data = testing::linear_dataset(50, 3);
+  const ScaledTransitions t = scaled_transitions(data);
+  ASSERT_EQ(t.states.sizes(), (std::vector<std::int64_t>{50, 2}));
+  for (std::int64_t i = 0; i < 50; ++i) {
+    EXPECT_NEAR(t.states[i][0].item<float>(), data.state(static_cast<std::size_t>(i), 0) / 10.0, 1e-6);
+    EXPECT_NEAR(t.next_states[i][1].item<float>(), (data.next_state(static_cast<std::size_t>(i), 1) + 1) / 2.0, 1e-6);
+  }
+}
+
+class BadDatasetFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    data_ = testing::linear_dataset(10, 1);
+    save_dataset(dir_.file("good.pt"), data_);
+  }
+  // Rewrites the good file's dict with one field changed, and returns the loader's message.
+  std::string error_after(const std::function<void(c10::impl::GenericDict&)>& change) {
+    const std::string bytes = read_file(dir_.file("good.pt"));
+    auto dict = torch::pickle_load(std::vector<char>(bytes.begin(), bytes.end())).toGenericDict();
+    change(dict);
+    const auto out = torch::pickle_save(c10::IValue(dict));
+    write_file_atomically(dir_.file("bad.pt"), std::string(out.begin(), out.end()), true);
+    try {
+      load_dataset(dir_.file("bad.pt"));
+    } catch (const IoError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  ScratchDir dir_;
+  TransitionDataset data_;
+};
+
+TEST_F(BadDatasetFile, NamesTheFileAndField) {
+  std::string e = error_after([](auto& d) { d.erase("rewards"); });
+  EXPECT_NE(e.find("bad.pt: missing field 'rewards'"), std::string::npos) << e;
+  e = error_after([](auto& d) { d.insert_or_assign("states", torch::zeros({10, 3})); });
+  EXPECT_NE(e.find("'states' has shape [10, 3], expected [10, 2]"), std::string::npos) << e;
+  e = error_after([](auto& d) { d.insert_or_assign("actions", torch::zeros({10}, torch::kInt32)); });
+  EXPECT_NE(e.find("'actions' has dtype Int, expected Long"), std::string::npos) << e;
+  e = error_after([](auto& d) { d.insert_or_assign("next_states", torch::zeros({10, 2}, torch::kFloat64)); });
+  EXPECT_NE(e.find("'next_states' has dtype Double"), std::string::npos) << e;
+  e = error_after([](auto& d) {
+    auto s = d.at("states").toTensor().clone();
+    s[4][1] = std::nanf("");
+    d.insert_or_assign("states", s);
+  });
+  EXPECT_NE(e.find("states[4] q is nan (refused"), std::string::npos) << e;
+  e = error_after([](auto& d) {
+    auto s = d.at("next_states").toTensor().clone();
+    s[2][0] = INFINITY;
+    d.insert_or_assign("next_states", s);
+  });
+  EXPECT_NE(e.find("next_states[2] p is inf"), std::string::npos) << e;
+  e = error_after([](auto& d) {
+    auto a = d.at("actions").toTensor().clone();
+    a[3] = 7;
+    d.insert_or_assign("actions", a);
+  });
+  EXPECT_NE(e.find("actions[3] = 7 is out of range 0..1"), std::string::npos) << e;
+  e = error_after([](auto& d) { d.insert_or_assign("meta", std::string("{\"format\": \"game.transitions\", \"version\": 2}")); });
+  EXPECT_NE(e.find("meta.version 2 is not supported"), std::string::npos) << e;
+}
+
+TEST_F(BadDatasetFile, RefusesTruncatedAndForeignFiles) {
+  const std::string bytes = read_file(dir_.file("good.pt"));
+  write_file_atomically(dir_.file("cut.pt"), bytes.substr(0, bytes.size() / 2), true);
+  EXPECT_THROW(load_dataset(dir_.file("cut.pt")), IoError);
+  write_file_atomically(dir_.file("text.pt"), std::string("hello"), true);
+  EXPECT_THROW(load_dataset(dir_.file("text.pt")), IoError);
+  EXPECT_THROW(load_dataset(dir_.file("missing.pt")), IoError);
+}
+
+TEST(Split, DisjointCoveringStratifiedAndSeeded) {
+  const TransitionDataset data = testing::linear_dataset(1000, 4);
+  const ActionSplit split = split_by_action(data, 0.2, 5, 11);
+  std::vector<int> seen(data.size(), 0);
+  for (int a = 0; a < 2; ++a) {
+    const auto n = static_cast<double>(data.action_counts()[static_cast<std::size_t>(a)]);
+    EXPECT_NEAR(static_cast<double>(split.test[a].size()), 0.2 * n, 1.0);
+    for (auto row : split.test[a]) {
+      EXPECT_EQ(data.actions[static_cast<std::size_t>(row)], a);
+      ++seen[static_cast<std::size_t>(row)];
+    }
+    std::vector<int> in_fold(data.size(), 0);
+    std::size_t fold_total = 0;
+    for (int f = 0; f < 5; ++f) {
+      const auto& fold = split.folds[a][f];
+      EXPECT_NEAR(static_cast<double>(fold.size()), static_cast<double>(split.train[a].size()) / 5, 1.0);
+      fold_total += fold.size();
+      for (auto row : fold) ++in_fold[static_cast<std::size_t>(row)];
+      EXPECT_EQ(split.fold_training_rows(a, f).size() + fold.size(), split.train[a].size());
+    }
+    EXPECT_EQ(fold_total, split.train[a].size());
+    for (auto row : split.train[a]) {
+      EXPECT_EQ(in_fold[static_cast<std::size_t>(row)], 1);
+      ++seen[static_cast<std::size_t>(row)];
+    }
+  }
+  for (int s : seen) EXPECT_EQ(s, 1);
+  const ActionSplit again = split_by_action(data, 0.2, 5, 11), other = split_by_action(data, 0.2, 5, 12);
+  EXPECT_EQ(again.test, split.test);
+  EXPECT_EQ(again.folds, split.folds);
+  EXPECT_NE(other.test, split.test);
+}
+
+TEST(Split, SubsamplesAndRefusesTooFewTuples) {
+  const TransitionDataset data = testing::linear_dataset(1000, 4);
+  const ActionSplit capped = split_by_action(data, 0.2, 5, 1, 100);
+  EXPECT_EQ(capped.train[0].size() + capped.test[0].size(), 100u);
+  TransitionDataset tiny = testing::linear_dataset(1000, 4);
+  for (auto& a : tiny.actions) a = 0;  // no tuples for Push
+  try {
+    split_by_action(tiny, 0.2, 5, 1);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("action 'Push' has 0 tuples"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(split_by_action(data, 1.0, 5, 1), InputError);
+  EXPECT_THROW(split_by_action(data, 0.2, 1, 1), InputError);
+}
+
+}  // namespace
+}  // namespace game

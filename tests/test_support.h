@@ -1,0 +1,53 @@
+#pragma once
+// Helpers shared by tests: a scratch folder per test, and small synthetic tasks and datasets.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+
+#include "data/transition_dataset.h"
+#include "util/random.h"
+
+namespace game::testing {
+
+class ScratchDir {
+ public:
+  ScratchDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() /
+            ("game_" + std::string(info ? info->name() : "test") + "_" + std::to_string(::getpid()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ~ScratchDir() { std::filesystem::remove_all(path_); }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+// A two-variable, two-action task with bounds [0, 10] and [-1, 1].
+inline TaskSpec toy_task() { return {"toy", {{"p", 0.0, 10.0}, {"q", -1.0, 1.0}}, {"Stay", "Push"}}; }
+
+// Linear dynamics in scaled units: p' = 0.9 p + 0.1 q + 0.05 a, q' = 0.5 - 0.3 p + 0.2 q (then
+// unscaled), n tuples with uniform states and actions.
+inline TransitionDataset linear_dataset(std::size_t n, std::uint64_t seed) {
+  TransitionDataset data;
+  data.task = toy_task();
+  data.seed = seed;
+  data.collection = "synthetic";
+  Rng rng(seed);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double p = rng.uniform(), q = rng.uniform();
+    const int a = static_cast<int>(rng.below(2));
+    const double p2 = 0.9 * p + 0.1 * q + 0.05 * a, q2 = 0.5 - 0.3 * p + 0.2 * q;
+    data.add({10 * p, 2 * q - 1}, a, -1.0, {10 * p2, 2 * q2 - 1}, false);
+  }
+  return data;
+}
+
+}  // namespace game::testing

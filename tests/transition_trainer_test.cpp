@@ -1,0 +1,149 @@
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include <torch/serialize.h>
+#include <torch/torch.h>
+
+#include <nlohmann/json.hpp>
+
+#include "data/dataset_file.h"
+#include "data/dataset_tensors.h"
+#include "models/bank_file.h"
+#include "models/transition_trainer.h"
+#include "test_support.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace game {
+namespace {
+
+using testing::ScratchDir;
+
+GridSpec small_grid() {
+  GridSpec grid;
+  grid.hidden_layers = {{8}, {4, 4}};
+  grid.activations = {Activation::Tanh, Activation::Relu};
+  grid.learning_rates = {0.01, 0.05};
+  grid.epochs = {5, 20};
+  grid.batch_size = 50;
+  grid.max_tuples_per_action = 0;
+  return grid;
+}
+
+TEST(TransitionTrainer, RecoversKnownLinearDynamics) {
+  const TransitionDataset data = testing::linear_dataset(3000, 1);
+  const TrainedBank trained = train_transition_bank(data, {small_grid(), 3, 0.2, 7});
+  ASSERT_EQ(trained.networks.size(), 4u);
+  for (const auto& n : trained.networks) {
+    EXPECT_LT(n.test_mse, 2e-4) << trained.report["networks"][static_cast<std::size_t>(n.action * 2 + n.variable)].dump();
+    EXPECT_GT(n.cv_mse, 0);
+    EXPECT_NEAR(n.train_samples + n.test_samples, data.action_counts()[static_cast<std::size_t>(n.action)], 0);
+  }
+  EXPECT_EQ(trained.report["cv_results"].size(), 4u * 16u);
+  // Predictions are in [v, B, m] layout and match the generating dynamics.
+  const ScaledTransitions t = scaled_transitions(data);
+  const torch::Tensor predicted = trained.bank.predict(t.states.narrow(0, 0, 100));
+  ASSERT_EQ(predicted.sizes(), (std::vector<std::int64_t>{2, 100, 2}));
+  for (std::int64_t i = 0; i < 100; ++i) {
+    const int a = static_cast<int>(data.actions[static_cast<std::size_t>(i)]);
+    EXPECT_NEAR(predicted[a][i][0].item<float>(), t.next_states[i][0].item<float>(), 0.05);
+    EXPECT_NEAR(predicted[a][i][1].item<float>(), t.next_states[i][1].item<float>(), 0.05);
+  }
+}
+
+TEST(TransitionTrainer, SameSeedSameBank) {
+  const TransitionDataset data = testing::linear_dataset(600, 2);
+  GridSpec grid = small_grid();
+  grid.hidden_layers = {{4}};
+  grid.epochs = {2};
+  const TrainedBank a = train_transition_bank(data, {grid, 2, 0.2, 3}), b = train_transition_bank(data, {grid, 2, 0.2, 3});
+  ASSERT_EQ(a.bank.groups().size(), b.bank.groups().size());
+  for (std::size_t g = 0; g < a.bank.groups().size(); ++g)
+    EXPECT_TRUE(torch::equal(a.bank.groups()[g].networks.flat(), b.bank.groups()[g].networks.flat()));
+}
+
+TEST(TransitionTrainer, RefusesActionsWithoutTuplesAndBadOptions) {
+  TransitionDataset data = testing::linear_dataset(300, 2);
+  for (auto& a : data.actions) a = 1;
+  EXPECT_THROW(train_transition_bank(data, {small_grid(), 3, 0.2, 1}), InputError);
+  data = testing::linear_dataset(300, 2);
+  EXPECT_THROW(train_transition_bank(data, {small_grid(), 0, 0.2, 1}), InputError);  // a grid needs CV
+}
+
+TEST(Grid, ParsesKnownKeysAndNamesUnknownOnes) {
+  const GridSpec grid = grid_from_json(nlohmann::json::parse(R"({"hidden_layers": [[3]], "epochs": [1, 4], "activations": ["relu"]})"), "g.json");
+  EXPECT_EQ(grid.hidden_layers, (std::vector<std::vector<int>>{{3}}));
+  EXPECT_EQ(grid.learning_rates.size(), 4u);  // default kept
+  auto error = [](const std::string& text) {
+    try {
+      grid_from_json(nlohmann::json::parse(text), "g.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error(R"({"learning_rate": [0.1]})").find("g.json: unknown key 'learning_rate'"), std::string::npos);
+  EXPECT_NE(error(R"({"epochs": "ten"})").find("g.json: key 'epochs' has the wrong type"), std::string::npos);
+  EXPECT_NE(error(R"({"activations": ["swish"]})").find("unknown activation 'swish'"), std::string::npos);
+  EXPECT_NE(error(R"({"epochs": [5, 3]})").find("strictly ascending"), std::string::npos);
+  EXPECT_NE(error(R"({"learning_rates": [-1]})").find("learning_rates: -1"), std::string::npos);
+}
+
+class BankFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    data_ = testing::linear_dataset(800, 5);
+    GridSpec grid = small_grid();
+    grid.hidden_layers = {{6}, {3, 3}};
+    grid.epochs = {3};
+    trained_ = train_transition_bank(data_, {grid, 2, 0.2, 1});
+    save_bank(dir_.file("m.pt"), trained_.bank, trained_.report);
+  }
+  ScratchDir dir_;
+  TransitionDataset data_;
+  TrainedBank trained_;
+};
+
+TEST_F(BankFile, RoundTripsPredictionsAndReport) {
+  const LoadedBank loaded = load_bank(dir_.file("m.pt"));
+  EXPECT_EQ(loaded.bank.task(), data_.task);
+  const torch::Tensor x = torch::rand({5000, 2});
+  EXPECT_TRUE(torch::equal(loaded.bank.predict(x), trained_.bank.predict(x)));
+  EXPECT_EQ(loaded.report["networks"].size(), 4u);
+}
+
+TEST_F(BankFile, RefusesBrokenFiles) {
+  const std::string bytes = read_file(dir_.file("m.pt"));
+  write_file_atomically(dir_.file("cut.pt"), bytes.substr(0, bytes.size() / 3), true);
+  EXPECT_THROW(load_bank(dir_.file("cut.pt")), IoError);
+  EXPECT_THROW(load_bank(dir_.file("missing.pt")), IoError);
+  save_dataset(dir_.file("d.pt"), data_);
+  EXPECT_THROW(load_bank(dir_.file("d.pt")), IoError);  // a dataset is not a models bundle
+}
+
+// Python (Debian's python3-torch) loads both files with plain torch and agrees with C++.
+TEST_F(BankFile, PythonTorchLoadsModelsAndDataset) {
+  if (std::system("/usr/bin/python3 -c 'import torch' >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "/usr/bin/python3 has no torch module (apt-get install python3-torch): cannot check Python interop";
+  save_dataset(dir_.file("d.pt"), data_);
+  const torch::Tensor inputs = torch::rand({9000, 2});  // more than one chunk
+  c10::impl::GenericDict expected(c10::StringType::get(), c10::AnyType::get());
+  expected.insert("inputs", inputs);
+  expected.insert("predictions", trained_.bank.predict(inputs));
+  const auto n = static_cast<std::int64_t>(data_.size());
+  expected.insert("states", torch::from_blob(data_.states.data(), {n, 2}, torch::kFloat32).clone());
+  expected.insert("next_states", torch::from_blob(data_.next_states.data(), {n, 2}, torch::kFloat32).clone());
+  expected.insert("actions", torch::from_blob(data_.actions.data(), {n}, torch::kInt64).clone());
+  expected.insert("rewards", torch::from_blob(data_.rewards.data(), {n}, torch::kFloat32).clone());
+  expected.insert("terminated", torch::from_blob(data_.terminated.data(), {n}, torch::kUInt8).to(torch::kBool));
+  const auto bytes = torch::pickle_save(c10::IValue(expected));
+  write_file_atomically(dir_.file("expected.pt"), std::string(bytes.begin(), bytes.end()), true);
+  const std::string command = "/usr/bin/python3 " + std::string(GAME_SOURCE_DIR) + "/tests/python/check_interop.py " + dir_.file("m.pt") +
+                              " " + dir_.file("d.pt") + " " + dir_.file("expected.pt");
+  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+}
+
+}  // namespace
+}  // namespace game
