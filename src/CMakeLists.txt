@@ -1,5 +1,5 @@
 # Utilities shared by every layer: errors, atomic files, the seeded RNG.
-add_library(game_util STATIC util/atomic_file.cpp)
+add_library(game_util STATIC util/atomic_file.cpp util/allocator.cpp)
 target_include_directories(game_util PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 
 # The RL substrate: tile coding, Sarsa(lambda), agent files. Plain C++, never torch.

@@ -7,9 +7,11 @@
 #include <CLI/CLI.hpp>
 
 #include "game/cli.h"
+#include "util/allocator.h"
 
 int main(int argc, char** argv) {
   using namespace game::cli;
+  game::keep_freed_memory();
   CLI::App app{"GAME: evolve intertask mappings for transfer in reinforcement learning (Mountain Car, Keepaway)", "game"};
   app.set_help_all_flag("--help-all", "Show the help of every subcommand");
   app.require_subcommand(1);
