@@ -188,4 +188,25 @@ FitResult fit_batched(const Architecture& architecture, const std::vector<Sample
   return result;
 }
 
+FitResult fit_separately(const Architecture& architecture, const std::vector<SamplePool>& train, const std::vector<SamplePool>& validation,
+                         const std::vector<FitJob>& jobs, const FitOptions& options, const FitProgress& progress) {
+  FitResult result;
+  std::vector<torch::Tensor> rows;
+  long total = 0;
+  for (const auto& job : jobs) total += fit_steps(train, {job}, options.batch_size);
+  long done = 0;
+  for (const auto& job : jobs) {
+    FitResult one = fit_batched(architecture, train, validation, {job}, options, [&](long step, long) {
+      if (progress) progress(done + step, total);
+    });
+    done += one.steps;
+    result.steps += one.steps;
+    rows.push_back(one.networks.flat());
+    result.checkpoint_mse.push_back(one.checkpoint_mse[0]);
+  }
+  result.networks = StackedMlp(architecture, static_cast<std::int64_t>(jobs.size()));
+  result.networks.flat() = torch::cat(rows);
+  return result;
+}
+
 }  // namespace game

@@ -53,6 +53,11 @@ using FitProgress = std::function<void(long step, long steps)>;
 FitResult fit_batched(const Architecture& architecture, const std::vector<SamplePool>& train, const std::vector<SamplePool>& validation,
                       const std::vector<FitJob>& jobs, const FitOptions& options, const FitProgress& progress = {});
 
+// The same jobs trained one network at a time (the baseline batching is measured against;
+// the result has the same layout and, up to float rounding, the same values).
+FitResult fit_separately(const Architecture& architecture, const std::vector<SamplePool>& train, const std::vector<SamplePool>& validation,
+                         const std::vector<FitJob>& jobs, const FitOptions& options, const FitProgress& progress = {});
+
 // Minibatch steps fit_batched will take for these jobs.
 long fit_steps(const std::vector<SamplePool>& train, const std::vector<FitJob>& jobs, int batch_size);
 

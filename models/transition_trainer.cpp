@@ -82,7 +82,8 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
 
   for (std::size_t arch = 0; arch < architectures.size() && folds > 0; ++arch) {
     const std::string stage = "cv " + architectures[arch].name();
-    const FitResult fit = fit_batched(architectures[arch], fold_train, fold_validation, cv_jobs[arch], {grid.batch_size, grid.epochs},
+    const auto fit_jobs = options.batched ? fit_batched : fit_separately;
+    const FitResult fit = fit_jobs(architectures[arch], fold_train, fold_validation, cv_jobs[arch], {grid.batch_size, grid.epochs},
                                       [&](long step, long) {
                                         if (progress) progress(stage, static_cast<double>(steps_done + step) / static_cast<double>(steps_total));
                                       });
@@ -145,7 +146,8 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
                         derive_seed(options.seed, kRefitInitStream, static_cast<std::uint64_t>(out * restarts + r))});
       }
     const std::string stage = "refit " + architectures[arch].name();
-    const FitResult fit = fit_batched(architectures[arch], refit_train, {}, jobs, {grid.batch_size, {}}, [&](long step, long) {
+    const auto fit_jobs = options.batched ? fit_batched : fit_separately;
+    const FitResult fit = fit_jobs(architectures[arch], refit_train, {}, jobs, {grid.batch_size, {}}, [&](long step, long) {
       if (progress) progress(stage, std::min(0.999, static_cast<double>(steps_done + step) / static_cast<double>(steps_total)));
     });
     steps_done += fit.steps;

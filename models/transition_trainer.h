@@ -26,6 +26,8 @@ struct TrainerOptions {
   int folds = 5;
   double test_fraction = 0.2;
   std::uint64_t seed = 0;
+  // false: train every network on its own (the baseline the batching is benchmarked against).
+  bool batched = true;
 };
 
 struct NetworkSetting {

@@ -24,6 +24,8 @@ TEST(BatchedFit, BatchEqualsSeparateRuns) {
   const Architecture architecture{3, {6, 5}, Activation::Tanh};
   const FitOptions options{100, {1, 2}};
   const FitResult together = fit_batched(architecture, pools, pools, jobs, options);
+  const FitResult separately = fit_separately(architecture, pools, pools, jobs, options);
+  EXPECT_TRUE(torch::allclose(together.networks.flat(), separately.networks.flat(), 1e-5, 1e-6));
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const FitResult alone = fit_batched(architecture, pools, pools, {jobs[k]}, options);
     EXPECT_TRUE(torch::allclose(together.networks.flat()[static_cast<std::int64_t>(k)], alone.networks.flat()[0], 1e-5, 1e-6)) << "job " << k;

@@ -174,3 +174,61 @@ TEST_F(Cli, FailedTrainingLeavesNoOutput) {
 }
 
 }  // namespace
+
+namespace {
+
+class CliModels : public Cli {};
+
+TEST_F(CliModels, CollectTrainInspectAndEvaluate) {
+  const std::string d3 = path("d3.pt"), d2 = path("d2.pt"), a2 = path("a2.bin"), m = path("m.pt"), grid = path("grid.json");
+  CommandRun r = game("data collect --env mc3d --episodes 2 --random --max-steps 1500 --seed 1 --out " + d3);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["tuples"], 3000);
+  EXPECT_EQ(summary["tuples_per_action"].size(), 5u);
+  r = game("data collect --env mc2d --episodes 5 --train --seed 1 --out " + d2 + " --save-agent " + a2);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["collection"], "train");
+  r = game("data collect --agent " + a2 + " --episodes 2 --out " + path("replay.pt"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["collection"], "agent");
+  r = game("data info " + d3);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["task"]["name"], "mc3d");
+
+  game::write_file_atomically(grid, std::string(R"({"hidden_layers": [[6]], "activations": ["tanh", "relu"], "learning_rates": [0.01], "epochs": [2, 4]})"));
+  r = game("models train --data " + d3 + " --out " + m + " --grid " + grid + " --folds 2 --seed 3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  summary = nlohmann::json::parse(r.out);
+  EXPECT_EQ(summary["networks"], 20);
+  EXPECT_TRUE(std::filesystem::exists(path("m.report.json")));
+  const auto report = nlohmann::json::parse(game::read_file(path("m.report.json")));
+  EXPECT_EQ(report["networks"].size(), 20u);
+  EXPECT_EQ(report["cv_results"].size(), 20u * 4u);
+  EXPECT_NE(r.err.find("20 networks trained"), std::string::npos);
+
+  r = game("models info " + m);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto info = nlohmann::json::parse(r.out);
+  EXPECT_EQ(info["task"]["actions"].size(), 5u);
+  EXPECT_EQ(info["networks"].size(), 20u);
+  EXPECT_EQ(info["folds"], 2);
+
+  r = game("models eval --models " + m + " --data " + d3);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["networks"].size(), 20u);
+
+  // Bad input: mismatched task, unknown grid key, missing files, an action without tuples.
+  expect_error("models eval --models " + m + " --data " + d2, "does not match the models' task");
+  game::write_file_atomically(grid, std::string(R"({"hidden": [[6]]})"));
+  expect_error("models train --data " + d3 + " --out " + path("m2.pt") + " --grid " + grid, "unknown key 'hidden'");
+  EXPECT_FALSE(std::filesystem::exists(path("m2.pt")));
+  expect_error("models info " + path("nothing.pt"), "nothing.pt: cannot open");
+  expect_error("models train --data " + path("nothing.pt") + " --out " + path("m3.pt"), "nothing.pt");
+  expect_error("data collect --env mc3d --episodes 1 --out " + path("x.pt"), "exactly one of --random, --train, --agent");
+  const std::string one = path("one.pt");
+  ASSERT_EQ(game("data collect --env mc2d --episodes 1 --random --max-steps 3 --out " + one).status, 0);
+  expect_error("models train --data " + one + " --out " + path("m4.pt"), "too few");
+}
+
+}  // namespace

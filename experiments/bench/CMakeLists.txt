@@ -2,3 +2,7 @@
 add_executable(bench_rl bench_rl.cpp)
 target_link_libraries(bench_rl PRIVATE game_rl benchmark::benchmark)
 set_target_properties(bench_rl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+add_executable(bench_models bench_models.cpp)
+target_link_libraries(bench_models PRIVATE game_models game_data)
+set_target_properties(bench_models PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
