@@ -40,6 +40,11 @@ std::pair<int, int> TransitionBank::locate(int action, int variable) const {
 }
 
 torch::Tensor TransitionBank::predict(const torch::Tensor& states) const {
+  const int v = num_actions(), m = num_state_variables();
+  return predict_by_network(states).view({v, m, states.size(0)}).permute({0, 2, 1}).contiguous();
+}
+
+torch::Tensor TransitionBank::predict_by_network(const torch::Tensor& states) const {
   torch::NoGradGuard no_grad;
   const int v = num_actions(), m = num_state_variables();
   const std::int64_t n = states.size(0);
@@ -50,7 +55,7 @@ torch::Tensor TransitionBank::predict(const torch::Tensor& states) const {
     torch::Tensor slice = out.narrow(1, start, count);
     for (std::size_t g = 0; g < groups_.size(); ++g) slice.index_copy_(0, output_index_[g], groups_[g].networks.forward_shared(x));
   }
-  return out.view({v, m, n}).permute({0, 2, 1}).contiguous();
+  return out;
 }
 
 }  // namespace game

@@ -34,6 +34,8 @@ class TransitionBank {
   // states: [B, m] scaled -> [v, B, m]: every network's prediction, in bounded chunks of
   // samples so intermediates stay in cache.
   torch::Tensor predict(const torch::Tensor& states) const;
+  // The same, laid out by network: [v * m, B], row a * m + j (no transposing copy).
+  torch::Tensor predict_by_network(const torch::Tensor& states) const;
 
   static constexpr std::int64_t kChunk = 4096;
 

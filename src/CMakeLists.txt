@@ -14,3 +14,16 @@ add_library(game_data STATIC data/transition_dataset.cpp data/collect.cpp data/s
 target_link_libraries(game_data PUBLIC game_rl game_envs game_util fmt::fmt)
 add_library(game_data_torch STATIC data/dataset_file.cpp data/dataset_tensors.cpp)
 target_link_libraries(game_data_torch PUBLIC game_data ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
+
+# Intertask mappings: genes, names, parsing. Plain C++.
+add_library(game_mapping STATIC mapping/intertask_mapping.cpp)
+target_link_libraries(game_mapping PUBLIC game_envs game_util fmt::fmt nlohmann_json::nlohmann_json)
+
+# Mapping searches: GAME, GAME-RMHC, MASTER against the MappingFitness interface. Plain C++.
+add_library(game_search STATIC
+  search/search_log.cpp search/genetic_operators.cpp search/game_search.cpp search/rmhc_search.cpp search/master_search.cpp)
+target_link_libraries(game_search PUBLIC game_mapping game_util fmt::fmt nlohmann_json::nlohmann_json)
+
+# The offline fitness on tensors: the target's transition networks on mapped source tuples.
+add_library(game_fitness STATIC fitness/mapped_fitness.cpp)
+target_link_libraries(game_fitness PUBLIC game_search game_models game_data_torch ${TORCH_LIBRARIES})

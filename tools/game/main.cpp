@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   register_agent_commands(app, global, table);
   register_data_commands(app, global, table);
   register_models_commands(app, global, table);
+  register_search_commands(app, global, table);
 
   try {
     app.parse(argc, argv);

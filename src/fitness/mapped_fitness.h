@@ -1,0 +1,73 @@
+#pragma once
+// The offline fitness of an intertask mapping (the paper's eq.): D_source is mapped into the
+// target's columns and the target's transition networks say how well the mapped tuples fit
+// the target dynamics. For state genes chi_S and action genes chi_A, a source tuple
+// (s, a_s, s') counts for every target action a_t with chi_A[a_t] == a_s, with inputs
+// x_k = s[chi_S[k]] and labels y_j = s'[chi_S[j]] (all scaled to [0, 1] by each task's bounds);
+// for each (a_t, j), MSE of network T(a_t, j) over those tuples; fitness = mean over the v x m
+// pairs of 1 - MSE. A pair with no tuples counts as MSE = 1 (and is reported with n = 0).
+//
+// Separability: the networks' inputs depend only on chi_S, so one batched pass of the bank
+// over every source tuple gives the sum of squared errors for every (target action, source
+// action, target variable). Every action mapping with those state genes then costs v x m
+// additions. The table is cached by the state genes' id.
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <torch/types.h>
+
+#include "data/transition_dataset.h"
+#include "models/transition_bank.h"
+#include "search/mapping_fitness.h"
+
+namespace game {
+
+// Squared-error sums for one set of state genes.
+struct ErrorTable {
+  std::vector<double> sse;     // [v][u][m]: sum over source tuples of action b of (T(a, j) - y_j)^2
+  std::vector<long> counts;    // [u]: source tuples per source action
+  int v = 0, u = 0, m = 0;
+  double sum(int a, int b, int j) const { return sse[(static_cast<std::size_t>(a) * u + b) * m + j]; }
+};
+
+struct PairError {
+  int target_action = 0;
+  int target_variable = 0;
+  double mse = 1.0;
+  long n = 0;
+};
+
+class MappedFitness final : public MappingFitness {
+ public:
+  // Throws InputError when the two tasks cannot be paired (no tuples at all, say).
+  MappedFitness(const TransitionBank& target_models, const TransitionDataset& source_data);
+
+  MappingSpace space() const override { return space_; }
+  double action_score(const std::vector<int>& state, int target_action, int source_action) override;
+
+  // Per (target action, target variable): MSE and tuple count.
+  std::vector<PairError> pairs(const IntertaskMapping& mapping);
+  // Uncached: one pass of the bank over the mapped source tuples.
+  ErrorTable compute_errors(const std::vector<int>& state) const;
+  const ErrorTable& errors(const std::vector<int>& state);
+
+  std::size_t cache_size() const { return cache_.size(); }
+  long cache_misses() const { return misses_; }
+  const TaskSpec& source_task() const { return source_task_; }
+  const TaskSpec& target_task() const { return bank_.task(); }
+
+ private:
+  const TransitionBank& bank_;
+  TaskSpec source_task_;
+  MappingSpace space_;
+  torch::Tensor states_;                    // [N, n] scaled source states, sorted by action
+  torch::Tensor next_states_;               // [N, n] scaled
+  std::vector<std::int64_t> block_start_;   // rows of source action b: [start[b], start[b + 1])
+  std::unordered_map<std::string, ErrorTable> cache_;
+  long misses_ = 0;
+};
+
+}  // namespace game

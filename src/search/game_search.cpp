@@ -1,0 +1,106 @@
+#include "search/game_search.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "search/genetic_operators.h"
+#include "util/errors.h"
+
+namespace game {
+
+namespace {
+// Tournaments drawn for a second parent different from the first before giving up (a
+// converged population may hold one mapping only).
+constexpr int kParentRedraws = 10;
+}  // namespace
+
+const char* crossover_name(CrossoverKind kind) { return kind == CrossoverKind::OnePoint ? "one-point" : "fusion"; }
+
+CrossoverKind parse_crossover(const std::string& name) {
+  if (name == "one-point") return CrossoverKind::OnePoint;
+  if (name == "fusion") return CrossoverKind::Fusion;
+  throw InputError(fmt::format("crossover must be 'one-point' or 'fusion', got '{}'", name));
+}
+
+GameSearch::GameSearch(const GameSettings& s) : settings_(s) {
+  if (s.population < 2) throw InputError(fmt::format("game: population must be >= 2, got {}", s.population));
+  if (!(s.crossover_rate >= 0 && s.crossover_rate <= 1)) throw InputError(fmt::format("game: crossover rate must be in [0, 1], got {}", s.crossover_rate));
+  if (!(s.mutation_rate >= 0 && s.mutation_rate <= 1)) throw InputError(fmt::format("game: mutation rate must be in [0, 1], got {}", s.mutation_rate));
+  if (s.tournament < 1) throw InputError(fmt::format("game: tournament size must be >= 1, got {}", s.tournament));
+  if (s.elite < 0 || s.elite >= s.population)
+    throw InputError(fmt::format("game: elite must be in 0..population-1 ({}), got {}", s.population - 1, s.elite));
+}
+
+nlohmann::json GameSearch::settings_json() const {
+  return {{"population", settings_.population}, {"crossover_rate", settings_.crossover_rate}, {"mutation_rate", settings_.mutation_rate},
+          {"crossover", crossover_name(settings_.crossover)}, {"tournament", settings_.tournament}, {"elite", settings_.elite}};
+}
+
+SearchResult GameSearch::run(MappingFitness& fitness, long budget_fes, std::uint64_t seed) const {
+  if (budget_fes < 1) throw InputError(fmt::format("game: the FE budget must be >= 1, got {}", budget_fes));
+  const MappingSpace space = fitness.space();
+  Rng rng(seed);
+  SearchLog log(name(), fitness);
+  long& comparisons = log.comparison_counter();
+
+  std::vector<IntertaskMapping> population;
+  std::vector<double> scores;
+  for (int i = 0; i < settings_.population && log.fes() < budget_fes; ++i) {
+    population.push_back(random_mapping(space, rng));
+    scores.push_back(log.evaluate(population.back()));
+  }
+
+  while (log.fes() < budget_fes) {
+    // Elitism: a full sort by fitness, counting the comparator's calls.
+    std::vector<std::size_t> order(population.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      ++comparisons;
+      return scores[a] > scores[b];
+    });
+    std::vector<IntertaskMapping> next;
+    std::vector<double> next_scores;
+    for (int e = 0; e < settings_.elite; ++e) {
+      next.push_back(population[order[static_cast<std::size_t>(e)]]);
+      next_scores.push_back(scores[order[static_cast<std::size_t>(e)]]);
+    }
+
+    while (static_cast<int>(next.size()) < settings_.population && log.fes() < budget_fes) {
+      const std::size_t first = tournament(scores, settings_.tournament, rng, comparisons);
+      std::size_t second = first;
+      for (int attempt = 0; attempt < kParentRedraws; ++attempt) {
+        second = tournament(scores, settings_.tournament, rng, comparisons);
+        ++comparisons;  // are the parents different mappings?
+        if (population[second] != population[first]) break;
+      }
+      std::vector<IntertaskMapping> children;
+      if (rng.uniform() < settings_.crossover_rate) {
+        ++comparisons;
+        const Chromosome chromosome = rng.uniform() < 0.5 ? Chromosome::State : Chromosome::Action;
+        if (settings_.crossover == CrossoverKind::OnePoint) {
+          auto [c1, c2] = one_point_crossover(population[first], population[second], chromosome, rng);
+          children = {c1, c2};
+        } else {
+          children = {fusion_crossover(population[first], scores[first], population[second], scores[second], chromosome, rng)};
+        }
+      } else {
+        children = {population[first], population[second]};
+      }
+      for (auto& child : children) {
+        if (static_cast<int>(next.size()) >= settings_.population || log.fes() >= budget_fes) break;
+        uniform_mutation(child, settings_.mutation_rate, space, rng);
+        ++comparisons;
+        next_scores.push_back(log.evaluate(child));
+        next.push_back(std::move(child));
+      }
+    }
+    population = std::move(next);
+    scores = std::move(next_scores);
+  }
+  return log.finish();
+}
+
+}  // namespace game

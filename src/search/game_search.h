@@ -1,0 +1,51 @@
+#pragma once
+// GAME: the paper's non-binary genetic algorithm over intertask mappings.
+//   - uniform random initial population of `population` mappings (each one FE);
+//   - per generation: the top `elite` mappings survive unchanged (not re-evaluated); the rest
+//     are children: two parents by tournaments of `tournament` drawn with replacement, the
+//     second redrawn until the two differ (up to 10 tries: a converged population may leave
+//     no choice);
+//     with probability `crossover_rate` a crossover inside one chromosome, state or action with
+//     equal odds (one-point: two children; fusion: one), else the parents are copied; then each
+//     child's genes mutate with rate `mutation_rate`; every child costs one FE;
+//   - generational replacement; the search stops when the FE budget is spent (the last
+//     generation may be cut short).
+// Comparisons: k - 1 per tournament, one per distinct-parent check, one per crossover, one
+// per mutated child, and every comparison of the elitist sort.
+// Paper settings: Mountain Car pop 10, p_c 0.8, p_m 0.14, fusion, k 4, top-1 (the defaults);
+// Keepaway pop 100, p_c 0.8, p_m 0.04, fusion, k 10, top-5 (GameSettings::keepaway()).
+
+#include "search/searcher.h"
+
+namespace game {
+
+enum class CrossoverKind { OnePoint, Fusion };
+const char* crossover_name(CrossoverKind kind);
+// "one-point" or "fusion"; throws InputError otherwise.
+CrossoverKind parse_crossover(const std::string& name);
+
+struct GameSettings {
+  int population = 10;
+  double crossover_rate = 0.8;
+  double mutation_rate = 0.14;
+  CrossoverKind crossover = CrossoverKind::Fusion;
+  int tournament = 4;
+  int elite = 1;
+
+  static GameSettings mountain_car() { return {}; }
+  static GameSettings keepaway() { return {100, 0.8, 0.04, CrossoverKind::Fusion, 10, 5}; }
+};
+
+class GameSearch final : public Searcher {
+ public:
+  // Throws InputError naming the first setting out of range.
+  explicit GameSearch(const GameSettings& settings);
+  std::string name() const override { return "game"; }
+  nlohmann::json settings_json() const override;
+  SearchResult run(MappingFitness& fitness, long budget_fes, std::uint64_t seed) const override;
+
+ private:
+  GameSettings settings_;
+};
+
+}  // namespace game

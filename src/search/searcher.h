@@ -1,0 +1,24 @@
+#pragma once
+// One interface for the mapping searches (GAME, GAME-RMHC, MASTER): settings are validated
+// by the constructor; run() takes the fitness, a budget in FEs and a seed, and the same seed
+// gives the same result.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "search/search_log.h"
+
+namespace game {
+
+class Searcher {
+ public:
+  virtual ~Searcher() = default;
+  virtual std::string name() const = 0;
+  virtual nlohmann::json settings_json() const = 0;
+  virtual SearchResult run(MappingFitness& fitness, long budget_fes, std::uint64_t seed) const = 0;
+};
+
+}  // namespace game

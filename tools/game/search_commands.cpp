@@ -1,0 +1,164 @@
+// `game fitness` and `game evolve`: the offline evaluation of mappings, and the searches.
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "data/dataset_file.h"
+#include "fitness/mapped_fitness.h"
+#include "game/cli.h"
+#include "game/progress.h"
+#include "models/bank_file.h"
+#include "search/game_search.h"
+#include "search/master_search.h"
+#include "search/rmhc_search.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+#include "util/random.h"
+
+namespace game::cli {
+
+namespace {
+
+// The target's models and the source's dataset, loaded and checked to fit together.
+struct Problem {
+  LoadedBank models;
+  TransitionDataset source;
+};
+
+Problem load_problem(const std::string& models_path, const std::string& source_path) {
+  Problem p{load_bank(models_path), load_dataset(source_path)};
+  if (p.source.task.name == p.models.bank.task().name)
+    throw InputError(fmt::format("{} and {} are both for '{}': the source dataset must come from the source task and the models from the target task",
+                                 source_path, models_path, p.source.task.name));
+  return p;
+}
+
+nlohmann::json pairs_json(MappedFitness& fitness, const IntertaskMapping& mapping) {
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const auto& p : fitness.pairs(mapping))
+    pairs.push_back({{"action", fitness.target_task().actions[static_cast<std::size_t>(p.target_action)]},
+                     {"variable", fitness.target_task().state_variables[static_cast<std::size_t>(p.target_variable)].name},
+                     {"mse", p.mse},
+                     {"n", p.n}});
+  return pairs;
+}
+
+struct FitnessOptions {
+  std::string models, source, mapping;
+};
+
+void run_fitness(const FitnessOptions& o) {
+  Problem p = load_problem(o.models, o.source);
+  const TaskSpec& target = p.models.bank.task();
+  const IntertaskMapping mapping = parse_mapping(o.mapping, p.source.task, target);
+  MappedFitness fitness(p.models.bank, p.source);
+  std::cout << nlohmann::json{{"fitness", fitness.fitness(mapping)},
+                              {"mapping", mapping_names_json(mapping, p.source.task, target)},
+                              {"genes", mapping.id()},
+                              {"pairs", pairs_json(fitness, mapping)}}
+                   .dump(2)
+            << std::endl;
+}
+
+struct EvolveOptions {
+  std::string algorithm = "game";
+  std::string models, source, out;
+  long fes = 240;
+  int trials = 10;
+  GameSettings game;
+  std::string crossover = "fusion";
+  double master_limit = 1e7;
+  bool force = false;
+};
+
+std::unique_ptr<Searcher> make_searcher(const EvolveOptions& o) {
+  if (o.algorithm == "game") {
+    GameSettings s = o.game;
+    s.crossover = parse_crossover(o.crossover);
+    return std::make_unique<GameSearch>(s);
+  }
+  if (o.algorithm == "rmhc") return std::make_unique<RmhcSearch>();
+  if (o.algorithm == "master") return std::make_unique<MasterSearch>(MasterSettings{o.master_limit, o.force});
+  throw InputError(fmt::format("--algo: unknown algorithm '{}' (known: game, rmhc, master)", o.algorithm));
+}
+
+void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
+  if (o.trials < 1) throw InputError(fmt::format("--trials must be >= 1, got {}", o.trials));
+  if (o.fes < 1) throw InputError(fmt::format("--fes must be >= 1, got {}", o.fes));
+  const auto searcher = make_searcher(o);
+  Problem p = load_problem(o.models, o.source);
+  const TaskSpec& target = p.models.bank.task();
+  Progress progress("evolve " + searcher->name());
+  nlohmann::json trials = nlohmann::json::array();
+  fmt::print("{:>5} {:>20} {:>12} {:>6} {:>11} {:>11} {:>11} {:>8}  mapping\n", "trial", "seed", "fitness", "FEs", "FEs to best", "comparisons",
+             "cmp to best", "seconds");
+  for (int t = 0; t < o.trials; ++t) {
+    const std::uint64_t seed = derive_seed(global.seed, 60, static_cast<std::uint64_t>(t));
+    MappedFitness fitness(p.models.bank, p.source);  // a fresh cache: every trial is timed alike
+    const SearchResult r = searcher->run(fitness, o.fes, seed);
+    trials.push_back({{"seed", seed},
+                      {"state", r.best.state},
+                      {"action", r.best.action},
+                      {"names", mapping_names_json(r.best, p.source.task, target)},
+                      {"description", describe(r.best, p.source.task, target)},
+                      {"fitness", r.fitness},
+                      {"fes", r.fes},
+                      {"comparisons", r.comparisons},
+                      {"fes_to_best", r.fes_to_best},
+                      {"comparisons_to_best", r.comparisons_to_best},
+                      {"seconds", r.seconds},
+                      {"trace", r.trace}});
+    fmt::print("{:>5} {:>20} {:>12.8f} {:>6} {:>11} {:>11} {:>11} {:>8.3f}  {}\n", t + 1, seed, r.fitness, r.fes, r.fes_to_best, r.comparisons,
+               r.comparisons_to_best, r.seconds, describe(r.best, p.source.task, target));
+    std::fflush(stdout);
+    progress.update([&] { return fmt::format("trial {}/{}  {:.1f}s", t + 1, o.trials, progress.elapsed_seconds()); });
+  }
+  progress.finish(fmt::format("{} trials, {:.2f}s", o.trials, progress.elapsed_seconds()));
+  const nlohmann::json result = {{"algorithm", searcher->name()},
+                                 {"settings", searcher->settings_json()},
+                                 {"fes", o.fes},
+                                 {"models", o.models},
+                                 {"source", o.source},
+                                 {"source_task", p.source.task.name},
+                                 {"target_task", target.name},
+                                 {"seed", global.seed},
+                                 {"trials", trials}};
+  if (!o.out.empty()) write_file_atomically(o.out, result.dump(2) + "\n");
+}
+
+}  // namespace
+
+void register_search_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table) {
+  auto f = std::make_shared<FitnessOptions>();
+  auto* fitness = app.add_subcommand("fitness", "Offline fitness of one mapping: JSON with the per-(action, variable) breakdown");
+  fitness->add_option("--models", f->models, "Target task's models bundle (game models train)")->required();
+  fitness->add_option("--source", f->source, "Source task's dataset (game data collect)")->required();
+  fitness->add_option("--mapping", f->mapping, "\"s0,s1,...|a0,a1,...\": source variable per target variable, source action per target action (indices or names)")
+      ->required();
+  table.add(fitness, [f] { run_fitness(*f); });
+
+  auto e = std::make_shared<EvolveOptions>();
+  auto* evolve = app.add_subcommand("evolve", "Search mappings with GAME, GAME-RMHC or MASTER; prints a table, writes JSON");
+  evolve->add_option("--algo", e->algorithm, "game | rmhc | master")->capture_default_str();
+  evolve->add_option("--models", e->models, "Target task's models bundle")->required();
+  evolve->add_option("--source", e->source, "Source task's dataset")->required();
+  evolve->add_option("--fes", e->fes, "Fitness-evaluation budget per trial (MASTER always does its full count)")->capture_default_str();
+  evolve->add_option("--trials", e->trials, "Independent trials (seeds derived from --seed)")->capture_default_str();
+  evolve->add_option("--pop", e->game.population, "GAME population size")->capture_default_str();
+  evolve->add_option("--pc", e->game.crossover_rate, "GAME crossover probability")->capture_default_str();
+  evolve->add_option("--pm", e->game.mutation_rate, "GAME per-gene mutation rate")->capture_default_str();
+  evolve->add_option("--crossover", e->crossover, "GAME crossover: one-point | fusion")->capture_default_str();
+  evolve->add_option("--tournament", e->game.tournament, "GAME tournament size")->capture_default_str();
+  evolve->add_option("--elite", e->game.elite, "GAME elites kept per generation")->capture_default_str();
+  evolve->add_option("--master-limit", e->master_limit, "MASTER refuses beyond this many FEs")->capture_default_str();
+  evolve->add_flag("--force", e->force, "MASTER: go on beyond the limit");
+  evolve->add_option("--out", e->out, "Result JSON: {algorithm, settings, trials: [{seed, state, action, names, fitness, fes, comparisons, fes_to_best, seconds, trace}]}");
+  table.add(evolve, [e, &global] { run_evolve(*e, global); });
+}
+
+}  // namespace game::cli
