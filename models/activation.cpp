@@ -33,6 +33,14 @@ torch::Tensor apply_activation(Activation activation, const torch::Tensor& x) {
   return x;
 }
 
+void apply_activation_(Activation activation, torch::Tensor& x) {
+  switch (activation) {
+    case Activation::Logistic: x.sigmoid_(); return;
+    case Activation::Tanh: x.mul_(2).sigmoid_().mul_(2).sub_(1); return;
+    case Activation::Relu: x.relu_(); return;
+  }
+}
+
 const char* activation_torchscript(Activation activation) {
   switch (activation) {
     case Activation::Logistic: return "torch.sigmoid";

@@ -96,7 +96,10 @@ torch::Tensor StackedMlp::forward_shared(const torch::Tensor& x) const {
   torch::Tensor h = torch::matmul(x, weight(0).permute({1, 0, 2}).reshape({in, count_ * out})).view({b, count_, out}).transpose(0, 1);
   h = h + bias(0);
   for (int l = 1; l < layers(); ++l) {
-    h = apply_activation(architecture_.activation, h);
+    if (torch::GradMode::is_enabled())
+      h = apply_activation(architecture_.activation, h);
+    else
+      apply_activation_(architecture_.activation, h);
     h = torch::baddbmm(bias(l), h, weight(l));
   }
   return h.squeeze(2);

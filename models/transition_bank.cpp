@@ -33,6 +33,31 @@ TransitionBank::TransitionBank(TaskSpec task, std::vector<BankGroup> groups, con
     if (location_[static_cast<std::size_t>(out)].first < 0)
       throw IoError(fmt::format("{}: no network for action '{}', variable '{}'", origin, task_.actions[static_cast<std::size_t>(out / m)],
                                 task_.state_variables[static_cast<std::size_t>(out % m)].name));
+  action_slices_.resize(static_cast<std::size_t>(v));
+  for (int a = 0; a < v; ++a)
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      std::vector<std::int64_t> rows, variables;
+      for (std::size_t k = 0; k < groups_[g].outputs.size(); ++k)
+        if (groups_[g].outputs[k] / m == a) {
+          rows.push_back(static_cast<std::int64_t>(k));
+          variables.push_back(groups_[g].outputs[k] % m);
+        }
+      if (!rows.empty())
+        action_slices_[static_cast<std::size_t>(a)].push_back({groups_[g].networks.select(torch::tensor(rows)), torch::tensor(variables)});
+    }
+}
+
+torch::Tensor TransitionBank::predict_action(int action, const torch::Tensor& states) const {
+  torch::NoGradGuard no_grad;
+  const std::int64_t n = states.size(0);
+  torch::Tensor out = torch::empty({num_state_variables(), n}, torch::kFloat32);
+  for (std::int64_t start = 0; start < n; start += kChunk) {
+    const std::int64_t count = std::min(kChunk, n - start);
+    const torch::Tensor x = states.narrow(0, start, count);
+    torch::Tensor slice = out.narrow(1, start, count);
+    for (const auto& part : action_slices_.at(static_cast<std::size_t>(action))) slice.index_copy_(0, part.variables, part.networks.forward_shared(x));
+  }
+  return out;
 }
 
 std::pair<int, int> TransitionBank::locate(int action, int variable) const {

@@ -36,6 +36,8 @@ class TransitionBank {
   torch::Tensor predict(const torch::Tensor& states) const;
   // The same, laid out by network: [v * m, B], row a * m + j (no transposing copy).
   torch::Tensor predict_by_network(const torch::Tensor& states) const;
+  // Only the m networks of one action: [B, m] -> [m, B], row j.
+  torch::Tensor predict_action(int action, const torch::Tensor& states) const;
 
   static constexpr std::int64_t kChunk = 4096;
 
@@ -44,6 +46,12 @@ class TransitionBank {
   std::vector<BankGroup> groups_;
   std::vector<torch::Tensor> output_index_;          // per group, [K] int64
   std::vector<std::pair<int, int>> location_;        // output -> (group, row)
+  // Per action, that action's networks of each group, and the variables they predict.
+  struct ActionSlice {
+    StackedMlp networks;
+    torch::Tensor variables;  // [K] int64
+  };
+  std::vector<std::vector<ActionSlice>> action_slices_;
 };
 
 }  // namespace game

@@ -6,3 +6,7 @@ set_target_properties(bench_rl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BIN
 add_executable(bench_models bench_models.cpp)
 target_link_libraries(bench_models PRIVATE game_models game_data)
 set_target_properties(bench_models PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+add_executable(bench_fitness bench_fitness.cpp)
+target_link_libraries(bench_fitness PRIVATE game_fitness game_search)
+set_target_properties(bench_fitness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

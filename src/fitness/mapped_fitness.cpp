@@ -22,58 +22,75 @@ MappedFitness::MappedFitness(const TransitionBank& target_models, const Transiti
   for (long c : counts) block_start_.push_back(block_start_.back() + c);
 }
 
-ErrorTable MappedFitness::compute_errors(const std::vector<int>& state) const {
+std::vector<double> MappedFitness::block_errors(const std::vector<int>& state, int target_action, int source_action) const {
   torch::NoGradGuard no_grad;
-  const int v = space_.target_actions, u = space_.source_actions, m = space_.target_variables;
+  const int m = space_.target_variables;
+  std::vector<double> sums(static_cast<std::size_t>(m), 0.0);
+  const std::int64_t start = block_start_[static_cast<std::size_t>(source_action)], count = source_tuples(source_action);
+  if (count == 0) return sums;
   const torch::Tensor columns = torch::tensor(std::vector<std::int64_t>(state.begin(), state.end()), torch::kInt64);
-  const torch::Tensor inputs = states_.index_select(1, columns);                 // [N, m]
-  const torch::Tensor labels = next_states_.index_select(1, columns).t();        // [m, N]
-  const torch::Tensor predicted = bank_.predict_by_network(inputs).view({v, m, -1});  // [v, m, N]
-  const torch::Tensor squared = (predicted - labels.unsqueeze(0)).square_();
-  ErrorTable table;
-  table.v = v;
-  table.u = u;
-  table.m = m;
-  table.sse.assign(static_cast<std::size_t>(v * u * m), 0.0);
-  table.counts.resize(static_cast<std::size_t>(u));
-  for (int b = 0; b < u; ++b) {
-    const std::int64_t start = block_start_[static_cast<std::size_t>(b)], count = block_start_[static_cast<std::size_t>(b) + 1] - start;
-    table.counts[static_cast<std::size_t>(b)] = count;
-    if (count == 0) continue;
-    const torch::Tensor sums = squared.narrow(2, start, count).sum(2, false, torch::kFloat64).contiguous();  // [v, m]
-    const double* s = sums.data_ptr<double>();
-    for (int a = 0; a < v; ++a)
-      for (int j = 0; j < m; ++j) table.sse[(static_cast<std::size_t>(a) * u + b) * m + j] = s[a * m + j];
+  const torch::Tensor inputs = states_.narrow(0, start, count).index_select(1, columns);        // [n_b, m]
+  const torch::Tensor labels = next_states_.narrow(0, start, count).index_select(1, columns).t();  // [m, n_b]
+  const torch::Tensor squared = (bank_.predict_action(target_action, inputs) - labels).square_();
+  const torch::Tensor total = squared.sum(1, false, torch::kFloat64).contiguous();
+  std::copy(total.data_ptr<double>(), total.data_ptr<double>() + m, sums.begin());
+  return sums;
+}
+
+const ErrorTable& MappedFitness::table_with(const std::vector<int>& state, int target_action, int source_action) {
+  const std::string id = IntertaskMapping{state, {}}.state_id();
+  auto found = cache_.find(id);
+  if (found == cache_.end()) {
+    IntertaskMapping{state, std::vector<int>(static_cast<std::size_t>(space_.target_actions), 0)}.validate(space_);
+    ErrorTable table;
+    table.v = space_.target_actions;
+    table.u = space_.source_actions;
+    table.m = space_.target_variables;
+    table.sse.assign(static_cast<std::size_t>(table.v * table.u * table.m), 0.0);
+    table.computed.assign(static_cast<std::size_t>(table.v * table.u), 0);
+    found = cache_.emplace(id, std::move(table)).first;
+  }
+  ErrorTable& table = found->second;
+  const auto block = static_cast<std::size_t>(target_action * table.u + source_action);
+  if (!table.computed[block]) {
+    const auto sums = block_errors(state, target_action, source_action);
+    std::copy(sums.begin(), sums.end(), table.sse.begin() + static_cast<std::ptrdiff_t>(block * static_cast<std::size_t>(table.m)));
+    table.computed[block] = 1;
+    ++misses_;
   }
   return table;
 }
 
-const ErrorTable& MappedFitness::errors(const std::vector<int>& state) {
-  IntertaskMapping key{state, {}};
-  const std::string id = key.state_id();
-  auto found = cache_.find(id);
-  if (found != cache_.end()) return found->second;
-  IntertaskMapping probe{state, std::vector<int>(static_cast<std::size_t>(space_.target_actions), 0)};
-  probe.validate(space_);
-  ++misses_;
-  return cache_.emplace(id, compute_errors(state)).first->second;
-}
-
 double MappedFitness::action_score(const std::vector<int>& state, int target_action, int source_action) {
-  const ErrorTable& table = errors(state);
-  const long n = table.counts[static_cast<std::size_t>(source_action)];
+  if (target_action < 0 || target_action >= space_.target_actions || source_action < 0 || source_action >= space_.source_actions)
+    throw InputError(fmt::format("fitness: action pair ({}, {}) is out of range", target_action, source_action));
+  const ErrorTable& table = table_with(state, target_action, source_action);
+  const long n = source_tuples(source_action);
   double score = 0;
   for (int j = 0; j < table.m; ++j) score += 1.0 - (n > 0 ? table.sum(target_action, source_action, j) / static_cast<double>(n) : 1.0);
   return score / table.m;
 }
 
+double MappedFitness::fitness_uncached(const IntertaskMapping& mapping) const {
+  mapping.validate(space_);
+  double total = 0;
+  const int m = space_.target_variables;
+  for (int a = 0; a < space_.target_actions; ++a) {
+    const int b = mapping.action[static_cast<std::size_t>(a)];
+    const long n = source_tuples(b);
+    const auto sums = block_errors(mapping.state, a, b);
+    for (int j = 0; j < m; ++j) total += 1.0 - (n > 0 ? sums[static_cast<std::size_t>(j)] / static_cast<double>(n) : 1.0);
+  }
+  return total / (space_.target_actions * m);
+}
+
 std::vector<PairError> MappedFitness::pairs(const IntertaskMapping& mapping) {
   mapping.validate(space_);
-  const ErrorTable& table = errors(mapping.state);
   std::vector<PairError> out;
-  for (int a = 0; a < table.v; ++a) {
+  for (int a = 0; a < space_.target_actions; ++a) {
     const int b = mapping.action[static_cast<std::size_t>(a)];
-    const long n = table.counts[static_cast<std::size_t>(b)];
+    const ErrorTable& table = table_with(mapping.state, a, b);
+    const long n = source_tuples(b);
     for (int j = 0; j < table.m; ++j) out.push_back({a, j, n > 0 ? table.sum(a, b, j) / static_cast<double>(n) : 1.0, n});
   }
   return out;

@@ -7,10 +7,12 @@
 // for each (a_t, j), MSE of network T(a_t, j) over those tuples; fitness = mean over the v x m
 // pairs of 1 - MSE. A pair with no tuples counts as MSE = 1 (and is reported with n = 0).
 //
-// Separability: the networks' inputs depend only on chi_S, so one batched pass of the bank
-// over every source tuple gives the sum of squared errors for every (target action, source
-// action, target variable). Every action mapping with those state genes then costs v x m
-// additions. The table is cached by the state genes' id.
+// Separability and the cache: the networks' inputs depend only on chi_S, so the sum of squared
+// errors of network T(a, j) over the source tuples of action b, under chi_S, is one number
+// that every mapping with those state genes and a -> b shares. Those (a, b) blocks are
+// computed when first asked for (m networks over one source action's tuples) and cached by
+// the state genes' id: an FE costs at most v blocks, often none, and MASTER's u x v scores per
+// state mapping cost one pass of each network over the source data.
 
 #include <cstdint>
 #include <string>
@@ -25,11 +27,11 @@
 
 namespace game {
 
-// Squared-error sums for one set of state genes.
+// Squared-error sums for one set of state genes, filled block by block.
 struct ErrorTable {
-  std::vector<double> sse;     // [v][u][m]: sum over source tuples of action b of (T(a, j) - y_j)^2
-  std::vector<long> counts;    // [u]: source tuples per source action
   int v = 0, u = 0, m = 0;
+  std::vector<double> sse;       // [v][u][m]: sum over source tuples of action b of (T(a, j) - y_j)^2
+  std::vector<char> computed;    // [v][u]
   double sum(int a, int b, int j) const { return sse[(static_cast<std::size_t>(a) * u + b) * m + j]; }
 };
 
@@ -50,12 +52,15 @@ class MappedFitness final : public MappingFitness {
 
   // Per (target action, target variable): MSE and tuple count.
   std::vector<PairError> pairs(const IntertaskMapping& mapping);
-  // Uncached: one pass of the bank over the mapped source tuples.
-  ErrorTable compute_errors(const std::vector<int>& state) const;
-  const ErrorTable& errors(const std::vector<int>& state);
+  // Uncached, for benchmarks: the fitness from the v blocks the mapping needs.
+  double fitness_uncached(const IntertaskMapping& mapping) const;
+  // The sums of squared errors of T(a, j), j = 0..m-1, over source action b's tuples.
+  std::vector<double> block_errors(const std::vector<int>& state, int target_action, int source_action) const;
 
   std::size_t cache_size() const { return cache_.size(); }
-  long cache_misses() const { return misses_; }
+  // Blocks computed (cache misses).
+  long blocks_computed() const { return misses_; }
+  long source_tuples(int source_action) const { return block_start_[static_cast<std::size_t>(source_action) + 1] - block_start_[static_cast<std::size_t>(source_action)]; }
   const TaskSpec& source_task() const { return source_task_; }
   const TaskSpec& target_task() const { return bank_.task(); }
 
@@ -66,6 +71,7 @@ class MappedFitness final : public MappingFitness {
   torch::Tensor states_;                    // [N, n] scaled source states, sorted by action
   torch::Tensor next_states_;               // [N, n] scaled
   std::vector<std::int64_t> block_start_;   // rows of source action b: [start[b], start[b + 1])
+  const ErrorTable& table_with(const std::vector<int>& state, int target_action, int source_action);
   std::unordered_map<std::string, ErrorTable> cache_;
   long misses_ = 0;
 };

@@ -99,6 +99,7 @@ SearchResult GameSearch::run(MappingFitness& fitness, long budget_fes, std::uint
     }
     population = std::move(next);
     scores = std::move(next_scores);
+    log.log_generation(*std::max_element(scores.begin(), scores.end()));
   }
   return log.finish();
 }

@@ -23,6 +23,8 @@ struct SearchResult {
   long comparisons_to_best = 0;  // comparisons made when the best was found (the paper's count)
   double seconds = 0;
   std::vector<double> trace;  // best fitness after FE 1, 2, ...
+  // Population searches: (FEs so far, best fitness in the current population) per generation.
+  std::vector<std::pair<long, double>> generations;
 };
 
 class SearchLog {
@@ -36,6 +38,7 @@ class SearchLog {
   void count_comparisons(long n = 1) { comparisons_ += n; }
   // For operators that count as they go (tournaments, sorts).
   long& comparison_counter() { return comparisons_; }
+  void log_generation(double population_best) { result_.generations.emplace_back(fes_, population_best); }
   // Sets the best without comparing fitness, for searches that choose by another criterion
   // (MASTER picks by mean single-action score); fes_to_best moves only if the mapping changes.
   void set_best(const IntertaskMapping& mapping, double fitness);

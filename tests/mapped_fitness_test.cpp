@@ -1,0 +1,135 @@
+// The tensor fitness against a plain loop over tuples that calls the networks one sample at a time.
+
+#include <gtest/gtest.h>
+
+#include <torch/torch.h>
+
+#include "data/collect.h"
+#include "envs/registry.h"
+#include "fitness/mapped_fitness.h"
+#include "models/transition_trainer.h"
+#include "search/genetic_operators.h"
+#include "search/master_search.h"
+#include "util/errors.h"
+
+namespace game {
+namespace {
+
+class MappedFitnessTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    auto target = make_environment("mc3d", {400});
+    auto source = make_environment("mc2d", {400});
+    target_data_ = new TransitionDataset(collect_random(*target, 5, 1));
+    source_data_ = new TransitionDataset(collect_random(*source, 2, 2));
+    GridSpec grid;
+    grid.hidden_layers = {{6}};
+    grid.activations = {Activation::Tanh};
+    grid.learning_rates = {0.01};
+    grid.epochs = {3};
+    grid.refit_restarts = 1;
+    bank_ = new TrainedBank(train_transition_bank(*target_data_, {grid, 0, 0.2, 1}));
+  }
+  static void TearDownTestSuite() {
+    delete bank_;
+    delete source_data_;
+    delete target_data_;
+  }
+
+  // sum over (a_t, j) of 1 - MSE, computed tuple by tuple.
+  static double plain_fitness(const IntertaskMapping& mapping) {
+    const TaskSpec& source = source_data_->task;
+    const TransitionBank& bank = bank_->bank;
+    const int v = bank.num_actions(), m = bank.num_state_variables();
+    std::vector<double> sse(static_cast<std::size_t>(v * m), 0.0);
+    std::vector<long> n(static_cast<std::size_t>(v), 0);
+    for (std::size_t i = 0; i < source_data_->size(); ++i) {
+      std::vector<float> x(static_cast<std::size_t>(m)), y(static_cast<std::size_t>(m));
+      for (int k = 0; k < m; ++k) {
+        const int s = mapping.state[static_cast<std::size_t>(k)];
+        x[static_cast<std::size_t>(k)] = static_cast<float>(source.scale(s, source_data_->state(i, s)));
+        y[static_cast<std::size_t>(k)] = static_cast<float>(source.scale(s, source_data_->next_state(i, s)));
+      }
+      const torch::Tensor prediction = bank.predict(torch::from_blob(x.data(), {1, m}, torch::kFloat32));  // [v, 1, m]
+      for (int a = 0; a < v; ++a) {
+        if (mapping.action[static_cast<std::size_t>(a)] != source_data_->actions[i]) continue;
+        ++n[static_cast<std::size_t>(a)];
+        for (int j = 0; j < m; ++j) {
+          const double e = prediction[a][0][j].item<float>() - y[static_cast<std::size_t>(j)];
+          sse[static_cast<std::size_t>(a * m + j)] += e * e;
+        }
+      }
+    }
+    double total = 0;
+    for (int a = 0; a < v; ++a)
+      for (int j = 0; j < m; ++j) total += 1 - (n[static_cast<std::size_t>(a)] ? sse[static_cast<std::size_t>(a * m + j)] / n[static_cast<std::size_t>(a)] : 1.0);
+    return total / (v * m);
+  }
+
+  static TransitionDataset* target_data_;
+  static TransitionDataset* source_data_;
+  static TrainedBank* bank_;
+};
+
+TransitionDataset* MappedFitnessTest::target_data_ = nullptr;
+TransitionDataset* MappedFitnessTest::source_data_ = nullptr;
+TrainedBank* MappedFitnessTest::bank_ = nullptr;
+
+TEST_F(MappedFitnessTest, AgreesWithAPlainLoopOnRandomMappings) {
+  MappedFitness fitness(bank_->bank, *source_data_);
+  EXPECT_EQ(fitness.space(), (MappingSpace{4, 2, 5, 3}));
+  Rng rng(4);
+  for (int i = 0; i < 6; ++i) {
+    const IntertaskMapping mapping = random_mapping(fitness.space(), rng);
+    EXPECT_NEAR(fitness.fitness(mapping), plain_fitness(mapping), 1e-6) << mapping.id();
+    EXPECT_NEAR(fitness.fitness_uncached(mapping), fitness.fitness(mapping), 1e-12);
+  }
+  const IntertaskMapping hand = hand_coded_mountain_car_mapping(source_data_->task, bank_->bank.task());
+  EXPECT_NEAR(fitness.fitness(hand), plain_fitness(hand), 1e-6);
+}
+
+TEST_F(MappedFitnessTest, CachesByStateGenesAndReportsPairs) {
+  MappedFitness fitness(bank_->bank, *source_data_);
+  const IntertaskMapping a{{0, 1, 0, 1}, {1, 0, 2, 0, 2}}, b{{0, 1, 0, 1}, {0, 0, 0, 0, 0}}, c{{1, 1, 0, 1}, {1, 0, 2, 0, 2}};
+  fitness.fitness(a);  // blocks (a, b): (0,1) (1,0) (2,2) (3,0) (4,2)
+  EXPECT_EQ(fitness.blocks_computed(), 5);
+  fitness.fitness(a);
+  EXPECT_EQ(fitness.blocks_computed(), 5);
+  fitness.fitness(b);  // new blocks: (0,0) (2,0) (4,0)
+  EXPECT_EQ(fitness.blocks_computed(), 8);
+  fitness.fitness(c);  // other state genes: all five anew
+  EXPECT_EQ(fitness.blocks_computed(), 13);
+  EXPECT_EQ(fitness.cache_size(), 2u);
+  const auto pairs = fitness.pairs(b);
+  ASSERT_EQ(pairs.size(), 20u);
+  double sum = 0;
+  for (const auto& p : pairs) {
+    EXPECT_EQ(p.n, source_data_->action_counts()[0]);
+    sum += 1 - p.mse;
+  }
+  EXPECT_NEAR(sum / 20, fitness.fitness(b), 1e-12);
+  EXPECT_THROW(fitness.fitness({{0, 1, 0, 2}, {1, 0, 2, 0, 2}}), InputError);
+}
+
+TEST_F(MappedFitnessTest, ActionsWithoutSourceTuplesCountAsMseOne) {
+  TransitionDataset only_left = *source_data_;
+  for (auto& action : only_left.actions) action = 0;
+  MappedFitness fitness(bank_->bank, only_left);
+  const auto pairs = fitness.pairs({{0, 1, 0, 1}, {1, 0, 2, 0, 2}});
+  for (const auto& p : pairs) {
+    if (p.target_action == 1 || p.target_action == 3) continue;  // West, South -> Left: has tuples
+    EXPECT_EQ(p.n, 0);
+    EXPECT_EQ(p.mse, 1.0);
+  }
+}
+
+TEST_F(MappedFitnessTest, MasterRunsOnTheRealFitness) {
+  MappedFitness fitness(bank_->bank, *source_data_);
+  const SearchResult r = MasterSearch().run(fitness, 0, 0);
+  EXPECT_EQ(r.fes, 240);
+  EXPECT_EQ(fitness.blocks_computed(), 16 * 15);  // every (a, b) block of every state mapping, once
+  EXPECT_NEAR(r.fitness, fitness.fitness(r.best), 1e-12);
+}
+
+}  // namespace
+}  // namespace game
