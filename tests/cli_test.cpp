@@ -232,3 +232,61 @@ TEST_F(CliModels, CollectTrainInspectAndEvaluate) {
 }
 
 }  // namespace
+
+namespace {
+
+class CliSearch : public Cli {};
+
+TEST_F(CliSearch, FitnessAndEvolveOnMountainCar) {
+  const std::string source = path("source.pt"), target = path("target.pt"), m = path("m.pt"), grid = path("grid.json");
+  ASSERT_EQ(game("data collect --env mc2d --episodes 3 --train --seed 1 --out " + source).status, 0);
+  ASSERT_EQ(game("data collect --env mc3d --episodes 2 --random --max-steps 1000 --seed 1 --out " + target).status, 0);
+  game::write_file_atomically(grid, std::string(R"({"hidden_layers": [[6]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [3], "refit_restarts": 1})"));
+  ASSERT_EQ(game("models train --data " + target + " --out " + m + " --grid " + grid + " --folds 0").status, 0);
+
+  CommandRun r = game("fitness --models " + m + " --source " + source + " --mapping x,x_dot,x,x_dot\\|Neutral,Left,Right,Left,Right");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["genes"], "0,1,0,1|1,0,2,0,2");
+  EXPECT_EQ(j["mapping"]["action"]["North"], "Right");
+  ASSERT_EQ(j["pairs"].size(), 20u);
+  double sum = 0;
+  for (const auto& p : j["pairs"]) sum += 1 - p["mse"].get<double>();
+  EXPECT_NEAR(sum / 20, j["fitness"].get<double>(), 1e-12);
+  const double hand = j["fitness"];
+
+  for (const char* algo : {"game", "rmhc", "master"}) {
+    const std::string out = path(std::string(algo) + ".json");
+    r = game(std::string("evolve --algo ") + algo + " --models " + m + " --source " + source + " --trials 2 --seed 4 --out " + out);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("FEs to best"), std::string::npos);  // the table
+    const auto result = nlohmann::json::parse(game::read_file(out));
+    EXPECT_EQ(result["algorithm"], algo);
+    ASSERT_EQ(result["trials"].size(), 2u);
+    for (const auto& t : result["trials"]) {
+      EXPECT_EQ(t["fes"], 240);
+      EXPECT_EQ(t["trace"].size(), 240u);
+      EXPECT_GE(t["fitness"].get<double>(), hand - 1e-12) << algo;  // a search never ends below the hand-coded mapping here
+      EXPECT_EQ(t["state"].size(), 4u);
+      EXPECT_EQ(t["action"].size(), 5u);
+    }
+  }
+  // Same seed, same result (the table's seconds column aside: compare the JSON without timings).
+  auto without_seconds = [&](const std::string& file) {
+    auto result = nlohmann::json::parse(game::read_file(file));
+    for (auto& t : result["trials"]) t.erase("seconds");
+    return result;
+  };
+  ASSERT_EQ(game("evolve --algo game --models " + m + " --source " + source + " --trials 2 --seed 4 --out " + path("again.json")).status, 0);
+  EXPECT_EQ(without_seconds(path("again.json")), without_seconds(path("game.json")));
+
+  // Bad input.
+  expect_error("fitness --models " + m + " --source " + source + " --mapping 0,1,0\\|1,0,2,0,2", "3 state genes given");
+  expect_error("fitness --models " + m + " --source " + source + " --mapping 0,1,0,5\\|1,0,2,0,2", "state gene 3 = 5 is out of range 0..1");
+  expect_error("fitness --models " + m + " --source " + target + " --mapping 0,1,0,1\\|1,0,2,0,2", "both for 'mc3d'");
+  expect_error("evolve --algo anneal --models " + m + " --source " + source, "unknown algorithm 'anneal'");
+  expect_error("evolve --algo game --pop 1 --models " + m + " --source " + source, "population must be >= 2");
+  expect_error("evolve --algo master --master-limit 100 --models " + m + " --source " + source, "exceeds the limit");
+}
+
+}  // namespace

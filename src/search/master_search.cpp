@@ -31,6 +31,7 @@ SearchResult MasterSearch::run(MappingFitness& fitness, long, std::uint64_t) con
   std::vector<int> state(static_cast<std::size_t>(space.target_variables), 0);
   double best_score = -1;
   double best_fitness = 0;
+  IntertaskMapping best;
   while (true) {
     IntertaskMapping candidate{state, std::vector<int>(static_cast<std::size_t>(space.target_actions), 0)};
     double sum = 0;
@@ -51,14 +52,17 @@ SearchResult MasterSearch::run(MappingFitness& fitness, long, std::uint64_t) con
     if (improved) {
       best_score = mean;
       best_fitness = fitness.fitness(candidate);  // assembled from the scores above: no new FE
+      best = candidate;
     }
     log.count_fes(static_cast<long>(space.source_actions) * space.target_actions, best_fitness);
-    if (improved) log.set_best(candidate, best_fitness);
     // Next state mapping, odometer order.
     int j = 0;
     while (j < space.target_variables && ++state[static_cast<std::size_t>(j)] == space.source_variables) state[static_cast<std::size_t>(j++)] = 0;
     if (j == space.target_variables) break;
   }
+  // MASTER's answer exists only once every state mapping is scored: its FEs to the best are
+  // all of them (the paper's 240 for Mountain Car).
+  log.set_best(best, best_fitness);
   return log.finish();
 }
 

@@ -4,7 +4,7 @@
 // b), one FE each (MC2D -> MC3D: 2^4 x 3 x 5 = 240). A state mapping's score is the mean of its
 // u x v scores; the best state mapping wins, and its action mapping takes, for each target
 // action, the source action with the best single score. Comparisons: one per scored single
-// action mapping. The count explodes (Keepaway 3v2 -> 4v3: 13^19 x 3 x 4), so it refuses beyond
+// action mapping. The answer exists only at the end, so FEs to the best are all of them. The count explodes (Keepaway 3v2 -> 4v3: 13^19 x 3 x 4), so it refuses beyond
 // `limit` FEs unless told to go on.
 
 #include "search/searcher.h"

@@ -1,0 +1,75 @@
+"""Table I and Figure 1 from the files experiments/mountain_car_table1.sh writes.
+
+usage: table1_report.py OUT_DIR [SECONDS]
+Reads OUT/{game,rmhc,master}.json and OUT/hand_coded.json; writes OUT/table1.md and, when
+matplotlib is available, OUT/figure1.png (else a note in the table says it is missing).
+"""
+import json
+import os
+import sys
+from statistics import mean
+
+PAPER = {  # Table I of the paper: mean comparisons and FEs before the best was found
+    "game": {"comparisons": 2150.2, "fes": 145.4, "fitness": 0.999949},
+    "rmhc": {"comparisons": 126.6, "fes": 63.3, "fitness": 0.999949},
+    "master": {"comparisons": 240, "fes": 240, "fitness": 0.999946},
+}
+NAMES = {"game": "GAME", "rmhc": "GAME-RMHC", "master": "MASTER"}
+
+
+def main(out, seconds=None):
+    runs = {a: json.load(open(os.path.join(out, f"{a}.json"))) for a in ("game", "rmhc", "master")}
+    hand = json.load(open(os.path.join(out, "hand_coded.json")))
+    best = max(t["fitness"] for r in runs.values() for t in r["trials"])
+    lines = ["# Table I: Mountain Car (MC2D -> MC3D)", ""]
+    lines.append("| algorithm | trials | mean comparisons to best | mean FEs to best | found the best | best fitness "
+                 "| paper: comparisons | paper: FEs | paper: fitness |")
+    lines.append("|---|---|---|---|---|---|---|---|---|")
+    for algo, run in runs.items():
+        trials = run["trials"]
+        found = sum(1 for t in trials if abs(t["fitness"] - best) < 1e-12)
+        lines.append(f"| {NAMES[algo]} | {len(trials)} | {mean(t['comparisons_to_best'] for t in trials):.1f} "
+                     f"| {mean(t['fes_to_best'] for t in trials):.1f} | {found}/{len(trials)} "
+                     f"| {max(t['fitness'] for t in trials):.6f} | {PAPER[algo]['comparisons']} | {PAPER[algo]['fes']} "
+                     f"| {PAPER[algo]['fitness']} |")
+    lines += ["", f"Hand-coded mapping: fitness {hand['fitness']:.6f} (paper: 0.999944).", "", "## Mappings found", ""]
+    seen = {}
+    for algo, run in runs.items():
+        for t in run["trials"]:
+            seen.setdefault(t["description"], [t["fitness"], set()])[1].add(NAMES[algo])
+    for description, (fitness, algos) in sorted(seen.items(), key=lambda kv: -kv[1][0]):
+        lines.append(f"- `{description}`: fitness {fitness:.6f}, found by {', '.join(sorted(algos))}")
+    lines += ["", "Comparisons and FEs are counted up to the FE at which each trial found its final best, as the paper "
+              "reports them; totals per trial are in the JSON files.", ""]
+
+    figure = os.path.join(out, "figure1.png")
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(7, 4))
+        for algo in ("game", "rmhc"):
+            traces = [t["trace"] for t in runs[algo]["trials"]]
+            length = min(len(t) for t in traces)
+            curve = [mean(t[i] for t in traces) for i in range(length)]
+            ax.plot(range(1, length + 1), curve, label=NAMES[algo])
+        ax.axhline(hand["fitness"], color="gray", linestyle="--", label="hand-coded")
+        ax.set_xlabel("fitness evaluations")
+        ax.set_ylabel("best fitness (mean over trials)")
+        ax.set_title("Figure 1: Mountain Car")
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(figure + ".tmp.png", dpi=120)
+        os.replace(figure + ".tmp.png", figure)
+        lines.append("![Figure 1](figure1.png)")
+    except ImportError:
+        lines.append("(figure1.png not drawn: matplotlib is missing; apt-get install python3-matplotlib and use /usr/bin/python3)")
+    if seconds:
+        lines += ["", f"Whole run: {seconds} s."]
+    with open(os.path.join(out, "table1.md.tmp"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    os.replace(os.path.join(out, "table1.md.tmp"), os.path.join(out, "table1.md"))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else None)
