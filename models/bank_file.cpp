@@ -42,11 +42,7 @@ std::string forward_source(const TransitionBank& bank) {
 
 nlohmann::json bank_meta(const TransitionBank& bank) {
   const int m = bank.num_state_variables();
-  nlohmann::json meta = task_to_json(bank.task());
-  meta["env"] = meta["name"];
-  meta.erase("name");
-  meta["format"] = "game.transition_bank";
-  meta["version"] = kBankFormatVersion;
+  nlohmann::json meta = file_meta(bank.task(), "game.transition_bank", kBankFormatVersion);
   nlohmann::json groups = nlohmann::json::array();
   for (const auto& group : bank.groups()) {
     nlohmann::json outputs = nlohmann::json::array();
@@ -91,13 +87,7 @@ LoadedBank load_bank(const std::string& path) {
   LoadedBank loaded;
   try {
     const auto meta = nlohmann::json::parse(extra["meta.json"]);
-    if (meta.value("format", "") != "game.transition_bank") throw IoError(fmt::format("{}: meta.format is not 'game.transition_bank'", path));
-    const int version = meta.at("version").get<int>();
-    if (version != kBankFormatVersion)
-      throw IoError(fmt::format("{}: meta.version {} is not supported (this build reads {})", path, version, kBankFormatVersion));
-    nlohmann::json task_json = meta;
-    task_json["name"] = meta.at("env");
-    const TaskSpec task = task_from_json(task_json);
+    const TaskSpec task = task_from_file_meta(meta, "game.transition_bank", kBankFormatVersion, path);
     const int m = task.num_state_variables();
     std::vector<BankGroup> groups;
     for (std::size_t g = 0; g < meta.at("groups").size(); ++g) {

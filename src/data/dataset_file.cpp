@@ -47,11 +47,7 @@ void save_dataset(const std::string& path, const TransitionDataset& data) {
   data.validate(path);
   const auto n = static_cast<std::int64_t>(data.size());
   const std::int64_t m = data.num_state_variables();
-  nlohmann::json meta = task_to_json(data.task);
-  meta["env"] = meta["name"];
-  meta.erase("name");
-  meta["format"] = "game.transitions";
-  meta["version"] = kDatasetFormatVersion;
+  nlohmann::json meta = file_meta(data.task, "game.transitions", kDatasetFormatVersion);
   meta["seed"] = data.seed;
   meta["collection"] = data.collection;
   meta["episodes"] = data.episodes;
@@ -82,13 +78,7 @@ TransitionDataset load_dataset(const std::string& path) {
   TransitionDataset data;
   try {
     const auto meta = nlohmann::json::parse(dict.at("meta").toStringRef());
-    if (meta.value("format", "") != "game.transitions") throw IoError(fmt::format("{}: meta.format is not 'game.transitions'", path));
-    const int version = meta.at("version").get<int>();
-    if (version != kDatasetFormatVersion)
-      throw IoError(fmt::format("{}: meta.version {} is not supported (this build reads {})", path, version, kDatasetFormatVersion));
-    nlohmann::json task = meta;
-    task["name"] = meta.at("env");
-    data.task = task_from_json(task);
+    data.task = task_from_file_meta(meta, "game.transitions", kDatasetFormatVersion, path);
     data.seed = meta.at("seed").get<std::uint64_t>();
     data.collection = meta.at("collection").get<std::string>();
     data.episodes = meta.at("episodes").get<long>();

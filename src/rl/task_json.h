@@ -12,4 +12,10 @@ nlohmann::json task_to_json(const TaskSpec& task);
 // Throws nlohmann::json::exception on a missing or mistyped field.
 TaskSpec task_from_json(const nlohmann::json& j);
 
+// The metadata every file of ours carries: {"format", "version", "env", "state_variables",
+// "actions"} (plus whatever the caller adds).
+nlohmann::json file_meta(const TaskSpec& task, const std::string& format, int version);
+// Checks format and version (IoError naming `path`) and returns the task.
+TaskSpec task_from_file_meta(const nlohmann::json& meta, const std::string& format, int version, const std::string& path);
+
 }  // namespace game
