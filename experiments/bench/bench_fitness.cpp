@@ -36,9 +36,9 @@ TaskSpec synthetic_task(const std::string& name, int variables, int actions) {
   return task;
 }
 
-TransitionBank random_bank(const TaskSpec& task, int hidden) {
+TransitionBank random_bank(const TaskSpec& task, int hidden, Activation activation = Activation::Tanh) {
   const int outputs = task.num_actions() * task.num_state_variables();
-  StackedMlp networks({task.num_state_variables(), {hidden}, Activation::Tanh}, outputs);
+  StackedMlp networks({task.num_state_variables(), {hidden}, activation}, outputs);
   for (int k = 0; k < outputs; ++k) networks.initialize(k, static_cast<std::uint64_t>(k));
   std::vector<int> rows(static_cast<std::size_t>(outputs));
   for (int k = 0; k < outputs; ++k) rows[static_cast<std::size_t>(k)] = k;
@@ -58,8 +58,9 @@ TransitionDataset random_source(const TaskSpec& task, std::size_t n, std::uint64
   return data;
 }
 
-void bench_case(const char* label, const TaskSpec& source, const TaskSpec& target, std::size_t tuples, int reps) {
-  const TransitionBank bank = random_bank(target, 20);
+void bench_case(const char* label, const TaskSpec& source, const TaskSpec& target, std::size_t tuples, int reps,
+                Activation activation = Activation::Tanh) {
+  const TransitionBank bank = random_bank(target, 20, activation);
   const TransitionDataset data = random_source(source, tuples, 1);
   MappedFitness fitness(bank, data);
   Rng rng(2);
@@ -74,14 +75,15 @@ void bench_case(const char* label, const TaskSpec& source, const TaskSpec& targe
   for (const auto& mapping : mappings) fitness.fitness_uncached(mapping);
   const double fe_ms = ms_since(start) / reps;
 
-  // Roofline: one GEMM of the same shape ([rows, m] x [m, m * 20]) and one tanh pass over its output.
+  // Roofline: one GEMM of the same shape ([rows, m] x [m, m * 20]) and one pass of the
+  // activation (torch's own kernel) over its output.
   const int m = target.num_state_variables();
   const torch::Tensor x = torch::rand({static_cast<std::int64_t>(rows), m}), w = torch::rand({m, m * 20});
   torch::Tensor h = torch::matmul(x, w);
   start = Clock::now();
   for (int r = 0; r < reps; ++r) {
     h = torch::matmul(x, w);
-    h = torch::tanh(h);
+    h = apply_activation(activation, h);
   }
   const double roofline_ms = ms_since(start) / reps;
 
@@ -121,6 +123,7 @@ int main(int argc, char** argv) {
   const TaskSpec mc2d{"mc2d", {{"x", 0, 1}, {"x_dot", 0, 1}}, {"Left", "Neutral", "Right"}};
   const TaskSpec mc3d{"mc3d", {{"x", 0, 1}, {"x_dot", 0, 1}, {"y", 0, 1}, {"y_dot", 0, 1}}, {"Neutral", "West", "East", "South", "North"}};
   bench_case("MC3D, 20,000 tuples", mc2d, mc3d, 20000, reps);
+  bench_case("MC3D, 20,000 tuples, ReLU networks", mc2d, mc3d, 20000, reps, Activation::Relu);
   bench_case("MC3D, 100,000 tuples", mc2d, mc3d, 100000, reps);
   bench_case("Keepaway-sized, 100,000 tuples", synthetic_task("keepaway-3v2", 13, 3), synthetic_task("keepaway-4v3", 19, 4), 100000,
              std::max(3, reps / 4));
