@@ -27,3 +27,11 @@ target_link_libraries(game_search PUBLIC game_mapping game_util fmt::fmt nlohman
 # The offline fitness on tensors: the target's transition networks on mapped source tuples.
 add_library(game_fitness STATIC fitness/mapped_fitness.cpp)
 target_link_libraries(game_fitness PUBLIC game_search game_models game_data_torch ${TORCH_LIBRARIES})
+
+# Statistics: the rank-sum test and summaries. Plain C++.
+add_library(game_stats STATIC stats/rank_sum.cpp)
+target_link_libraries(game_stats PUBLIC game_util fmt::fmt)
+
+# Transfer: Q-value reuse (and, with Keepaway, CMAC weight transfer). Plain C++.
+add_library(game_transfer STATIC transfer/q_value_reuse.cpp transfer/target_learning.cpp)
+target_link_libraries(game_transfer PUBLIC game_rl game_mapping fmt::fmt)

@@ -33,7 +33,8 @@ SarsaLambda::SarsaLambda(std::shared_ptr<const TileCoder> coder, int num_actions
   trace_slot_.assign(total, -1);
   current_.resize(static_cast<std::size_t>(coder_->num_active()));
   next_.resize(current_.size());
-  q_scratch_.resize(static_cast<std::size_t>(num_actions));
+  prior_current_.resize(static_cast<std::size_t>(num_actions));
+  prior_next_.resize(static_cast<std::size_t>(num_actions));
 }
 
 void SarsaLambda::set_epsilon(double epsilon) {
@@ -43,32 +44,40 @@ void SarsaLambda::set_epsilon(double epsilon) {
   settings_ = changed;
 }
 
-double SarsaLambda::q_of(const FeatureIndex* features, int action) const {
+double SarsaLambda::q_of(const FeatureIndex* features, int action, const double* prior) const {
   const double* w = weights_.data() + static_cast<std::size_t>(action) * coder_->num_features();
-  double q = 0.0;
+  double q = prior ? prior[action] : 0.0;
   for (int i = 0, n = coder_->num_active(); i < n; ++i) q += w[features[i]];
   return q;
 }
 
+const double* SarsaLambda::prior_at(const double* scaled_state, std::vector<double>& out) const {
+  if (!prior_) return nullptr;
+  prior_(scaled_state, out.data());
+  return out.data();
+}
+
 double SarsaLambda::q_value(const double* scaled_state, int action) const {
-  std::vector<FeatureIndex> features(static_cast<std::size_t>(coder_->num_active()));
-  coder_->active_features(scaled_state, features.data());
-  return q_of(features.data(), action);
+  std::vector<double> values(static_cast<std::size_t>(num_actions_));
+  q_values(scaled_state, values.data());
+  return values[static_cast<std::size_t>(action)];
 }
 
 void SarsaLambda::q_values(const double* scaled_state, double* out) const {
   std::vector<FeatureIndex> features(static_cast<std::size_t>(coder_->num_active()));
   coder_->active_features(scaled_state, features.data());
-  for (int a = 0; a < num_actions_; ++a) out[a] = q_of(features.data(), a);
+  std::vector<double> prior(static_cast<std::size_t>(num_actions_));
+  const double* p = prior_at(scaled_state, prior);
+  for (int a = 0; a < num_actions_; ++a) out[a] = q_of(features.data(), a, p);
 }
 
-int SarsaLambda::choose_from_features(const FeatureIndex* features) {
+int SarsaLambda::choose_from_features(const FeatureIndex* features, const double* prior) {
   if (settings_.epsilon > 0 && rng_.bernoulli(settings_.epsilon)) return static_cast<int>(rng_.below(static_cast<std::uint64_t>(num_actions_)));
   double best = -std::numeric_limits<double>::infinity();
   int best_action = 0;
   int ties = 0;
   for (int a = 0; a < num_actions_; ++a) {
-    const double q = q_of(features, a);
+    const double q = q_of(features, a, prior);
     if (q > best) {
       best = q;
       best_action = a;
@@ -82,7 +91,7 @@ int SarsaLambda::choose_from_features(const FeatureIndex* features) {
 
 int SarsaLambda::choose_action(const double* scaled_state) {
   coder_->active_features(scaled_state, next_.data());
-  return choose_from_features(next_.data());
+  return choose_from_features(next_.data(), prior_at(scaled_state, prior_next_));
 }
 
 void SarsaLambda::clear_traces() {
@@ -157,7 +166,7 @@ void SarsaLambda::update(double delta, double decay) {
 int SarsaLambda::begin_episode(const double* scaled_state) {
   clear_traces();
   coder_->active_features(scaled_state, current_.data());
-  current_action_ = choose_from_features(current_.data());
+  current_action_ = choose_from_features(current_.data(), prior_at(scaled_state, prior_current_));
   if (learning_) set_traces(current_.data(), current_action_);
   return current_action_;
 }
@@ -165,21 +174,24 @@ int SarsaLambda::begin_episode(const double* scaled_state) {
 int SarsaLambda::step(double reward, const double* scaled_next, int duration) {
   if (current_action_ < 0) throw InputError("sarsa: step() before begin_episode()");
   coder_->active_features(scaled_next, next_.data());
-  const int next_action = choose_from_features(next_.data());
+  const double* prior_next = prior_at(scaled_next, prior_next_);
+  const double* prior_current = prior_ ? prior_current_.data() : nullptr;
+  const int next_action = choose_from_features(next_.data(), prior_next);
   if (learning_) {
     const double discount = duration == 1 ? settings_.gamma : std::pow(settings_.gamma, duration);
-    const double delta = reward + discount * q_of(next_.data(), next_action) - q_of(current_.data(), current_action_);
+    const double delta = reward + discount * q_of(next_.data(), next_action, prior_next) - q_of(current_.data(), current_action_, prior_current);
     update(delta, discount * settings_.lambda);
     set_traces(next_.data(), next_action);
   }
   current_.swap(next_);
+  prior_current_.swap(prior_next_);
   current_action_ = next_action;
   return next_action;
 }
 
 void SarsaLambda::end_episode(double reward, int duration) {
   if (current_action_ < 0) throw InputError("sarsa: end_episode() before begin_episode()");
-  if (learning_) update(reward - q_of(current_.data(), current_action_), 0.0);
+  if (learning_) update(reward - q_of(current_.data(), current_action_, prior_ ? prior_current_.data() : nullptr), 0.0);
   clear_traces();
   current_action_ = -1;
 }

@@ -12,6 +12,7 @@
 // trace_cutoff are dropped, which bounds the work per step.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -31,6 +32,10 @@ struct SarsaSettings {
   void validate() const;
 };
 
+// Fixed action values added to the learned ones, Q(s, a) = w . phi(s, a) + prior(s)[a]: writes
+// one value per action for a scaled state. Transfer by Q-value reuse supplies one.
+using QPrior = std::function<void(const double* scaled_state, double* out)>;
+
 class SarsaLambda {
  public:
   SarsaLambda(std::shared_ptr<const TileCoder> coder, int num_actions, const SarsaSettings& settings, std::uint64_t seed);
@@ -48,6 +53,9 @@ class SarsaLambda {
   // Epsilon-greedy with random tie-breaking, from the agent's own seeded generator.
   int choose_action(const double* scaled_state);
 
+  // From now on every action value (choice and TD error) includes the prior; the learned part
+  // starts from the weights as they are. An empty function removes it.
+  void set_prior(QPrior prior) { prior_ = std::move(prior); }
   void set_learning(bool on) { learning_ = on; }
   bool learning() const { return learning_; }
   void set_epsilon(double epsilon);
@@ -65,8 +73,10 @@ class SarsaLambda {
   std::size_t weight_index(int action, FeatureIndex feature) const {
     return static_cast<std::size_t>(action) * coder_->num_features() + feature;
   }
-  double q_of(const FeatureIndex* features, int action) const;
-  int choose_from_features(const FeatureIndex* features);
+  double q_of(const FeatureIndex* features, int action, const double* prior) const;
+  int choose_from_features(const FeatureIndex* features, const double* prior);
+  // The prior at `scaled_state` into `out`, or nullptr without a prior.
+  const double* prior_at(const double* scaled_state, std::vector<double>& out) const;
   void update(double delta, double decay);
   void set_traces(const FeatureIndex* features, int action);
   void clear_traces();
@@ -81,7 +91,8 @@ class SarsaLambda {
   // The current (s, a): its active features and action.
   std::vector<FeatureIndex> current_;
   std::vector<FeatureIndex> next_;
-  std::vector<double> q_scratch_;
+  QPrior prior_;
+  std::vector<double> prior_current_, prior_next_;
   int current_action_ = -1;
 
   // Sparse traces: the live ones as (weight index, stored value) arrays, and each weight's

@@ -1,0 +1,99 @@
+#include <gtest/gtest.h>
+
+#include "envs/registry.h"
+#include "rl/episode_runner.h"
+#include "rl/learning_defaults.h"
+#include "transfer/q_value_reuse.h"
+#include "transfer/target_learning.h"
+#include "util/errors.h"
+
+namespace game {
+namespace {
+
+struct Tasks {
+  std::unique_ptr<Environment> source = make_environment("mc2d");
+  std::unique_ptr<Environment> target = make_environment("mc3d");
+};
+
+std::shared_ptr<SarsaLambda> trained_source(Environment& env, int episodes) {
+  const auto d = learning_defaults(env.spec());
+  auto agent = std::make_shared<SarsaLambda>(std::shared_ptr<const TileCoder>(make_tile_coder(d.tile_coding)), 3, d.sarsa, 1);
+  train_agent(env, *agent, episodes, 2);
+  return agent;
+}
+
+TEST(QValueReuse, EqualsTheFormulaForTheHandCodedMapping) {
+  Tasks t;
+  auto source = trained_source(*t.source, 20);
+  const IntertaskMapping hand = hand_coded_mountain_car_mapping(t.source->spec(), t.target->spec());
+  const QValueReuse reuse(source, t.source->spec(), t.target->spec(), hand);
+  EXPECT_EQ(reuse.copies(), 2);
+  for (const std::vector<double>& s : {std::vector<double>{0.1, 0.5, 0.7, 0.4}, std::vector<double>{0.9, 0.2, 0.3, 0.8}}) {
+    double out[5];
+    reuse(s.data(), out);
+    const double xs[2] = {s[0], s[1]}, ys[2] = {s[2], s[3]};
+    // Q(s, a) = Q_src(x, x_dot, action[a]) + Q_src(y, y_dot, action[a]); action = N, L, R, L, R.
+    const int action[5] = {1, 0, 2, 0, 2};
+    for (int a = 0; a < 5; ++a) EXPECT_DOUBLE_EQ(out[a], source->q_value(xs, action[a]) + source->q_value(ys, action[a]));
+  }
+}
+
+TEST(QValueReuse, UnmappedSourceVariablesTakeTheMiddle) {
+  Tasks t;
+  auto source = trained_source(*t.source, 5);
+  const IntertaskMapping all_x{{0, 0, 0, 0}, {0, 1, 2, 0, 1}};  // nothing maps to x_dot
+  const QValueReuse reuse(source, t.source->spec(), t.target->spec(), all_x);
+  EXPECT_EQ(reuse.copies(), 4);
+  const double s[4] = {0.1, 0.2, 0.3, 0.4};
+  for (int k = 0; k < 4; ++k) {
+    const auto state = reuse.source_state(s, k);
+    EXPECT_DOUBLE_EQ(state[0], s[k]);
+    EXPECT_DOUBLE_EQ(state[1], 0.5);
+  }
+  EXPECT_THROW(QValueReuse(source, t.source->spec(), t.target->spec(), {{0, 1}, {0}}), InputError);
+}
+
+TEST(QValueReuse, PriorEntersActionValuesAndLearningStartsFromIt) {
+  const auto coder = std::shared_ptr<const TileCoder>(make_tile_coder({TileCodingSpec::Layout::Joint, 2, {4, 4}, 0}));
+  SarsaLambda agent(coder, 3, {0.5, 0.0, 1.0, 0.0, 0.01}, 1);
+  agent.set_prior([](const double*, double* out) {
+    out[0] = -5;
+    out[1] = 2;
+    out[2] = -1;
+  });
+  const double s[2] = {0.3, 0.3};
+  EXPECT_DOUBLE_EQ(agent.q_value(s, 1), 2);
+  EXPECT_EQ(agent.choose_action(s), 1);  // the prior decides while the weights are zero
+  agent.begin_episode(s);
+  agent.end_episode(0.0);  // delta = 0 - (0 + 2)
+  EXPECT_DOUBLE_EQ(agent.q_value(s, 1), 2 + 0.5 * (0 - 2));
+}
+
+TEST(Transfer, HandCodedMappingBeatsNoTransferEarly) {
+  Tasks t;
+  auto source = trained_source(*t.source, 100);
+  const auto reuse = std::make_shared<const QValueReuse>(source, t.source->spec(), t.target->spec(),
+                                                         hand_coded_mountain_car_mapping(t.source->spec(), t.target->spec()));
+  const auto d = learning_defaults(t.target->spec());
+  const TargetLearningSpec spec{d.tile_coding, d.sarsa, 1000, 10, 10, 10};
+  long with = 0, without = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    for (int s : learn_target(*t.target, spec, QValueReuse::as_prior(reuse), seed).steps) with += s;
+    for (int s : learn_target(*t.target, spec, {}, seed).steps) without += s;
+  }
+  EXPECT_LT(with, without);  // fewer steps over the first 10 episodes, summed over 3 seeds
+}
+
+TEST(TargetLearning, StopsAtTheThresholdAfterTheMinimum) {
+  Tasks t;
+  const auto d = learning_defaults(t.target->spec());
+  const TargetLearningResult r = learn_target(*t.target, {d.tile_coding, d.sarsa, 1000, 10, 60, 300}, {}, 3);
+  ASSERT_TRUE(r.episodes_to_threshold.has_value());
+  EXPECT_EQ(r.steps.size(), static_cast<std::size_t>(std::max(60, *r.episodes_to_threshold)));
+  long before = 0;
+  for (int i = 0; i < *r.episodes_to_threshold; ++i) before += r.steps[static_cast<std::size_t>(i)];
+  EXPECT_EQ(r.steps_to_threshold, before);
+}
+
+}  // namespace
+}  // namespace game
