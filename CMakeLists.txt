@@ -28,6 +28,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 add_subdirectory(src)
 add_subdirectory(envs)
 add_subdirectory(models)
+add_subdirectory(experiments/runner)
 add_subdirectory(tools)
 
 if(GAME_BUILD_BENCHMARKS)

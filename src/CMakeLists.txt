@@ -25,11 +25,11 @@ add_library(game_search STATIC
 target_link_libraries(game_search PUBLIC game_mapping game_util fmt::fmt nlohmann_json::nlohmann_json)
 
 # The offline fitness on tensors: the target's transition networks on mapped source tuples.
-add_library(game_fitness STATIC fitness/mapped_fitness.cpp)
+add_library(game_fitness STATIC fitness/mapped_fitness.cpp fitness/search_trials.cpp)
 target_link_libraries(game_fitness PUBLIC game_search game_models game_data_torch ${TORCH_LIBRARIES})
 
 # Statistics: the rank-sum test and summaries. Plain C++.
-add_library(game_stats STATIC stats/rank_sum.cpp)
+add_library(game_stats STATIC stats/rank_sum.cpp stats/summary.cpp)
 target_link_libraries(game_stats PUBLIC game_util fmt::fmt)
 
 # Transfer: Q-value reuse (and, with Keepaway, CMAC weight transfer). Plain C++.

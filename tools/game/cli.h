@@ -35,6 +35,8 @@ void register_agent_commands(CLI::App& app, const GlobalOptions& global, Command
 void register_data_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table);
 void register_models_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table);
 void register_search_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table);
+void register_experiment_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table);
+void register_stats_commands(CLI::App& app, CommandTable& table);
 
 // "1,2.5,-3" -> numbers; throws InputError naming `option` and the bad item.
 std::vector<double> parse_number_list(const std::string& text, const std::string& option);

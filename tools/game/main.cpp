@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   register_data_commands(app, global, table);
   register_models_commands(app, global, table);
   register_search_commands(app, global, table);
+  register_experiment_commands(app, global, table);
+  register_stats_commands(app, table);
 
   try {
     app.parse(argc, argv);

@@ -10,6 +10,7 @@
 
 #include "data/dataset_file.h"
 #include "fitness/mapped_fitness.h"
+#include "fitness/search_trials.h"
 #include "game/cli.h"
 #include "game/progress.h"
 #include "models/bank_file.h"
@@ -94,40 +95,17 @@ void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
   Problem p = load_problem(o.models, o.source);
   const TaskSpec& target = p.models.bank.task();
   Progress progress("evolve " + searcher->name());
-  nlohmann::json trials = nlohmann::json::array();
   fmt::print("{:>5} {:>20} {:>12} {:>6} {:>11} {:>11} {:>11} {:>8}  mapping\n", "trial", "seed", "fitness", "FEs", "FEs to best", "comparisons",
              "cmp to best", "seconds");
-  for (int t = 0; t < o.trials; ++t) {
-    const std::uint64_t seed = derive_seed(global.seed, 60, static_cast<std::uint64_t>(t));
-    MappedFitness fitness(p.models.bank, p.source);  // a fresh cache: every trial is timed alike
-    const SearchResult r = searcher->run(fitness, o.fes, seed);
-    trials.push_back({{"seed", seed},
-                      {"state", r.best.state},
-                      {"action", r.best.action},
-                      {"names", mapping_names_json(r.best, p.source.task, target)},
-                      {"description", describe(r.best, p.source.task, target)},
-                      {"fitness", r.fitness},
-                      {"fes", r.fes},
-                      {"comparisons", r.comparisons},
-                      {"fes_to_best", r.fes_to_best},
-                      {"comparisons_to_best", r.comparisons_to_best},
-                      {"seconds", r.seconds},
-                      {"trace", r.trace}});
-    fmt::print("{:>5} {:>20} {:>12.8f} {:>6} {:>11} {:>11} {:>11} {:>8.3f}  {}\n", t + 1, seed, r.fitness, r.fes, r.fes_to_best, r.comparisons,
-               r.comparisons_to_best, r.seconds, describe(r.best, p.source.task, target));
+  nlohmann::json result = run_search_trials(*searcher, p.models.bank, p.source, o.trials, o.fes, global.seed, [&](int t, const SearchResult& r) {
+    fmt::print("{:>5} {:>20} {:>12.8f} {:>6} {:>11} {:>11} {:>11} {:>8.3f}  {}\n", t + 1, derive_seed(global.seed, 60, static_cast<std::uint64_t>(t)),
+               r.fitness, r.fes, r.fes_to_best, r.comparisons, r.comparisons_to_best, r.seconds, describe(r.best, p.source.task, target));
     std::fflush(stdout);
     progress.update([&] { return fmt::format("trial {}/{}  {:.1f}s", t + 1, o.trials, progress.elapsed_seconds()); });
-  }
+  });
   progress.finish(fmt::format("{} trials, {:.2f}s", o.trials, progress.elapsed_seconds()));
-  const nlohmann::json result = {{"algorithm", searcher->name()},
-                                 {"settings", searcher->settings_json()},
-                                 {"fes", o.fes},
-                                 {"models", o.models},
-                                 {"source", o.source},
-                                 {"source_task", p.source.task.name},
-                                 {"target_task", target.name},
-                                 {"seed", global.seed},
-                                 {"trials", trials}};
+  result["models"] = o.models;
+  result["source"] = o.source;
   if (!o.out.empty()) write_file_atomically(o.out, result.dump(2) + "\n");
 }
 

@@ -1,0 +1,113 @@
+"""The Mountain Car experiment's report, from the files `game experiment mountain-car` writes.
+
+usage: mountain_car_report.py OUT_DIR
+Reads OUT/summary.json, OUT/search/*.json and OUT/transfer/*/trial-*.json; writes
+OUT/report.md, OUT/figure1.png (best fitness vs FEs, mean over trials) and OUT/figure3.png
+(learning curves: steps per episode, moving window of 10, mean over trials; right panel
+shifted by the source agent's episodes). Statistics come from summary.json (computed in C++).
+"""
+import glob
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+PAPER = {"game": (2150.2, 145.4, 0.999949), "rmhc": (126.6, 63.3, 0.999949), "master": (240, 240, 0.999946)}
+NAMES = {"game": "GAME", "rmhc": "GAME-RMHC", "master": "MASTER"}
+
+
+def save(fig, path):
+    fig.tight_layout()
+    fig.savefig(path + ".tmp.png", dpi=110)
+    os.replace(path + ".tmp.png", path)
+    plt.close(fig)
+
+
+def moving_average(values, window=10):
+    out, total = [], 0.0
+    for i, v in enumerate(values):
+        total += v
+        if i >= window:
+            total -= values[i - window]
+        out.append(total / min(i + 1, window))
+    return out
+
+
+def mean_curve(curves):
+    length = min(len(c) for c in curves)
+    return [sum(c[i] for c in curves) / len(curves) for i in range(length)]
+
+
+def main(out):
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    searches = {a: json.load(open(os.path.join(out, "search", f"{a}.json"))) for a in ("game", "rmhc", "master")}
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for algo in ("game", "rmhc"):
+        ax.plot(range(1, 1 + len(mean_curve([t["trace"] for t in searches[algo]["trials"]]))),
+                mean_curve([t["trace"] for t in searches[algo]["trials"]]), label=NAMES[algo])
+    ax.axhline(summary["hand_coded_fitness"], color="gray", linestyle="--", label="hand-coded")
+    ax.set(xlabel="fitness evaluations", ylabel="best fitness (mean over trials)", title="Figure 1: best fitness vs FEs")
+    ax.legend()
+    save(fig, os.path.join(out, "figure1.png"))
+
+    offset = summary["source_episodes_offset"]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4), sharey=True)
+    for row in summary["transfer"]:
+        curves = [moving_average(json.load(open(f))["steps"]) for f in sorted(glob.glob(os.path.join(out, "transfer", row["agent"], "trial-*.json")))]
+        curve = mean_curve(curves)
+        axes[0].plot(range(1, len(curve) + 1), curve, label=row["agent"])
+        shift = 0 if row["agent"] == "no-transfer" else offset
+        axes[1].plot(range(1 + shift, len(curve) + 1 + shift), curve, label=row["agent"])
+    threshold = summary["config"]["threshold_steps"]
+    for ax, title in zip(axes, ("Figure 3: learning curves", f"shifted by the {offset} source episodes")):
+        ax.axhline(threshold, color="gray", linestyle=":", label=f"threshold {threshold:g}")
+        ax.set(xlabel="target episode", title=title, yscale="log")
+    axes[0].set_ylabel("steps per episode (moving average of 10, mean over trials)")
+    axes[0].legend()
+    save(fig, os.path.join(out, "figure3.png"))
+
+    cfg = summary["config"]
+    lines = ["# Mountain Car: MC2D -> MC3D", "",
+             f"Seed {cfg['seed']}; {cfg['source_episodes']} source episodes, {cfg['target_exploration_episodes']} target exploration "
+             f"episodes; {cfg['search_trials']} search trials of {cfg['search_fes']} FEs; {cfg['transfer_trials']} transfer trials per agent; "
+             f"threshold: mean steps over {cfg['threshold_window']} episodes <= {cfg['threshold_steps']:g}. Target agents use the paper's "
+             "settings (alpha 0.75, lambda 0.99, gamma 1, epsilon 0.01, 8 tilings), not re-tuned.", "",
+             "## Table I", "",
+             "| algorithm | trials | mean comparisons to best | mean FEs to best | found the best | best fitness | paper: comparisons | paper: FEs | paper: fitness |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    for row in summary["table1"]:
+        p = PAPER[row["algorithm"]]
+        lines.append(f"| {NAMES[row['algorithm']]} | {row['trials']} | {row['mean_comparisons_to_best']:.1f} | {row['mean_fes_to_best']:.1f} "
+                     f"| {row['found_best']}/{row['trials']} | {row['best_fitness']:.6f} | {p[0]} | {p[1]} | {p[2]} |")
+    lines += ["", f"Hand-coded mapping: offline fitness {summary['hand_coded_fitness']:.6f} (paper: 0.999944).", "",
+              "## Mappings transferred", ""]
+    for row in summary["transfer"]:
+        if row["mapping"]:
+            found = f", found by {', '.join(NAMES[a] for a in row['found_by'])}" if row["found_by"] else ""
+            lines.append(f"- **{row['agent']}**: `{row['mapping']}`, offline fitness {row['offline_fitness']:.6f}{found}")
+    lines += ["", "## Time to threshold (episodes)", "",
+              "| agent | trials | mean | median | IQR | never reached |", "|---|---|---|---|---|---|"]
+    for row in summary["transfer"]:
+        lines.append(f"| {row['agent']} | {row['trials']} | {row['mean']:.1f} | {row['median']:.1f} | {row['q1']:.1f}-{row['q3']:.1f} "
+                     f"| {row['never_reached']} |")
+    lines += ["", f"Trials that never reached the threshold count as {cfg['max_episodes'] + 1} episodes in the statistics.", "",
+              "## Rank-sum tests (two-sided Wilcoxon / Mann-Whitney U)", "",
+              "| hypothesis | a | b | U | p | method | median a | median b |", "|---|---|---|---|---|---|---|---|"]
+    for t in summary["tests"]:
+        lines.append(f"| {t['hypothesis']} | {t['a']} | {t['b']} | {t['u']:g} | {t['p']:.3g} | {t['method']} | {t['median_a']:g} | {t['median_b']:g} |")
+    lines += ["", "## Hypotheses", ""]
+    for h in summary["hypotheses"]:
+        lines.append(f"- **{h['id']}** ({'supported' if h['supported'] else 'not supported'}): {h['claim']}. {h['evidence']}.")
+    lines += ["", "![Figure 1](figure1.png)", "", "![Figure 3](figure3.png)", ""]
+    with open(os.path.join(out, "report.md.tmp"), "w") as f:
+        f.write("\n".join(lines))
+    os.replace(os.path.join(out, "report.md.tmp"), os.path.join(out, "report.md"))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

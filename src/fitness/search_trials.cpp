@@ -1,0 +1,35 @@
+#include "fitness/search_trials.h"
+
+#include "fitness/mapped_fitness.h"
+#include "util/random.h"
+
+namespace game {
+
+nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank& target_models, const TransitionDataset& source_data,
+                                 int trials, long fes, std::uint64_t seed, const TrialDone& on_trial) {
+  const TaskSpec& source = source_data.task;
+  const TaskSpec& target = target_models.task();
+  nlohmann::json records = nlohmann::json::array();
+  for (int t = 0; t < trials; ++t) {
+    const std::uint64_t trial_seed = derive_seed(seed, 60, static_cast<std::uint64_t>(t));
+    MappedFitness fitness(target_models, source_data);
+    const SearchResult r = searcher.run(fitness, fes, trial_seed);
+    records.push_back({{"seed", trial_seed},
+                       {"state", r.best.state},
+                       {"action", r.best.action},
+                       {"names", mapping_names_json(r.best, source, target)},
+                       {"description", describe(r.best, source, target)},
+                       {"fitness", r.fitness},
+                       {"fes", r.fes},
+                       {"comparisons", r.comparisons},
+                       {"fes_to_best", r.fes_to_best},
+                       {"comparisons_to_best", r.comparisons_to_best},
+                       {"seconds", r.seconds},
+                       {"trace", r.trace}});
+    if (on_trial) on_trial(t, r);
+  }
+  return {{"algorithm", searcher.name()}, {"settings", searcher.settings_json()}, {"fes", fes}, {"source_task", source.name},
+          {"target_task", target.name},   {"seed", seed},                         {"trials", records}};
+}
+
+}  // namespace game

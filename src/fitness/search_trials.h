@@ -1,0 +1,24 @@
+#pragma once
+// Independent trials of one searcher on the mapped fitness, as `game evolve` and the
+// experiment runner record them: {"algorithm", "settings", "fes", "trials": [{"seed", "state",
+// "action", "names", "description", "fitness", "fes", "comparisons", "fes_to_best",
+// "comparisons_to_best", "seconds", "trace"}]}. Each trial gets a fresh fitness cache, so
+// trials are timed alike; trial t uses seed derive_seed(seed, 60, t).
+
+#include <cstdint>
+#include <functional>
+
+#include <nlohmann/json.hpp>
+
+#include "data/transition_dataset.h"
+#include "models/transition_bank.h"
+#include "search/searcher.h"
+
+namespace game {
+
+using TrialDone = std::function<void(int trial, const SearchResult& result)>;
+
+nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank& target_models, const TransitionDataset& source_data,
+                                 int trials, long fes, std::uint64_t seed, const TrialDone& on_trial = {});
+
+}  // namespace game
