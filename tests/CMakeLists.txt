@@ -26,3 +26,7 @@ target_compile_definitions(transition_trainer_test PRIVATE GAME_SOURCE_DIR="${PR
 game_test(cli_test game_util nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>")
 add_dependencies(cli_test game)
+
+game_test(experiment_test game_util nlohmann_json::nlohmann_json)
+target_compile_definitions(experiment_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>")
+add_dependencies(experiment_test game)
