@@ -67,7 +67,7 @@ def main(out):
     for ax, title in zip(axes, ("Figure 3: learning curves", f"shifted by the {offset} source episodes")):
         ax.axhline(threshold, color="gray", linestyle=":", label=f"threshold {threshold:g}")
         ax.set(xlabel="target episode", title=title, yscale="log")
-    axes[0].set_ylabel("steps per episode (moving average of 10, mean over trials)")
+    axes[0].set_ylabel("steps per episode (moving avg. of 10)")
     axes[0].legend()
     save(fig, os.path.join(out, "figure3.png"))
 
@@ -90,12 +90,15 @@ def main(out):
         if row["mapping"]:
             found = f", found by {', '.join(NAMES[a] for a in row['found_by'])}" if row["found_by"] else ""
             lines.append(f"- **{row['agent']}**: `{row['mapping']}`, offline fitness {row['offline_fitness']:.6f}{found}")
-    lines += ["", "## Time to threshold (episodes)", "",
-              "| agent | trials | mean | median | IQR | never reached |", "|---|---|---|---|---|---|"]
+    lines += ["", "## Time to threshold", "",
+              "| agent | trials | mean steps | median steps | IQR (steps) | mean episodes | median episodes | never reached |",
+              "|---|---|---|---|---|---|---|---|"]
     for row in summary["transfer"]:
-        lines.append(f"| {row['agent']} | {row['trials']} | {row['mean']:.1f} | {row['median']:.1f} | {row['q1']:.1f}-{row['q3']:.1f} "
-                     f"| {row['never_reached']} |")
-    lines += ["", f"Trials that never reached the threshold count as {cfg['max_episodes'] + 1} episodes in the statistics.", "",
+        lines.append(f"| {row['agent']} | {row['trials']} | {row['mean_steps']:.0f} | {row['median_steps']:.0f} | {row['q1_steps']:.0f}-{row['q3_steps']:.0f} "
+                     f"| {row['mean_episodes']:.1f} | {row['median_episodes']:.1f} | {row['never_reached']} |")
+    lines += ["", "Time is counted in environment steps until the moving average first reaches the threshold (episodes saturate at "
+              f"the window of {cfg['threshold_window']} once transfer makes the first episodes short); a trial that never reaches it "
+              f"within {cfg['max_episodes']} episodes counts with all its steps and is listed as never reached. The tests below use steps.", "",
               "## Rank-sum tests (two-sided Wilcoxon / Mann-Whitney U)", "",
               "| hypothesis | a | b | U | p | method | median a | median b |", "|---|---|---|---|---|---|---|---|"]
     for t in summary["tests"]:

@@ -327,24 +327,23 @@ nlohmann::json run_mountain_car_experiment(const MountainCarExperimentConfig& co
     row["found_best"] = found;
   }
 
-  // Episodes to threshold; trials that never reach it count as max_episodes + 1 in the tests
-  // (they are slower than any that did) and are reported apart.
+  // Time to threshold in environment steps (the steps of every episode until the moving
+  // average first reaches the threshold): episodes alone saturate at the window size once
+  // transfer makes the first episodes short. A trial that never reaches it counts with all of
+  // its steps (a lower bound) and is reported apart.
   std::map<std::string, std::vector<double>> times;
   nlohmann::json transfer = nlohmann::json::array();
   for (std::size_t a = 0; a < agents.size(); ++a) {
-    std::vector<double> reached;
+    std::vector<double> episodes;
     int never = 0;
     for (int t = 0; t < config.transfer_trials; ++t) {
       const nlohmann::json j = read_json(trial_file({a, t}));
-      if (j["episodes_to_threshold"].is_null()) {
-        ++never;
-        times[agents[a].name].push_back(config.max_episodes + 1);
-      } else {
-        reached.push_back(j["episodes_to_threshold"].get<double>());
-        times[agents[a].name].push_back(reached.back());
-      }
+      times[agents[a].name].push_back(j["steps_to_threshold"].get<double>());
+      if (j["episodes_to_threshold"].is_null()) ++never;
+      else episodes.push_back(j["episodes_to_threshold"].get<double>());
     }
     const SampleSummary s = summarize(times[agents[a].name]);
+    const SampleSummary e = summarize(episodes);
     transfer.push_back({{"agent", agents[a].name},
                         {"mapping", agents[a].mapping ? nlohmann::json(describe(*agents[a].mapping, source_data.task, models.bank.task())) : nlohmann::json(nullptr)},
                         {"genes", agents[a].mapping ? nlohmann::json(agents[a].mapping->id()) : nlohmann::json(nullptr)},
@@ -352,10 +351,12 @@ nlohmann::json run_mountain_car_experiment(const MountainCarExperimentConfig& co
                         {"found_by", agents[a].found_by},
                         {"trials", config.transfer_trials},
                         {"never_reached", never},
-                        {"mean", s.mean},
-                        {"median", s.median},
-                        {"q1", s.q1},
-                        {"q3", s.q3}});
+                        {"mean_steps", s.mean},
+                        {"median_steps", s.median},
+                        {"q1_steps", s.q1},
+                        {"q3_steps", s.q3},
+                        {"mean_episodes", e.mean},
+                        {"median_episodes", e.median}});
   }
   nlohmann::json tests = nlohmann::json::array();
   auto test = [&](const std::string& hypothesis, const std::string& a, const std::string& b) {
