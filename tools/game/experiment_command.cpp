@@ -37,6 +37,7 @@ void run_experiment(const ExperimentCliOptions& o, const GlobalOptions& global) 
   MountainCarExperimentConfig config = MountainCarExperimentConfig::from_json(j, o.config.empty() ? "defaults" : o.config);
   if (o.trials < 0) throw InputError(fmt::format("--trials must be >= 1, got {}", o.trials));
   if (o.trials > 0) config.transfer_trials = o.trials;
+  if (global.seed_given) config.seed = global.seed;
   ExperimentOptions options;
   options.out = o.out;
   options.resume = o.resume;

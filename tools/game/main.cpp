@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
 
   GlobalOptions global;
   app.add_option("--threads", global.threads, "LibTorch intra-op threads (0 = all cores)")->capture_default_str();
-  app.add_option("--seed", global.seed, "Base seed of everything stochastic in the command")->capture_default_str();
+  auto* seed = app.add_option("--seed", global.seed, "Base seed of everything stochastic in the command (overrides an experiment config's seed)")
+                   ->capture_default_str();
 
   CommandTable table;
   register_env_commands(app, global, table);
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "game: error: %s (see --help)\n", e.what());
     return 2;
   }
+  global.seed_given = seed->count() > 0;
   try {
     configure_threads(global.threads);
     table.run_parsed();
