@@ -12,13 +12,13 @@
 int main(int argc, char** argv) {
   using namespace game::cli;
   game::keep_freed_memory();
-  CLI::App app{"GAME: evolve intertask mappings for transfer in reinforcement learning (Mountain Car, Keepaway)", "game"};
+  CLI::App app{"GAME: evolve intertask mappings for transfer in reinforcement learning (Mountain Car 2D -> 3D)", "game"};
   app.set_help_all_flag("--help-all", "Show the help of every subcommand");
   app.require_subcommand(1);
   app.fallthrough();  // global options may follow the subcommand
 
   GlobalOptions global;
-  app.add_option("--threads", global.threads, "LibTorch intra-op threads (0 = all cores)")->capture_default_str();
+  app.add_option("--threads", global.threads, "LibTorch intra-op threads, and parallel trials of an experiment (0 = all cores)")->capture_default_str();
   auto* seed = app.add_option("--seed", global.seed, "Base seed of everything stochastic in the command (overrides an experiment config's seed)")
                    ->capture_default_str();
 
