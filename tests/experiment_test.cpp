@@ -10,7 +10,10 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <algorithm>
+#include <cstdio>
 #include <map>
+#include <vector>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -94,7 +97,17 @@ TEST(Experiment, ResumeAfterAKillGivesTheSameResults) {
   }
   int status = 0;
   waitpid(child, &status, 0);
-  ASSERT_FALSE(fs::exists(cut / "summary.json")) << "the run finished before it could be killed";
+  if (fs::exists(cut / "summary.json")) {
+    // The run outpaced the poll and finished: lose the last half of its trials and the summary
+    // instead, as a kill between trials would (every file is written atomically).
+    std::vector<fs::path> trials;
+    for (const auto& entry : fs::recursive_directory_iterator(cut / "transfer"))
+      if (entry.is_regular_file()) trials.push_back(entry.path());
+    std::sort(trials.begin(), trials.end());
+    for (std::size_t i = trials.size() / 2; i < trials.size(); ++i) fs::remove(trials[i]);
+    fs::remove(cut / "summary.json");
+    std::printf("note: the run finished before the kill; resuming from a folder with half its trials removed\n");
+  }
   ASSERT_EQ(run("experiment mountain-car" + config + " --out " + cut.string() + " --resume"), 0);
   EXPECT_EQ(results_of(cut), results_of(dir.file("whole")));
 }
