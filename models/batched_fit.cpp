@@ -131,6 +131,11 @@ FitResult fit_batched(const Architecture& architecture, const std::vector<Sample
     learning_rates[k] = static_cast<float>(jobs[k].learning_rate);
   }
   const long steps = *std::max_element(total_steps.begin(), total_steps.end());
+  // Jobs laid out pool by pool in equal numbers (as the trainer's cross-validation makes them)
+  // take the pooled forward pass: one GEMM per pool for the first layer.
+  const std::int64_t per_pool = k_count / pools_used;
+  bool pooled = per_pool * pools_used == k_count;
+  for (std::size_t k = 0; k < jobs.size() && pooled; ++k) pooled = slot[k] == static_cast<std::int64_t>(k) / per_pool;
   const torch::Tensor slot_index = torch::tensor(slot, torch::kInt64);
   const torch::Tensor target_index = torch::tensor(target, torch::kInt64).view({k_count, 1, 1}).expand({k_count, batch, 1});
 
@@ -147,9 +152,11 @@ FitResult fit_batched(const Architecture& architecture, const std::vector<Sample
     for (std::int64_t s = 0; s < pools_used; ++s)
       orders[static_cast<std::size_t>(s)].rows(step, offsets[static_cast<std::size_t>(s)], rows.data() + s * batch);
     const torch::Tensor row_tensor = torch::from_blob(rows.data(), {pools_used * batch}, torch::kInt64);
-    const torch::Tensor x = all_inputs.index_select(0, row_tensor).view({pools_used, batch, m}).index_select(0, slot_index);
+    const torch::Tensor pool_inputs = all_inputs.index_select(0, row_tensor).view({pools_used, batch, m});
     const torch::Tensor y = all_targets.index_select(0, row_tensor).view({pools_used, batch, m}).index_select(0, slot_index).gather(2, target_index).squeeze(2);
-    const torch::Tensor loss = (result.networks.forward(x) - y).pow(2).mean(1).sum();
+    const torch::Tensor predictions =
+        pooled ? result.networks.forward_pooled(pool_inputs) : result.networks.forward(pool_inputs.index_select(0, slot_index));
+    const torch::Tensor loss = (predictions - y).pow(2).mean(1).sum();
     adam.zero_grad();
     loss.backward();
     for (std::size_t k = 0; k < jobs.size(); ++k) active[k] = step < total_steps[k];

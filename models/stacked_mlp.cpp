@@ -81,13 +81,32 @@ void StackedMlp::initialize(std::int64_t row, std::uint64_t seed) {
   flat_[row].copy_(torch::from_blob(values.data(), {flat_.size(1)}, torch::kFloat32));
 }
 
+namespace {
+
+// The one-output last layer as a multiply and a sum over the hidden units ([K, B, h] -> [K, B]):
+// elementwise work instead of K matrix-vector GEMM calls.
+torch::Tensor output_layer(const torch::Tensor& h, const torch::Tensor& weight, const torch::Tensor& bias) {
+  return (h * weight.transpose(1, 2)).sum(2) + bias.squeeze(2);
+}
+
+}  // namespace
+
 torch::Tensor StackedMlp::forward(const torch::Tensor& x) const {
   torch::Tensor h = x;
-  for (int l = 0; l < layers(); ++l) {
-    h = torch::baddbmm(bias(l), h, weight(l));
-    if (l + 1 < layers()) h = apply_activation(architecture_.activation, h);
-  }
-  return h.squeeze(2);
+  for (int l = 0; l + 1 < layers(); ++l) h = apply_activation(architecture_.activation, torch::baddbmm(bias(l), h, weight(l)));
+  return output_layer(h, weight(layers() - 1), bias(layers() - 1));
+}
+
+torch::Tensor StackedMlp::forward_pooled(const torch::Tensor& x) const {
+  const std::int64_t pools = x.size(0), batch = x.size(1), per_pool = count_ / pools;
+  if (layers() < 2 || per_pool * pools != count_) return forward(x.repeat_interleave(per_pool, 0));
+  const auto in = widths_[0], out = widths_[1];
+  // [P, B, in] x [P, in, K_p * h]: the pool's networks side by side in the columns.
+  const torch::Tensor w = weight(0).view({pools, per_pool, in, out}).permute({0, 2, 1, 3}).reshape({pools, in, per_pool * out});
+  torch::Tensor h = torch::bmm(x, w).view({pools, batch, per_pool, out}).permute({0, 2, 1, 3}).reshape({count_, batch, out});
+  h = apply_activation(architecture_.activation, h + bias(0));
+  for (int l = 1; l + 1 < layers(); ++l) h = apply_activation(architecture_.activation, torch::baddbmm(bias(l), h, weight(l)));
+  return output_layer(h, weight(layers() - 1), bias(layers() - 1));
 }
 
 torch::Tensor StackedMlp::forward_shared(const torch::Tensor& x) const {

@@ -52,6 +52,10 @@ class StackedMlp {
   torch::Tensor forward(const torch::Tensor& x) const;
   // x: [B, inputs] shared by every network -> [K, B].
   torch::Tensor forward_shared(const torch::Tensor& x) const;
+  // x: [P, B, inputs], one batch per pool, where networks p * K/P .. (p + 1) * K/P - 1 all
+  // read pool p's batch -> [K, B]. One GEMM per pool feeds all of its networks' hidden units
+  // instead of one small GEMM per network; the same values as forward() up to rounding.
+  torch::Tensor forward_pooled(const torch::Tensor& x) const;
 
   // A copy holding only the networks at `rows` (int64 indices).
   StackedMlp select(const torch::Tensor& rows) const;

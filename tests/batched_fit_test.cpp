@@ -88,6 +88,29 @@ TEST(BatchedAdam, InactiveNetworksDoNotMove) {
   EXPECT_TRUE(torch::equal(nets.flat()[1], before[1]));
 }
 
+TEST(BatchedFit, PooledLayoutEqualsSeparateRuns) {
+  // Two jobs per pool, pool-major: the pooled first layer is used.
+  const std::vector<SamplePool> pools{random_pool(500, 5), random_pool(400, 6)};
+  const std::vector<FitJob> jobs{{0, 0, 0.01, 2, 1}, {0, 2, 0.05, 3, 2}, {1, 1, 0.02, 3, 3}, {1, 0, 0.1, 1, 4}};
+  const Architecture architecture{3, {7}, Activation::Tanh};
+  const FitOptions options{100, {1, 3}};
+  const FitResult together = fit_batched(architecture, pools, pools, jobs, options);
+  const FitResult separately = fit_separately(architecture, pools, pools, jobs, options);
+  EXPECT_TRUE(torch::allclose(together.networks.flat(), separately.networks.flat(), 1e-5, 1e-6));
+  for (std::size_t k = 0; k < jobs.size(); ++k)
+    for (std::size_t c = 0; c < 2; ++c)
+      if (!std::isnan(separately.checkpoint_mse[k][c])) EXPECT_NEAR(together.checkpoint_mse[k][c], separately.checkpoint_mse[k][c], 1e-6);
+}
+
+TEST(StackedMlp, PooledForwardAgreesWithPerNetwork) {
+  for (const std::vector<int>& hidden : {std::vector<int>{5}, std::vector<int>{4, 3}}) {
+    StackedMlp nets({3, hidden, Activation::Relu}, 6);
+    for (int k = 0; k < 6; ++k) nets.initialize(k, static_cast<std::uint64_t>(k) + 1);
+    const torch::Tensor x = torch::rand({2, 9, 3});  // 2 pools of 3 networks each
+    EXPECT_TRUE(torch::allclose(nets.forward_pooled(x), nets.forward(x.repeat_interleave(3, 0)), 1e-6, 1e-6));
+  }
+}
+
 TEST(StackedMlp, SharedAndPerNetworkForwardAgree) {
   StackedMlp nets({3, {5, 4}, Activation::Tanh}, 4);
   for (int k = 0; k < 4; ++k) nets.initialize(k, static_cast<std::uint64_t>(k) + 10);
