@@ -16,8 +16,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-PAPER = {"game": (2150.2, 145.4, 0.999949), "rmhc": (126.6, 63.3, 0.999949), "master": (240, 240, 0.999946)}
-NAMES = {"game": "GAME", "rmhc": "GAME-RMHC", "master": "MASTER"}
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from table1_report import NAMES, table1_lines  # noqa: E402  (one Table I for both drivers)
 
 
 def save(fig, path):
@@ -77,15 +77,9 @@ def main(out):
              f"episodes; {cfg['search_trials']} search trials of {cfg['search_fes']} FEs; {cfg['transfer_trials']} transfer trials per agent; "
              f"threshold: mean steps over {cfg['threshold_window']} episodes <= {cfg['threshold_steps']:g}. Target agents use the paper's "
              "settings (alpha 0.75, lambda 0.99, gamma 1, epsilon 0.01, 8 tilings), not re-tuned.", "",
-             "## Table I", "",
-             "| algorithm | trials | mean comparisons to best | mean FEs to best | found the best | best fitness | paper: comparisons | paper: FEs | paper: fitness |",
-             "|---|---|---|---|---|---|---|---|---|"]
-    for row in summary["table1"]:
-        p = PAPER[row["algorithm"]]
-        lines.append(f"| {NAMES[row['algorithm']]} | {row['trials']} | {row['mean_comparisons_to_best']:.1f} | {row['mean_fes_to_best']:.1f} "
-                     f"| {row['found_best']}/{row['trials']} | {row['best_fitness']:.6f} | {p[0]} | {p[1]} | {p[2]} |")
-    lines += ["", f"Hand-coded mapping: offline fitness {summary['hand_coded_fitness']:.6f} (paper: 0.999944).", "",
-              "## Mappings transferred", ""]
+             "## Table I", ""]
+    lines += table1_lines(searches, summary["hand_coded_fitness"])
+    lines += ["## Mappings transferred", ""]
     for row in summary["transfer"]:
         if row["mapping"]:
             found = f", found by {', '.join(NAMES[a] for a in row['found_by'])}" if row["found_by"] else ""

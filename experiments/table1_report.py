@@ -17,14 +17,12 @@ PAPER = {  # Table I of the paper: mean comparisons and FEs before the best was 
 NAMES = {"game": "GAME", "rmhc": "GAME-RMHC", "master": "MASTER"}
 
 
-def main(out, seconds=None):
-    runs = {a: json.load(open(os.path.join(out, f"{a}.json"))) for a in ("game", "rmhc", "master")}
-    hand = json.load(open(os.path.join(out, "hand_coded.json")))
+def table1_lines(runs, hand_fitness):
+    """Table I (Markdown lines) and the mappings found, from the three searches' JSON."""
     best = max(t["fitness"] for r in runs.values() for t in r["trials"])
-    lines = ["# Table I: Mountain Car (MC2D -> MC3D)", ""]
-    lines.append("| algorithm | trials | mean comparisons to best | mean FEs to best | found the best | best fitness "
-                 "| paper: comparisons | paper: FEs | paper: fitness |")
-    lines.append("|---|---|---|---|---|---|---|---|---|")
+    lines = ["| algorithm | trials | mean comparisons to best | mean FEs to best | found the best | best fitness "
+             "| paper: comparisons | paper: FEs | paper: fitness |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for algo, run in runs.items():
         trials = run["trials"]
         found = sum(1 for t in trials if abs(t["fitness"] - best) < 1e-12)
@@ -32,7 +30,7 @@ def main(out, seconds=None):
                      f"| {mean(t['fes_to_best'] for t in trials):.1f} | {found}/{len(trials)} "
                      f"| {max(t['fitness'] for t in trials):.6f} | {PAPER[algo]['comparisons']} | {PAPER[algo]['fes']} "
                      f"| {PAPER[algo]['fitness']} |")
-    lines += ["", f"Hand-coded mapping: fitness {hand['fitness']:.6f} (paper: 0.999944).", "", "## Mappings found", ""]
+    lines += ["", f"Hand-coded mapping: fitness {hand_fitness:.6f} (paper: 0.999944).", "", "## Mappings found", ""]
     seen = {}
     for algo, run in runs.items():
         for t in run["trials"]:
@@ -41,6 +39,13 @@ def main(out, seconds=None):
         lines.append(f"- `{description}`: fitness {fitness:.6f}, found by {', '.join(sorted(algos))}")
     lines += ["", "Comparisons and FEs are counted up to the FE at which each trial found its final best, as the paper "
               "reports them; totals per trial are in the JSON files.", ""]
+    return lines
+
+
+def main(out, seconds=None):
+    runs = {a: json.load(open(os.path.join(out, f"{a}.json"))) for a in ("game", "rmhc", "master")}
+    hand = json.load(open(os.path.join(out, "hand_coded.json")))
+    lines = ["# Table I: Mountain Car (MC2D -> MC3D)", ""] + table1_lines(runs, hand["fitness"])
 
     figure = os.path.join(out, "figure1.png")
     try:
