@@ -1,5 +1,8 @@
 #pragma once
-// Environments by name, as the CLI and config files spell them ("mc2d", "mc3d", ...).
+// Environments by name, as the CLI and config files spell them ("mc2d", "mc3d",
+// "keepaway-3v2", ...). Mountain Car tasks step through the Environment interface; Keepaway
+// tasks are multi-keeper SMDPs (envs/keepaway/keepaway_smdp.h), so make_environment refuses
+// them with a message that says so, and task_spec() describes every task.
 
 #include <memory>
 #include <string>
@@ -16,6 +19,10 @@ struct EnvironmentOptions {
 // Throws InputError naming the unknown name and the known ones.
 std::unique_ptr<Environment> make_environment(const std::string& name, const EnvironmentOptions& options = {});
 
+// The names for help texts: "mc2d", "mc3d", "keepaway-NvM", "keepaway-NvM-LxL".
 std::vector<std::string> environment_names();
+
+// The state variables and actions of any named task; throws InputError for an unknown name.
+TaskSpec task_spec(const std::string& name);
 
 }  // namespace game

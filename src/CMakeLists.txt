@@ -5,7 +5,8 @@ target_include_directories(game_util PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOUR
 # The RL substrate: tile coding, Sarsa(lambda), agent files. Plain C++, never torch.
 add_library(game_rl STATIC
   rl/tile_coder.cpp rl/joint_tile_coder.cpp rl/per_variable_tile_coder.cpp
-  rl/sarsa_lambda.cpp rl/episode_runner.cpp rl/agent_file.cpp rl/learning_defaults.cpp rl/task_json.cpp rl/learning_curve.cpp)
+  rl/sarsa_lambda.cpp rl/episode_runner.cpp rl/agent_file.cpp rl/learning_defaults.cpp rl/task_json.cpp rl/learning_curve.cpp
+  rl/sarsa_keepers.cpp)
 target_link_libraries(game_rl PUBLIC game_envs game_util fmt::fmt nlohmann_json::nlohmann_json)
 
 # Transition datasets: collecting and splitting are plain C++; the file format and the

@@ -8,6 +8,7 @@
 #include "rl/task_json.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/random.h"
 
 namespace game {
 
@@ -73,7 +74,14 @@ class Reader {
 
 }  // namespace
 
-void save_agent(const std::string& path, const SarsaLambda& agent, const AgentInfo& info) {
+void save_agent(const std::string& path, const SarsaLambda& agent, const AgentInfo& info) { save_agents(path, {&agent}, info); }
+
+void save_agents(const std::string& path, const std::vector<const SarsaLambda*>& agents, const AgentInfo& info) {
+  if (agents.empty()) throw InputError(fmt::format("{}: no agent to save", path));
+  const SarsaLambda& agent = *agents.front();
+  for (const SarsaLambda* other : agents)
+    if (!(other->coder().spec() == agent.coder().spec()) || other->weights().size() != agent.weights().size())
+      throw InputError(fmt::format("{}: the agents to save differ in tile coding", path));
   const TileCodingSpec& coding = agent.coder().spec();
   const SarsaSettings& s = agent.settings();
   const nlohmann::json header = {
@@ -83,15 +91,18 @@ void save_agent(const std::string& path, const SarsaLambda& agent, const AgentIn
       {"sarsa",
        {{"alpha", s.alpha}, {"lambda", s.lambda}, {"gamma", s.gamma}, {"epsilon", s.epsilon}, {"trace_cutoff", s.trace_cutoff}}},
       {"seed", info.seed},
-      {"episodes_trained", info.episodes_trained}};
+      {"episodes_trained", info.episodes_trained},
+      {"weight_sets", agents.size()}};
   const std::string header_text = header.dump();
 
   std::string bytes(kMagic, sizeof(kMagic));
   put<std::uint32_t>(bytes, kAgentFormatVersion);
   put<std::uint64_t>(bytes, header_text.size());
   bytes += header_text;
-  put<std::uint64_t>(bytes, agent.weights().size());
-  bytes.append(reinterpret_cast<const char*>(agent.weights().data()), agent.weights().size() * sizeof(double));
+  for (const SarsaLambda* a : agents) {
+    put<std::uint64_t>(bytes, a->weights().size());
+    bytes.append(reinterpret_cast<const char*>(a->weights().data()), a->weights().size() * sizeof(double));
+  }
   put<std::uint64_t>(bytes, fnv1a(bytes.data(), bytes.size()));
   write_file_atomically(path, bytes, /*binary=*/true);
 }
@@ -111,6 +122,7 @@ LoadedAgent load_agent(const std::string& path, std::uint64_t seed) {
   LoadedAgent loaded;
   TileCodingSpec coding;
   SarsaSettings settings;
+  std::size_t sets = 1;
   try {
     const auto header = nlohmann::json::parse(in.take(header_size, "header"));
     loaded.info.task = task_from_json(header.at("task"));
@@ -130,20 +142,26 @@ LoadedAgent load_agent(const std::string& path, std::uint64_t seed) {
     if (coding.num_variables() != loaded.info.task.num_state_variables())
       throw InputError(fmt::format("tile coding covers {} variables but the task has {}", coding.num_variables(),
                                    loaded.info.task.num_state_variables()));
-    loaded.agent = std::make_unique<SarsaLambda>(std::shared_ptr<const TileCoder>(make_tile_coder(coding)),
-                                                 loaded.info.task.num_actions(), settings, seed);
+    sets = header.value("weight_sets", std::size_t{1});
+    if (sets < 1 || sets > kMaxWeightSets) throw InputError(fmt::format("weight_sets must be in 1..{}, got {}", kMaxWeightSets, sets));
+    std::shared_ptr<const TileCoder> coder(make_tile_coder(coding));
+    loaded.agent = std::make_unique<SarsaLambda>(coder, loaded.info.task.num_actions(), settings, seed);
+    for (std::size_t k = 1; k < sets; ++k)
+      loaded.others.push_back(std::make_unique<SarsaLambda>(coder, loaded.info.task.num_actions(), settings, derive_seed(seed, k)));
   } catch (const nlohmann::json::exception& e) {
     throw IoError(fmt::format("{}: bad agent header: {}", path, e.what()));
   } catch (const InputError& e) {
     throw IoError(fmt::format("{}: bad agent header: {}", path, e.what()));
   }
 
-  const auto count = in.get<std::uint64_t>("weight count");
-  auto& weights = loaded.agent->mutable_weights();
-  if (count != weights.size())
-    throw IoError(fmt::format("{}: {} weights stored, but its header describes {}", path, count, weights.size()));
-  const std::string data = in.take(count * sizeof(double), "weights");
-  std::memcpy(weights.data(), data.data(), data.size());
+  for (std::size_t k = 0; k < sets; ++k) {
+    auto& weights = (k == 0 ? *loaded.agent : *loaded.others[k - 1]).mutable_weights();
+    const auto count = in.get<std::uint64_t>("weight count");
+    if (count != weights.size())
+      throw IoError(fmt::format("{}: {} weights stored, but its header describes {}", path, count, weights.size()));
+    const std::string data = in.take(count * sizeof(double), "weights");
+    std::memcpy(weights.data(), data.data(), data.size());
+  }
   if (in.remaining() != sizeof(std::uint64_t)) throw IoError(fmt::format("{}: unexpected bytes after the weights", path));
   return loaded;
 }

@@ -6,7 +6,9 @@
 //   u32       format version
 //   u64       header length H, then H bytes of JSON: {"task": {name, state_variables,
 //             actions}, "tile_coding": {layout, tilings, tiles, table_size}, "sarsa": {alpha,
-//             lambda, gamma, epsilon, trace_cutoff}, "seed", "episodes_trained"}
+//             lambda, gamma, epsilon, trace_cutoff}, "seed", "episodes_trained", "weight_sets"}
+//   per weight set (S = weight_sets, 1 when absent; Keepaway keepers with their own weights
+//   store one set per keeper):
 //   u64       weight count W (= actions x features), then W float64 weights
 //   u64       FNV-1a 64 checksum of every byte before it
 // The loader checks each part and names the file and what is wrong: not an agent file, a
@@ -16,6 +18,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "envs/environment.h"
 #include "rl/sarsa_lambda.h"
@@ -30,15 +33,21 @@ struct AgentInfo {
   long episodes_trained = 0;
 };
 
+inline constexpr std::size_t kMaxWeightSets = 64;
+
 struct LoadedAgent {
   AgentInfo info;
-  std::unique_ptr<SarsaLambda> agent;
+  std::unique_ptr<SarsaLambda> agent;                // the first weight set
+  std::vector<std::unique_ptr<SarsaLambda>> others;  // any further sets, in order
 };
 
 // Written atomically (temporary file, then rename).
 void save_agent(const std::string& path, const SarsaLambda& agent, const AgentInfo& info);
 
-// `seed` seeds the loaded agent's action selection. Throws IoError on any problem.
+// Several agents with the same tile coding and settings (one per keeper) in one file.
+void save_agents(const std::string& path, const std::vector<const SarsaLambda*>& agents, const AgentInfo& info);
+
+// `seed` seeds the loaded agent's action selection (set k > 0: derive_seed(seed, k)). Throws IoError on any problem.
 LoadedAgent load_agent(const std::string& path, std::uint64_t seed = 0);
 
 }  // namespace game

@@ -29,13 +29,27 @@ SarsaLambda::SarsaLambda(std::shared_ptr<const TileCoder> coder, int num_actions
   const std::size_t total = coder_->num_features() * static_cast<std::size_t>(num_actions);
   if (total > std::numeric_limits<std::int32_t>::max())
     throw InputError(fmt::format("sarsa: {} weights are too many; use fewer tiles or a hashed table", total));
-  weights_.assign(total, 0.0);
+  weights_ = std::make_shared<std::vector<double>>(total, 0.0);
   trace_slot_.assign(total, -1);
   current_.resize(static_cast<std::size_t>(coder_->num_active()));
   next_.resize(current_.size());
   prior_current_.resize(static_cast<std::size_t>(num_actions));
   prior_next_.resize(static_cast<std::size_t>(num_actions));
 }
+
+SarsaLambda::SarsaLambda(SarsaLambda& weights_of, std::uint64_t seed)
+    : coder_(weights_of.coder_),
+      num_actions_(weights_of.num_actions_),
+      settings_(weights_of.settings_),
+      rng_(seed),
+      learning_(weights_of.learning_),
+      weights_(weights_of.weights_),
+      current_(weights_of.current_.size()),
+      next_(weights_of.next_.size()),
+      prior_(weights_of.prior_),
+      prior_current_(weights_of.prior_current_.size()),
+      prior_next_(weights_of.prior_next_.size()),
+      trace_slot_(weights_->size(), -1) {}
 
 void SarsaLambda::set_epsilon(double epsilon) {
   SarsaSettings changed = settings_;
@@ -45,7 +59,7 @@ void SarsaLambda::set_epsilon(double epsilon) {
 }
 
 double SarsaLambda::q_of(const FeatureIndex* features, int action, const double* prior) const {
-  const double* w = weights_.data() + static_cast<std::size_t>(action) * coder_->num_features();
+  const double* w = weights_->data() + static_cast<std::size_t>(action) * coder_->num_features();
   double q = prior ? prior[action] : 0.0;
   for (int i = 0, n = coder_->num_active(); i < n; ++i) q += w[features[i]];
   return q;
@@ -131,7 +145,7 @@ void SarsaLambda::update(double delta, double decay) {
   const double step = settings_.alpha / coder_->num_active() * delta * trace_scale_;
   const double next_scale = trace_scale_ * decay;
   const double keep_from = next_scale > 0 ? settings_.trace_cutoff / next_scale : std::numeric_limits<double>::infinity();
-  double* const w = weights_.data();
+  double* const w = weights_->data();
   const std::uint32_t* const index = trace_index_.data();
   const double* const stored = trace_value_.data();
   const std::size_t count = trace_count_;

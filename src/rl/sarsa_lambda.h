@@ -39,6 +39,10 @@ using QPrior = std::function<void(const double* scaled_state, double* out)>;
 class SarsaLambda {
  public:
   SarsaLambda(std::shared_ptr<const TileCoder> coder, int num_actions, const SarsaSettings& settings, std::uint64_t seed);
+  // A learner with its own episode (current state, traces, action choices from `seed`) that
+  // reads and updates the same weights as `weights_of`: several agents acting in one task
+  // (Keepaway's keepers) learning one value function.
+  SarsaLambda(SarsaLambda& weights_of, std::uint64_t seed);
 
   // Starts an episode in `scaled_state`: clears the traces and returns the first action.
   int begin_episode(const double* scaled_state);
@@ -64,9 +68,9 @@ class SarsaLambda {
   const TileCoder& coder() const { return *coder_; }
   std::shared_ptr<const TileCoder> coder_ptr() const { return coder_; }
   int num_actions() const { return num_actions_; }
-  const std::vector<double>& weights() const { return weights_; }
+  const std::vector<double>& weights() const { return *weights_; }
   // For loading and for transfer that initialises weights; the size must stay the same.
-  std::vector<double>& mutable_weights() { return weights_; }
+  std::vector<double>& mutable_weights() { return *weights_; }
   std::size_t live_traces() const { return trace_count_; }
 
  private:
@@ -86,7 +90,7 @@ class SarsaLambda {
   SarsaSettings settings_;
   Rng rng_;
   bool learning_ = true;
-  std::vector<double> weights_;
+  std::shared_ptr<std::vector<double>> weights_;  // shared by the learners built from this one
 
   // The current (s, a): its active features and action.
   std::vector<FeatureIndex> current_;

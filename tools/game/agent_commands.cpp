@@ -8,9 +8,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "envs/keepaway/keepaway_config.h"
 #include "envs/registry.h"
 #include "game/cli.h"
+#include "game/keepaway_commands.h"
 #include "game/progress.h"
+#include "game/train_options.h"
 #include "rl/agent_file.h"
 #include "rl/episode_runner.h"
 #include "rl/learning_curve.h"
@@ -20,19 +23,9 @@
 
 namespace game::cli {
 
-namespace {
+using keepaway::is_keepaway_name;
 
-// Options left unset take the task's learning defaults.
-struct TrainOptions {
-  std::string env;
-  int episodes = 100;
-  std::optional<double> alpha, lambda, gamma, epsilon, trace_cutoff, threshold;
-  std::optional<int> tilings;
-  std::string tiles;
-  int max_steps = 5000;
-  std::string out;
-  std::string curve;
-};
+namespace {
 
 nlohmann::json settings_json(const SarsaLambda& agent) {
   const auto& s = agent.settings();
@@ -50,51 +43,42 @@ void write_curve(const std::string& path, const std::vector<EpisodeResult>& epis
 }
 
 void run_train(const TrainOptions& o, const GlobalOptions& global) {
-  if (o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", o.episodes));
-  if (o.max_steps < 1) throw InputError(fmt::format("--max-steps must be >= 1, got {}", o.max_steps));
-  auto env = make_environment(o.env, {o.max_steps});
+  if (is_keepaway_name(o.env)) return run_keepaway_train(o, global);
+  if (o.hours) throw InputError("--hours counts simulated time, for Keepaway tasks; Mountain Car trains for --episodes");
+  if (o.shared) throw InputError("--shared is for Keepaway's several keepers");
+  const int episodes_to_train = o.episodes.value_or(100);
+  const int max_steps = o.max_steps.value_or(5000);
+  if (episodes_to_train < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", episodes_to_train));
+  if (max_steps < 1) throw InputError(fmt::format("--max-steps must be >= 1, got {}", max_steps));
+  auto env = make_environment(o.env, {max_steps});
   const TaskSpec& task = env->spec();
-  LearningDefaults d = learning_defaults(task);
-  if (o.alpha) d.sarsa.alpha = *o.alpha;
-  if (o.lambda) d.sarsa.lambda = *o.lambda;
-  if (o.gamma) d.sarsa.gamma = *o.gamma;
-  if (o.epsilon) d.sarsa.epsilon = *o.epsilon;
-  if (o.trace_cutoff) d.sarsa.trace_cutoff = *o.trace_cutoff;
-  if (o.threshold) d.threshold_steps = *o.threshold;
-  if (o.tilings) d.tile_coding.tilings = *o.tilings;
-  if (!o.tiles.empty()) {
-    auto tiles = parse_int_list(o.tiles, "--tiles");
-    if (tiles.size() == 1) tiles.assign(static_cast<std::size_t>(task.num_state_variables()), tiles[0]);
-    if (tiles.size() != static_cast<std::size_t>(task.num_state_variables()))
-      throw InputError(fmt::format("--tiles: give 1 or {} values for {}, got {}", task.num_state_variables(), task.name, tiles.size()));
-    d.tile_coding.tiles = tiles;
-  }
+  const LearningDefaults d = learning_settings(o, task);
   SarsaLambda agent(std::shared_ptr<const TileCoder>(make_tile_coder(d.tile_coding)), task.num_actions(), d.sarsa,
                     derive_seed(global.seed, kAgentStream));
 
   Progress progress("agent train " + task.name);
   std::vector<EpisodeResult> so_far;
   long total_steps = 0;
-  const auto episodes = train_agent(*env, agent, o.episodes, global.seed, [&](int i, const EpisodeResult& r) {
+  const auto episodes = train_agent(*env, agent, episodes_to_train, global.seed, [&](int i, const EpisodeResult& r) {
     so_far.push_back(r);
     total_steps += r.steps;
     progress.update([&] {
-      return fmt::format("episode {}/{}  steps {}  mean(10) {:.1f}  {:.1f}s", i + 1, o.episodes, r.steps,
+      return fmt::format("episode {}/{}  steps {}  mean(10) {:.1f}  {:.1f}s", i + 1, episodes_to_train, r.steps,
                          mean_steps(so_far, so_far.size(), 10), progress.elapsed_seconds());
     });
   });
   const double seconds = progress.elapsed_seconds();
-  progress.finish(fmt::format("{} episodes, {} steps, mean(10) {:.1f}, {:.3f}s", o.episodes, total_steps,
+  progress.finish(fmt::format("{} episodes, {} steps, mean(10) {:.1f}, {:.3f}s", episodes_to_train, total_steps,
                               mean_steps(episodes, episodes.size(), 10), seconds));
 
-  if (!o.out.empty()) save_agent(o.out, agent, {task, global.seed, o.episodes});
+  if (!o.out.empty()) save_agent(o.out, agent, {task, global.seed, episodes_to_train});
   if (!o.curve.empty()) write_curve(o.curve, episodes);
 
   const auto reached = episodes_to_threshold(episodes, d.threshold_steps);
   long goals = 0;
   for (const auto& r : episodes) goals += r.terminated ? 1 : 0;
   nlohmann::json summary = {{"env", task.name},
-                            {"episodes", o.episodes},
+                            {"episodes", episodes_to_train},
                             {"seed", global.seed},
                             {"total_steps", total_steps},
                             {"goals_reached", goals},
@@ -120,6 +104,14 @@ struct EvalOptions {
 void run_eval(const EvalOptions& o, const GlobalOptions& global) {
   if (o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", o.episodes));
   LoadedAgent loaded = load_agent(o.agent, derive_seed(global.seed, kAgentStream));
+  if (is_keepaway_name(loaded.info.task.name)) {
+    KeepawayRolloutOptions rollout;
+    rollout.env = loaded.info.task.name;
+    rollout.agent = o.agent;
+    rollout.episodes = o.episodes;
+    rollout.epsilon = o.epsilon;
+    return run_keepaway_rollout(rollout, global);
+  }
   auto env = make_environment(loaded.info.task.name, {o.max_steps});
   if (env->spec() != loaded.info.task)
     throw InputError(fmt::format("{}: the agent's task metadata does not match environment '{}'", o.agent, loaded.info.task.name));
@@ -153,23 +145,25 @@ void register_agent_commands(CLI::App& app, const GlobalOptions& global, Command
 
   auto t = std::make_shared<TrainOptions>();
   auto* train = agent->add_subcommand("train", "Train Sarsa(lambda) with CMAC tile coding; prints a JSON summary on stdout");
-  train->add_option("--env", t->env, "Environment name (mc2d, mc3d)")->required();
-  train->add_option("--episodes", t->episodes, "Episodes to train")->capture_default_str();
+  train->add_option("--env", t->env, "Environment name (mc2d, mc3d, keepaway-NvM[-LxL])")->required();
+  train->add_option("--episodes", t->episodes, "Episodes to train (Mountain Car, default 100; Keepaway: a cap besides --hours)");
+  train->add_option("--hours", t->hours, "Keepaway: simulated hours to train (default 4, the paper's source training)");
+  train->add_flag("--shared", t->shared, "Keepaway: all keepers learn one set of weights (default: one set each; see rl/sarsa_keepers.h)");
   train->add_option("--alpha", t->alpha, "Step size for the whole (divided by the active tiles; default: per task)");
   train->add_option("--lambda", t->lambda, "Trace decay (default: per task)");
   train->add_option("--gamma", t->gamma, "Discount (default: 1)");
   train->add_option("--epsilon", t->epsilon, "Exploration rate (default: per task)");
   train->add_option("--trace-cutoff", t->trace_cutoff, "Drop traces below this (default: 0.01)");
-  train->add_option("--tilings", t->tilings, "Number of tilings (default: 8)");
-  train->add_option("--tiles", t->tiles, "Tiles per variable: one value for all, or one per variable (default: 8)");
+  train->add_option("--tilings", t->tilings, "Number of tilings (default: 8; Keepaway 32 per variable)");
+  train->add_option("--tiles", t->tiles, "Tiles per variable: one value for all, or one per variable (default: 8; Keepaway ~3 m / 10 deg wide)");
   train->add_option("--threshold", t->threshold, "Moving average of steps (window 10) reported as learned (default: mc2d 200, mc3d 1000)");
-  train->add_option("--max-steps", t->max_steps, "Episode cap")->capture_default_str();
+  train->add_option("--max-steps", t->max_steps, "Mountain Car episode cap (default 5000)");
   train->add_option("--out", t->out, "Write the trained agent here");
-  train->add_option("--curve", t->curve, "Write the learning curve CSV (episode,steps,return) here");
+  train->add_option("--curve", t->curve, "Write the learning curve CSV here (episode,steps,return; Keepaway: episode,sim_hours,seconds)");
   table.add(train, [t, &global] { run_train(*t, global); });
 
   auto e = std::make_shared<EvalOptions>();
-  auto* eval = agent->add_subcommand("eval", "Run a saved agent without learning; prints JSON of steps per episode");
+  auto* eval = agent->add_subcommand("eval", "Run a saved agent without learning; prints JSON of steps per episode (Keepaway: as env rollout)");
   eval->add_option("--agent", e->agent, "Agent file from `game agent train --out`")->required();
   eval->add_option("--episodes", e->episodes, "Episodes to run")->capture_default_str();
   eval->add_option("--epsilon", e->epsilon, "Exploration rate while evaluating")->capture_default_str();

@@ -4,11 +4,15 @@
 #include <memory>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <sstream>
 
+#include "envs/keepaway/keepaway_config.h"
+#include "envs/keepaway/server_constants.h"
 #include "envs/registry.h"
+#include "game/keepaway_commands.h"
 #include "game/cli.h"
 #include "rl/task_json.h"
 #include "util/errors.h"
@@ -25,7 +29,18 @@ struct RolloutOptions {
   std::string policy;
   int steps = -1;
   int max_steps = 5000;
+  // Keepaway only.
+  std::string agent;
+  int episodes = 100;
+  double epsilon = 0.0;
+  std::string trace;
 };
+
+void run_keepaway(const RolloutOptions& o, CLI::App& command, const GlobalOptions& global) {
+  for (const char* mc_only : {"--start", "--actions", "--steps", "--max-steps"})
+    if (command.count(mc_only) > 0) throw InputError(fmt::format("{} is for Mountain Car; Keepaway runs whole episodes", mc_only));
+  run_keepaway_rollout({o.env, o.policy, o.agent, o.episodes, o.epsilon, o.trace}, global);
+}
 
 // Actions given by index or by name ("Right", "North").
 std::vector<int> parse_actions(const std::string& text, const TaskSpec& task) {
@@ -55,7 +70,28 @@ void write_row(std::ostream& out, int step, const std::vector<double>& state, co
   out << ',' << action << ',' << reward << ',' << (terminated ? 1 : 0) << ',' << (truncated ? 1 : 0) << '\n';
 }
 
-void run_rollout(const RolloutOptions& o, const GlobalOptions& global) {
+// The task as JSON; Keepaway adds how it runs (an SMDP in simulated seconds).
+nlohmann::json task_info_json(const std::string& name) {
+  nlohmann::json j = task_to_json(task_spec(name));
+  if (keepaway::is_keepaway_name(name)) {
+    const auto config = keepaway::parse_keepaway_name(name);
+    j["kind"] = "smdp";
+    j["keepers"] = config.keepers;
+    j["takers"] = config.takers;
+    j["field_size_m"] = config.field_size;
+    j["cycle_seconds"] = keepaway::kCycleSeconds;
+    j["decision"] = "when a keeper can kick the ball; reward = cycles until that keeper's next decision";
+    j["episode_length_unit"] = "seconds";
+  } else {
+    j["kind"] = "mdp";
+  }
+  return j;
+}
+
+void run_rollout(const RolloutOptions& o, CLI::App& command, const GlobalOptions& global) {
+  if (keepaway::is_keepaway_name(o.env)) return run_keepaway(o, command, global);
+  for (const char* keepaway_only : {"--agent", "--episodes", "--epsilon", "--trace"})
+    if (command.count(keepaway_only) > 0) throw InputError(fmt::format("{} is for Keepaway tasks", keepaway_only));
   if (!o.actions.empty() && !o.policy.empty()) throw InputError("--actions and --policy exclude each other");
   if (!o.policy.empty() && o.policy != "random") throw InputError(fmt::format("--policy: unknown policy '{}' (known: random)", o.policy));
   if (o.max_steps < 1) throw InputError(fmt::format("--max-steps must be >= 1, got {}", o.max_steps));
@@ -96,17 +132,24 @@ void register_env_commands(CLI::App& app, const GlobalOptions& global, CommandTa
   auto info_env = std::make_shared<std::string>();
   auto* info = env->add_subcommand("info", "Print a task's state variables (with bounds) and actions as JSON");
   info->add_option("--env", *info_env, "Environment name: " + fmt::format("{}", fmt::join(environment_names(), ", ")))->required();
-  table.add(info, [info_env] { std::cout << task_to_json(make_environment(*info_env)->spec()).dump(2) << std::endl; });
+  table.add(info, [info_env] { std::cout << task_info_json(*info_env).dump(2) << std::endl; });
 
   auto options = std::make_shared<RolloutOptions>();
-  auto* rollout = env->add_subcommand("rollout", "Run one episode and write it as CSV on stdout (%.17g values)");
+  auto* rollout = env->add_subcommand("rollout",
+                                      "Mountain Car: run one episode and write it as CSV on stdout (%.17g values). Keepaway: run "
+                                      "--episodes episodes and print JSON of episode seconds");
   rollout->add_option("--env", options->env, "Environment name")->required();
   rollout->add_option("--start", options->start, "Start state, comma-separated raw values (default: the env's start distribution, from --seed)");
   rollout->add_option("--actions", options->actions, "Actions to take, by index or name, comma-separated; stops at the end of the list");
-  rollout->add_option("--policy", options->policy, "Policy when no --actions: random (uniform; the default)");
+  rollout->add_option("--policy", options->policy,
+                      "Mountain Car, when no --actions: random (the default). Keepaway: random, hold or handcoded (the default)");
+  rollout->add_option("--agent", options->agent, "Keepaway: keepers from this agent file (`game agent train --out`), greedy");
+  rollout->add_option("--episodes", options->episodes, "Keepaway: episodes to run")->capture_default_str();
+  rollout->add_option("--epsilon", options->epsilon, "Keepaway with --agent: exploration rate")->capture_default_str();
+  rollout->add_option("--trace", options->trace, "Keepaway: write every cycle as JSON lines here (view with tools/keepaway_viewer.py)");
   rollout->add_option("--steps", options->steps, "Stop after this many steps (default: at termination or the episode cap)");
   rollout->add_option("--max-steps", options->max_steps, "Episode cap: the step at which the episode is truncated")->capture_default_str();
-  table.add(rollout, [options, &global] { run_rollout(*options, global); });
+  table.add(rollout, [options, rollout, &global] { run_rollout(*options, *rollout, global); });
 }
 
 }  // namespace game::cli

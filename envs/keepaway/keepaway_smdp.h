@@ -1,0 +1,84 @@
+#pragma once
+// Keepaway as a semi-Markov decision process (Stone, Sutton & Kuhlmann 2005). The world runs
+// cycle by cycle with every player on its hand-coded skills; a decision is asked for only
+// when a keeper can kick the ball. That keeper (K1) then holds (for one cycle) or passes to
+// Ki, i = 2..N in K1's order (nearest teammate first), and the world runs on until a keeper
+// can kick again or the episode ends. A keeper's reward for a decision is the number of cycles
+// until its own next decision (or the end): the return is the time the keepers keep the ball.
+//
+// Every draw of an episode comes from its seed: start positions, then the movement noise.
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "envs/environment.h"
+#include "envs/keepaway/referee.h"
+#include "envs/keepaway/state_features.h"
+#include "envs/keepaway/world.h"
+#include "util/random.h"
+
+namespace game::keepaway {
+
+// Reset: keepers K1..K3 near three corners (each up to 3 m in from it), further keepers near
+// the centre (up to 3 m off), takers near the fourth corner (up to 3 m in), and the ball 4 m
+// in from K1's corner along the diagonal; which corner is K1's is drawn (the rotation).
+inline constexpr double kStartSpread = 3.0;         // m
+inline constexpr double kStartBallFromCorner = 4.0; // m
+
+class KeepawaySmdp {
+ public:
+  explicit KeepawaySmdp(const KeepawayConfig& config);
+
+  const KeepawayConfig& config() const { return world_.config(); }
+  const TaskSpec& spec() const { return spec_; }
+  const StateLayout& layout() const { return layout_; }
+  const KeepawayWorld& world() const { return world_; }
+
+  // Starts an episode from the start distribution drawn with `seed` and runs to the first
+  // decision (or the end).
+  void reset(std::uint64_t seed);
+  // Starts from given positions (keepers, then takers) at rest; `seed` draws the noise.
+  void reset_to(const std::vector<Point>& players, Point ball, std::uint64_t seed);
+
+  bool done() const { return end_ != EpisodeEnd::None; }
+  EpisodeEnd end() const { return end_; }
+  // The keeper (world id) whose decision is due; -1 once the episode is over.
+  int decider() const { return done() ? -1 : decider_; }
+  // The state from the decider's view (see state_features.h).
+  const std::vector<double>& state() const { return state_; }
+  // World ids of K2..KN as the decider sees them: Pass i passes to teammates()[i - 2].
+  const std::vector<int>& teammates() const { return teammates_; }
+
+  // Carries out the decider's action and runs to the next decision or the end. Throws
+  // InputError for an action out of range or an episode that is over.
+  void act(int action);
+
+  long cycle() const { return world_.cycle(); }
+  double seconds() const;
+  int taker_cycles() const { return referee_.taker_cycles(); }
+
+  // Called after every cycle (trace writers, viewers).
+  void set_cycle_observer(std::function<void(const KeepawaySmdp&)> observer) { observer_ = std::move(observer); }
+
+ private:
+  void run_until_decision();
+  void run_cycle(int acting_keeper, int action);
+  void command_keepers(int acting_keeper);
+  void command_takers();
+
+  KeepawayWorld world_;
+  TaskSpec spec_;
+  StateLayout layout_;
+  Referee referee_;
+  Rng rng_;
+  long max_cycles_;
+  EpisodeEnd end_ = EpisodeEnd::TimeLimit;
+  int decider_ = -1;
+  std::vector<double> state_;
+  std::vector<int> teammates_;
+  std::vector<Point> spots_;
+  std::function<void(const KeepawaySmdp&)> observer_;
+};
+
+}  // namespace game::keepaway

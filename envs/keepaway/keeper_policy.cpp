@@ -1,0 +1,49 @@
+#include "envs/keepaway/keeper_policy.h"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "util/errors.h"
+
+namespace game::keepaway {
+
+int HandCodedKeeper::choose(int, const std::vector<double>& state, long) {
+  auto at = [&](int index) { return state[static_cast<std::size_t>(index)]; };
+  if (at(layout_.dist_k1_taker(1)) > kSafeDistance) return 0;
+  int best = 0;
+  double best_score = kHoldScore;
+  for (int i = 2; i <= layout_.keepers; ++i) {
+    const double score = 4.0 * at(layout_.min_dist_keeper_takers(i)) + at(layout_.min_angle_keeper_takers(i));
+    if (score > best_score) {
+      best_score = score;
+      best = i - 1;
+    }
+  }
+  return best;
+}
+
+std::vector<std::string> fixed_policy_names() { return {"random", "hold", "handcoded"}; }
+
+std::unique_ptr<KeeperPolicy> make_fixed_policy(const std::string& name, const KeepawaySmdp& task, std::uint64_t seed) {
+  if (name == "random") return std::make_unique<RandomKeeper>(task.spec().num_actions(), seed);
+  if (name == "hold") return std::make_unique<AlwaysHoldKeeper>();
+  if (name == "handcoded") return std::make_unique<HandCodedKeeper>(task.layout());
+  throw InputError(fmt::format("unknown keeper policy '{}' (known: {})", name, fmt::join(fixed_policy_names(), ", ")));
+}
+
+KeepawayEpisode run_keepaway_episode(KeepawaySmdp& task, KeeperPolicy& policy, std::uint64_t seed) {
+  KeepawayEpisode result;
+  policy.begin_episode();
+  task.reset(seed);
+  while (!task.done()) {
+    task.act(policy.choose(task.decider(), task.state(), task.cycle()));
+    ++result.decisions;
+  }
+  policy.end_episode(task.cycle());
+  result.cycles = task.cycle();
+  result.seconds = task.seconds();
+  result.end = task.end();
+  return result;
+}
+
+}  // namespace game::keepaway

@@ -1,0 +1,71 @@
+#pragma once
+// What decides for the keeper with the ball, and running one episode with it. A policy sees
+// the decider's world id, its state vector (state_features.h) and the cycle; one policy
+// object decides for every keeper (a learning policy keeps per-keeper bookkeeping).
+// The fixed policies of the literature are here: random, always hold, and the hand-coded
+// keeper of the keepaway framework.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "envs/keepaway/keepaway_smdp.h"
+#include "util/random.h"
+
+namespace game::keepaway {
+
+class KeeperPolicy {
+ public:
+  virtual ~KeeperPolicy() = default;
+  virtual void begin_episode() {}
+  // Keeper `keeper` can kick at `cycle`: returns an action index (0 = Hold, i - 1 = Pass i).
+  virtual int choose(int keeper, const std::vector<double>& state, long cycle) = 0;
+  // The episode ended at `cycle`.
+  virtual void end_episode(long cycle) { (void)cycle; }
+};
+
+class RandomKeeper final : public KeeperPolicy {
+ public:
+  RandomKeeper(int num_actions, std::uint64_t seed) : num_actions_(num_actions), rng_(seed) {}
+  int choose(int, const std::vector<double>&, long) override { return static_cast<int>(rng_.below(static_cast<std::uint64_t>(num_actions_))); }
+
+ private:
+  int num_actions_;
+  Rng rng_;
+};
+
+class AlwaysHoldKeeper final : public KeeperPolicy {
+ public:
+  int choose(int, const std::vector<double>&, long) override { return 0; }
+};
+
+// Hold while the nearest taker is more than kSafeDistance away; otherwise the best of
+// holding (score kHoldScore) and passing to Ki (score 4 min_dist(Ki,T) + min_ang(Ki,K1,T),
+// metres and degrees).
+class HandCodedKeeper final : public KeeperPolicy {
+ public:
+  static constexpr double kSafeDistance = 5.0;  // m
+  static constexpr double kHoldScore = 90.0;
+  explicit HandCodedKeeper(const StateLayout& layout) : layout_(layout) {}
+  int choose(int, const std::vector<double>& state, long) override;
+
+ private:
+  StateLayout layout_;
+};
+
+// "random", "hold" or "handcoded"; throws InputError for any other name.
+std::unique_ptr<KeeperPolicy> make_fixed_policy(const std::string& name, const KeepawaySmdp& task, std::uint64_t seed);
+std::vector<std::string> fixed_policy_names();
+
+struct KeepawayEpisode {
+  long cycles = 0;
+  double seconds = 0.0;
+  long decisions = 0;
+  EpisodeEnd end = EpisodeEnd::None;
+};
+
+// One episode from task.reset(seed), every decision by `policy`.
+KeepawayEpisode run_keepaway_episode(KeepawaySmdp& task, KeeperPolicy& policy, std::uint64_t seed);
+
+}  // namespace game::keepaway

@@ -1,0 +1,61 @@
+#pragma once
+// The players' hand-coded skills, after the UT keepaway framework (Stone et al. 2006): each
+// turns the world as it is into this cycle's dash or kick. Keepers: hold, pass, intercept,
+// get open. Takers: intercept, hold a ball they have taken, mark.
+
+#include <vector>
+
+#include "envs/keepaway/world.h"
+
+namespace game::keepaway {
+
+// Skill parameters, with their units.
+inline constexpr double kHoldBallDistance = 0.65;    // m from the holder's centre, inside the kickable area
+inline constexpr double kHoldFieldMargin = 0.5;     // m: a held ball stays this far inside the field
+inline constexpr double kPassArrivalSpeed = 1.2;     // m/cycle: a pass reaches the teammate this fast
+inline constexpr int kInterceptHorizon = 60;         // cycles of ball trajectory an interceptor looks ahead
+inline constexpr double kInterceptReachMargin = 0.2; // m kept inside the kickable distance when planning
+inline constexpr int kGetOpenGrid = 5;               // get open: 5 x 5 candidate points ...
+inline constexpr double kGetOpenBorder = 0.15;       // ... inside the field less 15% on each side
+inline constexpr double kGetOpenStopDistance = 1.5;  // m: a keeper this close to its point stops
+inline constexpr double kPassLaneAngle = 15.0;       // degrees: a taker nearer than this to a lane blocks it
+inline constexpr double kMarkDistance = 4.0;         // m from the marked keeper toward the ball
+
+// Where the ball will be after `cycles` cycles if nobody touches it (noise left out).
+Point predicted_ball_position(const BodyState& ball, int cycles);
+
+// The distance a player starting at rest covers in `cycles` cycles of full dashes.
+double reach_in_cycles(int cycles);
+
+struct Interception {
+  int cycles = 0;  // until the ball can be in kickable range; kInterceptHorizon + 1 if not in sight
+  Point point;     // where to run
+};
+Interception plan_interception(const KeepawayWorld& world, int id);
+
+// Dash toward `target`, arriving rather than overshooting; no dash within `stop_distance`.
+void move_to(KeepawayWorld& world, int id, Point target, double stop_distance = 0.0);
+void intercept(KeepawayWorld& world, int id);
+// Keeps the ball in the kickable area on the far side from the nearest of `opponents`, and
+// stands still.
+void hold_ball(KeepawayWorld& world, int id, const std::vector<int>& opponents);
+// Where hold_ball keeps the ball: kHoldBallDistance from `holder` along `away`, turned as
+// little as it takes to stay kHoldFieldMargin inside the field.
+Point hold_spot(const KeepawayWorld& world, Point holder, Point away);
+// A taker that reaches the ball stops it at its feet: its kick cancels the ball's velocity.
+// Its kick comes after the keepers' in a cycle, so a taker at the ball wins it; the referee's
+// possession rule does the rest.
+void trap_ball(KeepawayWorld& world, int id);
+// Kicks the ball toward `receiver` so that it arrives at about kPassArrivalSpeed:
+// rolling distance d needs a start speed of kPassArrivalSpeed + (1 - kBallDecay) d.
+void pass_ball(KeepawayWorld& world, int id, Point receiver);
+Point pass_kick_velocity(Point ball, Point receiver);
+
+// The least congested of the candidate points whose pass lane from the ball is clear of
+// takers (the least congested of all if none is). Congestion is the sum of 1 / distance to
+// `others` (teammates' positions or points they already chose) and to every taker.
+Point get_open_point(const KeepawayWorld& world, const std::vector<Point>& others);
+// A marking taker's point: kMarkDistance from `keeper` toward the ball (half way if nearer).
+Point mark_point(const KeepawayWorld& world, int keeper);
+
+}  // namespace game::keepaway

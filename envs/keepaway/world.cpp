@@ -1,0 +1,129 @@
+#include "envs/keepaway/world.h"
+
+#include <box2d/box2d.h>
+
+#include "envs/keepaway/server_constants.h"
+
+namespace game::keepaway {
+
+namespace {
+
+// Box2D steps per cycle: at most 1.5 m per step for a ball at top speed, inside Box2D's
+// b2_maxTranslation of 2 m per step.
+constexpr int kSubsteps = 2;
+constexpr int kVelocityIterations = 8;
+constexpr int kPositionIterations = 3;
+// Player-player bumps lose most of their speed, as the server's collisions do (v *= -0.1).
+constexpr float kPlayerRestitution = 0.1f;
+constexpr float kPlayerDensity = 1.0f;  // kg/m^2; all players alike, so only ratios matter
+constexpr std::uint16_t kPlayerCategory = 0x0001;
+constexpr std::uint16_t kBallCategory = 0x0002;
+
+b2Vec2 to_si(Point v_per_cycle) {
+  return {static_cast<float>(v_per_cycle.x / kCycleSeconds), static_cast<float>(v_per_cycle.y / kCycleSeconds)};
+}
+
+b2Body* make_circle(b2World& world, double radius, std::uint16_t category, std::uint16_t mask, float restitution) {
+  b2BodyDef def;
+  def.type = b2_dynamicBody;
+  def.fixedRotation = true;
+  def.bullet = false;
+  b2Body* body = world.CreateBody(&def);
+  b2CircleShape shape;
+  shape.m_radius = static_cast<float>(radius);
+  b2FixtureDef fixture;
+  fixture.shape = &shape;
+  fixture.density = kPlayerDensity;
+  fixture.friction = 0.0f;
+  fixture.restitution = restitution;
+  fixture.filter.categoryBits = category;
+  fixture.filter.maskBits = mask;
+  body->CreateFixture(&fixture);
+  return body;
+}
+
+}  // namespace
+
+Point add_noise(Point velocity, double r, Rng& rng) {
+  const double amplitude = r * norm(velocity);
+  if (amplitude == 0) return velocity;
+  return {velocity.x + rng.uniform(-amplitude, amplitude), velocity.y + rng.uniform(-amplitude, amplitude)};
+}
+
+KeepawayWorld::KeepawayWorld(const KeepawayConfig& config) : config_(config) {
+  config_.validate();
+  world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
+  world_->SetAllowSleeping(false);  // every body moves every cycle; sleeping would only add state
+  for (int p = 0; p < num_players(); ++p)
+    player_bodies_.push_back(make_circle(*world_, kPlayerRadius, kPlayerCategory, kPlayerCategory, kPlayerRestitution));
+  ball_body_ = make_circle(*world_, kBallRadius, kBallCategory, 0, 0.0f);
+  players_.resize(static_cast<std::size_t>(num_players()));
+  player_accel_.resize(players_.size());
+}
+
+KeepawayWorld::~KeepawayWorld() = default;
+
+void KeepawayWorld::place(const std::vector<Point>& players, Point ball) {
+  for (std::size_t p = 0; p < player_bodies_.size(); ++p) {
+    player_bodies_[p]->SetTransform(b2Vec2(static_cast<float>(players[p].x), static_cast<float>(players[p].y)), 0.0f);
+    player_bodies_[p]->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+    player_accel_[p] = {};
+  }
+  ball_body_->SetTransform(b2Vec2(static_cast<float>(ball.x), static_cast<float>(ball.y)), 0.0f);
+  ball_body_->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
+  ball_accel_ = {};
+  cycle_ = 0;
+  sync_from_box2d();
+  for (auto& p : players_) p.velocity = {};
+  ball_.velocity = {};
+}
+
+void KeepawayWorld::dash(int id, Point acceleration) {
+  player_accel_[static_cast<std::size_t>(id)] = clamp_length(acceleration, kPlayerAccelMax);
+}
+
+double KeepawayWorld::kick_power(int id) const {
+  const double d = distance(player(id).position, ball_.position);
+  if (d > kKickableDistance) return 0.0;
+  const double inside_margin = std::max(0.0, d - kPlayerRadius - kBallRadius);
+  return kKickAccelMax * (1.0 - 0.25 * inside_margin / kKickableMargin);
+}
+
+void KeepawayWorld::kick(int id, Point wanted_ball_velocity) {
+  const double power = kick_power(id);
+  if (power <= 0) return;
+  const Point change = wanted_ball_velocity - (ball_.velocity + ball_accel_);
+  ball_accel_ = ball_accel_ + clamp_length(change, power);
+}
+
+void KeepawayWorld::step(Rng& rng) {
+  for (std::size_t p = 0; p < player_bodies_.size(); ++p) {
+    Point v = clamp_length(players_[p].velocity + player_accel_[p], kPlayerSpeedMax);
+    if (config_.noise) v = add_noise(v, kPlayerRand, rng);
+    player_bodies_[p]->SetLinearVelocity(to_si(v));
+    player_accel_[p] = {};
+  }
+  Point v = clamp_length(ball_.velocity + ball_accel_, kBallSpeedMax);
+  if (config_.noise) v = add_noise(v, kBallRand, rng);
+  ball_body_->SetLinearVelocity(to_si(v));
+  ball_accel_ = {};
+
+  for (int s = 0; s < kSubsteps; ++s) world_->Step(static_cast<float>(kCycleSeconds / kSubsteps), kVelocityIterations, kPositionIterations);
+  sync_from_box2d();
+  for (auto& p : players_) p.velocity = kPlayerDecay * p.velocity;
+  ball_.velocity = kBallDecay * ball_.velocity;
+  ++cycle_;
+}
+
+void KeepawayWorld::sync_from_box2d() {
+  auto read = [](const b2Body* body, BodyState& state) {
+    const b2Vec2 p = body->GetPosition();
+    const b2Vec2 v = body->GetLinearVelocity();
+    state.position = {p.x, p.y};
+    state.velocity = {v.x * kCycleSeconds, v.y * kCycleSeconds};
+  };
+  for (std::size_t p = 0; p < player_bodies_.size(); ++p) read(player_bodies_[p], players_[p]);
+  read(ball_body_, ball_);
+}
+
+}  // namespace game::keepaway

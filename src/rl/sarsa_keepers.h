@@ -1,0 +1,57 @@
+#pragma once
+// Keepers that learn: SMDP Sarsa(lambda) deciding for every keeper with the ball. Each keeper
+// has its own learner (its own current state, action and traces) and, as in Stone, Sutton &
+// Kuhlmann (2005), its own weights. `shared` makes all keepers read and update one set of
+// weights instead: the state is egocentric (K1 is whoever has the ball), so one function
+// could serve all, with N times the experience per weight. We measured both
+// (experiments/keepaway_weights.sh): in 3v2 independent keepers learned much further in the
+// same simulated time (mean episode 30 s vs 8.5 s after 20 hours), so independent is the
+// default; the agent file then holds one weight set per keeper.
+//
+// A keeper's reward for a decision is the cycles until its own next decision (or the end of
+// the episode), which is also the duration of that SMDP step.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "envs/environment.h"
+#include "envs/keepaway/keeper_policy.h"
+#include "rl/sarsa_lambda.h"
+
+namespace game {
+
+class SarsaKeepers final : public keepaway::KeeperPolicy {
+ public:
+  // Fresh learners (weights zero).
+  SarsaKeepers(const TaskSpec& task, int keepers, const TileCodingSpec& tiles, const SarsaSettings& settings, bool shared,
+               std::uint64_t seed);
+  // Keepers from given agents (loaded or transferred): one agent whose weights all keepers
+  // share, or one per keeper. Throws InputError for another count or a mismatched task.
+  SarsaKeepers(const TaskSpec& task, int keepers, std::vector<std::unique_ptr<SarsaLambda>> agents, std::uint64_t seed);
+
+  void begin_episode() override;
+  int choose(int keeper, const std::vector<double>& state, long cycle) override;
+  void end_episode(long cycle) override;
+
+  bool shared() const { return shared_; }
+  int keepers() const { return static_cast<int>(agents_.size()); }
+  const SarsaLambda& agent(int keeper) const { return *agents_[static_cast<std::size_t>(keeper)]; }
+  // What an agent file stores: the shared agent, or every keeper's.
+  std::vector<const SarsaLambda*> weight_sets() const;
+  void set_learning(bool on);
+  void set_epsilon(double epsilon);
+  long decisions() const { return decisions_; }
+
+ private:
+  void add_sharing_keepers(int keepers, std::uint64_t seed);
+
+  TaskSpec task_;
+  bool shared_ = false;
+  std::vector<std::unique_ptr<SarsaLambda>> agents_;
+  std::vector<long> last_decision_;  // cycle of each keeper's last decision, -1 before its first
+  std::vector<double> scaled_;
+  long decisions_ = 0;
+};
+
+}  // namespace game

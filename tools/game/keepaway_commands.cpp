@@ -1,0 +1,168 @@
+#include "game/keepaway_commands.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <map>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "envs/keepaway/keeper_policy.h"
+#include "envs/keepaway/trace_writer.h"
+#include "game/progress.h"
+#include "rl/agent_file.h"
+#include "rl/episode_runner.h"
+#include "rl/sarsa_keepers.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace game::cli {
+
+using namespace keepaway;
+
+namespace {
+
+constexpr double kSecondsPerHour = 3600.0;
+
+double mean_of(const std::vector<double>& v, std::size_t first, std::size_t last) {
+  if (last <= first) return 0.0;
+  double sum = 0.0;
+  for (std::size_t i = first; i < last; ++i) sum += v[i];
+  return sum / static_cast<double>(last - first);
+}
+
+nlohmann::json seconds_summary(const std::vector<double>& seconds) {
+  std::vector<double> sorted = seconds;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = sorted.size();
+  const double mean = mean_of(seconds, 0, n);
+  double squares = 0.0;
+  for (double s : seconds) squares += (s - mean) * (s - mean);
+  const double stderr_ = n > 1 ? std::sqrt(squares / static_cast<double>(n - 1) / static_cast<double>(n)) : 0.0;
+  const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  return {{"episodes", n}, {"mean_seconds", mean}, {"median_seconds", median}, {"stderr_seconds", stderr_}};
+}
+
+}  // namespace
+
+void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
+  if (o.max_steps) throw InputError("--max-steps is for Mountain Car; Keepaway episodes end by the referee");
+  const double hours = o.hours.value_or(4.0);
+  if (!(hours > 0)) throw InputError(fmt::format("--hours must be > 0, got {}", hours));
+  if (o.episodes && *o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", *o.episodes));
+  KeepawaySmdp task(parse_keepaway_name(o.env));
+  const LearningDefaults d = learning_settings(o, task.spec());
+  SarsaKeepers keepers(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, o.shared, derive_seed(global.seed, kAgentStream));
+
+  Progress progress("agent train " + task.spec().name);
+  std::vector<double> seconds;
+  double simulated = 0.0;
+  const double budget = hours * kSecondsPerHour;
+  std::string curve = "episode,sim_hours,seconds\n";
+  while (simulated < budget && (!o.episodes || static_cast<int>(seconds.size()) < *o.episodes)) {
+    const auto r = run_keepaway_episode(task, keepers, derive_seed(global.seed, kEpisodeStream, seconds.size()));
+    seconds.push_back(r.seconds);
+    simulated += r.seconds;
+    curve += fmt::format("{},{:.6f},{:.1f}\n", seconds.size(), simulated / kSecondsPerHour, r.seconds);
+    progress.update([&] {
+      const std::size_t n = seconds.size();
+      return fmt::format("{:.2f}/{} sim hours  episode {}  mean(100) {:.2f}s  {:.1f}s", simulated / kSecondsPerHour, hours, n,
+                         mean_of(seconds, n > 100 ? n - 100 : 0, n), progress.elapsed_seconds());
+    });
+  }
+  const double wall = progress.elapsed_seconds();
+  const std::size_t n = seconds.size();
+  progress.finish(fmt::format("{} episodes, {:.2f} sim hours, mean(100) {:.2f}s, {:.1f}s", n, simulated / kSecondsPerHour,
+                              mean_of(seconds, n > 100 ? n - 100 : 0, n), wall));
+
+  if (!o.out.empty()) save_agents(o.out, keepers.weight_sets(), {task.spec(), global.seed, static_cast<long>(n)});
+  if (!o.curve.empty()) write_file_atomically(o.curve, [&](std::ostream& out) { out << curve; });
+
+  const auto& s = d.sarsa;
+  const auto& c = d.tile_coding;
+  nlohmann::json summary = {{"env", task.spec().name},
+                            {"seed", global.seed},
+                            {"sim_hours", simulated / kSecondsPerHour},
+                            {"episodes", n},
+                            {"decisions", keepers.decisions()},
+                            {"weights", o.shared ? "shared" : "independent"},
+                            {"mean_seconds_first_100", mean_of(seconds, 0, std::min<std::size_t>(n, 100))},
+                            {"mean_seconds_last_100", mean_of(seconds, n > 100 ? n - 100 : 0, n)},
+                            {"wall_seconds", wall},
+                            {"sim_seconds_per_wall_second", wall > 0 ? simulated / wall : 0.0},
+                            {"agent", o.out.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.out)},
+                            {"curve", o.curve.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.curve)},
+                            {"sarsa", {{"alpha", s.alpha}, {"lambda", s.lambda}, {"gamma", s.gamma}, {"epsilon", s.epsilon}, {"trace_cutoff", s.trace_cutoff}}},
+                            {"tile_coding", {{"layout", layout_name(c.layout)}, {"tilings", c.tilings}, {"tiles", c.tiles}}}};
+  std::cout << summary.dump(2) << std::endl;
+}
+
+void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& global) {
+  if (o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", o.episodes));
+  KeepawaySmdp task(parse_keepaway_name(o.env));
+  std::unique_ptr<KeeperPolicy> policy;
+  std::string policy_name = o.policy;
+  if (!o.agent.empty()) {
+    if (!policy_name.empty() && policy_name != "learned")
+      throw InputError(fmt::format("--agent gives the policy; it excludes --policy {}", policy_name));
+    policy_name = "learned";
+    LoadedAgent loaded = load_agent(o.agent, derive_seed(global.seed, kAgentStream));
+    if (loaded.info.task != task.spec())
+      throw InputError(fmt::format("{}: the agent was trained on {}, not {} (its state variables or bounds differ)", o.agent,
+                                   loaded.info.task.name, task.spec().name));
+    std::vector<std::unique_ptr<SarsaLambda>> sets;
+    sets.push_back(std::move(loaded.agent));
+    for (auto& other : loaded.others) sets.push_back(std::move(other));
+    auto learned = std::make_unique<SarsaKeepers>(task.spec(), task.config().keepers, std::move(sets), derive_seed(global.seed, kAgentStream));
+    learned->set_learning(false);
+    learned->set_epsilon(o.epsilon);
+    policy = std::move(learned);
+  } else {
+    if (policy_name.empty()) policy_name = "handcoded";
+    policy = make_fixed_policy(policy_name, task, derive_seed(global.seed, kAgentStream));
+  }
+
+  std::vector<double> seconds;
+  std::map<std::string, int> ends;
+  long decisions = 0;
+  Progress progress("env rollout " + task.spec().name);
+  auto run_all = [&](KeeperPolicy& p, TraceWriter* trace) {
+    for (int e = 0; e < o.episodes; ++e) {
+      if (trace) trace->begin_episode(e);
+      const auto r = run_keepaway_episode(task, p, derive_seed(global.seed, kEpisodeStream, static_cast<std::uint64_t>(e)));
+      if (trace) trace->end_episode(task);
+      seconds.push_back(r.seconds);
+      ++ends[episode_end_name(r.end)];
+      decisions += r.decisions;
+      progress.update([&] { return fmt::format("episode {}/{}", e + 1, o.episodes); });
+    }
+  };
+  if (o.trace.empty()) {
+    run_all(*policy, nullptr);
+  } else {
+    write_file_atomically(o.trace, [&](std::ostream& out) {
+      TraceWriter trace(out, task);
+      task.set_cycle_observer([&](const KeepawaySmdp& t) { trace.cycle(t); });
+      TracedPolicy traced(*policy, trace, task);
+      run_all(traced, &trace);
+      task.set_cycle_observer({});
+    });
+  }
+  const double wall = progress.elapsed_seconds();
+  progress.finish(fmt::format("{} episodes, {:.1f}s", o.episodes, wall));
+
+  double simulated = 0.0;
+  for (double s : seconds) simulated += s;
+  nlohmann::json result = {{"env", task.spec().name}, {"policy", policy_name}, {"seed", global.seed}};
+  result.update(seconds_summary(seconds));
+  result["ends"] = ends;
+  result["mean_decisions"] = static_cast<double>(decisions) / o.episodes;
+  result["wall_seconds"] = wall;
+  result["sim_seconds_per_wall_second"] = wall > 0 ? simulated / wall : 0.0;
+  if (!o.agent.empty()) result["agent"] = o.agent;
+  if (!o.trace.empty()) result["trace"] = o.trace;
+  std::cout << result.dump(2) << std::endl;
+}
+
+}  // namespace game::cli

@@ -1,0 +1,30 @@
+#pragma once
+// The Keepaway side of `game agent train`, `game agent eval` and `game env rollout`: Keepaway
+// runs as a multi-keeper SMDP (envs/keepaway/keepaway_smdp.h), counted in simulated time.
+
+#include <optional>
+#include <string>
+
+#include "game/cli.h"
+#include "game/train_options.h"
+
+namespace game::cli {
+
+// `game agent train --env keepaway-NvM --hours H`: prints a JSON summary; --curve writes
+// episode,sim_hours,seconds.
+void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global);
+
+struct KeepawayRolloutOptions {
+  std::string env;
+  std::string policy;  // random, hold, handcoded; empty: handcoded, or the agent's when --agent
+  std::string agent;
+  int episodes = 100;
+  double epsilon = 0.0;
+  std::string trace;
+};
+
+// Prints {"episodes", "mean_seconds", "median_seconds", "stderr_seconds", ...} as JSON;
+// --trace writes every cycle as JSON lines (envs/keepaway/trace_writer.h).
+void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& global);
+
+}  // namespace game::cli

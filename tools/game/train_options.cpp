@@ -1,0 +1,31 @@
+#include "game/train_options.h"
+
+#include <fmt/format.h>
+
+#include "game/cli.h"
+#include "util/errors.h"
+
+namespace game::cli {
+
+LearningDefaults learning_settings(const TrainOptions& o, const TaskSpec& task) {
+  LearningDefaults d = learning_defaults(task);
+  if (o.alpha) d.sarsa.alpha = *o.alpha;
+  if (o.lambda) d.sarsa.lambda = *o.lambda;
+  if (o.gamma) d.sarsa.gamma = *o.gamma;
+  if (o.epsilon) d.sarsa.epsilon = *o.epsilon;
+  if (o.trace_cutoff) d.sarsa.trace_cutoff = *o.trace_cutoff;
+  if (o.threshold) d.threshold_steps = *o.threshold;
+  if (o.tilings) d.tile_coding.tilings = *o.tilings;
+  if (!o.tiles.empty()) {
+    auto tiles = parse_int_list(o.tiles, "--tiles");
+    if (tiles.size() == 1) tiles.assign(static_cast<std::size_t>(task.num_state_variables()), tiles[0]);
+    if (tiles.size() != static_cast<std::size_t>(task.num_state_variables()))
+      throw InputError(fmt::format("--tiles: give 1 or {} values for {}, got {}", task.num_state_variables(), task.name, tiles.size()));
+    d.tile_coding.tiles = tiles;
+  }
+  d.sarsa.validate();
+  d.tile_coding.validate();
+  return d;
+}
+
+}  // namespace game::cli

@@ -1,0 +1,29 @@
+#pragma once
+// `game agent train`'s options, shared by the Mountain Car and Keepaway trainers: options
+// left unset take the task's learning defaults (rl/learning_defaults.h).
+
+#include <optional>
+#include <string>
+
+#include "envs/environment.h"
+#include "rl/learning_defaults.h"
+
+namespace game::cli {
+
+struct TrainOptions {
+  std::string env;
+  std::optional<int> episodes;  // Mountain Car: default 100; Keepaway: an optional cap
+  std::optional<double> hours;  // Keepaway: simulated hours to train (default 4)
+  bool shared = false;          // Keepaway: all keepers learn one set of weights
+  std::optional<double> alpha, lambda, gamma, epsilon, trace_cutoff, threshold;
+  std::optional<int> tilings;
+  std::string tiles;
+  std::optional<int> max_steps;
+  std::string out;
+  std::string curve;
+};
+
+// The task's defaults with the options' overrides applied; throws InputError for bad values.
+LearningDefaults learning_settings(const TrainOptions& o, const TaskSpec& task);
+
+}  // namespace game::cli
