@@ -33,6 +33,6 @@ target_link_libraries(game_fitness PUBLIC game_search game_models game_data_torc
 add_library(game_stats STATIC stats/rank_sum.cpp stats/summary.cpp)
 target_link_libraries(game_stats PUBLIC game_util fmt::fmt)
 
-# Transfer: Q-value reuse (and, with Keepaway, CMAC weight transfer). Plain C++.
-add_library(game_transfer STATIC transfer/q_value_reuse.cpp transfer/target_learning.cpp)
+# Transfer: Q-value reuse (Mountain Car) and CMAC weight transfer (Keepaway). Plain C++.
+add_library(game_transfer STATIC transfer/q_value_reuse.cpp transfer/target_learning.cpp transfer/cmac_weight_transfer.cpp)
 target_link_libraries(game_transfer PUBLIC game_rl game_mapping fmt::fmt)

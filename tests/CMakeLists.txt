@@ -9,6 +9,7 @@ function(game_test name)
 endfunction()
 
 game_test(mountain_car_test game_envs)
+game_test(keepaway_test game_rl)
 game_test(tile_coder_test game_rl)
 game_test(sarsa_lambda_test game_rl)
 game_test(agent_file_test game_rl)
@@ -17,6 +18,7 @@ game_test(dataset_test game_data_torch)
 game_test(search_test game_search)
 game_test(rank_sum_test game_stats)
 game_test(transfer_test game_transfer)
+game_test(cmac_weight_transfer_test game_transfer)
 game_test(mapped_fitness_test game_fitness game_data)
 game_test(batched_fit_test game_models)
 game_test(transition_trainer_test game_models)
@@ -24,7 +26,7 @@ target_compile_definitions(transition_trainer_test PRIVATE GAME_SOURCE_DIR="${PR
 
 # End to end: drives the real `game` binary.
 game_test(cli_test game_util nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>")
+target_compile_definitions(cli_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>" GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_test game)
 
 game_test(experiment_test game_util nlohmann_json::nlohmann_json)

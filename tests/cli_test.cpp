@@ -173,6 +173,87 @@ TEST_F(Cli, FailedTrainingLeavesNoOutput) {
   EXPECT_FALSE(std::filesystem::exists(agent));
 }
 
+class CliKeepaway : public Cli {};
+
+TEST_F(CliKeepaway, EnvInfoNamesTheVariablesAndActions) {
+  const CommandRun r = game("env info --env keepaway-4v3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["state_variables"].size(), 19u);
+  EXPECT_EQ(j["state_variables"][0]["name"], "dist(K1,C)");
+  EXPECT_EQ(j["state_variables"][18]["name"], "min_ang(K4,K1,T)");
+  EXPECT_EQ(j["state_variables"][18]["high"], 180.0);
+  EXPECT_EQ(j["actions"], nlohmann::json({"Hold", "Pass2", "Pass3", "Pass4"}));
+  EXPECT_EQ(j["kind"], "smdp");
+  EXPECT_EQ(nlohmann::json::parse(game("env info --env keepaway-3v2-20x20").out)["field_size_m"], 20.0);
+}
+
+TEST_F(CliKeepaway, TrainForSimulatedHoursThenRollOutTheAgentWithATrace) {
+  const std::string agent = path("keepers.bin"), curve = path("curve.csv"), trace = path("trace.jsonl");
+  CommandRun r = game("agent train --env keepaway-3v2 --hours 0.2 --seed 2 --out " + agent + " --curve " + curve);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto summary = nlohmann::json::parse(r.out);
+  EXPECT_GE(summary["sim_hours"].get<double>(), 0.2);
+  EXPECT_EQ(summary["weights"], "independent");
+  const auto rows = csv_rows(game::read_file(curve));
+  ASSERT_GT(rows.size(), 10u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"episode", "sim_hours", "seconds"}));
+  double hours = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i) hours += std::stod(rows[i][2]) / 3600;
+  EXPECT_NEAR(std::stod(rows.back()[1]), hours, 1e-3);
+  EXPECT_EQ(std::stoul(rows.back()[0]), summary["episodes"].get<std::size_t>());
+
+  r = game("env rollout --env keepaway-3v2 --agent " + agent + " --episodes 3 --seed 4 --trace " + trace);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["episodes"], 3);
+  EXPECT_EQ(j["policy"], "learned");
+  for (const char* key : {"mean_seconds", "median_seconds", "stderr_seconds"}) EXPECT_TRUE(j[key].is_number()) << key;
+  std::stringstream lines(game::read_file(trace));
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(nlohmann::json::parse(line)["format"], "game-keepaway-trace");
+  int cycles = 0, decisions = 0, ends = 0;
+  while (std::getline(lines, line)) {
+    const auto row = nlohmann::json::parse(line);
+    cycles += row.contains("ball");
+    decisions += row.contains("decision");
+    ends += row.contains("end");
+  }
+  EXPECT_EQ(ends, 3);
+  EXPECT_GT(decisions, 3);
+  EXPECT_NEAR(cycles, j["mean_seconds"].get<double>() * 3 * 10 + 3, 0.5);  // every cycle plus each start
+
+  // The viewer turns the trace into a page.
+  const std::string page = path("trace.html");
+  ASSERT_EQ(std::system(("/usr/bin/python3 " GAME_SOURCE_DIR "/tools/keepaway_viewer.py " + trace + " -o " + page + " >/dev/null").c_str()), 0);
+  EXPECT_NE(game::read_file(page).find("game-keepaway-trace"), std::string::npos);
+
+  // agent eval runs Keepaway agents the same way; the fixed policies by name.
+  EXPECT_EQ(nlohmann::json::parse(game("agent eval --agent " + agent + " --episodes 3 --seed 4").out)["mean_seconds"], j["mean_seconds"]);
+  j = nlohmann::json::parse(game("env rollout --env keepaway-4v3 --policy hold --episodes 5").out);
+  EXPECT_EQ(j["policy"], "hold");
+  EXPECT_EQ(j["episodes"], 5);
+}
+
+TEST_F(CliKeepaway, BadInputGivesOneLineAndExitTwo) {
+  expect_error("env info --env keepaway-3v3", "takers < keepers");
+  expect_error("env info --env keepaway-9v2", "keepers <= 7");
+  expect_error("env rollout --env keepaway-3v2-5x5", "field size must be in [10, 60] m, got 5");
+  expect_error("env rollout --env keepaway-3v2 --policy greedy", "unknown keeper policy 'greedy'");
+  expect_error("env rollout --env keepaway-3v2 --steps 4", "--steps is for Mountain Car");
+  expect_error("env rollout --env mc2d --trace " + path("t.jsonl"), "--trace is for Keepaway");
+  expect_error("agent train --env keepaway-3v2 --hours 0", "--hours must be > 0");
+  expect_error("agent train --env mc2d --hours 1", "--hours counts simulated time");
+  expect_error("data collect --env keepaway-3v2 --random --out " + path("d.pt"), "multi-keeper SMDP");
+  const std::string garbage = path("garbage.bin");
+  game::write_file_atomically(garbage, std::string("not an agent"), true);
+  expect_error("env rollout --env keepaway-3v2 --agent " + garbage, "not a GAME agent file");
+  const std::string agent = path("keepers.bin");
+  ASSERT_EQ(game("agent train --env keepaway-3v2 --hours 0.01 --out " + agent).status, 0);
+  expect_error("env rollout --env keepaway-4v3 --agent " + agent, "trained on keepaway-3v2, not keepaway-4v3");
+}
+
 }  // namespace
 
 namespace {

@@ -15,7 +15,9 @@ inline Point operator+(Point a, Point b) { return {a.x + b.x, a.y + b.y}; }
 inline Point operator-(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
 inline Point operator*(double s, Point a) { return {s * a.x, s * a.y}; }
 inline double dot(Point a, Point b) { return a.x * b.x + a.y * b.y; }
-inline double norm(Point a) { return std::hypot(a.x, a.y); }
+// sqrt rather than std::hypot: hypot's care for overflow costs several times more, and field
+// coordinates are far from overflow.
+inline double norm(Point a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 inline double distance(Point a, Point b) { return norm(a - b); }
 
 // `a` scaled to length `length` (the zero vector stays zero).
@@ -25,6 +27,14 @@ inline Point with_length(Point a, double length) {
 }
 // `a` shortened to at most `length`.
 inline Point clamp_length(Point a, double length) { return norm(a) > length ? with_length(a, length) : a; }
+
+// The cosine of the angle at `vertex` between the rays to `a` and `b` (1 when one is empty).
+inline double cos_angle(Point a, Point vertex, Point b) {
+  const Point u = a - vertex;
+  const Point v = b - vertex;
+  const double nn = norm(u) * norm(v);
+  return nn == 0 ? 1.0 : dot(u, v) / nn;
+}
 
 // The angle at `vertex` between the rays to `a` and `b`, in degrees, 0-180.
 inline double angle_deg(Point a, Point vertex, Point b) {

@@ -121,6 +121,7 @@ void pass_ball(KeepawayWorld& world, int id, Point receiver) {
 }
 
 Point get_open_point(const KeepawayWorld& world, const std::vector<Point>& others) {
+  static const double kCosPassLaneAngle = std::cos(kPassLaneAngle * M_PI / 180.0);  // compare cosines, not angles
   const double side = world.field_size();
   const double low = kGetOpenBorder * side, span = (1.0 - 2.0 * kGetOpenBorder) * side;
   const Point ball = world.ball().position;
@@ -134,7 +135,7 @@ Point get_open_point(const KeepawayWorld& world, const std::vector<Point>& other
       double congestion = 0.0;
       for (int t = 0; t < world.num_takers(); ++t) {
         const Point taker = world.player(world.taker_id(t)).position;
-        if (distance(taker, ball) < distance(p, ball) && angle_deg(p, ball, taker) < kPassLaneAngle) clear = false;
+        if (distance(taker, ball) < distance(p, ball) && cos_angle(p, ball, taker) > kCosPassLaneAngle) clear = false;
         congestion += 1.0 / std::max(distance(p, taker), 0.1);
       }
       for (const Point& q : others) congestion += 1.0 / std::max(distance(p, q), 0.1);

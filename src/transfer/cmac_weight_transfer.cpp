@@ -1,0 +1,58 @@
+#include "transfer/cmac_weight_transfer.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "rl/per_variable_tile_coder.h"
+#include "util/errors.h"
+
+namespace game {
+
+namespace {
+
+const PerVariableTileCoder& per_variable(const SarsaLambda& agent, const char* which) {
+  const auto* coder = dynamic_cast<const PerVariableTileCoder*>(&agent.coder());
+  if (!coder)
+    throw InputError(fmt::format("CMAC weight transfer: the {} agent's tile coding is {}, it needs per-variable tiles", which,
+                                 layout_name(agent.coder().spec().layout)));
+  return *coder;
+}
+
+}  // namespace
+
+void transfer_cmac_weights(const SarsaLambda& source, const IntertaskMapping& mapping, SarsaLambda& target) {
+  const PerVariableTileCoder& from = per_variable(source, "source");
+  const PerVariableTileCoder& to = per_variable(target, "target");
+  if (from.spec().tilings != to.spec().tilings)
+    throw InputError(fmt::format("CMAC weight transfer: source has {} tilings per variable, target {}", from.spec().tilings,
+                                 to.spec().tilings));
+  mapping.validate({to.num_variables(), from.num_variables(), target.num_actions(), source.num_actions()});
+
+  const int tilings = to.spec().tilings;
+  std::vector<FeatureIndex> source_feature(to.num_features());
+  for (FeatureIndex f = 0; f < to.num_features(); ++f) {
+    const TileAddress a = to.address(f);
+    const auto [low, high] = to.tile_interval(a);
+    const double centre = std::clamp(0.5 * (low + high), 0.0, 1.0);
+    const int variable = mapping.state[static_cast<std::size_t>(a.variable)];
+    const int tile = tile_coordinate(centre, from.spec().tiles[static_cast<std::size_t>(variable)], tilings, a.tiling, 0);
+    source_feature[f] = from.feature({variable, a.tiling, tile});
+  }
+  const std::vector<double>& w_source = source.weights();
+  std::vector<double>& w_target = target.mutable_weights();
+  for (int a = 0; a < target.num_actions(); ++a) {
+    const std::size_t into = static_cast<std::size_t>(a) * to.num_features();
+    const std::size_t from_row = static_cast<std::size_t>(mapping.action[static_cast<std::size_t>(a)]) * from.num_features();
+    for (FeatureIndex f = 0; f < to.num_features(); ++f) w_target[into + f] = w_source[from_row + source_feature[f]];
+  }
+}
+
+void transfer_cmac_weights(const std::vector<const SarsaLambda*>& sources, const IntertaskMapping& mapping,
+                           const std::vector<SarsaLambda*>& targets) {
+  if (sources.empty() || targets.empty()) throw InputError("CMAC weight transfer: no source or no target agent");
+  for (std::size_t k = 0; k < targets.size(); ++k)
+    transfer_cmac_weights(*sources[std::min(k, sources.size() - 1)], mapping, *targets[k]);
+}
+
+}  // namespace game

@@ -1,0 +1,81 @@
+// CMAC weight transfer: target weights read through the mapping reproduce the source's
+// per-variable values, and bad agents or mappings are refused.
+
+#include <gtest/gtest.h>
+
+#include "rl/per_variable_tile_coder.h"
+#include "transfer/cmac_weight_transfer.h"
+#include "util/errors.h"
+#include "util/random.h"
+
+namespace game {
+namespace {
+
+SarsaLambda per_variable_agent(std::vector<int> tiles, int actions, int tilings = 4) {
+  TileCodingSpec spec{TileCodingSpec::Layout::PerVariable, tilings, std::move(tiles), 0};
+  return SarsaLambda(std::shared_ptr<const TileCoder>(make_tile_coder(spec)), actions, SarsaSettings{}, 1);
+}
+
+// The source's contribution of variable v at scaled value x to action a: sum over tilings.
+double source_part(const SarsaLambda& source, int v, double x, int a) {
+  const auto& coder = dynamic_cast<const PerVariableTileCoder&>(source.coder());
+  double q = 0;
+  for (int t = 0; t < coder.spec().tilings; ++t) {
+    const int tile = tile_coordinate(x, coder.spec().tiles[static_cast<std::size_t>(v)], coder.spec().tilings, t, 0);
+    q += source.weights()[static_cast<std::size_t>(a) * coder.num_features() + coder.feature({v, t, tile})];
+  }
+  return q;
+}
+
+TEST(CmacWeightTransfer, TargetValuesAreTheSumOfMappedSourceParts) {
+  SarsaLambda source = per_variable_agent({4, 6}, 2);
+  Rng rng(3);
+  for (double& w : source.mutable_weights()) w = rng.uniform(-1, 1);
+  SarsaLambda target = per_variable_agent({4, 6, 4}, 3);
+  const IntertaskMapping mapping{{0, 1, 0}, {1, 0, 1}};
+  transfer_cmac_weights(source, mapping, target);
+  for (int trial = 0; trial < 200; ++trial) {
+    const std::vector<double> s = {rng.uniform(), rng.uniform(), rng.uniform()};
+    std::vector<double> q(3);
+    target.q_values(s.data(), q.data());
+    for (int a = 0; a < 3; ++a) {
+      const int sa = mapping.action[static_cast<std::size_t>(a)];
+      const double expected = source_part(source, 0, s[0], sa) + source_part(source, 1, s[1], sa) + source_part(source, 0, s[2], sa);
+      EXPECT_NEAR(q[static_cast<std::size_t>(a)], expected, 1e-12) << "trial " << trial << " action " << a;
+    }
+  }
+}
+
+TEST(CmacWeightTransfer, DifferentTileCountsReadTheTileAtTheSamePlace) {
+  SarsaLambda source = per_variable_agent({10}, 1, 1);
+  for (std::size_t f = 0; f < source.weights().size(); ++f) source.mutable_weights()[f] = static_cast<double>(f);  // tile index
+  SarsaLambda target = per_variable_agent({5}, 1, 1);
+  transfer_cmac_weights(source, {{0}, {0}}, target);
+  // Target tile c covers [c/5, (c+1)/5): its centre (2c+1)/10 lies in source tile 2c+1.
+  for (int c = 0; c < 5; ++c) EXPECT_EQ(target.weights()[static_cast<std::size_t>(c)], 2 * c + 1) << c;
+}
+
+TEST(CmacWeightTransfer, TeamsTakeTheLastSourceKeeperForExtraTargetKeepers) {
+  SarsaLambda a = per_variable_agent({3}, 1), b = per_variable_agent({3}, 1);
+  for (double& w : a.mutable_weights()) w = 1;
+  for (double& w : b.mutable_weights()) w = 2;
+  SarsaLambda t0 = per_variable_agent({3}, 1), t1 = per_variable_agent({3}, 1), t2 = per_variable_agent({3}, 1);
+  transfer_cmac_weights({&a, &b}, {{0}, {0}}, {&t0, &t1, &t2});
+  EXPECT_EQ(t0.weights().front(), 1);
+  EXPECT_EQ(t1.weights().front(), 2);
+  EXPECT_EQ(t2.weights().front(), 2);
+}
+
+TEST(CmacWeightTransfer, RefusesJointTilesOtherTilingsAndBadMappings) {
+  SarsaLambda source = per_variable_agent({4, 4}, 2);
+  SarsaLambda target = per_variable_agent({4, 4, 4}, 3);
+  EXPECT_THROW(transfer_cmac_weights(source, {{0, 2, 0}, {0, 0, 0}}, target), InputError);  // state gene out of range
+  EXPECT_THROW(transfer_cmac_weights(source, {{0, 1, 0}, {0, 2, 0}}, target), InputError);  // action gene out of range
+  SarsaLambda other_tilings = per_variable_agent({4, 4, 4}, 3, 8);
+  EXPECT_THROW(transfer_cmac_weights(source, {{0, 1, 0}, {0, 1, 0}}, other_tilings), InputError);
+  SarsaLambda joint(std::shared_ptr<const TileCoder>(make_tile_coder({TileCodingSpec::Layout::Joint, 4, {4, 4, 4}, 0})), 3, SarsaSettings{}, 1);
+  EXPECT_THROW(transfer_cmac_weights(source, {{0, 1, 0}, {0, 1, 0}}, joint), InputError);
+}
+
+}  // namespace
+}  // namespace game
