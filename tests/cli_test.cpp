@@ -236,6 +236,23 @@ TEST_F(CliKeepaway, TrainForSimulatedHoursThenRollOutTheAgentWithATrace) {
   EXPECT_EQ(j["episodes"], 5);
 }
 
+TEST_F(CliKeepaway, TransferTo4v3ThenTrainOnFromTheTransferredWeights) {
+  const std::string source = path("k3.bin"), target = path("k4.bin"), trained = path("k4_trained.bin");
+  ASSERT_EQ(game("agent train --env keepaway-3v2 --hours 0.05 --seed 1 --out " + source).status, 0);
+  CommandRun r = game("agent transfer --source " + source + " --target-env keepaway-4v3 --mapping handcoded --out " + target);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["weight_sets"], 4);
+  EXPECT_EQ(j["mapping"]["state"]["min_ang(K4,K1,T)"], "min_ang(K3,K1,T)");
+  EXPECT_EQ(j["mapping"]["action"]["Pass4"], "Pass3");
+  r = game("agent train --env keepaway-4v3 --hours 0.02 --init " + target + " --out " + trained);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(game("env rollout --env keepaway-4v3 --agent " + trained + " --episodes 5").out)["episodes"], 5);
+  expect_error("agent transfer --source " + source + " --target-env keepaway-4v3 --mapping '0,1|0' --out " + path("x.bin"), "mapping");
+  expect_error("agent train --env keepaway-3v2 --hours 0.01 --init " + target, "trained on keepaway-4v3, not keepaway-3v2");
+  EXPECT_FALSE(std::filesystem::exists(path("x.bin")));
+}
+
 TEST_F(CliKeepaway, BadInputGivesOneLineAndExitTwo) {
   expect_error("env info --env keepaway-3v3", "takers < keepers");
   expect_error("env info --env keepaway-9v2", "keepers <= 7");

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "envs/registry.h"
+#include "mapping/intertask_mapping.h"
 #include "rl/per_variable_tile_coder.h"
 #include "transfer/cmac_weight_transfer.h"
 #include "util/errors.h"
@@ -75,6 +77,16 @@ TEST(CmacWeightTransfer, RefusesJointTilesOtherTilingsAndBadMappings) {
   EXPECT_THROW(transfer_cmac_weights(source, {{0, 1, 0}, {0, 1, 0}}, other_tilings), InputError);
   SarsaLambda joint(std::shared_ptr<const TileCoder>(make_tile_coder({TileCodingSpec::Layout::Joint, 4, {4, 4, 4}, 0})), 3, SarsaSettings{}, 1);
   EXPECT_THROW(transfer_cmac_weights(source, {{0, 1, 0}, {0, 1, 0}}, joint), InputError);
+}
+
+TEST(HandCodedKeepawayMapping, ExtraKeepersAndTakersMapToTheLastOnes) {
+  const TaskSpec source = task_spec("keepaway-3v2"), target = task_spec("keepaway-4v3");
+  const IntertaskMapping m = hand_coded_keepaway_mapping(source, target);
+  EXPECT_EQ(m.state, (std::vector<int>{0, 1, 2, 2, 3, 4, 4, 5, 6, 6, 7, 8, 8, 9, 10, 10, 11, 12, 12}));
+  EXPECT_EQ(m.action, (std::vector<int>{0, 1, 2, 2}));
+  const IntertaskMapping identity = hand_coded_keepaway_mapping(source, source);
+  for (int j = 0; j < 13; ++j) EXPECT_EQ(identity.state[static_cast<std::size_t>(j)], j);
+  EXPECT_THROW(hand_coded_keepaway_mapping(task_spec("mc2d"), target), InputError);
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 
 #include <sstream>
 
+#include <algorithm>
+#include <regex>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
@@ -85,6 +88,50 @@ IntertaskMapping hand_coded_mountain_car_mapping(const TaskSpec& source, const T
   if (source.name != "mc2d" || target.name != "mc3d")
     throw InputError(fmt::format("the hand-coded Mountain Car mapping is mc3d -> mc2d, not {} -> {}", target.name, source.name));
   return parse_mapping("x,x_dot,x,x_dot|Neutral,Left,Right,Left,Right", source, target);
+}
+
+namespace {
+
+// "min_ang(K4,K1,T)" with K4 beyond the source's keepers -> "min_ang(K3,K1,T)".
+std::string clamp_player_indices(const std::string& name, int keepers, int takers) {
+  static const std::regex player(R"(([KT])(\d+))");
+  std::string out;
+  auto begin = std::sregex_iterator(name.begin(), name.end(), player);
+  std::size_t last = 0;
+  for (auto it = begin; it != std::sregex_iterator(); ++it) {
+    const auto& m = *it;
+    out += name.substr(last, static_cast<std::size_t>(m.position()) - last);
+    const int limit = m[1].str() == "K" ? keepers : takers;
+    out += m[1].str() + std::to_string(std::min(std::stoi(m[2].str()), limit));
+    last = static_cast<std::size_t>(m.position() + m.length());
+  }
+  return out + name.substr(last);
+}
+
+int index_of_variable(const TaskSpec& task, const std::string& name) {
+  for (int j = 0; j < task.num_state_variables(); ++j)
+    if (task.state_variables[static_cast<std::size_t>(j)].name == name) return j;
+  return -1;
+}
+
+int keepers_of(const TaskSpec& task) { return task.num_actions(); }  // Hold, Pass2..PassN
+int takers_of(const TaskSpec& task) { return (task.num_state_variables() + 3 - 4 * keepers_of(task)) / 2; }
+
+}  // namespace
+
+IntertaskMapping hand_coded_keepaway_mapping(const TaskSpec& source, const TaskSpec& target) {
+  if (source.name.rfind("keepaway-", 0) != 0 || target.name.rfind("keepaway-", 0) != 0)
+    throw InputError(fmt::format("the hand-coded Keepaway mapping is between Keepaway tasks, not {} -> {}", target.name, source.name));
+  const int keepers = keepers_of(source), takers = takers_of(source);
+  IntertaskMapping mapping;
+  for (const auto& v : target.state_variables) {
+    const int j = index_of_variable(source, clamp_player_indices(v.name, keepers, takers));
+    if (j < 0) throw InputError(fmt::format("hand-coded Keepaway mapping: {} variable {} has no counterpart in {}", target.name, v.name, source.name));
+    mapping.state.push_back(j);
+  }
+  for (int a = 0; a < target.num_actions(); ++a) mapping.action.push_back(std::min(a, source.num_actions() - 1));
+  mapping.validate(MappingSpace::between(source, target));
+  return mapping;
 }
 
 }  // namespace game

@@ -75,6 +75,15 @@ void SarsaKeepers::end_episode(long cycle) {
   }
 }
 
+std::vector<SarsaLambda*> SarsaKeepers::mutable_weight_sets() {
+  std::vector<SarsaLambda*> sets;
+  for (auto& a : agents_) {
+    sets.push_back(a.get());
+    if (shared_) break;
+  }
+  return sets;
+}
+
 void SarsaKeepers::set_learning(bool on) {
   for (auto& a : agents_) a->set_learning(on);
 }

@@ -39,6 +39,7 @@ class SarsaKeepers final : public keepaway::KeeperPolicy {
   const SarsaLambda& agent(int keeper) const { return *agents_[static_cast<std::size_t>(keeper)]; }
   // What an agent file stores: the shared agent, or every keeper's.
   std::vector<const SarsaLambda*> weight_sets() const;
+  std::vector<SarsaLambda*> mutable_weight_sets();  // for transfer that initialises them
   void set_learning(bool on);
   void set_epsilon(double epsilon);
   long decisions() const { return decisions_; }

@@ -46,6 +46,7 @@ void run_train(const TrainOptions& o, const GlobalOptions& global) {
   if (is_keepaway_name(o.env)) return run_keepaway_train(o, global);
   if (o.hours) throw InputError("--hours counts simulated time, for Keepaway tasks; Mountain Car trains for --episodes");
   if (o.shared) throw InputError("--shared is for Keepaway's several keepers");
+  if (!o.init.empty()) throw InputError("--init is for Keepaway; Mountain Car transfer runs in `game experiment mountain-car`");
   const int episodes_to_train = o.episodes.value_or(100);
   const int max_steps = o.max_steps.value_or(5000);
   if (episodes_to_train < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", episodes_to_train));
@@ -148,6 +149,7 @@ void register_agent_commands(CLI::App& app, const GlobalOptions& global, Command
   train->add_option("--env", t->env, "Environment name (mc2d, mc3d, keepaway-NvM[-LxL])")->required();
   train->add_option("--episodes", t->episodes, "Episodes to train (Mountain Car, default 100; Keepaway: a cap besides --hours)");
   train->add_option("--hours", t->hours, "Keepaway: simulated hours to train (default 4, the paper's source training)");
+  train->add_option("--init", t->init, "Keepaway: start from this agent file (e.g. from `agent transfer`) instead of zero weights");
   train->add_flag("--shared", t->shared, "Keepaway: all keepers learn one set of weights (default: one set each; see rl/sarsa_keepers.h)");
   train->add_option("--alpha", t->alpha, "Step size for the whole (divided by the active tiles; default: per task)");
   train->add_option("--lambda", t->lambda, "Trace decay (default: per task)");
@@ -161,6 +163,14 @@ void register_agent_commands(CLI::App& app, const GlobalOptions& global, Command
   train->add_option("--out", t->out, "Write the trained agent here");
   train->add_option("--curve", t->curve, "Write the learning curve CSV here (episode,steps,return; Keepaway: episode,sim_hours,seconds)");
   table.add(train, [t, &global] { run_train(*t, global); });
+
+  auto x = std::make_shared<KeepawayTransferOptions>();
+  auto* transfer = agent->add_subcommand("transfer", "Keepaway: CMAC weight transfer of an agent file through an intertask mapping");
+  transfer->add_option("--source", x->source, "Source agent file (e.g. 3v2 keepers from `agent train --out`)")->required();
+  transfer->add_option("--target-env", x->target_env, "Target task, e.g. keepaway-4v3")->required();
+  transfer->add_option("--mapping", x->mapping, "'handcoded' (K4 -> K3, T3 -> T2, Pass4 -> Pass3, ...), or 'state genes|action genes' by index or source name")->required();
+  transfer->add_option("--out", x->out, "Write the target agent file here")->required();
+  table.add(transfer, [x, &global] { run_keepaway_transfer(*x, global); });
 
   auto e = std::make_shared<EvalOptions>();
   auto* eval = agent->add_subcommand("eval", "Run a saved agent without learning; prints JSON of steps per episode (Keepaway: as env rollout)");

@@ -13,7 +13,10 @@
 #include "game/progress.h"
 #include "rl/agent_file.h"
 #include "rl/episode_runner.h"
+#include "mapping/intertask_mapping.h"
+#include "rl/learning_defaults.h"
 #include "rl/sarsa_keepers.h"
+#include "transfer/cmac_weight_transfer.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 
@@ -44,16 +47,64 @@ nlohmann::json seconds_summary(const std::vector<double>& seconds) {
   return {{"episodes", n}, {"mean_seconds", mean}, {"median_seconds", median}, {"stderr_seconds", stderr_}};
 }
 
+// Keepers from an agent file trained on (or transferred to) `task`; learning on.
+std::unique_ptr<SarsaKeepers> load_keepers(const std::string& path, const KeepawaySmdp& task, std::uint64_t seed) {
+  LoadedAgent loaded = load_agent(path, seed);
+  if (loaded.info.task != task.spec())
+    throw InputError(fmt::format("{}: the agent was trained on {}, not {} (its state variables or bounds differ)", path,
+                                 loaded.info.task.name, task.spec().name));
+  std::vector<std::unique_ptr<SarsaLambda>> sets;
+  sets.push_back(std::move(loaded.agent));
+  for (auto& other : loaded.others) sets.push_back(std::move(other));
+  try {
+    return std::make_unique<SarsaKeepers>(task.spec(), task.config().keepers, std::move(sets), seed);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", path, e.what()));
+  }
+}
+
 }  // namespace
+
+void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions& global) {
+  LoadedAgent loaded = load_agent(o.source, derive_seed(global.seed, kAgentStream));
+  if (!is_keepaway_name(loaded.info.task.name))
+    throw InputError(fmt::format("{}: a {} agent; CMAC weight transfer is for Keepaway (Mountain Car transfers by Q-value reuse)", o.source,
+                                 loaded.info.task.name));
+  KeepawaySmdp target(parse_keepaway_name(o.target_env));
+  const IntertaskMapping mapping = o.mapping == "handcoded" ? hand_coded_keepaway_mapping(loaded.info.task, target.spec())
+                                                            : parse_mapping(o.mapping, loaded.info.task, target.spec());
+  const LearningDefaults d = learning_defaults(target.spec());
+  const bool shared = loaded.others.empty();
+  SarsaKeepers keepers(target.spec(), target.config().keepers, d.tile_coding, loaded.agent->settings(), shared, derive_seed(global.seed, kAgentStream));
+  std::vector<const SarsaLambda*> sources{loaded.agent.get()};
+  for (const auto& other : loaded.others) sources.push_back(other.get());
+  std::vector<SarsaLambda*> targets;
+  for (SarsaLambda* t : keepers.mutable_weight_sets()) targets.push_back(t);
+  transfer_cmac_weights(sources, mapping, targets);
+  save_agents(o.out, keepers.weight_sets(), {target.spec(), global.seed, 0});
+  std::cout << nlohmann::json{{"source", o.source},
+                              {"source_env", loaded.info.task.name},
+                              {"target_env", target.spec().name},
+                              {"mapping", mapping_names_json(mapping, loaded.info.task, target.spec())},
+                              {"mapping_id", mapping.id()},
+                              {"weight_sets", targets.size()},
+                              {"out", o.out}}
+                   .dump(2)
+            << std::endl;
+}
 
 void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
   if (o.max_steps) throw InputError("--max-steps is for Mountain Car; Keepaway episodes end by the referee");
+  if (!o.init.empty() && o.shared) throw InputError("--init keeps the weight sets of its file; it excludes --shared");
   const double hours = o.hours.value_or(4.0);
   if (!(hours > 0)) throw InputError(fmt::format("--hours must be > 0, got {}", hours));
   if (o.episodes && *o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", *o.episodes));
   KeepawaySmdp task(parse_keepaway_name(o.env));
   const LearningDefaults d = learning_settings(o, task.spec());
-  SarsaKeepers keepers(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, o.shared, derive_seed(global.seed, kAgentStream));
+  auto keepers_ptr = o.init.empty() ? std::make_unique<SarsaKeepers>(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, o.shared,
+                                                                      derive_seed(global.seed, kAgentStream))
+                                     : load_keepers(o.init, task, derive_seed(global.seed, kAgentStream));
+  SarsaKeepers& keepers = *keepers_ptr;
 
   Progress progress("agent train " + task.spec().name);
   std::vector<double> seconds;
@@ -107,14 +158,7 @@ void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& 
     if (!policy_name.empty() && policy_name != "learned")
       throw InputError(fmt::format("--agent gives the policy; it excludes --policy {}", policy_name));
     policy_name = "learned";
-    LoadedAgent loaded = load_agent(o.agent, derive_seed(global.seed, kAgentStream));
-    if (loaded.info.task != task.spec())
-      throw InputError(fmt::format("{}: the agent was trained on {}, not {} (its state variables or bounds differ)", o.agent,
-                                   loaded.info.task.name, task.spec().name));
-    std::vector<std::unique_ptr<SarsaLambda>> sets;
-    sets.push_back(std::move(loaded.agent));
-    for (auto& other : loaded.others) sets.push_back(std::move(other));
-    auto learned = std::make_unique<SarsaKeepers>(task.spec(), task.config().keepers, std::move(sets), derive_seed(global.seed, kAgentStream));
+    auto learned = load_keepers(o.agent, task, derive_seed(global.seed, kAgentStream));
     learned->set_learning(false);
     learned->set_epsilon(o.epsilon);
     policy = std::move(learned);

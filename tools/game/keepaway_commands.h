@@ -14,6 +14,17 @@ namespace game::cli {
 // episode,sim_hours,seconds.
 void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global);
 
+struct KeepawayTransferOptions {
+  std::string source;   // agent file of the source keepers
+  std::string target_env;
+  std::string mapping;  // "state genes|action genes", by index or source name
+  std::string out;
+};
+
+// `game agent transfer`: CMAC weight transfer of a Keepaway agent file through a mapping;
+// writes an agent file for the target task (train on with `agent train --init`).
+void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions& global);
+
 struct KeepawayRolloutOptions {
   std::string env;
   std::string policy;  // random, hold, handcoded; empty: handcoded, or the agent's when --agent

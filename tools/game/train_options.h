@@ -15,6 +15,7 @@ struct TrainOptions {
   std::optional<int> episodes;  // Mountain Car: default 100; Keepaway: an optional cap
   std::optional<double> hours;  // Keepaway: simulated hours to train (default 4)
   bool shared = false;          // Keepaway: all keepers learn one set of weights
+  std::string init;             // Keepaway: start from this agent file (e.g. from `agent transfer`)
   std::optional<double> alpha, lambda, gamma, epsilon, trace_cutoff, threshold;
   std::optional<int> tilings;
   std::string tiles;
