@@ -26,7 +26,7 @@ def binned_curve(path, width=0.5):
         for row in csv.DictReader(f):
             b = int(float(row["sim_hours"]) / width)
             bins.setdefault(b, []).append(float(row["seconds"]))
-    xs = sorted(bins)
+    xs = sorted(bins)[:-1]  # the last bin is cut off by the end of training
     return [(b + 1) * width for b in xs], [sum(bins[b]) / len(bins[b]) for b in xs]
 
 
@@ -46,7 +46,7 @@ def main():
                 continue
             r = load(path)
             fixed[(env, policy)] = r["mean_seconds"]
-            row.append(f"{r['mean_seconds']:.2f} ± {r['stderr_seconds']:.2f} (median {r['median_seconds']:.1f})")
+            row.append(f"{r['mean_seconds']:.2f} ± {r['stderr_seconds']:.3f} (median {r['median_seconds']:.1f})")
         speed = fixed and load(os.path.join(out, f"rollout_{env}_handcoded.json"))["sim_seconds_per_wall_second"]
         lines.append(f"| {env} | " + " | ".join(row) + f" | {speed:.0f} |")
     lines += ["", "Published 3v2 on 20 x 20 m (recalled, ANCHORS): random about 5.5 s, always hold 4.8 s, hand-coded 9.6 s.", ""]

@@ -1,12 +1,13 @@
 #pragma once
 // Keepers that learn: SMDP Sarsa(lambda) deciding for every keeper with the ball. Each keeper
 // has its own learner (its own current state, action and traces) and, as in Stone, Sutton &
-// Kuhlmann (2005), its own weights. `shared` makes all keepers read and update one set of
-// weights instead: the state is egocentric (K1 is whoever has the ball), so one function
-// could serve all, with N times the experience per weight. We measured both
-// (experiments/keepaway_weights.sh): in 3v2 independent keepers learned much further in the
-// same simulated time (mean episode 30 s vs 8.5 s after 20 hours), so independent is the
-// default; the agent file then holds one weight set per keeper.
+// Kuhlmann (2005), its own weights; the agent file then holds one weight set per keeper.
+// `shared` makes all keepers read and update one set of weights instead: the state is
+// egocentric (K1 is whoever has the ball), so one function can serve all, with N times the
+// experience per weight. Measured (experiments/keepaway_figures.sh, 3v2, 20 simulated hours,
+// seeds 1-3, greedy mean episode seconds over 1000 episodes): independent 60.2, 9.4, 10.5;
+// shared 17.3, 16.1, 10.5. Neither dominates at three seeds, so the published design stays
+// the default.
 //
 // A keeper's reward for a decision is the cycles until its own next decision (or the end of
 // the episode), which is also the duration of that SMDP step.
