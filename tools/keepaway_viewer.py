@@ -47,6 +47,8 @@ function draw() {
     if (dec && dec.to !== null) { lastPass = [dec.keeper, dec.to, c.cycle - d]; break; } }
   c.keepers.forEach((p, i) => { disc(p, head.player_radius, '#42a5f5'); g.fillStyle = '#fff'; g.fillText('K' + i, X(p[0]) + 8, Y(p[1]) - 8); });
   c.takers.forEach((p, j) => { disc(p, head.player_radius, '#ef5350'); g.fillStyle = '#fff'; g.fillText('T' + j, X(p[0]) + 8, Y(p[1]) - 8); });
+  if (c.facing) c.keepers.concat(c.takers).forEach((p, i) => { g.beginPath(); g.moveTo(X(p[0]), Y(p[1]));
+    g.lineTo(X(p[0] + 0.7 * Math.cos(c.facing[i])), Y(p[1] + 0.7 * Math.sin(c.facing[i]))); g.strokeStyle = '#fff'; g.stroke(); });
   disc(c.ball, head.ball_radius * 2, '#fff'); disc(c.ball, head.kickable_distance, null, 'rgba(255,255,255,0.35)');
   const dec = ep.decisions[c.cycle];
   document.getElementById('info').textContent = 'episode ' + c.episode + '  t = ' + (c.cycle * head.cycle_seconds).toFixed(1) +

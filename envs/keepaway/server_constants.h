@@ -20,6 +20,10 @@ inline constexpr double kPlayerDecay = 0.4;          // velocity kept per cycle
 inline constexpr double kPlayerSpeedMax = 1.0;       // m/cycle
 inline constexpr double kPlayerAccelMax = 0.6;       // m/cycle^2: dash_power_rate 0.006 x max power 100
 inline constexpr double kPlayerRand = 0.1;           // movement noise, as kBallRand
+// Players dash only along their body's facing and turn instead of dashing: a turn command of
+// moment m (at most 180 degrees) turns the body by m / (1 + kInertiaMoment * speed), speed in
+// m/cycle, so a player at top speed turns at most 30 degrees a cycle.
+inline constexpr double kInertiaMoment = 5.0;
 inline constexpr double kKickableMargin = 0.7;       // m beyond the touching distance
 // The ball is kickable while its centre is within this distance of the player's centre.
 inline constexpr double kKickableDistance = kPlayerRadius + kBallRadius + kKickableMargin;  // 1.085 m

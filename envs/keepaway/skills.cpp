@@ -48,67 +48,77 @@ Interception plan_interception(const KeepawayWorld& world, int id) {
   const double in_reach = kKickableDistance - kInterceptReachMargin;
   Point where = ball.position;
   double factor = 0.0, term = 1.0;
+  const BodyState& body = world.player(id);
   for (int k = 0; k <= kInterceptHorizon; ++k) {
     where = ball.position + factor * ball.velocity;
-    if (distance(me, where) - in_reach <= kReach[static_cast<std::size_t>(k)]) return {k, where};
+    const double gap = distance(me, where) - in_reach;
+    // A cycle to turn first, unless already facing the point (or already there).
+    const int turning = gap > 0 && std::abs(turn_needed(body, where)) > dash_angle_tolerance(gap) ? 1 : 0;
+    if (gap <= (k >= turning ? kReach[static_cast<std::size_t>(k - turning)] : 0.0)) return {k, where};
     factor += term;
     term *= kBallDecay;
   }
   return {kInterceptHorizon + 1, where};
 }
 
+double turn_needed(const BodyState& me, Point target) {
+  const Point to_target = target - (me.position + me.velocity);
+  return std::remainder(std::atan2(to_target.y, to_target.x) - me.facing, 2 * M_PI);
+}
+
+double dash_angle_tolerance(double distance_to_target) {
+  return std::max(kDashAngleTolerance, std::atan2(kDashAngleReach, distance_to_target));
+}
+
 void move_to(KeepawayWorld& world, int id, Point target, double stop_distance) {
   const BodyState& me = world.player(id);
-  const Point to_target = target - me.position;
-  if (norm(to_target) <= stop_distance) return;
-  // The velocity that lands on the target next cycle, within the top speed; dash the difference.
-  const Point wanted = clamp_length(to_target, kPlayerSpeedMax);
-  world.dash(id, wanted - me.velocity);
+  // Plan from where the player drifts to this cycle.
+  const Point to_target = target - (me.position + me.velocity);
+  const double d = norm(to_target);
+  if (distance(target, me.position) <= stop_distance) return;
+  const double turn = turn_needed(me, target);
+  if (std::abs(turn) > dash_angle_tolerance(d)) {
+    world.turn(id, turn);
+    return;
+  }
+  // The speed along the facing that lands on the target, within the top speed; dash the difference.
+  const Point facing{std::cos(me.facing), std::sin(me.facing)};
+  const double wanted = std::min(d, kPlayerSpeedMax);
+  world.dash(id, (wanted - dot(me.velocity, facing)) / kPlayerAccelMax);
 }
 
 void intercept(KeepawayWorld& world, int id) { move_to(world, id, plan_interception(world, id).point); }
 
 void hold_ball(KeepawayWorld& world, int id, const std::vector<int>& opponents) {
-  const BodyState& me = world.player(id);
-  double nearest = std::numeric_limits<double>::infinity();
-  Point away = world.ball().position - me.position;  // no opponent: keep the ball where it is
-  for (int o : opponents) {
-    const double d = distance(world.player(o).position, me.position);
-    if (d < nearest) {
-      nearest = d;
-      away = me.position - world.player(o).position;
-    }
-  }
-  if (norm(away) == 0) away = {1.0, 0.0};
-  world.dash(id, -1.0 * me.velocity);  // stop: the next cycle's position is this one
-  world.kick(id, hold_spot(world, me.position, away) - world.ball().position);  // the ball covers this in the coming cycle
+  // No dash: the holder coasts to a stop (its velocity decays by kPlayerDecay a cycle).
+  std::vector<Point> threats;
+  for (int o : opponents) threats.push_back(world.player(o).position + world.player(o).velocity);
+  world.kick(id, hold_spot(world, world.player(id).position + world.player(id).velocity, threats) - world.ball().position);
 }
 
-Point hold_spot(const KeepawayWorld& world, Point holder, Point away) {
-  // Straight away from the opponent if that stays in the field; else the nearest direction
-  // (turning both ways in steps) that does.
+Point hold_spot(const KeepawayWorld& world, Point holder, const std::vector<Point>& threats) {
+  // The candidate spot around the holder farthest from the nearest threat, kept inside the field.
   const double side = world.field_size();
   auto inside = [&](Point p) {
     return p.x >= kHoldFieldMargin && p.y >= kHoldFieldMargin && p.x <= side - kHoldFieldMargin && p.y <= side - kHoldFieldMargin;
   };
-  const Point unit = with_length(away, 1.0);
-  constexpr int kTurns = 12;  // 15 degree steps up to 180
-  for (int step = 0; step <= kTurns; ++step) {
-    for (int sign : {1, -1}) {
-      const double a = sign * step * M_PI / kTurns;
-      const Point dir{unit.x * std::cos(a) - unit.y * std::sin(a), unit.x * std::sin(a) + unit.y * std::cos(a)};
-      const Point spot = holder + kHoldBallDistance * dir;
-      if (inside(spot)) return spot;
-      if (step == 0) break;
+  Point best = holder;
+  double best_margin = -1.0;
+  for (int k = 0; k < kHoldDirections; ++k) {
+    const double a = 2 * M_PI * k / kHoldDirections;
+    const Point spot = holder + Point{kHoldBallDistance * std::cos(a), kHoldBallDistance * std::sin(a)};
+    if (!inside(spot)) continue;
+    double margin = std::numeric_limits<double>::infinity();
+    for (const Point& t : threats) margin = std::min(margin, distance(spot, t));
+    if (margin > best_margin) {
+      best_margin = margin;
+      best = spot;
     }
   }
-  return holder;  // a holder outside the field has no good spot; keep the ball at its feet
+  return best;  // a holder outside the field has no spot in it: the ball stays at its feet
 }
 
-void trap_ball(KeepawayWorld& world, int id) {
-  world.dash(id, -1.0 * world.player(id).velocity);
-  world.kick(id, Point{});
-}
+void trap_ball(KeepawayWorld& world, int id) { world.kick(id, Point{}); }
 
 Point pass_kick_velocity(Point ball, Point receiver) {
   const double d = distance(ball, receiver);

@@ -3,6 +3,7 @@
 // turns the world as it is into this cycle's dash or kick. Keepers: hold, pass, intercept,
 // get open. Takers: intercept, hold a ball they have taken, mark.
 
+#include <cmath>
 #include <vector>
 
 #include "envs/keepaway/world.h"
@@ -12,6 +13,7 @@ namespace game::keepaway {
 // Skill parameters, with their units.
 inline constexpr double kHoldBallDistance = 0.65;    // m from the holder's centre, inside the kickable area
 inline constexpr double kHoldFieldMargin = 0.5;     // m: a held ball stays this far inside the field
+inline constexpr int kHoldDirections = 24;           // candidate spots around the holder
 inline constexpr double kPassArrivalSpeed = 1.2;     // m/cycle: a pass reaches the teammate this fast
 inline constexpr int kInterceptHorizon = 60;         // cycles of ball trajectory an interceptor looks ahead
 inline constexpr double kInterceptReachMargin = 0.2; // m kept inside the kickable distance when planning
@@ -20,6 +22,10 @@ inline constexpr double kGetOpenBorder = 0.15;       // ... inside the field les
 inline constexpr double kGetOpenStopDistance = 1.5;  // m: a keeper this close to its point stops
 inline constexpr double kPassLaneAngle = 15.0;       // degrees: a taker nearer than this to a lane blocks it
 inline constexpr double kMarkDistance = 4.0;         // m from the marked keeper toward the ball
+// A player turns before it dashes when its facing is off the target by more than
+// max(kDashAngleTolerance, atan(kDashAngleReach / distance)): near targets need less precision.
+inline constexpr double kDashAngleTolerance = 10.0 * M_PI / 180.0;  // radians
+inline constexpr double kDashAngleReach = 1.0;                      // m
 
 // Where the ball will be after `cycles` cycles if nobody touches it (noise left out).
 Point predicted_ball_position(const BodyState& ball, int cycles);
@@ -33,18 +39,22 @@ struct Interception {
 };
 Interception plan_interception(const KeepawayWorld& world, int id);
 
-// Dash toward `target`, arriving rather than overshooting; no dash within `stop_distance`.
+// The turn (radians, within +-pi) that faces `target` from where the player drifts to.
+double turn_needed(const BodyState& me, Point target);
+double dash_angle_tolerance(double distance_to_target);
+// Turn toward `target` if facing too far off it, else dash toward it, arriving rather than
+// overshooting; nothing within `stop_distance`.
 void move_to(KeepawayWorld& world, int id, Point target, double stop_distance = 0.0);
 void intercept(KeepawayWorld& world, int id);
-// Keeps the ball in the kickable area on the far side from the nearest of `opponents`, and
-// stands still.
+// Keeps the ball in the kickable area where the opponents are least near (as they will be
+// next cycle); the holder does not dash (it coasts to a stop).
 void hold_ball(KeepawayWorld& world, int id, const std::vector<int>& opponents);
-// Where hold_ball keeps the ball: kHoldBallDistance from `holder` along `away`, turned as
-// little as it takes to stay kHoldFieldMargin inside the field.
-Point hold_spot(const KeepawayWorld& world, Point holder, Point away);
-// A taker that reaches the ball stops it at its feet: its kick cancels the ball's velocity.
-// Its kick comes after the keepers' in a cycle, so a taker at the ball wins it; the referee's
-// possession rule does the rest.
+// Where hold_ball keeps the ball: of kHoldDirections spots kHoldBallDistance around `holder`
+// and kHoldFieldMargin inside the field, the one farthest from the nearest of `threats`.
+Point hold_spot(const KeepawayWorld& world, Point holder, const std::vector<Point>& threats);
+// A taker that reaches the ball stops it: its kick cancels the ball's velocity.
+// Kicks of a cycle apply in a random order, so a taker and a keeper at the ball each have their
+// way half the time; the referee's possession rule decides.
 void trap_ball(KeepawayWorld& world, int id);
 // Kicks the ball toward `receiver` so that it arrives at about kPassArrivalSpeed:
 // rolling distance d needs a start speed of kPassArrivalSpeed + (1 - kBallDecay) d.

@@ -37,6 +37,8 @@ void TraceWriter::cycle(const KeepawaySmdp& task) {
     if (j) out_ << ',';
     write_point(out_, w.player(w.taker_id(j)).position);
   }
+  out_ << "],\"facing\":[";
+  for (int p = 0; p < w.num_players(); ++p) fmt::print(out_, "{}{:.3f}", p ? "," : "", w.player(p).facing);
   fmt::print(out_, "],\"taker_cycles\":{}}}\n", task.taker_cycles());
 }
 

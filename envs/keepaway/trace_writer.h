@@ -5,7 +5,7 @@
 //    "player_radius", "ball_radius", "kickable_distance", "cycle_seconds", "actions": [...]}
 // then, per cycle of every episode (positions in metres):
 //   {"episode": e, "cycle": c, "ball": [x, y], "keepers": [[x, y], ...], "takers": [...],
-//    "taker_cycles": n}
+//    "facing": [radians, keepers then takers], "taker_cycles": n}
 // a line per decision, written before the action is carried out:
 //   {"episode": e, "cycle": c, "decision": {"keeper": k, "action": "Pass2", "to": k2 or null}}
 // and one per episode end: {"episode": e, "end": "taken", "cycles": c, "seconds": s}.

@@ -1,5 +1,8 @@
 #include "envs/keepaway/world.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <box2d/box2d.h>
 
 #include "envs/keepaway/server_constants.h"
@@ -59,6 +62,7 @@ KeepawayWorld::KeepawayWorld(const KeepawayConfig& config) : config_(config) {
   ball_body_ = make_circle(*world_, kBallRadius, kBallCategory, 0, 0.0f);
   players_.resize(static_cast<std::size_t>(num_players()));
   player_accel_.resize(players_.size());
+  player_turn_.resize(players_.size());
 }
 
 KeepawayWorld::~KeepawayWorld() = default;
@@ -68,18 +72,35 @@ void KeepawayWorld::place(const std::vector<Point>& players, Point ball) {
     player_bodies_[p]->SetTransform(b2Vec2(static_cast<float>(players[p].x), static_cast<float>(players[p].y)), 0.0f);
     player_bodies_[p]->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
     player_accel_[p] = {};
+    player_turn_[p] = 0.0;
   }
   ball_body_->SetTransform(b2Vec2(static_cast<float>(ball.x), static_cast<float>(ball.y)), 0.0f);
   ball_body_->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   ball_accel_ = {};
+  kicks_.clear();
   cycle_ = 0;
   sync_from_box2d();
-  for (auto& p : players_) p.velocity = {};
+  for (std::size_t p = 0; p < players_.size(); ++p) {
+    players_[p].velocity = {};
+    const Point to_ball = ball_.position - players_[p].position;
+    players_[p].facing = std::atan2(to_ball.y, to_ball.x);
+  }
   ball_.velocity = {};
 }
 
-void KeepawayWorld::dash(int id, Point acceleration) {
-  player_accel_[static_cast<std::size_t>(id)] = clamp_length(acceleration, kPlayerAccelMax);
+void KeepawayWorld::dash(int id, double power) {
+  const auto p = static_cast<std::size_t>(id);
+  const double a = std::clamp(power, -1.0, 1.0) * kPlayerAccelMax;
+  player_accel_[p] = {a * std::cos(players_[p].facing), a * std::sin(players_[p].facing)};
+  player_turn_[p] = 0.0;
+}
+
+double KeepawayWorld::max_turn(int id) const { return M_PI / (1.0 + kInertiaMoment * norm(player(id).velocity)); }
+
+void KeepawayWorld::turn(int id, double moment) {
+  const auto p = static_cast<std::size_t>(id);
+  player_turn_[p] = std::clamp(moment, -M_PI, M_PI) / (1.0 + kInertiaMoment * norm(players_[p].velocity));
+  player_accel_[p] = {};
 }
 
 double KeepawayWorld::kick_power(int id) const {
@@ -90,10 +111,24 @@ double KeepawayWorld::kick_power(int id) const {
 }
 
 void KeepawayWorld::kick(int id, Point wanted_ball_velocity) {
-  const double power = kick_power(id);
-  if (power <= 0) return;
-  const Point change = wanted_ball_velocity - (ball_.velocity + ball_accel_);
-  ball_accel_ = ball_accel_ + clamp_length(change, power);
+  for (auto& k : kicks_)
+    if (k.player == id) {
+      k.wanted = wanted_ball_velocity;  // a player's later kick replaces its earlier one
+      return;
+    }
+  kicks_.push_back({id, wanted_ball_velocity});
+}
+
+void KeepawayWorld::apply_kicks(Rng& rng) {
+  // In a random order (as the server executes players' commands), each against the velocity
+  // the earlier ones left.
+  for (std::size_t i = kicks_.size(); i > 1; --i) std::swap(kicks_[i - 1], kicks_[rng.below(i)]);
+  for (const auto& k : kicks_) {
+    const double power = kick_power(k.player);
+    if (power <= 0) continue;
+    ball_accel_ = ball_accel_ + clamp_length(k.wanted - (ball_.velocity + ball_accel_), power);
+  }
+  kicks_.clear();
 }
 
 void KeepawayWorld::step(Rng& rng) {
@@ -101,8 +136,11 @@ void KeepawayWorld::step(Rng& rng) {
     Point v = clamp_length(players_[p].velocity + player_accel_[p], kPlayerSpeedMax);
     if (config_.noise) v = add_noise(v, kPlayerRand, rng);
     player_bodies_[p]->SetLinearVelocity(to_si(v));
+    players_[p].facing = std::remainder(players_[p].facing + player_turn_[p], 2 * M_PI);
     player_accel_[p] = {};
+    player_turn_[p] = 0.0;
   }
+  apply_kicks(rng);
   Point v = clamp_length(ball_.velocity + ball_accel_, kBallSpeedMax);
   if (config_.noise) v = add_noise(v, kBallRand, rng);
   ball_body_->SetLinearVelocity(to_si(v));

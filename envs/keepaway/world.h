@@ -1,7 +1,9 @@
 #pragma once
 // The Keepaway world on Box2D: N keepers and M takers (circles of the server's player size)
 // and a ball on a square field, advanced in 100 ms cycles with the soccer server's rules of
-// motion. Each cycle, per object: velocity += this cycle's acceleration (dash or kick), capped
+// motion. Players have a facing and one body command per cycle: a dash accelerates along the
+// facing, a turn turns it (slower the faster the player moves). Each cycle, per object:
+// velocity += this cycle's acceleration (dash or kick), capped
 // at the top speed; noise is added; position += velocity (Box2D integrates and resolves
 // player-player collisions); then velocity *= decay. Box2D sees SI units; everything here is
 // in metres and metres per cycle.
@@ -27,8 +29,9 @@ class b2Body;
 namespace game::keepaway {
 
 struct BodyState {
-  Point position;  // m
-  Point velocity;  // m/cycle, after the last cycle's decay
+  Point position;      // m
+  Point velocity;      // m/cycle, after the last cycle's decay
+  double facing = 0;   // radians (players): the direction a dash accelerates in
 };
 
 class KeepawayWorld {
@@ -48,7 +51,8 @@ class KeepawayWorld {
   Point centre() const { return {config_.field_size / 2, config_.field_size / 2}; }
   bool inside_field(Point p) const { return p.x >= 0 && p.y >= 0 && p.x <= config_.field_size && p.y <= config_.field_size; }
 
-  // Puts every object at rest at the given places (keepers first, then takers).
+  // Puts every object at rest at the given places (keepers first, then takers), every player
+  // facing the ball.
   void place(const std::vector<Point>& players, Point ball);
 
   const BodyState& player(int id) const { return players_[static_cast<std::size_t>(id)]; }
@@ -57,12 +61,18 @@ class KeepawayWorld {
 
   bool ball_kickable_by(int id) const { return distance(player(id).position, ball_.position) <= kKickableDistance; }
 
-  // Commands for the coming cycle. A dash sets the player's acceleration (capped at
-  // kPlayerAccelMax). A kick asks for a ball velocity: it changes the ball's velocity toward
+  // Commands for the coming cycle. A dash of `power` in [-1, 1] accelerates the player by
+  // power x kPlayerAccelMax along its facing; a turn asks for `moment` radians (within +-pi)
+  // and turns by moment / (1 + kInertiaMoment x speed). A player does one of the two per
+  // cycle: the later command replaces the earlier. A kick asks for a ball velocity: it changes the ball's velocity toward
   // it by at most the kick's power, and does nothing when the ball is not kickable. Kicks of
-  // several players in one cycle apply in turn, each against the velocity the earlier ones
-  // left (so opposite kicks cannot add up to fling the ball); the SMDP orders keepers first.
-  void dash(int id, Point acceleration);
+  // several players in one cycle apply in turn, in a random order (as the server runs players'
+  // commands), each against the velocity the earlier ones left, so opposite kicks cannot add
+  // up to fling the ball: the last kicker has its way, within its power.
+  void dash(int id, double power);
+  void turn(int id, double moment);
+  // The most a turn turns `id` this cycle (radians).
+  double max_turn(int id) const;
   void kick(int id, Point wanted_ball_velocity);
   // The most a kick by `id` can change the ball's velocity now (m/cycle); 0 when not kickable.
   double kick_power(int id) const;
@@ -72,6 +82,12 @@ class KeepawayWorld {
 
  private:
   void sync_from_box2d();
+  void apply_kicks(Rng& rng);
+
+  struct Kick {
+    int player;
+    Point wanted;
+  };
 
   KeepawayConfig config_;
   std::unique_ptr<b2World> world_;
@@ -80,7 +96,9 @@ class KeepawayWorld {
   std::vector<BodyState> players_;
   BodyState ball_;
   std::vector<Point> player_accel_;
+  std::vector<double> player_turn_;
   Point ball_accel_;
+  std::vector<Kick> kicks_;
   long cycle_ = 0;
 };
 
