@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # The Keepaway figures of issue 6: episode seconds of the fixed policies (random, always hold,
 # hand-coded) in 3v2 on 25 x 25 and 20 x 20 m and in 4v3 on 25 x 25 m; learning curves of
-# Sarsa keepers in 3v2 with their own weights and with shared weights; the learned keepers'
-# greedy episodes; a Markdown report with a PNG plot.
-#   experiments/keepaway_figures.sh [OUT_DIR] [HOURS] [SEEDS]   (defaults: results/keepaway 20 3)
-# About 2 minutes on one core with the defaults.
+# Sarsa keepers in 3v2 with shared weights and with their own; the learned keepers' greedy
+# episodes; a Markdown report with a PNG plot.
+#   experiments/keepaway_figures.sh [OUT_DIR] [HOURS] [SEEDS]   (defaults: results/keepaway 30 3)
+# About 5 minutes on one core with the defaults.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-results/keepaway}
-hours=${2:-20}
+hours=${2:-30}
 seeds=${3:-3}
 game=build/game
 [ -x "$game" ] || tools/build
@@ -23,7 +23,7 @@ done
 
 for weights in independent shared; do
   flag=""
-  [ "$weights" = shared ] && flag="--shared"
+  [ "$weights" = independent ] && flag="--independent"
   for seed in $(seq 1 "$seeds"); do
     echo "train keepaway-3v2 $weights seed $seed ($hours sim hours)" >&2
     "$game" agent train --env keepaway-3v2 --hours "$hours" $flag --seed "$seed" \

@@ -55,7 +55,7 @@ def main():
               "| weights | seed | sim hours | episodes | mean of last 100 while learning (s) | greedy, 1000 episodes (s) |",
               "|---|---|---|---|---|---|"]
     curves = {}
-    for weights in ("independent", "shared"):
+    for weights in ("shared", "independent"):
         for path in sorted(glob.glob(os.path.join(out, f"train_{weights}_*.json"))):
             seed = path.rsplit("_", 1)[1].split(".")[0]
             t = load(path)
@@ -73,7 +73,7 @@ def main():
         plt = None
     if plt and curves:
         fig, ax = plt.subplots(figsize=(7, 4.5))
-        colours = {"independent": "#1565c0", "shared": "#ef6c00"}
+        colours = {"shared": "#1565c0", "independent": "#ef6c00"}
         for weights, runs in curves.items():
             for i, (xs, ys) in enumerate(runs):
                 ax.plot(xs, ys, color=colours[weights], alpha=0.8, lw=1.2, label=f"Sarsa, {weights} weights" if i == 0 else None)
@@ -83,7 +83,7 @@ def main():
         ax.set_xlabel("simulated hours of training")
         ax.set_ylabel("mean episode length (s), 0.5 h bins")
         ax.set_title("3v2 Keepaway, 25 x 25 m: Sarsa keepers learning (one curve per seed)")
-        ax.legend()
+        ax.legend(loc="upper left")
         ax.grid(alpha=0.3)
         fig.tight_layout()
         tmp = os.path.join(out, ".learning_curve.png.tmp")

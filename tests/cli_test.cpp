@@ -194,7 +194,7 @@ TEST_F(CliKeepaway, TrainForSimulatedHoursThenRollOutTheAgentWithATrace) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto summary = nlohmann::json::parse(r.out);
   EXPECT_GE(summary["sim_hours"].get<double>(), 0.2);
-  EXPECT_EQ(summary["weights"], "independent");
+  EXPECT_EQ(summary["weights"], "shared");
   const auto rows = csv_rows(game::read_file(curve));
   ASSERT_GT(rows.size(), 10u);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"episode", "sim_hours", "seconds"}));
@@ -238,7 +238,7 @@ TEST_F(CliKeepaway, TrainForSimulatedHoursThenRollOutTheAgentWithATrace) {
 
 TEST_F(CliKeepaway, TransferTo4v3ThenTrainOnFromTheTransferredWeights) {
   const std::string source = path("k3.bin"), target = path("k4.bin"), trained = path("k4_trained.bin");
-  ASSERT_EQ(game("agent train --env keepaway-3v2 --hours 0.05 --seed 1 --out " + source).status, 0);
+  ASSERT_EQ(game("agent train --env keepaway-3v2 --hours 0.05 --seed 1 --independent --out " + source).status, 0);
   CommandRun r = game("agent transfer --source " + source + " --target-env keepaway-4v3 --mapping handcoded --out " + target);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

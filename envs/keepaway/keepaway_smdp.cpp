@@ -125,6 +125,7 @@ void KeepawaySmdp::command_keepers(int acting_keeper) {
   spots_.clear();
   for (int k = 0; k < world_.num_keepers(); ++k) spots_.push_back(world_.player(k).position);
   std::vector<Point> others;
+  const GetOpenCandidates candidates = get_open_candidates(world_);
   for (int k = 0; k < world_.num_keepers(); ++k) {
     if (k == acting_keeper) continue;
     if (k == fastest) {
@@ -134,7 +135,7 @@ void KeepawaySmdp::command_keepers(int acting_keeper) {
     others.clear();
     for (int o = 0; o < world_.num_keepers(); ++o)
       if (o != k) others.push_back(spots_[static_cast<std::size_t>(o)]);
-    const Point spot = get_open_point(world_, others);
+    const Point spot = get_open_point(candidates, others);
     spots_[static_cast<std::size_t>(k)] = spot;
     move_to(world_, k, spot, kGetOpenStopDistance);
   }

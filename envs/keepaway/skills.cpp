@@ -49,11 +49,12 @@ Interception plan_interception(const KeepawayWorld& world, int id) {
   Point where = ball.position;
   double factor = 0.0, term = 1.0;
   const BodyState& body = world.player(id);
+  const Point from = body.position + body.velocity, facing = facing_unit(body);
   for (int k = 0; k <= kInterceptHorizon; ++k) {
     where = ball.position + factor * ball.velocity;
     const double gap = distance(me, where) - in_reach;
     // A cycle to turn first, unless already facing the point (or already there).
-    const int turning = gap > 0 && std::abs(turn_needed(body, where)) > dash_angle_tolerance(gap) ? 1 : 0;
+    const int turning = gap > 0 && !facing_within_tolerance(from, facing, where) ? 1 : 0;
     if (gap <= (k >= turning ? kReach[static_cast<std::size_t>(k - turning)] : 0.0)) return {k, where};
     factor += term;
     term *= kBallDecay;
@@ -66,8 +67,16 @@ double turn_needed(const BodyState& me, Point target) {
   return std::remainder(std::atan2(to_target.y, to_target.x) - me.facing, 2 * M_PI);
 }
 
-double dash_angle_tolerance(double distance_to_target) {
-  return std::max(kDashAngleTolerance, std::atan2(kDashAngleReach, distance_to_target));
+Point facing_unit(const BodyState& me) { return {std::cos(me.facing), std::sin(me.facing)}; }
+
+bool facing_within_tolerance(Point from, Point facing, Point target) {
+  // Cosines instead of angles (this runs for every cycle of every interception plan):
+  // angle <= max(kDashAngleTolerance, atan(reach / d)) iff cos(angle) >= min(cos tolerance, d / hypot(reach, d)).
+  static const double kCosTolerance = std::cos(kDashAngleTolerance);
+  const Point to_target = target - from;
+  const double d = norm(to_target);
+  if (d == 0) return true;
+  return dot(to_target, facing) / d >= std::min(kCosTolerance, d / std::sqrt(kDashAngleReach * kDashAngleReach + d * d));
 }
 
 void move_to(KeepawayWorld& world, int id, Point target, double stop_distance) {
@@ -76,9 +85,8 @@ void move_to(KeepawayWorld& world, int id, Point target, double stop_distance) {
   const Point to_target = target - (me.position + me.velocity);
   const double d = norm(to_target);
   if (distance(target, me.position) <= stop_distance) return;
-  const double turn = turn_needed(me, target);
-  if (std::abs(turn) > dash_angle_tolerance(d)) {
-    world.turn(id, turn);
+  if (!facing_within_tolerance(me.position + me.velocity, facing_unit(me), target)) {
+    world.turn(id, turn_needed(me, target));
     return;
   }
   // The speed along the facing that lands on the target, within the top speed; dash the difference.
@@ -130,33 +138,52 @@ void pass_ball(KeepawayWorld& world, int id, Point receiver) {
   world.kick(id, pass_kick_velocity(world.ball().position, receiver));
 }
 
-Point get_open_point(const KeepawayWorld& world, const std::vector<Point>& others) {
+GetOpenCandidates get_open_candidates(const KeepawayWorld& world) {
   static const double kCosPassLaneAngle = std::cos(kPassLaneAngle * M_PI / 180.0);  // compare cosines, not angles
   const double side = world.field_size();
   const double low = kGetOpenBorder * side, span = (1.0 - 2.0 * kGetOpenBorder) * side;
   const Point ball = world.ball().position;
-  Point best;
-  bool best_clear = false;
-  double best_congestion = std::numeric_limits<double>::infinity();
+  GetOpenCandidates c;
   for (int i = 0; i < kGetOpenGrid; ++i) {
     for (int j = 0; j < kGetOpenGrid; ++j) {
       const Point p{low + span * i / (kGetOpenGrid - 1), low + span * j / (kGetOpenGrid - 1)};
+      const double to_point = distance(p, ball);
       bool clear = true;
       double congestion = 0.0;
       for (int t = 0; t < world.num_takers(); ++t) {
         const Point taker = world.player(world.taker_id(t)).position;
-        if (distance(taker, ball) < distance(p, ball) && cos_angle(p, ball, taker) > kCosPassLaneAngle) clear = false;
+        if (clear && distance(taker, ball) < to_point && cos_angle(p, ball, taker) > kCosPassLaneAngle) clear = false;
         congestion += 1.0 / std::max(distance(p, taker), 0.1);
       }
-      for (const Point& q : others) congestion += 1.0 / std::max(distance(p, q), 0.1);
-      if ((clear && !best_clear) || (clear == best_clear && congestion < best_congestion)) {
-        best = p;
-        best_clear = clear;
-        best_congestion = congestion;
-      }
+      c.points.push_back(p);
+      c.lane_clear.push_back(clear);
+      c.taker_congestion.push_back(congestion);
+    }
+  }
+  return c;
+}
+
+Point get_open_point(const GetOpenCandidates& candidates, const std::vector<Point>& others) {
+  Point best;
+  bool best_clear = false;
+  double best_congestion = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < candidates.points.size(); ++k) {
+    const Point p = candidates.points[k];
+    const bool clear = candidates.lane_clear[k];
+    if (best_clear && !clear) continue;
+    double congestion = candidates.taker_congestion[k];
+    for (const Point& q : others) congestion += 1.0 / std::max(distance(p, q), 0.1);
+    if ((clear && !best_clear) || congestion < best_congestion) {
+      best = p;
+      best_clear = clear;
+      best_congestion = congestion;
     }
   }
   return best;
+}
+
+Point get_open_point(const KeepawayWorld& world, const std::vector<Point>& others) {
+  return get_open_point(get_open_candidates(world), others);
 }
 
 Point mark_point(const KeepawayWorld& world, int keeper) {

@@ -41,7 +41,11 @@ Interception plan_interception(const KeepawayWorld& world, int id);
 
 // The turn (radians, within +-pi) that faces `target` from where the player drifts to.
 double turn_needed(const BodyState& me, Point target);
-double dash_angle_tolerance(double distance_to_target);
+// The unit vector of a player's facing.
+Point facing_unit(const BodyState& me);
+// Whether a player at `from` with unit `facing` faces `target` within the dash tolerance:
+// max(kDashAngleTolerance, atan(kDashAngleReach / distance)).
+bool facing_within_tolerance(Point from, Point facing, Point target);
 // Turn toward `target` if facing too far off it, else dash toward it, arriving rather than
 // overshooting; nothing within `stop_distance`.
 void move_to(KeepawayWorld& world, int id, Point target, double stop_distance = 0.0);
@@ -65,6 +69,15 @@ Point pass_kick_velocity(Point ball, Point receiver);
 // takers (the least congested of all if none is). Congestion is the sum of 1 / distance to
 // `others` (teammates' positions or points they already chose) and to every taker.
 Point get_open_point(const KeepawayWorld& world, const std::vector<Point>& others);
+// The same in two parts, so that what depends only on the ball and the takers is worked out
+// once a cycle for all keepers getting open.
+struct GetOpenCandidates {
+  std::vector<Point> points;
+  std::vector<bool> lane_clear;
+  std::vector<double> taker_congestion;
+};
+GetOpenCandidates get_open_candidates(const KeepawayWorld& world);
+Point get_open_point(const GetOpenCandidates& candidates, const std::vector<Point>& others);
 // A marking taker's point: kMarkDistance from `keeper` toward the ball (half way if nearer).
 Point mark_point(const KeepawayWorld& world, int keeper);
 

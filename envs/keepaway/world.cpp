@@ -11,9 +11,11 @@ namespace game::keepaway {
 
 namespace {
 
-// Box2D steps per cycle: at most 1.5 m per step for a ball at top speed, inside Box2D's
-// b2_maxTranslation of 2 m per step.
-constexpr int kSubsteps = 2;
+// Box2D measures length in units of kBox2dUnit metres and time in seconds, one Box2D step
+// per cycle. With 2 m units a ball at top speed (3 m/cycle) moves 1.5 units a step, inside
+// Box2D's b2_maxTranslation of 2 units, and b2_linearSlop (0.005 units) is 1 cm. (With 1 m
+// units a cycle would need two steps, and Box2D's per-step timers cost a fifth of the run.)
+constexpr double kBox2dUnit = 2.0;  // m
 constexpr int kVelocityIterations = 8;
 constexpr int kPositionIterations = 3;
 // Player-player bumps lose most of their speed, as the server's collisions do (v *= -0.1).
@@ -22,8 +24,11 @@ constexpr float kPlayerDensity = 1.0f;  // kg/m^2; all players alike, so only ra
 constexpr std::uint16_t kPlayerCategory = 0x0001;
 constexpr std::uint16_t kBallCategory = 0x0002;
 
-b2Vec2 to_si(Point v_per_cycle) {
-  return {static_cast<float>(v_per_cycle.x / kCycleSeconds), static_cast<float>(v_per_cycle.y / kCycleSeconds)};
+b2Vec2 to_box2d_position(Point p) { return {static_cast<float>(p.x / kBox2dUnit), static_cast<float>(p.y / kBox2dUnit)}; }
+
+b2Vec2 to_box2d_velocity(Point v_per_cycle) {
+  const double scale = 1.0 / (kBox2dUnit * kCycleSeconds);
+  return {static_cast<float>(v_per_cycle.x * scale), static_cast<float>(v_per_cycle.y * scale)};
 }
 
 b2Body* make_circle(b2World& world, double radius, std::uint16_t category, std::uint16_t mask, float restitution) {
@@ -33,7 +38,7 @@ b2Body* make_circle(b2World& world, double radius, std::uint16_t category, std::
   def.bullet = false;
   b2Body* body = world.CreateBody(&def);
   b2CircleShape shape;
-  shape.m_radius = static_cast<float>(radius);
+  shape.m_radius = static_cast<float>(radius / kBox2dUnit);
   b2FixtureDef fixture;
   fixture.shape = &shape;
   fixture.density = kPlayerDensity;
@@ -69,12 +74,12 @@ KeepawayWorld::~KeepawayWorld() = default;
 
 void KeepawayWorld::place(const std::vector<Point>& players, Point ball) {
   for (std::size_t p = 0; p < player_bodies_.size(); ++p) {
-    player_bodies_[p]->SetTransform(b2Vec2(static_cast<float>(players[p].x), static_cast<float>(players[p].y)), 0.0f);
+    player_bodies_[p]->SetTransform(to_box2d_position(players[p]), 0.0f);
     player_bodies_[p]->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
     player_accel_[p] = {};
     player_turn_[p] = 0.0;
   }
-  ball_body_->SetTransform(b2Vec2(static_cast<float>(ball.x), static_cast<float>(ball.y)), 0.0f);
+  ball_body_->SetTransform(to_box2d_position(ball), 0.0f);
   ball_body_->SetLinearVelocity(b2Vec2(0.0f, 0.0f));
   ball_accel_ = {};
   kicks_.clear();
@@ -135,7 +140,7 @@ void KeepawayWorld::step(Rng& rng) {
   for (std::size_t p = 0; p < player_bodies_.size(); ++p) {
     Point v = clamp_length(players_[p].velocity + player_accel_[p], kPlayerSpeedMax);
     if (config_.noise) v = add_noise(v, kPlayerRand, rng);
-    player_bodies_[p]->SetLinearVelocity(to_si(v));
+    player_bodies_[p]->SetLinearVelocity(to_box2d_velocity(v));
     players_[p].facing = std::remainder(players_[p].facing + player_turn_[p], 2 * M_PI);
     player_accel_[p] = {};
     player_turn_[p] = 0.0;
@@ -143,10 +148,10 @@ void KeepawayWorld::step(Rng& rng) {
   apply_kicks(rng);
   Point v = clamp_length(ball_.velocity + ball_accel_, kBallSpeedMax);
   if (config_.noise) v = add_noise(v, kBallRand, rng);
-  ball_body_->SetLinearVelocity(to_si(v));
+  ball_body_->SetLinearVelocity(to_box2d_velocity(v));
   ball_accel_ = {};
 
-  for (int s = 0; s < kSubsteps; ++s) world_->Step(static_cast<float>(kCycleSeconds / kSubsteps), kVelocityIterations, kPositionIterations);
+  world_->Step(static_cast<float>(kCycleSeconds), kVelocityIterations, kPositionIterations);
   sync_from_box2d();
   for (auto& p : players_) p.velocity = kPlayerDecay * p.velocity;
   ball_.velocity = kBallDecay * ball_.velocity;
@@ -157,8 +162,8 @@ void KeepawayWorld::sync_from_box2d() {
   auto read = [](const b2Body* body, BodyState& state) {
     const b2Vec2 p = body->GetPosition();
     const b2Vec2 v = body->GetLinearVelocity();
-    state.position = {p.x, p.y};
-    state.velocity = {v.x * kCycleSeconds, v.y * kCycleSeconds};
+    state.position = {p.x * kBox2dUnit, p.y * kBox2dUnit};
+    state.velocity = {v.x * kBox2dUnit * kCycleSeconds, v.y * kBox2dUnit * kCycleSeconds};
   };
   for (std::size_t p = 0; p < player_bodies_.size(); ++p) read(player_bodies_[p], players_[p]);
   read(ball_body_, ball_);

@@ -5,8 +5,8 @@
 // facing, a turn turns it (slower the faster the player moves). Each cycle, per object:
 // velocity += this cycle's acceleration (dash or kick), capped
 // at the top speed; noise is added; position += velocity (Box2D integrates and resolves
-// player-player collisions); then velocity *= decay. Box2D sees SI units; everything here is
-// in metres and metres per cycle.
+// player-player collisions); then velocity *= decay. Box2D sees 2 m length units and seconds
+// (world.cpp says why); everything here is in metres and metres per cycle.
 //
 // Players collide with each other; the ball collides with nobody. The server's ball bounces
 // off bodies, which makes a kick through the kicker's own body fail; its keepers avoid that

@@ -1,13 +1,15 @@
 #pragma once
 // Keepers that learn: SMDP Sarsa(lambda) deciding for every keeper with the ball. Each keeper
-// has its own learner (its own current state, action and traces) and, as in Stone, Sutton &
-// Kuhlmann (2005), its own weights; the agent file then holds one weight set per keeper.
-// `shared` makes all keepers read and update one set of weights instead: the state is
-// egocentric (K1 is whoever has the ball), so one function can serve all, with N times the
-// experience per weight. Measured (experiments/keepaway_figures.sh, 3v2, 20 simulated hours,
-// seeds 1-3, greedy mean episode seconds over 1000 episodes): independent 60.2, 9.4, 10.5;
-// shared 17.3, 16.1, 10.5. Neither dominates at three seeds, so the published design stays
-// the default.
+// has its own learner (its own current state, action and traces). With `shared` (what `game
+// agent train` does unless told --independent) all of them read and update one set of
+// weights; otherwise each keeper has its own, as in Stone, Sutton & Kuhlmann (2005), and the
+// agent file holds one set per keeper.
+// Why shared: the state is egocentric (K1 is whoever has the ball, the others sorted by
+// distance), so every keeper faces the same decision problem, and one set of weights gets N
+// keepers' experience. Measured (experiments/keepaway_figures.sh, 3v2 on 25 x 25 m, 30
+// simulated hours, seeds 1-3, greedy mean episode over 1000 episodes): shared 53.3, 49.6,
+// 23.3 s; independent 21.8, 21.9, 29.1 s; hand-coded keepers 25.5 s. Shared keepers pass the
+// hand-coded ones after about 10 simulated hours; independent ones reach them at about 30.
 //
 // A keeper's reward for a decision is the cycles until its own next decision (or the end of
 // the episode), which is also the duration of that SMDP step.

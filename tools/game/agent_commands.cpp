@@ -45,7 +45,7 @@ void write_curve(const std::string& path, const std::vector<EpisodeResult>& epis
 void run_train(const TrainOptions& o, const GlobalOptions& global) {
   if (is_keepaway_name(o.env)) return run_keepaway_train(o, global);
   if (o.hours) throw InputError("--hours counts simulated time, for Keepaway tasks; Mountain Car trains for --episodes");
-  if (o.shared) throw InputError("--shared is for Keepaway's several keepers");
+  if (o.independent) throw InputError("--independent is for Keepaway's several keepers");
   if (!o.init.empty()) throw InputError("--init is for Keepaway; Mountain Car transfer runs in `game experiment mountain-car`");
   const int episodes_to_train = o.episodes.value_or(100);
   const int max_steps = o.max_steps.value_or(5000);
@@ -150,7 +150,7 @@ void register_agent_commands(CLI::App& app, const GlobalOptions& global, Command
   train->add_option("--episodes", t->episodes, "Episodes to train (Mountain Car, default 100; Keepaway: a cap besides --hours)");
   train->add_option("--hours", t->hours, "Keepaway: simulated hours to train (default 4, the paper's source training)");
   train->add_option("--init", t->init, "Keepaway: start from this agent file (e.g. from `agent transfer`) instead of zero weights");
-  train->add_flag("--shared", t->shared, "Keepaway: all keepers learn one set of weights (default: one set each; see rl/sarsa_keepers.h)");
+  train->add_flag("--independent", t->independent, "Keepaway: each keeper learns its own weights (default: one shared set; see rl/sarsa_keepers.h)");
   train->add_option("--alpha", t->alpha, "Step size for the whole (divided by the active tiles; default: per task)");
   train->add_option("--lambda", t->lambda, "Trace decay (default: per task)");
   train->add_option("--gamma", t->gamma, "Discount (default: 1)");

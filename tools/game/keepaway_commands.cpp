@@ -95,13 +95,14 @@ void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions
 
 void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
   if (o.max_steps) throw InputError("--max-steps is for Mountain Car; Keepaway episodes end by the referee");
-  if (!o.init.empty() && o.shared) throw InputError("--init keeps the weight sets of its file; it excludes --shared");
+  if (o.threshold) throw InputError("--threshold (steps to the goal) is for Mountain Car");
+  if (!o.init.empty() && o.independent) throw InputError("--init keeps the weight sets of its file; it excludes --independent");
   const double hours = o.hours.value_or(4.0);
   if (!(hours > 0)) throw InputError(fmt::format("--hours must be > 0, got {}", hours));
   if (o.episodes && *o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", *o.episodes));
   KeepawaySmdp task(parse_keepaway_name(o.env));
   const LearningDefaults d = learning_settings(o, task.spec());
-  auto keepers_ptr = o.init.empty() ? std::make_unique<SarsaKeepers>(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, o.shared,
+  auto keepers_ptr = o.init.empty() ? std::make_unique<SarsaKeepers>(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, !o.independent,
                                                                       derive_seed(global.seed, kAgentStream))
                                      : load_keepers(o.init, task, derive_seed(global.seed, kAgentStream));
   SarsaKeepers& keepers = *keepers_ptr;
@@ -137,7 +138,7 @@ void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
                             {"sim_hours", simulated / kSecondsPerHour},
                             {"episodes", n},
                             {"decisions", keepers.decisions()},
-                            {"weights", o.shared ? "shared" : "independent"},
+                            {"weights", keepers.shared() ? "shared" : "independent"},
                             {"mean_seconds_first_100", mean_of(seconds, 0, std::min<std::size_t>(n, 100))},
                             {"mean_seconds_last_100", mean_of(seconds, n > 100 ? n - 100 : 0, n)},
                             {"wall_seconds", wall},
