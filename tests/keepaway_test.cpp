@@ -171,7 +171,7 @@ TEST(KeepawaySmdp, DecisionsComeOnlyWithTheBallKickable) {
   EXPECT_THROW(task.act(0), InputError);
 }
 
-TEST(KeepawayPolicies, HandCodedKeepsTheBallLongerThanRandomAndRandomThanHoldIn3v2) {
+TEST(KeepawayPolicies, HandCodedKeepsTheBallLongerThanRandomAndRandomThanHold) {
   for (const char* name : {"keepaway-3v2", "keepaway-3v2-20x20", "keepaway-4v3"}) {
     KeepawaySmdp task(parse_keepaway_name(name));
     auto random = make_fixed_policy("random", task, 1);
@@ -179,8 +179,8 @@ TEST(KeepawayPolicies, HandCodedKeepsTheBallLongerThanRandomAndRandomThanHoldIn3
     auto handcoded = make_fixed_policy("handcoded", task, 1);
     const double r = mean_seconds(task, *random, 200, 7), h = mean_seconds(task, *hold, 200, 7), c = mean_seconds(task, *handcoded, 200, 7);
     // In 4v3 the third taker marks the most open keeper, so the hand-coded rule (hold unless a
-    // pass scores over 90) nearly always holds and comes out level with random.
-    if (std::string(name) != "keepaway-4v3") EXPECT_GT(c, 1.5 * r) << name;
+    // pass scores over 90) mostly holds, and its lead over random is small.
+    EXPECT_GT(c, (std::string(name) == "keepaway-4v3" ? 1.05 : 1.5) * r) << name;
     EXPECT_GT(c, h) << name;
     EXPECT_GT(r, h) << name;
   }

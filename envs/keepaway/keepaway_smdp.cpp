@@ -161,9 +161,11 @@ void KeepawaySmdp::command_takers() {
   for (int k = 0; k < world_.num_keepers(); ++k) open.push_back(k);
   std::stable_sort(open.begin(), open.end(), [&](int a, int b) { return distance(world_.player(a).position, ball) < distance(world_.player(b).position, ball); });
   open.erase(open.begin());  // the keeper at the ball is the chasers' business
+  // Openness counts the chasers only: counting the markers too would make a marked keeper
+  // look closed, send its marker to another, and have markers dither between keepers.
   auto openness = [&](int k) {
     double d = std::numeric_limits<double>::infinity();
-    for (int t : takers) d = std::min(d, distance(world_.player(k).position, world_.player(t).position));
+    for (std::size_t r = 0; r < kChasers; ++r) d = std::min(d, distance(world_.player(k).position, world_.player(takers[r]).position));
     return d;
   };
   std::stable_sort(open.begin(), open.end(), [&](int a, int b) { return openness(a) > openness(b); });
