@@ -171,6 +171,20 @@ TEST(KeepawaySmdp, DecisionsComeOnlyWithTheBallKickable) {
   EXPECT_THROW(task.act(0), InputError);
 }
 
+TEST(KeepawaySmdp, TheTimeLimitCutsEpisodesOff) {
+  KeepawayConfig config = parse_keepaway_name("keepaway-3v2");
+  config.max_episode_seconds = 1.0;
+  KeepawaySmdp task(config);
+  HandCodedKeeper policy(task.layout());
+  int cut = 0;
+  for (int e = 0; e < 20; ++e) {
+    const auto r = run_keepaway_episode(task, policy, static_cast<std::uint64_t>(e));
+    EXPECT_LE(r.cycles, 10);
+    cut += r.end == EpisodeEnd::TimeLimit;
+  }
+  EXPECT_GT(cut, 10);  // hand-coded keepers mostly keep the ball for a second
+}
+
 TEST(KeepawayPolicies, HandCodedKeepsTheBallLongerThanRandomAndRandomThanHold) {
   for (const char* name : {"keepaway-3v2", "keepaway-3v2-20x20", "keepaway-4v3"}) {
     KeepawaySmdp task(parse_keepaway_name(name));

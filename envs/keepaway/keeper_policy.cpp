@@ -39,7 +39,7 @@ KeepawayEpisode run_keepaway_episode(KeepawaySmdp& task, KeeperPolicy& policy, s
     task.act(policy.choose(task.decider(), task.state(), task.cycle()));
     ++result.decisions;
   }
-  policy.end_episode(task.cycle());
+  policy.end_episode(task.cycle(), task.end() == EpisodeEnd::TimeLimit);
   result.cycles = task.cycle();
   result.seconds = task.seconds();
   result.end = task.end();

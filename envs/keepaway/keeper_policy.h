@@ -21,8 +21,9 @@ class KeeperPolicy {
   virtual void begin_episode() {}
   // Keeper `keeper` can kick at `cycle`: returns an action index (0 = Hold, i - 1 = Pass i).
   virtual int choose(int keeper, const std::vector<double>& state, long cycle) = 0;
-  // The episode ended at `cycle`.
-  virtual void end_episode(long cycle) { (void)cycle; }
+  // The episode ended at `cycle`; `truncated`: cut off by the time limit, not by the referee
+  // (a learner then must not treat the last state as terminal).
+  virtual void end_episode(long cycle, bool truncated) { (void)cycle, (void)truncated; }
 };
 
 class RandomKeeper final : public KeeperPolicy {

@@ -37,7 +37,7 @@ class TracedPolicy final : public KeeperPolicy {
   TracedPolicy(KeeperPolicy& inner, TraceWriter& trace, const KeepawaySmdp& task) : inner_(inner), trace_(trace), task_(task) {}
   void begin_episode() override { inner_.begin_episode(); }
   int choose(int keeper, const std::vector<double>& state, long cycle) override;
-  void end_episode(long cycle) override { inner_.end_episode(cycle); }
+  void end_episode(long cycle, bool truncated) override { inner_.end_episode(cycle, truncated); }
 
  private:
   KeeperPolicy& inner_;

@@ -66,9 +66,13 @@ int SarsaKeepers::choose(int keeper, const std::vector<double>& state, long cycl
   return agent.step(static_cast<double>(cycles), scaled_.data(), cycles);
 }
 
-void SarsaKeepers::end_episode(long cycle) {
+void SarsaKeepers::end_episode(long cycle, bool truncated) {
   for (std::size_t k = 0; k < agents_.size(); ++k) {
     if (last_decision_[k] < 0) continue;
+    if (truncated) {  // no terminal update: the keeper's next episode starts afresh
+      last_decision_[k] = -1;
+      continue;
+    }
     const auto cycles = static_cast<int>(cycle - last_decision_[k]);
     agents_[k]->end_episode(static_cast<double>(cycles), cycles);
     last_decision_[k] = -1;

@@ -35,7 +35,7 @@ class SarsaKeepers final : public keepaway::KeeperPolicy {
 
   void begin_episode() override;
   int choose(int keeper, const std::vector<double>& state, long cycle) override;
-  void end_episode(long cycle) override;
+  void end_episode(long cycle, bool truncated) override;
 
   bool shared() const { return shared_; }
   int keepers() const { return static_cast<int>(agents_.size()); }
