@@ -55,6 +55,8 @@ TEST(CmacWeightTransfer, DifferentTileCountsReadTheTileAtTheSamePlace) {
   transfer_cmac_weights(source, {{0}, {0}}, target);
   // Target tile c covers [c/5, (c+1)/5): its centre (2c+1)/10 lies in source tile 2c+1.
   for (int c = 0; c < 5; ++c) EXPECT_EQ(target.weights()[static_cast<std::size_t>(c)], 2 * c + 1) << c;
+  transfer_cmac_weights(source, {{0}, {0}}, target, 0.5);
+  for (int c = 0; c < 5; ++c) EXPECT_EQ(target.weights()[static_cast<std::size_t>(c)], 0.5 * (2 * c + 1)) << c;
 }
 
 TEST(CmacWeightTransfer, TeamsTakeTheLastSourceKeeperForExtraTargetKeepers) {

@@ -1,6 +1,7 @@
 #include "transfer/cmac_weight_transfer.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -21,7 +22,8 @@ const PerVariableTileCoder& per_variable(const SarsaLambda& agent, const char* w
 
 }  // namespace
 
-void transfer_cmac_weights(const SarsaLambda& source, const IntertaskMapping& mapping, SarsaLambda& target) {
+void transfer_cmac_weights(const SarsaLambda& source, const IntertaskMapping& mapping, SarsaLambda& target, double scale) {
+  if (!std::isfinite(scale)) throw InputError(fmt::format("CMAC weight transfer: scale must be finite, got {}", scale));
   const PerVariableTileCoder& from = per_variable(source, "source");
   const PerVariableTileCoder& to = per_variable(target, "target");
   if (from.spec().tilings != to.spec().tilings)
@@ -44,15 +46,15 @@ void transfer_cmac_weights(const SarsaLambda& source, const IntertaskMapping& ma
   for (int a = 0; a < target.num_actions(); ++a) {
     const std::size_t into = static_cast<std::size_t>(a) * to.num_features();
     const std::size_t from_row = static_cast<std::size_t>(mapping.action[static_cast<std::size_t>(a)]) * from.num_features();
-    for (FeatureIndex f = 0; f < to.num_features(); ++f) w_target[into + f] = w_source[from_row + source_feature[f]];
+    for (FeatureIndex f = 0; f < to.num_features(); ++f) w_target[into + f] = scale * w_source[from_row + source_feature[f]];
   }
 }
 
 void transfer_cmac_weights(const std::vector<const SarsaLambda*>& sources, const IntertaskMapping& mapping,
-                           const std::vector<SarsaLambda*>& targets) {
+                           const std::vector<SarsaLambda*>& targets, double scale) {
   if (sources.empty() || targets.empty()) throw InputError("CMAC weight transfer: no source or no target agent");
   for (std::size_t k = 0; k < targets.size(); ++k)
-    transfer_cmac_weights(*sources[std::min(k, sources.size() - 1)], mapping, *targets[k]);
+    transfer_cmac_weights(*sources[std::min(k, sources.size() - 1)], mapping, *targets[k], scale);
 }
 
 }  // namespace game

@@ -80,7 +80,7 @@ void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions
   for (const auto& other : loaded.others) sources.push_back(other.get());
   std::vector<SarsaLambda*> targets;
   for (SarsaLambda* t : keepers.mutable_weight_sets()) targets.push_back(t);
-  transfer_cmac_weights(sources, mapping, targets);
+  transfer_cmac_weights(sources, mapping, targets, o.weight_scale);
   save_agents(o.out, keepers.weight_sets(), {target.spec(), global.seed, 0});
   std::cout << nlohmann::json{{"source", o.source},
                               {"source_env", loaded.info.task.name},
@@ -88,6 +88,7 @@ void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions
                               {"mapping", mapping_names_json(mapping, loaded.info.task, target.spec())},
                               {"mapping_id", mapping.id()},
                               {"weight_sets", targets.size()},
+                              {"weight_scale", o.weight_scale},
                               {"out", o.out}}
                    .dump(2)
             << std::endl;

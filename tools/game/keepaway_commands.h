@@ -19,6 +19,7 @@ struct KeepawayTransferOptions {
   std::string target_env;
   std::string mapping;  // "state genes|action genes", by index or source name
   std::string out;
+  double weight_scale = 1.0;
 };
 
 // `game agent transfer`: CMAC weight transfer of a Keepaway agent file through a mapping;
