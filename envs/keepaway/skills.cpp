@@ -153,7 +153,7 @@ GetOpenCandidates get_open_candidates(const KeepawayWorld& world) {
       for (int t = 0; t < world.num_takers(); ++t) {
         const Point taker = world.player(world.taker_id(t)).position;
         if (clear && distance(taker, ball) < to_point && cos_angle(p, ball, taker) > kCosPassLaneAngle) clear = false;
-        congestion += 1.0 / std::max(distance(p, taker), 0.1);
+        congestion += 1.0 / std::max(distance(p, taker), kCongestionNearest);
       }
       c.points.push_back(p);
       c.lane_clear.push_back(clear);
@@ -172,7 +172,7 @@ Point get_open_point(const GetOpenCandidates& candidates, const std::vector<Poin
     const bool clear = candidates.lane_clear[k];
     if (best_clear && !clear) continue;
     double congestion = candidates.taker_congestion[k];
-    for (const Point& q : others) congestion += 1.0 / std::max(distance(p, q), 0.1);
+    for (const Point& q : others) congestion += 1.0 / std::max(distance(p, q), kCongestionNearest);
     if ((clear && !best_clear) || congestion < best_congestion) {
       best = p;
       best_clear = clear;

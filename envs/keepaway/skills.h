@@ -21,6 +21,7 @@ inline constexpr int kGetOpenGrid = 5;               // get open: 5 x 5 candidat
 inline constexpr double kGetOpenBorder = 0.15;       // ... inside the field less 15% on each side
 inline constexpr double kGetOpenStopDistance = 1.5;  // m: a keeper this close to its point stops
 inline constexpr double kPassLaneAngle = 15.0;       // degrees: a taker nearer than this to a lane blocks it
+inline constexpr double kCongestionNearest = 0.1;    // m: congestion counts a player at least this far away
 inline constexpr double kMarkDistance = 4.0;         // m from the marked keeper toward the ball
 // A player turns before it dashes when its facing is off the target by more than
 // max(kDashAngleTolerance, atan(kDashAngleReach / distance)): near targets need less precision.
