@@ -17,7 +17,9 @@ KeepawaySmdp::KeepawaySmdp(const KeepawayConfig& config)
     : world_(config),
       spec_(keepaway_task_spec(config)),
       layout_{config.keepers, config.takers},
-      max_cycles_(static_cast<long>(std::ceil(config.max_episode_seconds / kCycleSeconds))) {}
+      max_cycles_(static_cast<long>(std::ceil(config.max_episode_seconds / kCycleSeconds))) {
+  for (int j = 0; j < world_.num_takers(); ++j) taker_ids_.push_back(world_.taker_id(j));
+}
 
 double KeepawaySmdp::seconds() const { return static_cast<double>(cycle()) * kCycleSeconds; }
 
@@ -93,9 +95,7 @@ void KeepawaySmdp::run_until_decision() {
 void KeepawaySmdp::run_cycle(int acting_keeper, int action) {
   if (acting_keeper >= 0) {
     if (action == 0) {
-      std::vector<int> takers;
-      for (int j = 0; j < world_.num_takers(); ++j) takers.push_back(world_.taker_id(j));
-      hold_ball(world_, acting_keeper, takers);
+      hold_ball(world_, acting_keeper, taker_ids_);
     } else {
       pass_ball(world_, acting_keeper, world_.player(teammates_[static_cast<std::size_t>(action - 1)]).position);
     }
@@ -112,12 +112,13 @@ void KeepawaySmdp::command_keepers(int acting_keeper) {
   // With the ball loose, the keeper who can reach it first intercepts; the rest get open,
   // each keeping clear of the points its teammates already chose.
   int fastest = -1;
+  Interception fastest_plan;
   if (acting_keeper < 0) {
-    int best_cycles = std::numeric_limits<int>::max();
+    fastest_plan.cycles = std::numeric_limits<int>::max();
     for (int k = 0; k < world_.num_keepers(); ++k) {
-      const int cycles = plan_interception(world_, k).cycles;
-      if (cycles < best_cycles) {
-        best_cycles = cycles;
+      const Interception plan = plan_interception(world_, k);
+      if (plan.cycles < fastest_plan.cycles) {
+        fastest_plan = plan;
         fastest = k;
       }
     }
@@ -129,7 +130,7 @@ void KeepawaySmdp::command_keepers(int acting_keeper) {
   for (int k = 0; k < world_.num_keepers(); ++k) {
     if (k == acting_keeper) continue;
     if (k == fastest) {
-      intercept(world_, k);
+      move_to(world_, k, fastest_plan.point);  // what intercept() does, with the plan in hand
       continue;
     }
     others.clear();
@@ -144,8 +145,7 @@ void KeepawaySmdp::command_keepers(int acting_keeper) {
 void KeepawaySmdp::command_takers() {
   // The two takers nearest the ball go for it (trapping it once they reach it); any others
   // mark the most open keepers, the nearest keeper to the ball excepted.
-  std::vector<int> takers;
-  for (int j = 0; j < world_.num_takers(); ++j) takers.push_back(world_.taker_id(j));
+  std::vector<int> takers = taker_ids_;
   const Point ball = world_.ball().position;
   std::stable_sort(takers.begin(), takers.end(),
                    [&](int a, int b) { return distance(world_.player(a).position, ball) < distance(world_.player(b).position, ball); });

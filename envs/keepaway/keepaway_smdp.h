@@ -78,6 +78,7 @@ class KeepawaySmdp {
   std::vector<double> state_;
   std::vector<int> teammates_;
   std::vector<Point> spots_;
+  std::vector<int> taker_ids_;
   std::function<void(const KeepawaySmdp&)> observer_;
 };
 

@@ -8,16 +8,6 @@
 
 namespace game::keepaway {
 
-Point predicted_ball_position(const BodyState& ball, int cycles) {
-  // Sum of v * decay^i for i < cycles.
-  double factor = 0.0, term = 1.0;
-  for (int i = 0; i < cycles; ++i) {
-    factor += term;
-    term *= kBallDecay;
-  }
-  return ball.position + factor * ball.velocity;
-}
-
 namespace {
 
 std::array<double, kInterceptHorizon + 1> make_reach_table() {
@@ -35,12 +25,6 @@ std::array<double, kInterceptHorizon + 1> make_reach_table() {
 const std::array<double, kInterceptHorizon + 1> kReach = make_reach_table();
 
 }  // namespace
-
-double reach_in_cycles(int cycles) {
-  if (cycles <= 0) return 0.0;
-  if (cycles > kInterceptHorizon) return kReach.back() + (cycles - kInterceptHorizon) * kPlayerSpeedMax;
-  return kReach[static_cast<std::size_t>(cycles)];
-}
 
 Interception plan_interception(const KeepawayWorld& world, int id) {
   const Point me = world.player(id).position;
@@ -106,16 +90,12 @@ void hold_ball(KeepawayWorld& world, int id, const std::vector<int>& opponents) 
 
 Point hold_spot(const KeepawayWorld& world, Point holder, const std::vector<Point>& threats) {
   // The candidate spot around the holder farthest from the nearest threat, kept inside the field.
-  const double side = world.field_size();
-  auto inside = [&](Point p) {
-    return p.x >= kHoldFieldMargin && p.y >= kHoldFieldMargin && p.x <= side - kHoldFieldMargin && p.y <= side - kHoldFieldMargin;
-  };
   Point best = holder;
   double best_margin = -1.0;
   for (int k = 0; k < kHoldDirections; ++k) {
     const double a = 2 * M_PI * k / kHoldDirections;
     const Point spot = holder + Point{kHoldBallDistance * std::cos(a), kHoldBallDistance * std::sin(a)};
-    if (!inside(spot)) continue;
+    if (!world.inside_field(spot, kHoldFieldMargin)) continue;
     double margin = std::numeric_limits<double>::infinity();
     for (const Point& t : threats) margin = std::min(margin, distance(spot, t));
     if (margin > best_margin) {
@@ -180,10 +160,6 @@ Point get_open_point(const GetOpenCandidates& candidates, const std::vector<Poin
     }
   }
   return best;
-}
-
-Point get_open_point(const KeepawayWorld& world, const std::vector<Point>& others) {
-  return get_open_point(get_open_candidates(world), others);
 }
 
 Point mark_point(const KeepawayWorld& world, int keeper) {

@@ -28,12 +28,6 @@ inline constexpr double kMarkDistance = 4.0;         // m from the marked keeper
 inline constexpr double kDashAngleTolerance = 10.0 * M_PI / 180.0;  // radians
 inline constexpr double kDashAngleReach = 1.0;                      // m
 
-// Where the ball will be after `cycles` cycles if nobody touches it (noise left out).
-Point predicted_ball_position(const BodyState& ball, int cycles);
-
-// The distance a player starting at rest covers in `cycles` cycles of full dashes.
-double reach_in_cycles(int cycles);
-
 struct Interception {
   int cycles = 0;  // until the ball can be in kickable range; kInterceptHorizon + 1 if not in sight
   Point point;     // where to run
@@ -69,9 +63,8 @@ Point pass_kick_velocity(Point ball, Point receiver);
 // The least congested of the candidate points whose pass lane from the ball is clear of
 // takers (the least congested of all if none is). Congestion is the sum of 1 / distance to
 // `others` (teammates' positions or points they already chose) and to every taker.
-Point get_open_point(const KeepawayWorld& world, const std::vector<Point>& others);
-// The same in two parts, so that what depends only on the ball and the takers is worked out
-// once a cycle for all keepers getting open.
+// In two parts, so that what depends only on the ball and the takers is worked out once a
+// cycle for all keepers getting open.
 struct GetOpenCandidates {
   std::vector<Point> points;
   std::vector<bool> lane_clear;

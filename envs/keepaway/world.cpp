@@ -35,7 +35,6 @@ b2Body* make_circle(b2World& world, double radius, std::uint16_t category, std::
   b2BodyDef def;
   def.type = b2_dynamicBody;
   def.fixedRotation = true;
-  def.bullet = false;
   b2Body* body = world.CreateBody(&def);
   b2CircleShape shape;
   shape.m_radius = static_cast<float>(radius / kBox2dUnit);

@@ -13,7 +13,7 @@
 // with multi-cycle kicks we do not model, so we let the ball pass (as over a foot) and leave
 // taking it to the kicks and the referee's possession rule.
 //
-// Players are players: keepers are ids 0..N-1, takers N..N+M-1.
+// Player ids: keepers 0..N-1, takers N..N+M-1.
 
 #include <memory>
 #include <vector>
@@ -49,7 +49,10 @@ class KeepawayWorld {
   bool is_keeper(int player) const { return player < config_.keepers; }
   double field_size() const { return config_.field_size; }
   Point centre() const { return {config_.field_size / 2, config_.field_size / 2}; }
-  bool inside_field(Point p) const { return p.x >= 0 && p.y >= 0 && p.x <= config_.field_size && p.y <= config_.field_size; }
+  // Whether `p` lies in the field, at least `margin` metres in from its edges.
+  bool inside_field(Point p, double margin = 0.0) const {
+    return p.x >= margin && p.y >= margin && p.x <= config_.field_size - margin && p.y <= config_.field_size - margin;
+  }
 
   // Puts every object at rest at the given places (keepers first, then takers), every player
   // facing the ball.

@@ -9,6 +9,7 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "envs/keepaway/keepaway_config.h"
 #include "util/errors.h"
 
 namespace game {
@@ -114,15 +115,13 @@ int index_of_variable(const TaskSpec& task, const std::string& name) {
   return -1;
 }
 
-int keepers_of(const TaskSpec& task) { return task.num_actions(); }  // Hold, Pass2..PassN
-int takers_of(const TaskSpec& task) { return (task.num_state_variables() + 3 - 4 * keepers_of(task)) / 2; }
-
 }  // namespace
 
 IntertaskMapping hand_coded_keepaway_mapping(const TaskSpec& source, const TaskSpec& target) {
-  if (source.name.rfind("keepaway-", 0) != 0 || target.name.rfind("keepaway-", 0) != 0)
+  if (!keepaway::is_keepaway_name(source.name) || !keepaway::is_keepaway_name(target.name))
     throw InputError(fmt::format("the hand-coded Keepaway mapping is between Keepaway tasks, not {} -> {}", target.name, source.name));
-  const int keepers = keepers_of(source), takers = takers_of(source);
+  const keepaway::KeepawayConfig from = keepaway::parse_keepaway_name(source.name);
+  const int keepers = from.keepers, takers = from.takers;
   IntertaskMapping mapping;
   for (const auto& v : target.state_variables) {
     const int j = index_of_variable(source, clamp_player_indices(v.name, keepers, takers));

@@ -74,6 +74,20 @@ class Reader {
 
 }  // namespace
 
+std::vector<const SarsaLambda*> LoadedAgent::weight_sets() const {
+  std::vector<const SarsaLambda*> sets{agent.get()};
+  for (const auto& other : others) sets.push_back(other.get());
+  return sets;
+}
+
+std::vector<std::unique_ptr<SarsaLambda>> LoadedAgent::release_weight_sets() {
+  std::vector<std::unique_ptr<SarsaLambda>> sets;
+  sets.push_back(std::move(agent));
+  for (auto& other : others) sets.push_back(std::move(other));
+  others.clear();
+  return sets;
+}
+
 void save_agent(const std::string& path, const SarsaLambda& agent, const AgentInfo& info) { save_agents(path, {&agent}, info); }
 
 void save_agents(const std::string& path, const std::vector<const SarsaLambda*>& agents, const AgentInfo& info) {

@@ -39,6 +39,11 @@ struct LoadedAgent {
   AgentInfo info;
   std::unique_ptr<SarsaLambda> agent;                // the first weight set
   std::vector<std::unique_ptr<SarsaLambda>> others;  // any further sets, in order
+
+  // Every weight set, in file order.
+  std::vector<const SarsaLambda*> weight_sets() const;
+  // Moves every weight set out, in file order.
+  std::vector<std::unique_ptr<SarsaLambda>> release_weight_sets();
 };
 
 // Written atomically (temporary file, then rename).

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "envs/keepaway/keepaway_config.h"
 #include "util/errors.h"
 
 namespace game {
@@ -34,7 +35,7 @@ LearningDefaults learning_defaults(const TaskSpec& task) {
     d.threshold_steps = 1000;
     return d;
   }
-  if (task.name.rfind("keepaway-", 0) == 0) {
+  if (keepaway::is_keepaway_name(task.name)) {
     d.tile_coding = {TileCodingSpec::Layout::PerVariable, 32, keepaway_tiles(task), 0};
     d.sarsa = {0.1, 0.0, 1.0, 0.01, 0.01};
     d.threshold_steps = 0;  // Keepaway's threshold is in episode seconds, set by the experiment

@@ -39,10 +39,7 @@ SarsaKeepers::SarsaKeepers(const TaskSpec& task, int keepers, std::vector<std::u
 
 std::vector<const SarsaLambda*> SarsaKeepers::weight_sets() const {
   std::vector<const SarsaLambda*> sets;
-  for (const auto& a : agents_) {
-    sets.push_back(a.get());
-    if (shared_) break;
-  }
+  for (std::size_t k = 0; k < weight_set_count(); ++k) sets.push_back(agents_[k].get());
   return sets;
 }
 
@@ -81,10 +78,7 @@ void SarsaKeepers::end_episode(long cycle, bool truncated) {
 
 std::vector<SarsaLambda*> SarsaKeepers::mutable_weight_sets() {
   std::vector<SarsaLambda*> sets;
-  for (auto& a : agents_) {
-    sets.push_back(a.get());
-    if (shared_) break;
-  }
+  for (std::size_t k = 0; k < weight_set_count(); ++k) sets.push_back(agents_[k].get());
   return sets;
 }
 

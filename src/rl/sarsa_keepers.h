@@ -49,6 +49,8 @@ class SarsaKeepers final : public keepaway::KeeperPolicy {
 
  private:
   void add_sharing_keepers(int keepers, std::uint64_t seed);
+  // Shared keepers all use the first learner's weights, so it alone stands for the set.
+  std::size_t weight_set_count() const { return shared_ ? 1 : agents_.size(); }
 
   TaskSpec task_;
   bool shared_ = false;

@@ -27,13 +27,6 @@ using keepaway::is_keepaway_name;
 
 namespace {
 
-nlohmann::json settings_json(const SarsaLambda& agent) {
-  const auto& s = agent.settings();
-  const auto& c = agent.coder().spec();
-  return {{"sarsa", {{"alpha", s.alpha}, {"lambda", s.lambda}, {"gamma", s.gamma}, {"epsilon", s.epsilon}, {"trace_cutoff", s.trace_cutoff}}},
-          {"tile_coding", {{"layout", layout_name(c.layout)}, {"tilings", c.tilings}, {"tiles", c.tiles}, {"table_size", c.table_size}}}};
-}
-
 void write_curve(const std::string& path, const std::vector<EpisodeResult>& episodes) {
   write_file_atomically(path, [&](std::ostream& out) {
     out << "episode,steps,return\n";
@@ -91,7 +84,7 @@ void run_train(const TrainOptions& o, const GlobalOptions& global) {
                             {"steps_per_second", seconds > 0 ? total_steps / seconds : 0.0},
                             {"agent", o.out.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.out)},
                             {"curve", o.curve.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.curve)}};
-  summary.update(settings_json(agent));
+  summary.update(settings_json(agent.settings(), agent.coder().spec()));
   std::cout << summary.dump(2) << std::endl;
 }
 
@@ -111,7 +104,7 @@ void run_eval(const EvalOptions& o, const GlobalOptions& global) {
     rollout.agent = o.agent;
     rollout.episodes = o.episodes;
     rollout.epsilon = o.epsilon;
-    return run_keepaway_rollout(rollout, global);
+    return run_keepaway_rollout(rollout, global, &loaded);
   }
   auto env = make_environment(loaded.info.task.name, {o.max_steps});
   if (env->spec() != loaded.info.task)

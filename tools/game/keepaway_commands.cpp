@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <iostream>
 #include <map>
 
@@ -12,10 +13,11 @@
 #include "envs/keepaway/trace_writer.h"
 #include "game/progress.h"
 #include "rl/agent_file.h"
-#include "rl/episode_runner.h"
 #include "mapping/intertask_mapping.h"
+#include "rl/episode_runner.h"
 #include "rl/learning_defaults.h"
 #include "rl/sarsa_keepers.h"
+#include "stats/summary.h"
 #include "transfer/cmac_weight_transfer.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -36,28 +38,21 @@ double mean_of(const std::vector<double>& v, std::size_t first, std::size_t last
 }
 
 nlohmann::json seconds_summary(const std::vector<double>& seconds) {
-  std::vector<double> sorted = seconds;
-  std::sort(sorted.begin(), sorted.end());
-  const std::size_t n = sorted.size();
-  const double mean = mean_of(seconds, 0, n);
+  const SampleSummary s = summarize(seconds);
   double squares = 0.0;
-  for (double s : seconds) squares += (s - mean) * (s - mean);
-  const double stderr_ = n > 1 ? std::sqrt(squares / static_cast<double>(n - 1) / static_cast<double>(n)) : 0.0;
-  const double median = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-  return {{"episodes", n}, {"mean_seconds", mean}, {"median_seconds", median}, {"stderr_seconds", stderr_}};
+  for (double x : seconds) squares += (x - s.mean) * (x - s.mean);
+  const double n = static_cast<double>(s.n);
+  const double stderr_ = s.n > 1 ? std::sqrt(squares / (n - 1) / n) : 0.0;
+  return {{"episodes", s.n}, {"mean_seconds", s.mean}, {"median_seconds", s.median}, {"stderr_seconds", stderr_}};
 }
 
-// Keepers from an agent file trained on (or transferred to) `task`; learning on.
-std::unique_ptr<SarsaKeepers> load_keepers(const std::string& path, const KeepawaySmdp& task, std::uint64_t seed) {
-  LoadedAgent loaded = load_agent(path, seed);
+// Keepers from a loaded agent file trained on (or transferred to) `task`; learning on.
+std::unique_ptr<SarsaKeepers> keepers_from(LoadedAgent&& loaded, const std::string& path, const KeepawaySmdp& task, std::uint64_t seed) {
   if (loaded.info.task != task.spec())
     throw InputError(fmt::format("{}: the agent was trained on {}, not {} (its state variables or bounds differ)", path,
                                  loaded.info.task.name, task.spec().name));
-  std::vector<std::unique_ptr<SarsaLambda>> sets;
-  sets.push_back(std::move(loaded.agent));
-  for (auto& other : loaded.others) sets.push_back(std::move(other));
   try {
-    return std::make_unique<SarsaKeepers>(task.spec(), task.config().keepers, std::move(sets), seed);
+    return std::make_unique<SarsaKeepers>(task.spec(), task.config().keepers, loaded.release_weight_sets(), seed);
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", path, e.what()));
   }
@@ -76,18 +71,14 @@ void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions
   const LearningDefaults d = learning_defaults(target.spec());
   const bool shared = loaded.others.empty();
   SarsaKeepers keepers(target.spec(), target.config().keepers, d.tile_coding, loaded.agent->settings(), shared, derive_seed(global.seed, kAgentStream));
-  std::vector<const SarsaLambda*> sources{loaded.agent.get()};
-  for (const auto& other : loaded.others) sources.push_back(other.get());
-  std::vector<SarsaLambda*> targets;
-  for (SarsaLambda* t : keepers.mutable_weight_sets()) targets.push_back(t);
-  transfer_cmac_weights(sources, mapping, targets, o.weight_scale);
+  transfer_cmac_weights(loaded.weight_sets(), mapping, keepers.mutable_weight_sets(), o.weight_scale);
   save_agents(o.out, keepers.weight_sets(), {target.spec(), global.seed, 0});
   std::cout << nlohmann::json{{"source", o.source},
                               {"source_env", loaded.info.task.name},
                               {"target_env", target.spec().name},
                               {"mapping", mapping_names_json(mapping, loaded.info.task, target.spec())},
                               {"mapping_id", mapping.id()},
-                              {"weight_sets", targets.size()},
+                              {"weight_sets", keepers.weight_sets().size()},
                               {"weight_scale", o.weight_scale},
                               {"out", o.out}}
                    .dump(2)
@@ -105,7 +96,8 @@ void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
   const LearningDefaults d = learning_settings(o, task.spec());
   auto keepers_ptr = o.init.empty() ? std::make_unique<SarsaKeepers>(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, !o.independent,
                                                                       derive_seed(global.seed, kAgentStream))
-                                     : load_keepers(o.init, task, derive_seed(global.seed, kAgentStream));
+                                     : keepers_from(load_agent(o.init, derive_seed(global.seed, kAgentStream)), o.init, task,
+                                                    derive_seed(global.seed, kAgentStream));
   SarsaKeepers& keepers = *keepers_ptr;
 
   Progress progress("agent train " + task.spec().name);
@@ -132,8 +124,6 @@ void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
   if (!o.out.empty()) save_agents(o.out, keepers.weight_sets(), {task.spec(), global.seed, static_cast<long>(n)});
   if (!o.curve.empty()) write_file_atomically(o.curve, [&](std::ostream& out) { out << curve; });
 
-  const auto& s = d.sarsa;
-  const auto& c = d.tile_coding;
   nlohmann::json summary = {{"env", task.spec().name},
                             {"seed", global.seed},
                             {"sim_hours", simulated / kSecondsPerHour},
@@ -145,13 +135,12 @@ void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
                             {"wall_seconds", wall},
                             {"sim_seconds_per_wall_second", wall > 0 ? simulated / wall : 0.0},
                             {"agent", o.out.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.out)},
-                            {"curve", o.curve.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.curve)},
-                            {"sarsa", {{"alpha", s.alpha}, {"lambda", s.lambda}, {"gamma", s.gamma}, {"epsilon", s.epsilon}, {"trace_cutoff", s.trace_cutoff}}},
-                            {"tile_coding", {{"layout", layout_name(c.layout)}, {"tilings", c.tilings}, {"tiles", c.tiles}}}};
+                            {"curve", o.curve.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.curve)}};
+  summary.update(settings_json(keepers.agent(0).settings(), keepers.agent(0).coder().spec()));
   std::cout << summary.dump(2) << std::endl;
 }
 
-void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& global) {
+void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& global, LoadedAgent* loaded) {
   if (o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", o.episodes));
   KeepawaySmdp task(parse_keepaway_name(o.env));
   std::unique_ptr<KeeperPolicy> policy;
@@ -160,7 +149,8 @@ void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& 
     if (!policy_name.empty() && policy_name != "learned")
       throw InputError(fmt::format("--agent gives the policy; it excludes --policy {}", policy_name));
     policy_name = "learned";
-    auto learned = load_keepers(o.agent, task, derive_seed(global.seed, kAgentStream));
+    auto learned = keepers_from(loaded ? std::move(*loaded) : load_agent(o.agent, derive_seed(global.seed, kAgentStream)), o.agent, task,
+                                derive_seed(global.seed, kAgentStream));
     learned->set_learning(false);
     learned->set_epsilon(o.epsilon);
     policy = std::move(learned);

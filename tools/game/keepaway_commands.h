@@ -6,6 +6,7 @@
 #include <string>
 
 #include "game/cli.h"
+#include "rl/agent_file.h"
 #include "game/train_options.h"
 
 namespace game::cli {
@@ -36,7 +37,8 @@ struct KeepawayRolloutOptions {
 };
 
 // Prints {"episodes", "mean_seconds", "median_seconds", "stderr_seconds", ...} as JSON;
-// --trace writes every cycle as JSON lines (envs/keepaway/trace_writer.h).
-void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& global);
+// --trace writes every cycle as JSON lines (envs/keepaway/trace_writer.h). `loaded`: the
+// agent file o.agent, already loaded by the caller (it is moved from).
+void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& global, LoadedAgent* loaded = nullptr);
 
 }  // namespace game::cli

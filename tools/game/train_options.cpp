@@ -28,4 +28,9 @@ LearningDefaults learning_settings(const TrainOptions& o, const TaskSpec& task) 
   return d;
 }
 
+nlohmann::json settings_json(const SarsaSettings& s, const TileCodingSpec& c) {
+  return {{"sarsa", {{"alpha", s.alpha}, {"lambda", s.lambda}, {"gamma", s.gamma}, {"epsilon", s.epsilon}, {"trace_cutoff", s.trace_cutoff}}},
+          {"tile_coding", {{"layout", layout_name(c.layout)}, {"tilings", c.tilings}, {"tiles", c.tiles}, {"table_size", c.table_size}}}};
+}
+
 }  // namespace game::cli

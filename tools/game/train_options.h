@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "envs/environment.h"
 #include "rl/learning_defaults.h"
 
@@ -26,5 +28,8 @@ struct TrainOptions {
 
 // The task's defaults with the options' overrides applied; throws InputError for bad values.
 LearningDefaults learning_settings(const TrainOptions& o, const TaskSpec& task);
+
+// {"sarsa": {...}, "tile_coding": {...}} for training summaries.
+nlohmann::json settings_json(const SarsaSettings& sarsa, const TileCodingSpec& tiles);
 
 }  // namespace game::cli
