@@ -10,6 +10,7 @@ endfunction()
 
 game_test(mountain_car_test game_envs)
 game_test(keepaway_test game_rl)
+game_test(keepaway_server_rules_test game_rl)
 game_test(tile_coder_test game_rl)
 game_test(sarsa_lambda_test game_rl)
 game_test(agent_file_test game_rl)

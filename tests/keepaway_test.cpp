@@ -111,38 +111,6 @@ TEST(KeepawayReferee, OnlyAKeeperAloneAtTheBallResetsTheCount) {
   EXPECT_EQ(referee.taker_cycles(), 0);
 }
 
-TEST(KeepawaySkills, PassReachesTheTeammateNearTheIntendedSpeed) {
-  KeepawayWorld world(quiet("keepaway-3v2"));
-  Rng rng(1);
-  const Point receiver{15.5, 12.5};
-  world.place({{5, 12.5}, receiver, {5, 22}, {22, 2}, {23, 2}}, {5.5, 12.5});
-  pass_ball(world, 0, receiver);
-  double closest = 1e9, speed_there = 0;
-  for (int cycle = 0; cycle < 40; ++cycle) {
-    world.step(rng);
-    const double d = distance(world.ball().position, receiver);
-    if (d < closest) {
-      closest = d;
-      speed_there = norm(world.ball().velocity) / kBallDecay;  // the speed it covered the last cycle with
-    }
-  }
-  EXPECT_LT(closest, 0.6);
-  EXPECT_NEAR(speed_there, kPassArrivalSpeed, 0.1);
-}
-
-TEST(KeepawaySkills, KickNeverExceedsTheBallsTopSpeedOrThePowerOfAKick) {
-  KeepawayWorld world(quiet("keepaway-3v2"));
-  Rng rng(1);
-  world.place({{5, 12.5}, {15, 12.5}, {5, 22}, {22, 2}, {23, 2}}, {5.6, 12.5});
-  const double power = world.kick_power(0);
-  EXPECT_GT(power, 0.75 * kKickAccelMax);
-  EXPECT_LE(power, kKickAccelMax);
-  world.kick(0, {10, 0});
-  world.step(rng);
-  EXPECT_NEAR(norm(world.ball().velocity), kBallDecay * power, 1e-5);
-  EXPECT_EQ(world.kick_power(1), 0.0);  // not kickable from 10 m
-}
-
 TEST(KeepawaySmdp, SameSeedSameEpisodesOtherSeedOthers) {
   KeepawaySmdp a(parse_keepaway_name("keepaway-3v2")), b(parse_keepaway_name("keepaway-3v2"));
   HandCodedKeeper pa(a.layout()), pb(b.layout());
@@ -192,9 +160,9 @@ TEST(KeepawayPolicies, HandCodedKeepsTheBallLongerThanRandomAndRandomThanHold) {
     auto hold = make_fixed_policy("hold", task, 1);
     auto handcoded = make_fixed_policy("handcoded", task, 1);
     const double r = mean_seconds(task, *random, 200, 7), h = mean_seconds(task, *hold, 200, 7), c = mean_seconds(task, *handcoded, 200, 7);
-    // In 4v3 the third taker marks the most open keeper, so the hand-coded rule (hold unless a
-    // pass scores over 90) mostly holds, and its lead over random is small.
-    EXPECT_GT(c, (std::string(name) == "keepaway-4v3" ? 1.05 : 1.5) * r) << name;
+    // Measured (1000 episodes, seed 1): hand-coded over random 2.5x in 3v2 on 20 x 20 m, 2.9x
+    // on 25 x 25 m, 1.55x in 4v3, where the third taker marks a keeper.
+    EXPECT_GT(c, (std::string(name) == "keepaway-4v3" ? 1.25 : 1.8) * r) << name;
     EXPECT_GT(c, h) << name;
     EXPECT_GT(r, h) << name;
   }
@@ -202,20 +170,22 @@ TEST(KeepawayPolicies, HandCodedKeepsTheBallLongerThanRandomAndRandomThanHold) {
   EXPECT_THROW(make_fixed_policy("greedy", task, 1), InputError);
 }
 
-TEST(KeepawayLearning, SarsaKeepersBeatRandomWithinTwoSimulatedHours) {
+TEST(KeepawayLearning, SarsaKeepersBeatRandomWithinSixSimulatedHours) {
   KeepawaySmdp task(parse_keepaway_name("keepaway-3v2"));
   const auto d = learning_defaults(task.spec());
   EXPECT_EQ(d.tile_coding.tilings, 32);
-  EXPECT_EQ(d.tile_coding.tiles.front(), 6);  // 17.7 m / 3 m
+  EXPECT_EQ(d.tile_coding.tiles.front(), 9);  // 17.7 m / 2 m, the framework's width for dist(K1,C)
   EXPECT_EQ(d.tile_coding.tiles.back(), 18);  // 180 degrees / 10
   SarsaKeepers keepers(task.spec(), 3, d.tile_coding, d.sarsa, /*shared=*/false, 5);
   double simulated = 0;
-  for (std::uint64_t e = 0; simulated < 2 * 3600; ++e) simulated += run_keepaway_episode(task, keepers, derive_seed(9, 1, e)).seconds;
+  for (std::uint64_t e = 0; simulated < 6 * 3600; ++e) simulated += run_keepaway_episode(task, keepers, derive_seed(9, 1, e)).seconds;
   keepers.set_learning(false);
   keepers.set_epsilon(0.0);
   RandomKeeper random(task.spec().num_actions(), 5);
   const double learned = mean_seconds(task, keepers, 300, 77), baseline = mean_seconds(task, random, 300, 77);
-  EXPECT_GT(learned, 1.3 * baseline) << "learned " << learned << " s, random " << baseline << " s";
+  // Measured: 1.78-2.09x random over seeds 1-10 (game agent train --env keepaway-3v2 --hours 6
+  // --independent, then 300 greedy episodes); 1.5x is well inside that.
+  EXPECT_GT(learned, 1.5 * baseline) << "learned " << learned << " s, random " << baseline << " s";
 }
 
 TEST(KeepawayLearning, SharedKeepersUpdateOneSetOfWeights) {

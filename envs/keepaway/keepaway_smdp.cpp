@@ -19,36 +19,33 @@ KeepawaySmdp::KeepawaySmdp(const KeepawayConfig& config)
       layout_{config.keepers, config.takers},
       max_cycles_(static_cast<long>(std::ceil(config.max_episode_seconds / kCycleSeconds))) {
   for (int j = 0; j < world_.num_takers(); ++j) taker_ids_.push_back(world_.taker_id(j));
+  for (int k = 0; k < world_.num_keepers(); ++k) keeper_ids_.push_back(k);
 }
 
 double KeepawaySmdp::seconds() const { return static_cast<double>(cycle()) * kCycleSeconds; }
 
 void KeepawaySmdp::reset(std::uint64_t seed) {
+  // The server's KeepawayRef::resetField(): keeper slots from a drawn one on, slot 0..2 in the
+  // corners (0, 0), (L, 0), (L, L), further slots near the centre; every taker in (0, L).
   Rng draw(seed);
   const double side = config().field_size;
-  const std::array<Point, 4> corners{Point{0, 0}, Point{side, 0}, Point{side, side}, Point{0, side}};
-  const int rotation = static_cast<int>(draw.below(4));
-  auto corner = [&](int k) { return corners[static_cast<std::size_t>((k + rotation) % 4)]; };
-  // A unit step from a corner toward the centre, per axis.
-  auto inward = [&](Point c) { return Point{c.x == 0 ? 1.0 : -1.0, c.y == 0 ? 1.0 : -1.0}; };
-  auto near_corner = [&](int k) {
-    const Point c = corner(k), in = inward(c);
-    return Point{c.x + in.x * draw.uniform(0, kStartSpread), c.y + in.y * draw.uniform(0, kStartSpread)};
-  };
+  const int keepers = config().keepers;
+  auto spread = [&] { return draw.uniform(0, kStartSpread); };
   std::vector<Point> players;
-  for (int i = 0; i < config().keepers; ++i) {
-    if (i < 3) {
-      players.push_back(near_corner(i));
-    } else {
-      const Point c = world_.centre();
-      players.push_back({c.x + draw.uniform(-kStartSpread, kStartSpread), c.y + draw.uniform(-kStartSpread, kStartSpread)});
+  int slot = static_cast<int>(draw.below(static_cast<std::uint64_t>(keepers)));
+  for (int i = 0; i < keepers; ++i, slot = (slot + 1) % keepers) {
+    switch (slot) {
+      case 0: players.push_back({spread(), spread()}); break;
+      case 1: players.push_back({side - spread(), spread()}); break;
+      case 2: players.push_back({side - spread(), side - spread()}); break;
+      default: {
+        const Point c = world_.centre();
+        players.push_back({c.x + draw.uniform(-kStartCentreSpread, kStartCentreSpread), c.y + draw.uniform(-kStartCentreSpread, kStartCentreSpread)});
+      }
     }
   }
-  for (int j = 0; j < config().takers; ++j) players.push_back(near_corner(3));
-  const Point in = inward(corner(0));
-  const double along = kStartBallFromCorner / std::sqrt(2.0);
-  const Point ball{corner(0).x + in.x * along, corner(0).y + in.y * along};
-  reset_to(players, ball, derive_seed(seed, 1));
+  for (int j = 0; j < config().takers; ++j) players.push_back({spread(), side - spread()});
+  reset_to(players, {kStartBallFromCorner, kStartBallFromCorner}, derive_seed(seed, 1));
 }
 
 void KeepawaySmdp::reset_to(const std::vector<Point>& players, Point ball, std::uint64_t seed) {
@@ -58,6 +55,7 @@ void KeepawaySmdp::reset_to(const std::vector<Point>& players, Point ball, std::
   referee_.reset();
   rng_.reseed(seed);
   end_ = EpisodeEnd::None;
+  last_pass_ = {};
   if (observer_) observer_(*this);
   run_until_decision();
 }
@@ -85,6 +83,12 @@ void KeepawaySmdp::run_until_decision() {
     if (holder >= 0) {
       decider_ = holder;
       teammates_ = keepers_by_distance(world_, holder);
+      // A keeper whose pass of the last cycle left it the ball passes again, with no new
+      // decision (KeepawayPlayer::keeperWithBall): the kick before was a repositioning one.
+      if (last_pass_.keeper == holder && last_pass_.cycle == world_.cycle() - 1) {
+        run_cycle(holder, last_pass_.action);
+        continue;
+      }
       compute_state(world_, holder, state_);
       return;
     }
@@ -95,24 +99,26 @@ void KeepawaySmdp::run_until_decision() {
 void KeepawaySmdp::run_cycle(int acting_keeper, int action) {
   if (acting_keeper >= 0) {
     if (action == 0) {
-      hold_ball(world_, acting_keeper, taker_ids_);
+      hold_ball(world_, acting_keeper, taker_ids_, kKeeperHoldRatio);
     } else {
-      pass_ball(world_, acting_keeper, world_.player(teammates_[static_cast<std::size_t>(action - 1)]).position);
+      kick_to(world_, acting_keeper, world_.player(teammates_[static_cast<std::size_t>(action - 1)]).position, kPassEndSpeed, taker_ids_);
+      last_pass_ = {acting_keeper, action, world_.cycle()};
     }
   }
-  command_keepers(acting_keeper);
-  command_takers();
+  const int fastest = command_keepers(acting_keeper);
+  command_takers(fastest);
   world_.step(rng_);
   end_ = referee_.judge(world_);
   if (end_ == EpisodeEnd::None && world_.cycle() >= max_cycles_) end_ = EpisodeEnd::TimeLimit;
   if (observer_) observer_(*this);
 }
 
-void KeepawaySmdp::command_keepers(int acting_keeper) {
-  // With the ball loose, the keeper who can reach it first intercepts; the rest get open,
-  // each keeping clear of the points its teammates already chose.
-  int fastest = -1;
-  Interception fastest_plan;
+int KeepawaySmdp::command_keepers(int acting_keeper) {
+  // KeepawayPlayer::keeper(): the keeper fastest to the ball intercepts (the one with the ball
+  // has acted already); the rest get open for a pass from where the ball will be when the
+  // fastest reaches it (keeperSupport).
+  int fastest = acting_keeper;
+  Interception fastest_plan;  // at the ball, for the acting keeper
   if (acting_keeper < 0) {
     fastest_plan.cycles = std::numeric_limits<int>::max();
     for (int k = 0; k < world_.num_keepers(); ++k) {
@@ -122,55 +128,41 @@ void KeepawaySmdp::command_keepers(int acting_keeper) {
         fastest = k;
       }
     }
+    run_to_interception(world_, fastest, fastest_plan);
   }
-  spots_.clear();
-  for (int k = 0; k < world_.num_keepers(); ++k) spots_.push_back(world_.player(k).position);
-  std::vector<Point> others;
-  const GetOpenCandidates candidates = get_open_candidates(world_);
-  for (int k = 0; k < world_.num_keepers(); ++k) {
-    if (k == acting_keeper) continue;
-    if (k == fastest) {
-      move_to(world_, k, fastest_plan.point);  // what intercept() does, with the plan in hand
-      continue;
-    }
-    others.clear();
-    for (int o = 0; o < world_.num_keepers(); ++o)
-      if (o != k) others.push_back(spots_[static_cast<std::size_t>(o)]);
-    const Point spot = get_open_point(candidates, others);
-    spots_[static_cast<std::size_t>(k)] = spot;
-    move_to(world_, k, spot, kGetOpenStopDistance);
-  }
+  const GetOpenCandidates candidates = get_open_candidates(world_, ball_after(world_.ball(), fastest_plan.cycles), taker_ids_);
+  for (int k = 0; k < world_.num_keepers(); ++k)
+    if (k != fastest) get_open(world_, k, get_open_point(world_, candidates, k));
+  return fastest;
 }
 
-void KeepawaySmdp::command_takers() {
-  // The two takers nearest the ball go for it (trapping it once they reach it); any others
-  // mark the most open keepers, the nearest keeper to the ball excepted.
-  std::vector<int> takers = taker_ids_;
+void KeepawaySmdp::command_takers(int fastest_keeper) {
+  // KeepawayPlayer::taker(), per taker, with the takers ranked by distance to the ball: the
+  // nearest holds a ball it can kick; beyond the two nearest they mark the most open keeper;
+  // a taker that sees another taker at the ball (the nearest player to it, within kicking
+  // range) turns to the ball; the rest intercept.
+  std::vector<int>& takers = takers_by_ball_;
+  takers = taker_ids_;
   const Point ball = world_.ball().position;
   std::stable_sort(takers.begin(), takers.end(),
                    [&](int a, int b) { return distance(world_.player(a).position, ball) < distance(world_.player(b).position, ball); });
+  int nearest_player = 0;
+  for (int p = 1; p < world_.num_players(); ++p)
+    if (distance(world_.player(p).position, ball) < distance(world_.player(nearest_player).position, ball)) nearest_player = p;
   constexpr std::size_t kChasers = 2;
-  for (std::size_t r = 0; r < std::min(kChasers, takers.size()); ++r) {
-    if (world_.ball_kickable_by(takers[r]))
-      trap_ball(world_, takers[r]);
-    else
-      intercept(world_, takers[r]);
+  const int marked = takers.size() > kChasers ? most_open_keeper(world_, fastest_keeper, taker_ids_) : -1;
+  for (std::size_t r = 0; r < takers.size(); ++r) {
+    const int t = takers[r];
+    if (r == 0 && world_.ball_kickable_by(t)) {
+      hold_ball(world_, t, keeper_ids_, kTakerHoldRatio);
+    } else if (r >= kChasers) {
+      mark(world_, t, marked);
+    } else if (nearest_player != t && !world_.is_keeper(nearest_player) && world_.ball_kickable_by(nearest_player)) {
+      turn_body_to(world_, t, ball_after(world_.ball(), 1));
+    } else {
+      intercept(world_, t);
+    }
   }
-  if (takers.size() <= kChasers) return;
-  std::vector<int> open;
-  for (int k = 0; k < world_.num_keepers(); ++k) open.push_back(k);
-  std::stable_sort(open.begin(), open.end(), [&](int a, int b) { return distance(world_.player(a).position, ball) < distance(world_.player(b).position, ball); });
-  open.erase(open.begin());  // the keeper at the ball is the chasers' business
-  // Openness counts the chasers only: counting the markers too would make a marked keeper
-  // look closed, send its marker to another, and have markers dither between keepers.
-  auto openness = [&](int k) {
-    double d = std::numeric_limits<double>::infinity();
-    for (std::size_t r = 0; r < kChasers; ++r) d = std::min(d, distance(world_.player(k).position, world_.player(takers[r]).position));
-    return d;
-  };
-  std::stable_sort(open.begin(), open.end(), [&](int a, int b) { return openness(a) > openness(b); });
-  for (std::size_t r = kChasers; r < takers.size(); ++r)
-    move_to(world_, takers[r], mark_point(world_, open[(r - kChasers) % open.size()]));
 }
 
 }  // namespace game::keepaway

@@ -20,11 +20,13 @@
 
 namespace game::keepaway {
 
-// Reset: keepers K1..K3 near three corners (each up to 3 m in from it), further keepers near
-// the centre (up to 3 m off), takers near the fourth corner (up to 3 m in), and the ball 4 m
-// in from K1's corner along the diagonal; which corner is K1's is drawn (the rotation).
-inline constexpr double kStartSpread = 3.0;         // m
-inline constexpr double kStartBallFromCorner = 4.0; // m
+// Reset (rcssserver referee.cpp KeepawayRef::resetField): keepers from a drawn one on in three
+// corners (each up to 3 m in from it on both axes), further keepers within 1 m of the centre
+// on both axes, every taker near the fourth corner (up to 3 m in), and the ball 4 m in from
+// the first corner on both axes.
+inline constexpr double kStartSpread = 3.0;          // m
+inline constexpr double kStartCentreSpread = 1.0;    // m
+inline constexpr double kStartBallFromCorner = 4.0;  // m
 
 class KeepawaySmdp {
  public:
@@ -64,8 +66,15 @@ class KeepawaySmdp {
  private:
   void run_until_decision();
   void run_cycle(int acting_keeper, int action);
-  void command_keepers(int acting_keeper);
-  void command_takers();
+  // Returns the keeper fastest to the ball (the acting one, when there is one).
+  int command_keepers(int acting_keeper);
+  void command_takers(int fastest_keeper);
+
+  struct LastPass {
+    int keeper = -1;
+    int action = 0;
+    long cycle = -2;
+  };
 
   KeepawayWorld world_;
   TaskSpec spec_;
@@ -77,8 +86,10 @@ class KeepawaySmdp {
   int decider_ = -1;
   std::vector<double> state_;
   std::vector<int> teammates_;
-  std::vector<Point> spots_;
+  LastPass last_pass_;
   std::vector<int> taker_ids_;
+  std::vector<int> keeper_ids_;
+  std::vector<int> takers_by_ball_;
   std::function<void(const KeepawaySmdp&)> observer_;
 };
 

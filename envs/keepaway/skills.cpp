@@ -1,5 +1,6 @@
 #include "envs/keepaway/skills.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -10,6 +11,7 @@ namespace game::keepaway {
 
 namespace {
 
+// How far a player starting from rest gets in k cycles of full dashes, k = 0..horizon.
 std::array<double, kInterceptHorizon + 1> make_reach_table() {
   std::array<double, kInterceptHorizon + 1> reach{};
   double speed = 0.0, covered = 0.0;
@@ -24,21 +26,99 @@ std::array<double, kInterceptHorizon + 1> make_reach_table() {
 
 const std::array<double, kInterceptHorizon + 1> kReach = make_reach_table();
 
+// Within kickTo(), a target behind the player nearer than this is run to backwards.
+constexpr double kBackDashDistance = 2.5;  // m: predictCommandToMoveToPos(pos, n, 2.5)
+
+double direction(Point v) { return std::atan2(v.y, v.x); }
+Point polar(double length, double angle) { return {length * std::cos(angle), length * std::sin(angle)}; }
+Point perpendicular(Point u) { return {-u.y, u.x}; }
+double cross(Point a, Point b) { return a.x * b.y - a.y * b.x; }
+
+// Where a player that does not dash is after `cycles` cycles (predictAgentPos(n, 0)).
+Point coasting(const BodyState& me, int cycles) {
+  Point p = me.position, v = me.velocity;
+  for (int k = 0; k < cycles; ++k) {
+    p = p + v;
+    v = kPlayerDecay * v;
+  }
+  return p;
+}
+
+// The opponent nearest the ball among `opponents`, and its distance (-1 and infinity if none).
+std::pair<int, double> nearest_to_ball(const KeepawayWorld& world, const std::vector<int>& opponents) {
+  int best = -1;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (int o : opponents) {
+    const double d = distance(world.player(o).position, world.ball().position);
+    if (d < best_distance) {
+      best = o;
+      best_distance = d;
+    }
+  }
+  return {best, best_distance};
+}
+
 }  // namespace
 
+Point facing_unit(const BodyState& me) { return {std::cos(me.facing), std::sin(me.facing)}; }
+
+double turn_moment(const BodyState& me, double angle) {
+  return std::clamp(std::remainder(angle, 2 * M_PI) * (1.0 + kInertiaMoment * norm(me.velocity)), -M_PI, M_PI);
+}
+
+void turn_body_to(KeepawayWorld& world, int id, Point target, int cycles) {
+  const BodyState& me = world.player(id);
+  world.turn(id, turn_moment(me, direction(target - coasting(me, cycles)) - me.facing));
+}
+
+void dash_to_point(KeepawayWorld& world, int id, Point target) {
+  const BodyState& me = world.player(id);
+  const Point facing = facing_unit(me);
+  const double wanted = std::min(dot(target - me.position, facing), kPlayerSpeedMax);
+  world.dash(id, (wanted - dot(me.velocity, facing)) / kPlayerAccelMax);
+}
+
+void move_to(KeepawayWorld& world, int id, Point target, double turn_angle) {
+  const BodyState& me = world.player(id);
+  const Point rolled_out = me.position + (1.0 / (1.0 - kPlayerDecay)) * me.velocity;
+  if (std::abs(std::remainder(direction(target - rolled_out) - me.facing, 2 * M_PI)) < turn_angle)
+    dash_to_point(world, id, target);
+  else
+    turn_body_to(world, id, target, 2);  // directTowards(): the turn that faces it once it has coasted
+}
+
+bool dashes_straight_to(Point from, Point facing, Point target) {
+  const Point to_target = target - from;
+  const double d = norm(to_target);
+  if (d == 0) return true;
+  const double lane = (d < 10.0 ? 0.9 : d < 20.0 ? 2.0 : 3.0) * kKickableDistance;
+  if (std::abs(cross(facing, to_target)) > lane) return false;
+  return dot(to_target, facing) >= 0 || d <= kBackDashDistance;
+}
+
 Interception plan_interception(const KeepawayWorld& world, int id) {
-  const Point me = world.player(id).position;
+  const BodyState& body = world.player(id);
   const BodyState& ball = world.ball();
   const double in_reach = kKickableDistance - kInterceptReachMargin;
+  const Point from = body.position + body.velocity, facing = facing_unit(body);
+  // A ball that a keeper can kick goes where that keeper kicks it, not where it rolls: plan it
+  // as standing. (The framework's players know the ball's velocity only from noisy, delayed
+  // sights; with exact velocities, a held ball's one-cycle jumps would send interceptors
+  // turning after points it never reaches.)
+  bool controlled = false;
+  for (int k = 0; k < world.num_keepers() && !controlled; ++k) controlled = k != id && world.ball_kickable_by(k);
+  const Point velocity = controlled ? Point{} : ball.velocity;
   Point where = ball.position;
   double factor = 0.0, term = 1.0;
-  const BodyState& body = world.player(id);
-  const Point from = body.position + body.velocity, facing = facing_unit(body);
   for (int k = 0; k <= kInterceptHorizon; ++k) {
-    where = ball.position + factor * ball.velocity;
-    const double gap = distance(me, where) - in_reach;
-    // A cycle to turn first, unless already facing the point (or already there).
-    const int turning = gap > 0 && !facing_within_tolerance(from, facing, where) ? 1 : 0;
+    const Point next = ball.position + factor * velocity;
+    // Only points in the field, 1 m in (predictCommandToInterceptBall): past that, run for
+    // where the ball leaves it.
+    if (k > 0 && !world.inside_field(next, kInterceptFieldMargin)) return {kInterceptHorizon + 1, where};
+    where = next;
+    const double gap = distance(body.position, where) - in_reach;
+    // A cycle to turn first, unless the point lies ahead (or the player is already there).
+    const int turning = gap > 0 && !dashes_straight_to(from, facing, where) ? 1 : 0;
     if (gap <= (k >= turning ? kReach[static_cast<std::size_t>(k - turning)] : 0.0)) return {k, where};
     factor += term;
     term *= kBallDecay;
@@ -46,126 +126,192 @@ Interception plan_interception(const KeepawayWorld& world, int id) {
   return {kInterceptHorizon + 1, where};
 }
 
-double turn_needed(const BodyState& me, Point target) {
-  const Point to_target = target - (me.position + me.velocity);
-  return std::remainder(std::atan2(to_target.y, to_target.x) - me.facing, 2 * M_PI);
-}
-
-Point facing_unit(const BodyState& me) { return {std::cos(me.facing), std::sin(me.facing)}; }
-
-bool facing_within_tolerance(Point from, Point facing, Point target) {
-  // Cosines instead of angles (this runs for every cycle of every interception plan):
-  // angle <= max(kDashAngleTolerance, atan(reach / d)) iff cos(angle) >= min(cos tolerance, d / hypot(reach, d)).
-  static const double kCosTolerance = std::cos(kDashAngleTolerance);
-  const Point to_target = target - from;
-  const double d = norm(to_target);
-  if (d == 0) return true;
-  return dot(to_target, facing) / d >= std::min(kCosTolerance, d / std::sqrt(kDashAngleReach * kDashAngleReach + d * d));
-}
-
-void move_to(KeepawayWorld& world, int id, Point target, double stop_distance) {
+void run_to_interception(KeepawayWorld& world, int id, const Interception& plan) {
   const BodyState& me = world.player(id);
-  // Plan from where the player drifts to this cycle.
-  const Point to_target = target - (me.position + me.velocity);
-  const double d = norm(to_target);
-  if (distance(target, me.position) <= stop_distance) return;
-  if (!facing_within_tolerance(me.position + me.velocity, facing_unit(me), target)) {
-    world.turn(id, turn_needed(me, target));
+  if (dashes_straight_to(me.position + me.velocity, facing_unit(me), plan.point))
+    dash_to_point(world, id, plan.point);
+  else
+    turn_body_to(world, id, plan.point);
+}
+
+void intercept(KeepawayWorld& world, int id) { run_to_interception(world, id, plan_interception(world, id)); }
+
+void accelerate_ball_to_velocity(KeepawayWorld& world, int id, Point velocity) {
+  const Point ball_velocity = world.ball().velocity;
+  const double power = world.kick_power(id);
+  const Point change = velocity - ball_velocity;
+  if (norm(change) <= power) {
+    world.kick(id, change);
     return;
   }
-  // The speed along the facing that lands on the target, within the top speed; dash the difference.
-  const Point facing{std::cos(me.facing), std::sin(me.facing)};
-  const double wanted = std::min(d, kPlayerSpeedMax);
-  world.dash(id, (wanted - dot(me.velocity, facing)) / kPlayerAccelMax);
+  // Full power, turned so that the ball's new velocity points along the wanted one.
+  const Point along = with_length(velocity, 1.0);
+  const double sideways = power > 0 ? std::clamp(dot(ball_velocity, perpendicular(along)) / power, -1.0, 1.0) : 0.0;
+  world.kick(id, power * (std::sqrt(1.0 - sideways * sideways) * along - sideways * perpendicular(along)));
 }
 
-void intercept(KeepawayWorld& world, int id) { move_to(world, id, plan_interception(world, id).point); }
-
-void hold_ball(KeepawayWorld& world, int id, const std::vector<int>& opponents) {
-  // No dash: the holder coasts to a stop (its velocity decays by kPlayerDecay a cycle).
-  std::vector<Point> threats;
-  for (int o : opponents) threats.push_back(world.player(o).position + world.player(o).velocity);
-  world.kick(id, hold_spot(world, world.player(id).position + world.player(id).velocity, threats) - world.ball().position);
-}
-
-Point hold_spot(const KeepawayWorld& world, Point holder, const std::vector<Point>& threats) {
-  // The candidate spot around the holder farthest from the nearest threat, kept inside the field.
-  Point best = holder;
-  double best_margin = -1.0;
-  for (int k = 0; k < kHoldDirections; ++k) {
-    const double a = 2 * M_PI * k / kHoldDirections;
-    const Point spot = holder + Point{kHoldBallDistance * std::cos(a), kHoldBallDistance * std::sin(a)};
-    if (!world.inside_field(spot, kHoldFieldMargin)) continue;
-    double margin = std::numeric_limits<double>::infinity();
-    for (const Point& t : threats) margin = std::min(margin, distance(spot, t));
-    if (margin > best_margin) {
-      best_margin = margin;
-      best = spot;
-    }
+void freeze_ball(KeepawayWorld& world, int id) {
+  const BodyState& me = world.player(id);
+  const BodyState& ball = world.ball();
+  const Point me_next = me.position + me.velocity;
+  const Point stop = clamp_length(-1.0 * ball.velocity, world.kick_power(id));
+  if (distance(ball.position + ball.velocity + stop, me_next) < 0.8 * kKickableDistance) {
+    world.kick(id, stop);
+    return;
   }
-  return best;  // a holder outside the field has no spot in it: the ball stays at its feet
+  const Point from_me = ball.position - me_next;
+  const Point keep = me_next + with_length(from_me, std::min(0.7 * kKickableDistance, norm(from_me) - 0.1));
+  accelerate_ball_to_velocity(world, id, keep - ball.position);
 }
 
-void trap_ball(KeepawayWorld& world, int id) { world.kick(id, Point{}); }
-
-Point pass_kick_velocity(Point ball, Point receiver) {
-  const double d = distance(ball, receiver);
-  const double speed = std::min(kBallSpeedMax, kPassArrivalSpeed + (1.0 - kBallDecay) * d);
-  return with_length(receiver - ball, speed);
+void kick_ball_close_to_body(KeepawayWorld& world, int id, double angle, double ratio) {
+  const BodyState& me = world.player(id);
+  const BodyState& ball = world.ball();
+  const Point spot = me.position + me.velocity + polar(kPlayerRadius + kBallRadius + kKickableMargin * ratio, me.facing + angle);
+  const Point shoot = spot - ball.position - ball.velocity;
+  if (norm(shoot) > world.kick_power(id) && norm(ball.velocity) > 0.1) {
+    freeze_ball(world, id);
+    return;
+  }
+  world.kick(id, shoot);  // shortened to the kick's power
 }
 
-void pass_ball(KeepawayWorld& world, int id, Point receiver) {
-  world.kick(id, pass_kick_velocity(world.ball().position, receiver));
+void hold_ball(KeepawayWorld& world, int id, const std::vector<int>& opponents, double ratio) {
+  const BodyState& me = world.player(id);
+  double angle = 0.0;  // in front, with nobody near
+  const auto [opponent, d] = nearest_to_ball(world, opponents);
+  if (opponent >= 0 && d < kHoldThreatDistance) {
+    const BodyState& them = world.player(opponent);
+    const double away = direction(me.position - them.position);
+    // To the side the opponent does not face (sign(0) counts as negative, as the framework's).
+    const double side = std::remainder(them.seen_facing - away, 2 * M_PI) > 0 ? -1.0 : 1.0;
+    angle = std::remainder(away + side * kHoldSideAngle - me.facing, 2 * M_PI);
+  }
+  // (The framework's holdBall also turns the body toward the opponents' goal when the ball sits
+  // at one particular spot; Keepaway has no goal, so that branch is left out.)
+  kick_ball_close_to_body(world, id, angle, ratio);
 }
 
-GetOpenCandidates get_open_candidates(const KeepawayWorld& world) {
-  static const double kCosPassLaneAngle = std::cos(kPassLaneAngle * M_PI / 180.0);  // compare cosines, not angles
+double kick_speed_to_travel(double distance, double end_speed) {
+  if (end_speed < 1e-4) return distance * (1.0 - kBallDecay);
+  const double cycles = std::log(distance * (1.0 / kBallDecay - 1.0) / end_speed + 1.0) / std::log(1.0 / kBallDecay);
+  return end_speed * std::pow(1.0 / kBallDecay, std::rint(cycles));
+}
+
+void kick_to(KeepawayWorld& world, int id, Point target, double end_speed, const std::vector<int>& opponents) {
+  const BodyState& me = world.player(id);
+  const BodyState& ball = world.ball();
+  const Point path = target - ball.position;
+  Point wanted = with_length(path, kick_speed_to_travel(norm(path), end_speed));
+  // A ball that would end inside the kicker next cycle is kicked past (or short of) its body.
+  if (distance(me.position + me.velocity, ball.position + wanted) < kPlayerRadius + kBallRadius) {
+    const Point along = with_length(wanted, 1.0);
+    const double to_foot = dot(me.position - ball.position, along);
+    const double length = norm(wanted) < to_foot ? to_foot - (kPlayerRadius + kBallRadius) : to_foot + (kPlayerRadius + kBallRadius);
+    wanted = with_length(wanted, length);
+  }
+  const double power = world.kick_power(id);
+  if (norm(wanted) > kBallSpeedMax) {
+    const Point along = with_length(wanted, 1.0);
+    const double sideways = power > 0 ? std::clamp(dot(ball.velocity, perpendicular(along)) / power, -1.0, 1.0) : 0.0;
+    const Point best = ball.velocity + power * (std::sqrt(1.0 - sideways * sideways) * along - sideways * perpendicular(along));
+    if (norm(best) > kFreezeFraction * kBallAccelMax)
+      accelerate_ball_to_velocity(world, id, wanted);
+    else if (power > kFreezeFraction * kKickAccelMax)
+      freeze_ball(world, id);
+    else
+      kick_ball_close_to_body(world, id, 0.0, kCloseToBodyRatio);
+    return;
+  }
+  const double needed = power > 0 ? norm(wanted - ball.velocity) / power : std::numeric_limits<double>::infinity();
+  const bool pressed = nearest_to_ball(world, opponents).second < kPassPressedDistance;
+  if (needed <= kPassPowerMargin || (pressed && needed <= kPassPowerMarginPressed))
+    accelerate_ball_to_velocity(world, id, wanted);
+  else
+    kick_ball_close_to_body(world, id, 0.0, kCloseToBodyRatio);
+}
+
+Point ball_after(const BodyState& ball, int cycles) {
+  return ball.position + ((1.0 - std::pow(kBallDecay, cycles)) / (1.0 - kBallDecay)) * ball.velocity;
+}
+
+int players_in_cone(const KeepawayWorld& world, const std::vector<int>& players, Point start, Point end) {
+  const Point lane = end - start;
+  const double length = norm(lane);
+  if (length == 0) return 0;
+  const Point along = (1.0 / length) * lane;
+  int count = 0;
+  for (int p : players) {
+    const Point offset = world.player(p).position - start;
+    const double ahead = dot(offset, along);
+    if (ahead < 0 || ahead > length || norm(offset) >= length) continue;
+    if (std::abs(cross(along, offset)) < kLaneConeWidth * ahead) ++count;
+  }
+  return count;
+}
+
+GetOpenCandidates get_open_candidates(const KeepawayWorld& world, Point pass_from, const std::vector<int>& takers) {
   const double side = world.field_size();
   const double low = kGetOpenBorder * side, span = (1.0 - 2.0 * kGetOpenBorder) * side;
-  const Point ball = world.ball().position;
   GetOpenCandidates c;
   for (int i = 0; i < kGetOpenGrid; ++i) {
     for (int j = 0; j < kGetOpenGrid; ++j) {
       const Point p{low + span * i / (kGetOpenGrid - 1), low + span * j / (kGetOpenGrid - 1)};
-      const double to_point = distance(p, ball);
-      bool clear = true;
+      if (players_in_cone(world, takers, pass_from, p) > 0) continue;
       double congestion = 0.0;
-      for (int t = 0; t < world.num_takers(); ++t) {
-        const Point taker = world.player(world.taker_id(t)).position;
-        if (clear && distance(taker, ball) < to_point && cos_angle(p, ball, taker) > kCosPassLaneAngle) clear = false;
-        congestion += 1.0 / std::max(distance(p, taker), kCongestionNearest);
-      }
+      for (int o = 0; o < world.num_players(); ++o) congestion += 1.0 / std::max(distance(p, world.player(o).position), kCongestionNearest);
       c.points.push_back(p);
-      c.lane_clear.push_back(clear);
-      c.taker_congestion.push_back(congestion);
+      c.congestion.push_back(congestion);
     }
   }
   return c;
 }
 
-Point get_open_point(const GetOpenCandidates& candidates, const std::vector<Point>& others) {
-  Point best;
-  bool best_clear = false;
-  double best_congestion = std::numeric_limits<double>::infinity();
+Point get_open_point(const KeepawayWorld& world, const GetOpenCandidates& candidates, int id) {
+  Point best = world.centre();
+  double best_congestion = 1000.0;  // the framework's starting bound
+  const Point me = world.player(id).position;
   for (std::size_t k = 0; k < candidates.points.size(); ++k) {
     const Point p = candidates.points[k];
-    const bool clear = candidates.lane_clear[k];
-    if (best_clear && !clear) continue;
-    double congestion = candidates.taker_congestion[k];
-    for (const Point& q : others) congestion += 1.0 / std::max(distance(p, q), kCongestionNearest);
-    if ((clear && !best_clear) || congestion < best_congestion) {
+    const double congestion = candidates.congestion[k] - 1.0 / std::max(distance(p, me), kCongestionNearest);
+    if (congestion < best_congestion) {
       best = p;
-      best_clear = clear;
       best_congestion = congestion;
     }
   }
   return best;
 }
 
+void get_open(KeepawayWorld& world, int id, Point point) {
+  if (distance(world.player(id).position, point) < kGetOpenStopDistance)
+    turn_body_to(world, id, world.ball().position);
+  else
+    move_to(world, id, point, kGetOpenTurnAngle);
+}
+
+int most_open_keeper(const KeepawayWorld& world, int keeper_with_ball, const std::vector<int>& takers) {
+  const Point from = world.player(keeper_with_ball).position;
+  for (int k = 0; k < world.num_keepers(); ++k)
+    if (k == keeper_with_ball || players_in_cone(world, takers, from, world.player(k).position) == 0) return k;
+  return keeper_with_ball;
+}
+
 Point mark_point(const KeepawayWorld& world, int keeper) {
   const Point k = world.player(keeper).position;
-  const Point to_ball = world.ball().position - k;
-  return k + with_length(to_ball, std::min(kMarkDistance, norm(to_ball) / 2));
+  return k + with_length(world.ball().position - k, kMarkDistance);
+}
+
+void mark(KeepawayWorld& world, int id, int keeper) {
+  const Point target = mark_point(world, keeper);
+  const Point me = world.player(id).position;
+  if (distance(me, target) >= kMarkArrived) {
+    move_to(world, id, target, kMarkTurnAngle);
+    return;
+  }
+  // Arrived: face 80 degrees off the keeper, on the ball's side.
+  const double to_keeper = direction(world.player(keeper).position - me);
+  const double ball_side = std::remainder(direction(world.ball().position - me) - to_keeper, 2 * M_PI) >= 0 ? 1.0 : -1.0;
+  turn_body_to(world, id, me + polar(1.0, to_keeper + ball_side * kMarkFacingOffset));
 }
 
 }  // namespace game::keepaway

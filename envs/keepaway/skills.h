@@ -1,7 +1,8 @@
 #pragma once
-// The players' hand-coded skills, after the UT keepaway framework (Stone et al. 2006): each
-// turns the world as it is into this cycle's dash or kick. Keepers: hold, pass, intercept,
-// get open. Takers: intercept, hold a ball they have taken, mark.
+// The players' hand-coded skills, after the UT keepaway framework 0.6 (Stone et al. 2006; its
+// player/ sources on UvA Trilearn): each turns the world as it is into this cycle's dash, turn
+// or kick. Keepers: hold, pass, intercept, get open. Takers: hold a ball they have, intercept,
+// turn to the ball, mark. Each rule names the framework function it follows.
 
 #include <cmath>
 #include <vector>
@@ -10,69 +11,103 @@
 
 namespace game::keepaway {
 
-// Skill parameters, with their units.
-inline constexpr double kHoldBallDistance = 0.65;    // m from the holder's centre, inside the kickable area
-inline constexpr double kHoldFieldMargin = 0.5;     // m: a held ball stays this far inside the field
-inline constexpr int kHoldDirections = 24;           // candidate spots around the holder
-inline constexpr double kPassArrivalSpeed = 1.2;     // m/cycle: a pass reaches the teammate this fast
+// Skill parameters, with their units and where the framework sets them.
+inline constexpr double kKeeperHoldRatio = 0.7;      // holdBall(): the ball is kept 0.3 + 0.085 + 0.7 x ratio m away
+inline constexpr double kTakerHoldRatio = 0.3;       // KeepawayPlayer::taker(): holdBall(0.3)
+inline constexpr double kCloseToBodyRatio = 0.16;    // kickBallCloseToBody()'s default: 0.497 m
+inline constexpr double kHoldThreatDistance = 5.0;   // m: holdBall() keeps away from an opponent this near the ball
+inline constexpr double kHoldSideAngle = M_PI / 4;   // holdBall(): 45 degrees off "away from the opponent"
+inline constexpr double kPassEndSpeed = 1.2;         // m/cycle: directPass(PASS_NORMAL), PlayerSettings pass_end_speed
+inline constexpr double kPassPowerMargin = 1.05;     // kickTo(): one kick if it needs at most 105% power ...
+inline constexpr double kPassPowerMarginPressed = 1.30;  // ... or 130% with an opponent within ...
+inline constexpr double kPassPressedDistance = 2.0;  // ... 2 m of the ball; else reposition first
+inline constexpr double kFreezeFraction = 0.85;      // kickTo() / freezeBall(): PlayerSettings when_to_kick
 inline constexpr int kInterceptHorizon = 60;         // cycles of ball trajectory an interceptor looks ahead
 inline constexpr double kInterceptReachMargin = 0.2; // m kept inside the kickable distance when planning
-inline constexpr int kGetOpenGrid = 5;               // get open: 5 x 5 candidate points ...
+inline constexpr double kInterceptFieldMargin = 1.0; // m: interception points lie this far inside the field
+inline constexpr int kGetOpenGrid = 5;               // leastCongestedPointForPassInRectangle(): 5 x 5 points ...
 inline constexpr double kGetOpenBorder = 0.15;       // ... inside the field less 15% on each side
-inline constexpr double kGetOpenStopDistance = 1.5;  // m: a keeper this close to its point stops
-inline constexpr double kPassLaneAngle = 15.0;       // degrees: a taker nearer than this to a lane blocks it
-inline constexpr double kCongestionNearest = 0.1;    // m: congestion counts a player at least this far away
-inline constexpr double kMarkDistance = 4.0;         // m from the marked keeper toward the ball
-// A player turns before it dashes when its facing is off the target by more than
-// max(kDashAngleTolerance, atan(kDashAngleReach / distance)): near targets need less precision.
-inline constexpr double kDashAngleTolerance = 10.0 * M_PI / 180.0;  // radians
-inline constexpr double kDashAngleReach = 1.0;                      // m
+inline constexpr double kGetOpenStopDistance = 1.5;  // m: getOpenForPassFromInRectangle() turns to the ball this close
+inline constexpr double kGetOpenTurnAngle = 7.0 * M_PI / 180;  // moveToPos(point, 7)
+inline constexpr double kLaneConeWidth = 0.3;        // getNrInSetInCone(): half-width per metre (16.7 degrees)
+inline constexpr double kCongestionNearest = 0.1;    // m: a player nearer a point counts as this near
+inline constexpr double kMarkDistance = 4.0;         // m: mark(o, 4.0, MARK_BALL), from the keeper toward the ball
+inline constexpr double kMarkArrived = 2.0;          // m: a marker this close to its point turns instead
+inline constexpr double kMarkTurnAngle = 25.0 * M_PI / 180;  // moveToPos(posMark, 25)
+inline constexpr double kMarkFacingOffset = 80.0 * M_PI / 180;  // an arrived marker faces 80 degrees off its keeper
+
+// The turn command that turns `me` by `angle` this cycle (getAngleForTurn): the angle times
+// (1 + inertia x speed), within +-pi.
+double turn_moment(const BodyState& me, double angle);
+// Turns to face `target` as seen from where the player coasts to in `cycles` cycles
+// (turnBodyToPoint).
+void turn_body_to(KeepawayWorld& world, int id, Point target, int cycles = 1);
+// A dash that lands on `target` next cycle as far as the facing and top speed allow
+// (dashToPoint, getPowerForDash).
+void dash_to_point(KeepawayWorld& world, int id, Point target);
+// moveToPos(): dash when the facing is within `turn_angle` of `target` (seen from where the
+// player coasts to), else turn toward it.
+void move_to(KeepawayWorld& world, int id, Point target, double turn_angle);
+// The unit vector of a player's facing.
+Point facing_unit(const BodyState& me);
+// Whether a player at `from` facing `facing` dashes to `target` without turning first, by the
+// framework's interception rule (predictCommandToMoveToPos): the target lies ahead, within
+// 0.9, 2 or 3 kickable distances of the facing line (nearer than 10 m, 20 m, farther).
+bool dashes_straight_to(Point from, Point facing, Point target);
 
 struct Interception {
   int cycles = 0;  // until the ball can be in kickable range; kInterceptHorizon + 1 if not in sight
   Point point;     // where to run
 };
 Interception plan_interception(const KeepawayWorld& world, int id);
-
-// The turn (radians, within +-pi) that faces `target` from where the player drifts to.
-double turn_needed(const BodyState& me, Point target);
-// The unit vector of a player's facing.
-Point facing_unit(const BodyState& me);
-// Whether a player at `from` with unit `facing` faces `target` within the dash tolerance:
-// max(kDashAngleTolerance, atan(kDashAngleReach / distance)).
-bool facing_within_tolerance(Point from, Point facing, Point target);
-// Turn toward `target` if facing too far off it, else dash toward it, arriving rather than
-// overshooting; nothing within `stop_distance`.
-void move_to(KeepawayWorld& world, int id, Point target, double stop_distance = 0.0);
+// Runs for the plan's point: dashes when dashes_straight_to() allows, else turns.
+void run_to_interception(KeepawayWorld& world, int id, const Interception& plan);
 void intercept(KeepawayWorld& world, int id);
-// Keeps the ball in the kickable area where the opponents are least near (as they will be
-// next cycle); the holder does not dash (it coasts to a stop).
-void hold_ball(KeepawayWorld& world, int id, const std::vector<int>& opponents);
-// Where hold_ball keeps the ball: of kHoldDirections spots kHoldBallDistance around `holder`
-// and kHoldFieldMargin inside the field, the one farthest from the nearest of `threats`.
-Point hold_spot(const KeepawayWorld& world, Point holder, const std::vector<Point>& threats);
-// A taker that reaches the ball stops it: its kick cancels the ball's velocity.
-// Kicks of a cycle apply in a random order, so a taker and a keeper at the ball each have their
-// way half the time; the referee's possession rule decides.
-void trap_ball(KeepawayWorld& world, int id);
-// Kicks the ball toward `receiver` so that it arrives at about kPassArrivalSpeed:
-// rolling distance d needs a start speed of kPassArrivalSpeed + (1 - kBallDecay) d.
-void pass_ball(KeepawayWorld& world, int id, Point receiver);
-Point pass_kick_velocity(Point ball, Point receiver);
 
-// The least congested of the candidate points whose pass lane from the ball is clear of
-// takers (the least congested of all if none is). Congestion is the sum of 1 / distance to
-// `others` (teammates' positions or points they already chose) and to every taker.
-// In two parts, so that what depends only on the ball and the takers is worked out once a
-// cycle for all keepers getting open.
+// Ball kicks (BasicPlayer.cc). The acceleration that gives the ball `velocity` now, or, past
+// the kick's power, the full-power kick that keeps the ball's new velocity along it
+// (accelerateBallToVelocity).
+void accelerate_ball_to_velocity(KeepawayWorld& world, int id, Point velocity);
+// Stops the ball, or failing that keeps it near the body (freezeBall).
+void freeze_ball(KeepawayWorld& world, int id);
+// Puts the ball `angle` (radians, from the facing) and 0.385 + 0.7 x ratio m from where the
+// player coasts to next cycle (kickBallCloseToBody).
+void kick_ball_close_to_body(KeepawayWorld& world, int id, double angle, double ratio);
+// Keeps the ball from the opponent nearest the ball, if it is within kHoldThreatDistance: on
+// the side away from it, turned 45 degrees against the opponent's facing; else in front
+// (holdBall). `opponents`: world ids.
+void hold_ball(KeepawayWorld& world, int id, const std::vector<int>& opponents, double ratio);
+// The ball's start speed that rolls `distance` m and arrives at `end_speed`, in whole cycles
+// (getKickSpeedToTravel).
+double kick_speed_to_travel(double distance, double end_speed);
+// Kicks the ball toward `target` to arrive at `end_speed` (kickTo): in one kick where it needs
+// at most 105% of the kick's power (130% with an opponent within 2 m of the ball), else a
+// repositioning kick in front of the body first (the keeper repeats the pass next cycle).
+void kick_to(KeepawayWorld& world, int id, Point target, double end_speed, const std::vector<int>& opponents);
+
+// Where the ball will be in `cycles` cycles, rolling (predictPosAfterNrCycles).
+Point ball_after(const BodyState& ball, int cycles);
+// How many of `players` stand in the cone from `start` to `end` with half-width kLaneConeWidth
+// per metre (getNrInSetInCone).
+int players_in_cone(const KeepawayWorld& world, const std::vector<int>& players, Point start, Point end);
+
+// Get open (getOpenForPassFromInRectangle): the grid points whose pass lane from `pass_from`
+// has no taker, the least congested of them, the field's centre if none. Congestion is the
+// sum of 1 / distance over every player but the one getting open. In two parts, so that what
+// does not depend on that player is worked out once a cycle.
 struct GetOpenCandidates {
-  std::vector<Point> points;
-  std::vector<bool> lane_clear;
-  std::vector<double> taker_congestion;
+  std::vector<Point> points;         // lane clear of takers
+  std::vector<double> congestion;    // over every player
 };
-GetOpenCandidates get_open_candidates(const KeepawayWorld& world);
-Point get_open_point(const GetOpenCandidates& candidates, const std::vector<Point>& others);
-// A marking taker's point: kMarkDistance from `keeper` toward the ball (half way if nearer).
+GetOpenCandidates get_open_candidates(const KeepawayWorld& world, Point pass_from, const std::vector<int>& takers);
+Point get_open_point(const KeepawayWorld& world, const GetOpenCandidates& candidates, int id);
+void get_open(KeepawayWorld& world, int id, Point point);
+
+// Marking (markMostOpenOpponent): the lowest-numbered keeper with no taker in the cone from
+// `keeper_with_ball` (that keeper's own cone is empty by construction, so it is the fallback),
+// and the point kMarkDistance from it toward the ball.
+int most_open_keeper(const KeepawayWorld& world, int keeper_with_ball, const std::vector<int>& takers);
 Point mark_point(const KeepawayWorld& world, int keeper);
+void mark(KeepawayWorld& world, int id, int keeper);
 
 }  // namespace game::keepaway

@@ -27,6 +27,19 @@ TaskSpec keepaway_task_spec(const KeepawayConfig& config) {
   return spec;
 }
 
+std::vector<double> framework_tile_widths(const StateLayout& layout) {
+  const int n = layout.keepers, m = layout.takers;
+  std::vector<double> widths;
+  widths.push_back(2.0);
+  for (int i = 1; i < n; ++i) widths.push_back(2.0 + (i - 1) / (n - 2));  // integer division, as the framework's
+  for (int j = 0; j < m; ++j) widths.push_back(3.0 + (j - 1) / (m - 1));  // (-1) / 1 is -1: 2 m for T1 in 3v2
+  for (int i = 1; i < n; ++i) widths.push_back(2.0 + (i - 1) / (n - 2));
+  for (int j = 0; j < m; ++j) widths.push_back(3.0);
+  for (int i = 1; i < n; ++i) widths.push_back(4.0);
+  for (int i = 1; i < n; ++i) widths.push_back(10.0);
+  return widths;
+}
+
 namespace {
 
 std::vector<int> sorted_by_distance(const KeepawayWorld& world, int holder, int first, int count) {

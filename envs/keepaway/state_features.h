@@ -32,6 +32,13 @@ struct StateLayout {
 // Names and bounds of the variables, and the actions Hold, Pass2 .. PassN.
 TaskSpec keepaway_task_spec(const KeepawayConfig& config);
 
+// The tile width of each variable (metres or degrees, in state order) as the keepaway
+// framework's learner sets them (WorldModelKeepaway.cc keeperStateRangesAndResolutions, its
+// C++ integer divisions included): dist(K1,C) 2; dist(K1,Ki) 2 + (i-1)/(N-2) for i = 1..N-1;
+// dist(K1,Tj) 3 + (j-1)/(M-1) for j = 0..M-1; dist(Ki,C) as dist(K1,Ki); dist(Tj,C) 3;
+// min_dist(Ki,T) 4; min_ang 10. 3v2: 2,2,3,2,3,2,3,3,3,4,4,10,10.
+std::vector<double> framework_tile_widths(const StateLayout& layout);
+
 // Teammates of `holder` sorted by distance to it (nearest first; ties by id), and takers the same.
 std::vector<int> keepers_by_distance(const KeepawayWorld& world, int holder);
 std::vector<int> takers_by_distance(const KeepawayWorld& world, int holder);

@@ -1,17 +1,20 @@
 #pragma once
 // The Keepaway world on Box2D: N keepers and M takers (circles of the server's player size)
 // and a ball on a square field, advanced in 100 ms cycles with the soccer server's rules of
-// motion. Players have a facing and one body command per cycle: a dash accelerates along the
-// facing, a turn turns it (slower the faster the player moves). Each cycle, per object:
-// velocity += this cycle's acceleration (dash or kick), capped
-// at the top speed; noise is added; position += velocity (Box2D integrates and resolves
-// player-player collisions); then velocity *= decay. Box2D sees 2 m length units and seconds
-// (world.cpp says why); everything here is in metres and metres per cycle.
+// motion (rcssserver object.cpp MPObject::_inc, stadium.cpp Stadium::step). Players have a
+// facing and one body command per cycle: a dash accelerates along the facing, a turn turns it
+// (slower the faster the player moves), a kick accelerates the ball. Each cycle, per object:
+// if it was accelerated, velocity += acceleration (the summed kicks capped at ball_accel_max),
+// capped at the top speed; turns take effect; noise is added; position += velocity;
+// velocity *= decay. Then collisions are resolved as the server resolves them: every
+// overlapping player-player and ball-player pair is pushed apart to touching, each object in
+// several overlaps to the mean of its pushes, in up to 10 passes, and every object that
+// collided has its velocity multiplied by -0.1.
 //
-// Players collide with each other; the ball collides with nobody. The server's ball bounces
-// off bodies, which makes a kick through the kicker's own body fail; its keepers avoid that
-// with multi-cycle kicks we do not model, so we let the ball pass (as over a foot) and leave
-// taking it to the kicks and the referee's possession rule.
+// Box2D does what it is good at here: it integrates positions and its broad phase finds the
+// pairs that may overlap (every fixture is a sensor, so it adds no contact response of its
+// own); the response is the server's, above. Box2D sees 2 m length units and seconds
+// (world.cpp says why); everything here is in metres and metres per cycle.
 //
 // Player ids: keepers 0..N-1, takers N..N+M-1.
 
@@ -32,6 +35,10 @@ struct BodyState {
   Point position;      // m
   Point velocity;      // m/cycle, after the last cycle's decay
   double facing = 0;   // radians (players): the direction a dash accelerates in
+  // The facing a cycle ago: what other players know of it. The framework's players learn others'
+  // facings from the server's see messages, which come every 150 ms about sights up to a cycle
+  // or two old, so nobody reacts to a turn in the cycle it is made.
+  double seen_facing = 0;
 };
 
 class KeepawayWorld {
@@ -57,6 +64,10 @@ class KeepawayWorld {
   // Puts every object at rest at the given places (keepers first, then takers), every player
   // facing the ball.
   void place(const std::vector<Point>& players, Point ball);
+  // For constructed positions (tests, tools): a player's facing (radians), and an object's
+  // velocity (m/cycle; `id` a player id or ball_id()).
+  void set_facing(int id, double facing) { players_[static_cast<std::size_t>(id)].facing = players_[static_cast<std::size_t>(id)].seen_facing = facing; }
+  void set_velocity(int id, Point velocity) { object(static_cast<std::size_t>(id)).velocity = velocity; }
 
   const BodyState& player(int id) const { return players_[static_cast<std::size_t>(id)]; }
   const BodyState& ball() const { return ball_; }
@@ -64,33 +75,34 @@ class KeepawayWorld {
 
   bool ball_kickable_by(int id) const { return distance(player(id).position, ball_.position) <= kKickableDistance; }
 
-  // Commands for the coming cycle. A dash of `power` in [-1, 1] accelerates the player by
-  // power x kPlayerAccelMax along its facing; a turn asks for `moment` radians (within +-pi)
-  // and turns by moment / (1 + kInertiaMoment x speed). A player does one of the two per
-  // cycle: the later command replaces the earlier. A kick asks for a ball velocity: it changes the ball's velocity toward
-  // it by at most the kick's power, and does nothing when the ball is not kickable. Kicks of
-  // several players in one cycle apply in turn, in a random order (as the server runs players'
-  // commands), each against the velocity the earlier ones left, so opposite kicks cannot add
-  // up to fling the ball: the last kicker has its way, within its power.
+  // Commands for the coming cycle, one per player: a later command replaces an earlier one.
+  // A dash of `power` in [-1, 1] accelerates the player by power x kPlayerAccelMax along its
+  // facing. A turn asks for `moment` radians (within +-pi) and turns by moment (1 + noise) /
+  // (1 + kInertiaMoment x speed). A kick asks for a ball acceleration (m/cycle^2): it is
+  // shortened to the kick's power and does nothing when the ball is not kickable. The kicks of
+  // several players in one cycle are summed, and the sum capped at kBallAccelMax (the server's
+  // Stadium::kickTaken and MPObject::_inc).
   void dash(int id, double power);
   void turn(int id, double moment);
-  // The most a turn turns `id` this cycle (radians).
+  void kick(int id, Point ball_acceleration);
+  // The most a turn turns `id` this cycle (radians), noise aside.
   double max_turn(int id) const;
-  void kick(int id, Point wanted_ball_velocity);
-  // The most a kick by `id` can change the ball's velocity now (m/cycle); 0 when not kickable.
+  // The most a kick by `id` can accelerate the ball now (m/cycle^2); 0 when not kickable.
   double kick_power(int id) const;
 
-  // Advances one cycle; `rng` draws the movement noise (when the config has noise).
+  // Advances one cycle; `rng` draws the movement and turn noise (when the config has noise).
   void step(Rng& rng);
 
- private:
-  void sync_from_box2d();
-  void apply_kicks(Rng& rng);
+  // Whether object `id` (a player id, or ball_id() for the ball) collided in the last cycle.
+  int ball_id() const { return num_players(); }
+  bool collided(int id) const { return collided_[static_cast<std::size_t>(id)]; }
 
-  struct Kick {
-    int player;
-    Point wanted;
-  };
+ private:
+  enum class Command { None, Dash, Turn, Kick };
+  void sync_from_box2d();
+  void resolve_collisions();
+  BodyState& object(std::size_t index) { return index < players_.size() ? players_[index] : ball_; }
+  double radius(std::size_t index) const { return index < players_.size() ? kPlayerRadius : kBallRadius; }
 
   KeepawayConfig config_;
   std::unique_ptr<b2World> world_;
@@ -98,10 +110,15 @@ class KeepawayWorld {
   b2Body* ball_body_ = nullptr;
   std::vector<BodyState> players_;
   BodyState ball_;
-  std::vector<Point> player_accel_;
-  std::vector<double> player_turn_;
-  Point ball_accel_;
-  std::vector<Kick> kicks_;
+  std::vector<Command> command_;
+  std::vector<Point> player_accel_;  // a dash's acceleration, or a kick's for the ball
+  std::vector<double> player_turn_;  // a turn's moment
+  // Collision scratch, per object (players, then the ball): the pushes of a pass and whether
+  // the object collided this cycle.
+  std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs_;
+  std::vector<Point> push_sum_;
+  std::vector<int> push_count_;
+  std::vector<bool> collided_;
   long cycle_ = 0;
 };
 

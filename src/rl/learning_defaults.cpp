@@ -6,16 +6,20 @@
 #include <fmt/format.h>
 
 #include "envs/keepaway/keepaway_config.h"
+#include "envs/keepaway/state_features.h"
 #include "util/errors.h"
 
 namespace game {
 
 std::vector<int> keepaway_tiles(const TaskSpec& task) {
+  const auto config = keepaway::parse_keepaway_name(task.name);
+  const auto widths = keepaway::framework_tile_widths({config.keepers, config.takers});
+  if (widths.size() != task.state_variables.size())
+    throw InputError(fmt::format("{}: {} state variables, but {} tile widths", task.name, task.state_variables.size(), widths.size()));
   std::vector<int> tiles;
-  for (const auto& v : task.state_variables) {
-    const bool angle = v.name.rfind("min_ang", 0) == 0;
-    const double width = angle ? kKeepawayAngleTileWidth : kKeepawayDistanceTileWidth;
-    tiles.push_back(std::max(1, static_cast<int>(std::lround((v.high - v.low) / width))));
+  for (std::size_t i = 0; i < widths.size(); ++i) {
+    const auto& v = task.state_variables[i];
+    tiles.push_back(std::max(1, static_cast<int>(std::lround((v.high - v.low) / widths[i]))));
   }
   return tiles;
 }

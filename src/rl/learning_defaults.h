@@ -8,8 +8,10 @@
 //         tilings per variable, alpha 0.1 (over all active tiles: alpha / (32 x variables)
 //         per tile, as the keepaway framework's learner divides it; alpha / 32 per tile would
 //         move Q by alpha x variables x delta, past the target), lambda 0, gamma 1, epsilon
-//         0.01. Tile widths near 3 m for distances and 10 degrees for angles: each variable
-//         gets round(range / width) tiles over its bounds (2.95 m for 25 x 25 m distances).
+//         0.01. Tile widths as the framework sets them (keepaway::framework_tile_widths: 2-4 m
+//         for distances, 10 degrees for angles): each variable gets round(range / width) tiles
+//         over its bounds, so the widths we use are within half a tile of the framework's over
+//         the range (1.96 m for its 2 m on 25 x 25 m).
 // `threshold` is the moving average of steps per episode (window 10) that counts as learned:
 // the paper's 1000 for mc3d, 200 for mc2d (where Sutton & Barto's learner settles).
 
@@ -27,8 +29,6 @@ struct LearningDefaults {
   double threshold_steps = 1000;
 };
 
-inline constexpr double kKeepawayDistanceTileWidth = 3.0;  // m
-inline constexpr double kKeepawayAngleTileWidth = 10.0;    // degrees
 // Tiles per variable for a Keepaway task (variables named min_ang... are angles).
 std::vector<int> keepaway_tiles(const TaskSpec& task);
 
