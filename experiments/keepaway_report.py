@@ -1,18 +1,25 @@
 #!/usr/bin/env python3
-"""Report of experiments/keepaway_figures.sh: a Markdown table of episode seconds per policy
-and task, and learning curves (mean episode seconds over 0.5 simulated hours, against
-simulated hours) for keepers with their own and with shared weights, beside random and
-hand-coded keepers.
+"""Report of experiments/keepaway_figures.sh: the fixed policies' episode seconds beside the
+published ones, 3v2 learning curves on 20 x 20 m against hand-coded keepers, and 4v3 learning
+without transfer with the threshold that the paper's rule ("close to the best performance
+achieved within the training budget without transfer") gives here.
 
-  experiments/keepaway_report.py results/keepaway     -> report.md, learning_curve.png
+  experiments/keepaway_report.py results/keepaway     -> report.md, learning_3v2.png, learning_4v3.png
 """
 import csv
 import glob
 import json
+import math
 import os
+import statistics
 import sys
 
-PUBLISHED_3V2_20X20 = {"random": 5.5, "hold": 4.8, "handcoded": 9.6}  # Stone et al., recalled (ANCHORS)
+# Stone, Kuhlmann, Taylor & Liu (2006), 3v2 on 20 x 20 m; recalled, see ANCHORS.md.
+PUBLISHED_3V2_20X20 = {"random": 5.5, "hold": 4.8, "handcoded": 9.6}
+POLICIES = ("random", "hold", "handcoded")
+TASKS = ("keepaway-3v2-20x20", "keepaway-3v2", "keepaway-4v3")
+WINDOW = 1000  # episodes, as the paper's learning curves and threshold
+LABELS = {"random": "random", "hold": "always hold", "handcoded": "hand-coded"}
 
 
 def load(path):
@@ -20,77 +27,169 @@ def load(path):
         return json.load(f)
 
 
-def binned_curve(path, width=0.5):
-    bins = {}
+def curve(path):
+    """(sim_hours, seconds) per episode."""
     with open(path) as f:
-        for row in csv.DictReader(f):
-            b = int(float(row["sim_hours"]) / width)
-            bins.setdefault(b, []).append(float(row["seconds"]))
-    xs = sorted(bins)[:-1]  # the last bin is cut off by the end of training
-    return [(b + 1) * width for b in xs], [sum(bins[b]) / len(bins[b]) for b in xs]
+        rows = list(csv.DictReader(f))
+    return [float(r["sim_hours"]) for r in rows], [float(r["seconds"]) for r in rows]
+
+
+def moving_average(hours, seconds, window):
+    """The mean over each window of `window` episodes, at the simulated hour the window ends."""
+    xs, ys, total = [], [], 0.0
+    for i, s in enumerate(seconds):
+        total += s
+        if i >= window:
+            total -= seconds[i - window]
+        if i >= window - 1:
+            xs.append(hours[i])
+            ys.append(total / window)
+    return xs, ys
+
+
+def first_at_or_above(xs, ys, level):
+    for x, y in zip(xs, ys):
+        if y >= level:
+            return x
+    return None
+
+
+def runs(out, env, weights):
+    found = []
+    for path in sorted(glob.glob(os.path.join(out, f"curve_{env}_{weights}_*.csv"))):
+        seed = path.rsplit("_", 1)[1].split(".")[0]
+        found.append((seed, curve(path), load(os.path.join(out, f"greedy_{env}_{weights}_{seed}.json"))))
+    return found
+
+
+def fixed_policies(out):
+    fixed, lines = {}, ["## Fixed policies: mean episode seconds ± standard error, 1000 episodes, seed 1", "",
+                        "| task | random | always hold | hand-coded | simulated s per wall s (hand-coded, one core) |",
+                        "|---|---|---|---|---|"]
+    for env in TASKS:
+        cells = []
+        for policy in POLICIES:
+            path = os.path.join(out, f"rollout_{env}_{policy}.json")
+            if not os.path.exists(path):
+                cells.append("-")
+                continue
+            r = load(path)
+            fixed[(env, policy)] = r
+            cell = f"{r['mean_seconds']:.2f} ± {r['stderr_seconds']:.2f}"
+            if env == "keepaway-3v2-20x20":
+                p = PUBLISHED_3V2_20X20[policy]
+                cell += f" (published {p}; {100 * (r['mean_seconds'] / p - 1):+.0f}%)"
+            cells.append(cell)
+        speed = fixed.get((env, "handcoded"), {}).get("sim_seconds_per_wall_second", float("nan"))
+        lines.append(f"| {env} | " + " | ".join(cells) + f" | {speed:,.0f} |")
+    ordered = all((env, p) in fixed for env in TASKS for p in POLICIES) and all(
+        fixed[(env, "hold")]["mean_seconds"] < fixed[(env, "random")]["mean_seconds"] < fixed[(env, "handcoded")]["mean_seconds"]
+        for env in TASKS)
+    lines += ["", f"Ordering always hold < random < hand-coded in every task: {'yes' if ordered else 'no'}.", ""]
+    return fixed, lines
+
+
+def plot(path, title, series, hlines, ylabel):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return False
+    fig, ax = plt.subplots(figsize=(7.5, 4.5))
+    colours = ["#1565c0", "#ef6c00", "#2e7d32", "#6a1b9a", "#c62828"]
+    for k, (label, lines) in enumerate(series):
+        for i, (xs, ys) in enumerate(lines):
+            ax.plot(xs, ys, color=colours[k % len(colours)], alpha=0.85, lw=1.1, label=label if i == 0 else None)
+    for label, level, style in hlines:
+        ax.axhline(level, color="black", ls=style, lw=1, label=label)
+    ax.set_xlabel("simulated hours of training")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.legend(loc="upper left", fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    tmp = path + ".tmp"
+    fig.savefig(tmp, dpi=110, format="png")
+    plt.close(fig)
+    os.replace(tmp, path)
+    return True
+
+
+def learning_3v2(out, fixed):
+    env = "keepaway-3v2-20x20"
+    hand = fixed.get((env, "handcoded"), {}).get("mean_seconds")
+    lines = [f"## Learned keepers, 3v2 on 20 x 20 m, against hand-coded ({hand:.2f} s)" if hand else "## Learned keepers, 3v2 on 20 x 20 m", "",
+             f"Sarsa at the paper's settings (alpha 0.1, lambda 0, epsilon 0.01, 32 tilings, the framework's tile widths); "
+             f"curves are means over windows of {WINDOW} episodes.", "",
+             "| weights | seed | sim hours | episodes | first window at or above hand-coded (sim hours) | best window (s) | greedy, 1000 episodes (s) |",
+             "|---|---|---|---|---|---|---|"]
+    series = []
+    for weights in ("independent", "shared"):
+        found = runs(out, env, weights)
+        curves = []
+        for seed, (hours, seconds), greedy in found:
+            xs, ys = moving_average(hours, seconds, WINDOW)
+            curves.append((xs, ys))
+            passes = first_at_or_above(xs, ys, hand) if hand else None
+            cells = [weights, seed, f"{hours[-1]:.1f}", str(len(seconds)),
+                     f"{passes:.1f}" if passes is not None else "not within the run",
+                     f"{max(ys):.2f}" if ys else "-", f"{greedy['mean_seconds']:.2f} ± {greedy['stderr_seconds']:.2f}"]
+            lines.append("| " + " | ".join(cells) + " |")
+        if curves:
+            series.append((f"Sarsa, {'per-keeper (the paper)' if weights == 'independent' else 'shared'} weights", curves))
+    lines += ["", "Published: learned keepers pass hand-coded after tens of simulated hours (Stone, Sutton & Kuhlmann 2005).", ""]
+    hlines = [(f"{LABELS[p]} keepers", fixed[(env, p)]["mean_seconds"], s) for p, s in (("handcoded", "--"), ("random", ":"))
+              if (env, p) in fixed]
+    if plot(os.path.join(out, "learning_3v2.png"), "3v2 Keepaway, 20 x 20 m: learning Sarsa keepers (one curve per seed)",
+            series, hlines, f"episode seconds, mean over {WINDOW} episodes"):
+        lines += ["![3v2 learning](learning_3v2.png)", ""]
+    return lines
+
+
+def learning_4v3(out, fixed):
+    env = "keepaway-4v3"
+    found = runs(out, env, "independent")
+    lines = ["## 4v3 on 25 x 25 m without transfer", "",
+             f"Per-keeper Sarsa keepers at the paper's settings; the best level is the best mean over a window of {WINDOW} episodes.", "",
+             "| seed | sim hours | episodes | best window (s) | at sim hour | last window (s) | greedy, 1000 episodes (s) |",
+             "|---|---|---|---|---|---|---|"]
+    curves, bests = [], []
+    for seed, (hours, seconds), greedy in found:
+        xs, ys = moving_average(hours, seconds, WINDOW)
+        if not ys:
+            continue
+        curves.append((xs, ys))
+        k = max(range(len(ys)), key=ys.__getitem__)
+        bests.append(ys[k])
+        lines.append(f"| {seed} | {hours[-1]:.1f} | {len(seconds)} | {ys[k]:.2f} | {xs[k]:.1f} | {ys[-1]:.2f} | "
+                     f"{greedy['mean_seconds']:.2f} ± {greedy['stderr_seconds']:.2f} |")
+    if bests:
+        median = statistics.median(bests)
+        # "Close to the best performance achieved within the training budget": the highest whole
+        # half second that every run reaches, as the paper's 9 s sits just below its curves' best.
+        threshold = math.floor(min(bests) * 2) / 2
+        reached = sum(1 for xs, ys in curves if first_at_or_above(xs, ys, threshold) is not None)
+        lines += ["", f"Median best level over {len(bests)} seeds: {median:.2f} s (range {min(bests):.2f}-{max(bests):.2f}). "
+                  f"By the paper's rule the threshold here is **{threshold:.1f} s** (the paper used 9 s); "
+                  f"{reached} of {len(curves)} runs reach it within {found[0][1][0][-1]:.0f} simulated hours.", ""]
+    hlines = [(f"{LABELS[p]} keepers", fixed[(env, p)]["mean_seconds"], s) for p, s in (("handcoded", "--"), ("random", ":"))
+              if (env, p) in fixed]
+    hlines.append(("the paper's threshold, 9 s", 9.0, "-."))
+    if plot(os.path.join(out, "learning_4v3.png"), "4v3 Keepaway, 25 x 25 m: learning without transfer (one curve per seed)",
+            [("Sarsa, per-keeper weights", curves)], hlines, f"episode seconds, mean over {WINDOW} episodes"):
+        lines += ["![4v3 learning](learning_4v3.png)", ""]
+    return lines
 
 
 def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     out = sys.argv[1]
-    lines = ["# Keepaway on Box2D", "", "## Episode seconds of the fixed policies (1000 episodes, seed 1)", "",
-             "| task | random | always hold | hand-coded | speed (x real time, hand-coded) |", "|---|---|---|---|---|"]
-    fixed = {}
-    for env in ("keepaway-3v2", "keepaway-3v2-20x20", "keepaway-4v3"):
-        row = []
-        for policy in ("random", "hold", "handcoded"):
-            path = os.path.join(out, f"rollout_{env}_{policy}.json")
-            if not os.path.exists(path):
-                row.append("-")
-                continue
-            r = load(path)
-            fixed[(env, policy)] = r["mean_seconds"]
-            row.append(f"{r['mean_seconds']:.2f} ± {r['stderr_seconds']:.3f} (median {r['median_seconds']:.1f})")
-        speed = fixed and load(os.path.join(out, f"rollout_{env}_handcoded.json"))["sim_seconds_per_wall_second"]
-        lines.append(f"| {env} | " + " | ".join(row) + f" | {speed:.0f} |")
-    lines += ["", "Published 3v2 on 20 x 20 m (recalled, ANCHORS): random about 5.5 s, always hold 4.8 s, hand-coded 9.6 s.", ""]
-
-    lines += ["## Learned keepers, 3v2 on 25 x 25 m", "",
-              "| weights | seed | sim hours | episodes | mean of last 100 while learning (s) | greedy, 1000 episodes (s) |",
-              "|---|---|---|---|---|---|"]
-    curves = {}
-    for weights in ("shared", "independent"):
-        for path in sorted(glob.glob(os.path.join(out, f"train_{weights}_*.json"))):
-            seed = path.rsplit("_", 1)[1].split(".")[0]
-            t = load(path)
-            g = load(os.path.join(out, f"rollout_keepaway-3v2_learned_{weights}_{seed}.json"))
-            lines.append(f"| {weights} | {seed} | {t['sim_hours']:.1f} | {t['episodes']} | {t['mean_seconds_last_100']:.2f} | "
-                         f"{g['mean_seconds']:.2f} ± {g['stderr_seconds']:.2f} |")
-            curves.setdefault(weights, []).append(binned_curve(os.path.join(out, f"curve_{weights}_{seed}.csv")))
-    lines.append("")
-
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
-        plt = None
-    if plt and curves:
-        fig, ax = plt.subplots(figsize=(7, 4.5))
-        colours = {"shared": "#1565c0", "independent": "#ef6c00"}
-        for weights, runs in curves.items():
-            for i, (xs, ys) in enumerate(runs):
-                ax.plot(xs, ys, color=colours[weights], alpha=0.8, lw=1.2, label=f"Sarsa, {weights} weights" if i == 0 else None)
-        for policy, style in (("handcoded", "--"), ("random", ":")):
-            if ("keepaway-3v2", policy) in fixed:
-                ax.axhline(fixed[("keepaway-3v2", policy)], color="black", ls=style, lw=1, label=f"{policy} keepers")
-        ax.set_xlabel("simulated hours of training")
-        ax.set_ylabel("mean episode length (s), 0.5 h bins")
-        ax.set_title("3v2 Keepaway, 25 x 25 m: Sarsa keepers learning (one curve per seed)")
-        ax.legend(loc="upper left")
-        ax.grid(alpha=0.3)
-        fig.tight_layout()
-        tmp = os.path.join(out, ".learning_curve.png.tmp")
-        fig.savefig(tmp, dpi=110, format="png")
-        os.replace(tmp, os.path.join(out, "learning_curve.png"))
-        lines += ["![learning curve](learning_curve.png)", ""]
-
+    fixed, lines = fixed_policies(out)
+    lines = ["# Keepaway on Box2D beside the published figures", ""] + lines
+    lines += learning_3v2(out, fixed)
+    lines += learning_4v3(out, fixed)
     tmp = os.path.join(out, ".report.md.tmp")
     with open(tmp, "w") as f:
         f.write("\n".join(lines))

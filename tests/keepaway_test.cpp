@@ -86,10 +86,12 @@ TEST(KeepawayReferee, TakersInRangeForFourCyclesTakeTheBall) {
   Rng rng(1);
   Referee referee;
   world.place({{5, 5}, {20, 5}, {5, 20}, {12.8, 12}, {20, 20}}, {12, 12});  // taker 0.8 m from the ball
-  for (int cycle = 1; cycle < kTakerPossessionCycles; ++cycle) {
+  for (int cycle = 1; cycle <= kTakerPossessionCycles; ++cycle) {
     world.step(rng);
     EXPECT_EQ(referee.judge(world), EpisodeEnd::None) << cycle;
+    EXPECT_EQ(referee.taker_cycles(), cycle);
   }
+  // As the server's referee: the count is judged at the start of the next cycle's analysis.
   world.step(rng);
   EXPECT_EQ(referee.judge(world), EpisodeEnd::Taken);
 }

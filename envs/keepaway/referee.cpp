@@ -16,6 +16,7 @@ const char* episode_end_name(EpisodeEnd end) {
 
 EpisodeEnd Referee::judge(const KeepawayWorld& world) {
   if (!world.inside_field(world.ball().position)) return EpisodeEnd::BallOut;
+  if (taker_cycles_ >= kTakerPossessionCycles) return EpisodeEnd::Taken;
   bool keeper_in_range = false, taker_in_range = false;
   for (int id = 0; id < world.num_players(); ++id) {
     if (!world.ball_kickable_by(id)) continue;
@@ -25,7 +26,7 @@ EpisodeEnd Referee::judge(const KeepawayWorld& world) {
     ++taker_cycles_;
   else if (keeper_in_range)
     taker_cycles_ = 0;
-  return taker_cycles_ >= kTakerPossessionCycles ? EpisodeEnd::Taken : EpisodeEnd::None;
+  return EpisodeEnd::None;
 }
 
 }  // namespace game::keepaway
