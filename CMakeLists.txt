@@ -15,6 +15,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(GAME_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GAME_BUILD_BENCHMARKS "Build experiments/bench" ON)
+option(GAME_BUILD_PYTHON "Build the gamerl Python package (pybind11, for /usr/bin/python3)" ON)
+if(GAME_BUILD_PYTHON)
+  # The static libraries go into Python extension modules too.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 find_package(Torch REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -30,6 +35,15 @@ add_subdirectory(envs)
 add_subdirectory(models)
 add_subdirectory(experiments/runner)
 add_subdirectory(tools)
+
+if(GAME_BUILD_PYTHON)
+  if(EXISTS /usr/bin/python3 AND NOT Python_EXECUTABLE)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG REQUIRED)
+  add_subdirectory(src/python)
+endif()
 
 if(GAME_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -33,3 +33,13 @@ add_dependencies(cli_test game)
 game_test(experiment_test game_util nlohmann_json::nlohmann_json)
 target_compile_definitions(experiment_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>")
 add_dependencies(experiment_test game)
+
+# The gamerl Python package, through Debian's /usr/bin/python3: one ctest per test class.
+if(GAME_BUILD_PYTHON)
+  foreach(case GymnasiumStyle SameAsTheCli KeepawayAec MappingTools)
+    add_test(NAME gamerl.${case} COMMAND /usr/bin/python3 -m unittest -v test_gamerl.${case}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(gamerl.${case} PROPERTIES TIMEOUT 300
+                         ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR};GAME_BINARY=$<TARGET_FILE:game>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

@@ -8,15 +8,13 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "data/dataset_file.h"
 #include "fitness/mapped_fitness.h"
+#include "fitness/mapping_problem.h"
 #include "fitness/search_trials.h"
 #include "game/cli.h"
 #include "game/progress.h"
-#include "models/bank_file.h"
 #include "search/game_search.h"
-#include "search/master_search.h"
-#include "search/rmhc_search.h"
+#include "search/searcher_factory.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/random.h"
@@ -25,36 +23,14 @@ namespace game::cli {
 
 namespace {
 
-// The target's models and the source's dataset, loaded and checked to fit together.
-struct Problem {
-  LoadedBank models;
-  TransitionDataset source;
-};
-
-Problem load_problem(const std::string& models_path, const std::string& source_path) {
-  Problem p{load_bank(models_path), load_dataset(source_path)};
-  if (p.source.task.name == p.models.bank.task().name)
-    throw InputError(fmt::format("{} and {} are both for '{}': the source dataset must come from the source task and the models from the target task",
-                                 source_path, models_path, p.source.task.name));
-  return p;
-}
-
-nlohmann::json pairs_json(MappedFitness& fitness, const IntertaskMapping& mapping) {
-  nlohmann::json pairs = nlohmann::json::array();
-  for (const auto& p : fitness.pairs(mapping))
-    pairs.push_back({{"action", fitness.target_task().actions[static_cast<std::size_t>(p.target_action)]},
-                     {"variable", fitness.target_task().state_variables[static_cast<std::size_t>(p.target_variable)].name},
-                     {"mse", p.mse},
-                     {"n", p.n}});
-  return pairs;
-}
+using Problem = MappingProblem;
 
 struct FitnessOptions {
   std::string models, source, mapping;
 };
 
 void run_fitness(const FitnessOptions& o) {
-  Problem p = load_problem(o.models, o.source);
+  Problem p = load_mapping_problem(o.models, o.source);
   const TaskSpec& target = p.models.bank.task();
   const IntertaskMapping mapping = parse_mapping(o.mapping, p.source.task, target);
   MappedFitness fitness(p.models.bank, p.source);
@@ -77,22 +53,20 @@ struct EvolveOptions {
   bool force = false;
 };
 
-std::unique_ptr<Searcher> make_searcher(const EvolveOptions& o) {
-  if (o.algorithm == "game") {
-    GameSettings s = o.game;
-    s.crossover = parse_crossover(o.crossover);
-    return std::make_unique<GameSearch>(s);
-  }
-  if (o.algorithm == "rmhc") return std::make_unique<RmhcSearch>();
-  if (o.algorithm == "master") return std::make_unique<MasterSearch>(MasterSettings{o.master_limit, o.force});
-  throw InputError(fmt::format("--algo: unknown algorithm '{}' (known: game, rmhc, master)", o.algorithm));
+std::unique_ptr<Searcher> searcher_from(const EvolveOptions& o) {
+  nlohmann::json settings = nlohmann::json::object();
+  if (o.algorithm == "game")
+    settings = {{"population", o.game.population}, {"crossover_rate", o.game.crossover_rate}, {"mutation_rate", o.game.mutation_rate},
+                {"crossover", o.crossover},         {"tournament", o.game.tournament},         {"elite", o.game.elite}};
+  if (o.algorithm == "master") settings = {{"limit", o.master_limit}, {"force", o.force}};
+  return make_searcher(o.algorithm, settings);
 }
 
 void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
   if (o.trials < 1) throw InputError(fmt::format("--trials must be >= 1, got {}", o.trials));
   if (o.fes < 1) throw InputError(fmt::format("--fes must be >= 1, got {}", o.fes));
-  const auto searcher = make_searcher(o);
-  Problem p = load_problem(o.models, o.source);
+  const auto searcher = searcher_from(o);
+  Problem p = load_mapping_problem(o.models, o.source);
   const TaskSpec& target = p.models.bank.task();
   Progress progress("evolve " + searcher->name());
   fmt::print("{:>5} {:>20} {:>12} {:>6} {:>11} {:>11} {:>11} {:>8}  mapping\n", "trial", "seed", "fitness", "FEs", "FEs to best", "comparisons",

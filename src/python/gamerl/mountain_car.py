@@ -1,0 +1,59 @@
+"""Mountain Car (mc2d = gym 0.26 MountainCar-v0, mc3d = its two-axis version) in Gymnasium's
+API: reset(seed=None, options=None) -> (obs, info), step(action) -> (obs, reward, terminated,
+truncated, info). The same seed gives the episode `game env rollout --seed` runs."""
+import numpy as np
+
+from . import _envs
+from .spaces import Box, Discrete
+
+
+class MountainCarEnv:
+    metadata = {"render_modes": []}
+
+    def __init__(self, name="mc3d", max_episode_steps=5000):
+        self._env = _envs.StepEnv(name, max_episode_steps)
+        spec = self._env.spec()
+        self.name = spec["name"]
+        self.variable_names = [v[0] for v in spec["variables"]]
+        self.action_names = list(spec["actions"])
+        self.observation_space = Box([v[1] for v in spec["variables"]], [v[2] for v in spec["variables"]])
+        self.action_space = Discrete(len(self.action_names))
+        self.render_mode = None
+        self._seed = None
+        self._episode = 0
+
+    def reset(self, seed=None, options=None):
+        """Starts an episode. `seed` fixes the start draw; without one, the episodes go on
+        from the last seed given (or 0). options={"start": [...]} starts from that state."""
+        if seed is not None:
+            self._seed, self._episode = int(seed), 0
+        elif self._seed is None:
+            self._seed = 0
+        else:
+            self._episode += 1
+        options = options or {}
+        unknown = set(options) - {"start"}
+        if unknown:
+            raise ValueError(f"reset: unknown option(s) {sorted(unknown)} (known: start)")
+        if "start" in options:
+            obs = self._env.reset_to([float(x) for x in options["start"]])
+        else:
+            episode_seed = self._seed if self._episode == 0 else _envs.derive_seed(self._seed, _envs.EPISODE_STREAM, self._episode)
+            obs = self._env.reset(episode_seed)
+        return obs, {}
+
+    def step(self, action):
+        obs, reward, terminated, truncated = self._env.step(int(action))
+        return obs, reward, terminated, truncated, {}
+
+    def step_many(self, actions, autoreset=False):
+        """Runs many actions in one call (no Python per step): arrays of observations [k, n],
+        rewards, terminated and truncated for the k steps taken. Stops at the end of an episode
+        unless `autoreset`, which restarts from the start distribution and goes on."""
+        return self._env.step_many(np.ascontiguousarray(actions, dtype=np.int64), autoreset, self._seed or 0)
+
+    def render(self):
+        return None
+
+    def close(self):
+        pass

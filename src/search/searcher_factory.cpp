@@ -1,0 +1,67 @@
+#include "search/searcher_factory.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "search/game_search.h"
+#include "search/master_search.h"
+#include "search/rmhc_search.h"
+#include "util/errors.h"
+
+namespace game {
+
+namespace {
+
+// Reads `key` of `settings` into `out` when present; refuses a value of another type.
+template <typename T>
+void read(const nlohmann::json& settings, const std::string& searcher, const char* key, T& out) {
+  if (!settings.contains(key)) return;
+  try {
+    out = settings.at(key).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(fmt::format("{} settings: '{}' has the wrong type ({})", searcher, key, settings.at(key).dump()));
+  }
+}
+
+void refuse_unknown_keys(const nlohmann::json& settings, const std::string& searcher, const std::vector<std::string>& known) {
+  if (!settings.is_object()) throw InputError(fmt::format("{} settings must be a JSON object, got {}", searcher, settings.dump()));
+  for (const auto& [key, value] : settings.items())
+    if (std::find(known.begin(), known.end(), key) == known.end())
+      throw InputError(fmt::format("{} settings: unknown key '{}' (known: {})", searcher, key, fmt::join(known, ", ")));
+}
+
+}  // namespace
+
+std::vector<std::string> searcher_names() { return {"game", "rmhc", "master"}; }
+
+std::unique_ptr<Searcher> make_searcher(const std::string& name, const nlohmann::json& settings) {
+  if (name == "game") {
+    refuse_unknown_keys(settings, name, {"population", "crossover_rate", "mutation_rate", "crossover", "tournament", "elite"});
+    GameSettings s = GameSettings::mountain_car();
+    std::string crossover = "fusion";
+    read(settings, name, "population", s.population);
+    read(settings, name, "crossover_rate", s.crossover_rate);
+    read(settings, name, "mutation_rate", s.mutation_rate);
+    read(settings, name, "crossover", crossover);
+    read(settings, name, "tournament", s.tournament);
+    read(settings, name, "elite", s.elite);
+    s.crossover = parse_crossover(crossover);
+    return std::make_unique<GameSearch>(s);
+  }
+  if (name == "rmhc") {
+    refuse_unknown_keys(settings, name, {});
+    return std::make_unique<RmhcSearch>();
+  }
+  if (name == "master") {
+    refuse_unknown_keys(settings, name, {"limit", "force"});
+    MasterSettings s;
+    read(settings, name, "limit", s.limit);
+    read(settings, name, "force", s.force);
+    return std::make_unique<MasterSearch>(s);
+  }
+  throw InputError(fmt::format("unknown algorithm '{}' (known: {})", name, fmt::join(searcher_names(), ", ")));
+}
+
+}  // namespace game

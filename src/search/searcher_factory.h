@@ -1,0 +1,22 @@
+#pragma once
+// Searchers by name with their settings as JSON, for the CLI and the Python bindings:
+//   "game":   {"population", "crossover_rate", "mutation_rate", "crossover" ("fusion" |
+//              "one-point"), "tournament", "elite"} (missing keys: the Mountain Car defaults)
+//   "rmhc":   {}
+//   "master": {"limit", "force"}
+// Throws InputError for an unknown name, an unknown key or a value of the wrong type.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "search/searcher.h"
+
+namespace game {
+
+std::unique_ptr<Searcher> make_searcher(const std::string& name, const nlohmann::json& settings = nlohmann::json::object());
+std::vector<std::string> searcher_names();
+
+}  // namespace game

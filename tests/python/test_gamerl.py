@@ -1,0 +1,244 @@
+"""The gamerl Python package against the `game` binary: Gymnasium-style checks in the spirit of
+gymnasium.utils.env_checker, trajectories equal to `game env rollout`, Keepaway's AEC protocol
+and episode lengths equal to `game env rollout --policy random`, fitness and searches equal to
+`game fitness` / `game evolve`, NumPy views without copies, and errors as Python exceptions.
+
+Run by ctest as /usr/bin/python3 -m unittest test_gamerl.<Class>, with PYTHONPATH the build
+folder and GAME_BINARY the `game` binary.
+"""
+import csv
+import io
+import json
+import os
+import subprocess
+import tempfile
+import unittest
+
+import numpy as np
+
+import gamerl
+
+GAME = os.environ.get("GAME_BINARY", "build/game")
+
+
+def game(*args):
+    run = subprocess.run([GAME, *args], capture_output=True, text=True)
+    if run.returncode != 0:
+        raise AssertionError(f"game {' '.join(args)} exited {run.returncode}: {run.stderr.strip()}")
+    return run.stdout
+
+
+class GymnasiumStyle(unittest.TestCase):
+    def test_reset_and_step_follow_gymnasiums_signatures_and_spaces(self):
+        for name in ("mc2d", "mc3d"):
+            env = gamerl.make(name)
+            obs, info = env.reset(seed=3)
+            self.assertIsInstance(info, dict)
+            self.assertEqual(obs.dtype, env.observation_space.dtype)
+            self.assertTrue(env.observation_space.contains(obs), name)
+            self.assertEqual(env.action_space.n, 3 if name == "mc2d" else 5)
+            for t in range(200):
+                obs, reward, terminated, truncated, info = env.step(env.action_space.sample(np.random.default_rng(t)))
+                self.assertTrue(env.observation_space.contains(obs))
+                self.assertIsInstance(reward, float)
+                self.assertIsInstance(terminated, bool)
+                self.assertIsInstance(truncated, bool)
+                self.assertIsInstance(info, dict)
+            env.close()
+
+    def test_the_same_seed_gives_the_same_trajectory_and_another_seed_another(self):
+        def trajectory(seed):
+            env = gamerl.make("mc3d")
+            obs, _ = env.reset(seed=seed)
+            out = [obs]
+            for a in [1, 2, 3, 4, 0] * 20:
+                out.append(env.step(a)[0])
+            return np.array(out)
+
+        np.testing.assert_array_equal(trajectory(7), trajectory(7))
+        self.assertFalse(np.array_equal(trajectory(7), trajectory(8)))
+
+    def test_reset_without_a_seed_goes_on_to_new_episodes(self):
+        env = gamerl.make("mc3d")
+        first, _ = env.reset(seed=5)
+        second, _ = env.reset()
+        self.assertFalse(np.array_equal(first, second))
+        again, _ = env.reset(seed=5)
+        np.testing.assert_array_equal(first, again)
+
+    def test_options_start_starts_from_a_given_state(self):
+        env = gamerl.make("mc2d")
+        obs, _ = env.reset(options={"start": [-0.5, 0.01]})
+        np.testing.assert_array_equal(obs, [-0.5, 0.01])
+
+    def test_bad_input_raises_value_error_with_the_clis_message(self):
+        env = gamerl.make("mc3d")
+        env.reset(seed=1)
+        with self.assertRaisesRegex(ValueError, "action 9 out of range"):
+            env.step(9)
+        with self.assertRaisesRegex(ValueError, "unknown environment 'mc4d'"):
+            gamerl.make("mc4d")
+        with self.assertRaisesRegex(ValueError, "unknown option"):
+            env.reset(options={"begin": [0, 0]})
+        with self.assertRaisesRegex(ValueError, "outside"):
+            env.reset(options={"start": [5.0, 0.0, 0.0, 0.0]})
+
+
+class SameAsTheCli(unittest.TestCase):
+    def test_a_trajectory_equals_game_env_rollout(self):
+        actions = ["East", "North", "Neutral", "West", "South"] * 30
+        rows = list(csv.DictReader(io.StringIO(game("env", "rollout", "--env", "mc3d", "--seed", "4", "--actions", ",".join(actions)))))
+        env = gamerl.make("mc3d")
+        obs, _ = env.reset(seed=4)
+        self.assertEqual([float(rows[0][k]) for k in env.variable_names], obs.tolist())
+        for row, name in zip(rows[1:], actions):
+            obs, reward, terminated, truncated, _ = env.step(env.action_names.index(name))
+            self.assertEqual([float(row[k]) for k in env.variable_names], obs.tolist())
+            self.assertEqual(float(row["reward"]), reward)
+            self.assertEqual(bool(int(row["terminated"])), terminated)
+
+    def test_step_many_equals_a_loop_of_steps_and_stops_at_the_end_of_an_episode(self):
+        actions = np.random.default_rng(2).integers(5, size=3000)
+        looped = gamerl.make("mc3d")
+        looped.reset(seed=9)
+        expected = [looped.step(int(a))[0] for a in actions]
+        batched = gamerl.make("mc3d")
+        batched.reset(seed=9)
+        obs, rewards, terminated, truncated = batched.step_many(actions)
+        np.testing.assert_array_equal(obs, np.array(expected))
+        self.assertTrue(np.all(rewards == -1.0))
+        short = gamerl.make("mc2d", max_episode_steps=50)
+        short.reset(seed=1)
+        obs, rewards, terminated, truncated = short.step_many(np.ones(500, dtype=np.int64))
+        self.assertEqual(len(obs), 50)
+        self.assertTrue(truncated[-1])
+        obs, _, _, truncated = short.step_many(np.ones(500, dtype=np.int64), autoreset=True)
+        self.assertEqual(len(obs), 500)
+        self.assertEqual(int(truncated.sum()), 10)
+
+
+class KeepawayAec(unittest.TestCase):
+    def run_random_episodes(self, episodes, seed):
+        env = gamerl.make("keepaway-3v2")
+        policy = env.fixed_policy("random", gamerl.derive_seed(seed, gamerl.AGENT_STREAM))
+        seconds, decisions = [], []
+        for e in range(episodes):
+            env.reset(seed=gamerl.derive_seed(seed, gamerl.EPISODE_STREAM, e))
+            n = 0
+            while env.agents:
+                obs, reward, terminated, truncated, info = env.last()
+                if terminated or truncated:
+                    env.step(None)
+                else:
+                    env.step(policy(obs))
+                    n += 1
+            seconds.append(env.seconds)
+            decisions.append(n)
+        return seconds, decisions
+
+    def test_random_keepers_play_the_episodes_game_env_rollout_plays(self):
+        cli = json.loads(game("env", "rollout", "--env", "keepaway-3v2", "--policy", "random", "--episodes", "20", "--seed", "3"))
+        seconds, decisions = self.run_random_episodes(20, 3)
+        self.assertAlmostEqual(sum(seconds) / 20, cli["mean_seconds"], places=9)
+        self.assertAlmostEqual(sum(decisions) / 20, cli["mean_decisions"], places=9)
+
+    def test_the_aec_protocol_rewards_each_keeper_the_time_to_its_next_decision(self):
+        env = gamerl.make("keepaway-4v3", render_mode="rgb_array")
+        self.assertEqual(env.possible_agents, ["keeper_0", "keeper_1", "keeper_2", "keeper_3"])
+        self.assertEqual(env.action_space("keeper_0").n, 4)
+        env.reset(seed=11)
+        first_decision, totals, last_cycle = {}, {a: 0.0 for a in env.possible_agents}, None
+        rng = np.random.default_rng(0)
+        while env.agents:
+            agent = env.agent_selection
+            obs, reward, terminated, truncated, info = env.last()
+            totals[agent] += reward
+            self.assertTrue(env.observation_space(agent).contains(obs))
+            if terminated or truncated:
+                self.assertIn(info["end"], ("ball_out", "taken", "time_limit"))
+                env.step(None)
+                continue
+            first_decision.setdefault(agent, env.seconds)
+            last_cycle = env.cycle
+            env.step(int(rng.integers(4)))
+        end = env.seconds
+        self.assertGreater(end * 10, last_cycle)
+        for agent, t in first_decision.items():  # rewards add up to the time from its first decision to the end
+            self.assertAlmostEqual(totals[agent], end - t, places=9)
+        image = env.render()
+        self.assertEqual(image.shape, (400, 400, 3))
+        self.assertEqual(image.dtype, np.uint8)
+
+    def test_bad_input(self):
+        with self.assertRaisesRegex(ValueError, "keepers"):
+            gamerl.make("keepaway-3v3")
+        env = gamerl.make("keepaway-3v2")
+        env.reset(seed=1)
+        with self.assertRaisesRegex(ValueError, "out of range"):
+            env.step(7)
+        with self.assertRaisesRegex(ValueError, "unknown keeper policy"):
+            env.fixed_policy("greedy", 1)
+
+
+class MappingTools(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.dir = tempfile.TemporaryDirectory()
+        d = cls.dir.name
+        cls.source, cls.target, cls.models = f"{d}/source.pt", f"{d}/target.pt", f"{d}/models.pt"
+        with open(f"{d}/grid.json", "w") as f:
+            json.dump({"hidden_layers": [[6]], "activations": ["tanh"], "learning_rates": [0.01], "epochs": [3], "refit_restarts": 1}, f)
+        game("data", "collect", "--env", "mc2d", "--episodes", "3", "--train", "--seed", "1", "--out", cls.source)
+        game("data", "collect", "--env", "mc3d", "--episodes", "2", "--random", "--max-steps", "1000", "--seed", "1", "--out", cls.target)
+        game("models", "train", "--data", cls.target, "--out", cls.models, "--grid", f"{d}/grid.json", "--folds", "0")
+        cls.problem = gamerl.load_mapping_problem(cls.models, cls.source)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.dir.cleanup()
+
+    def test_fitness_and_pairs_equal_game_fitness(self):
+        mapping = "x,x_dot,x,x_dot|Neutral,Left,Right,Left,Right"
+        cli = json.loads(game("fitness", "--models", self.models, "--source", self.source, "--mapping", mapping))
+        self.assertEqual(self.problem.fitness(mapping), cli["fitness"])
+        self.assertAlmostEqual(self.problem.fitness(mapping, cached=False), cli["fitness"], places=12)
+        self.assertEqual(self.problem.fitness(([0, 1, 0, 1], [1, 0, 2, 0, 2])), cli["fitness"])
+        self.assertEqual(self.problem.pairs(mapping), cli["pairs"])
+        self.assertEqual(self.problem.report(mapping), cli)
+
+    def test_evolve_equals_game_evolve(self):
+        out = os.path.join(self.dir.name, "game.json")
+        game("evolve", "--algo", "game", "--models", self.models, "--source", self.source, "--fes", "60", "--trials", "2", "--seed", "4",
+             "--out", out)
+        with open(out) as f:
+            cli = json.load(f)
+        mine = self.problem.evolve("game", {"population": 10, "crossover": "fusion"}, fes=60, trials=2, seed=4)
+        for a, b in zip(mine["trials"], cli["trials"]):
+            self.assertEqual((a["fitness"], a["state"], a["action"], a["fes_to_best"], a["comparisons"]),
+                             (b["fitness"], b["state"], b["action"], b["fes_to_best"], b["comparisons"]))
+        self.assertEqual(self.problem.evolve("rmhc", fes=30, seed=2)["algorithm"], "rmhc")
+
+    def test_the_source_arrays_are_views_without_copies(self):
+        states = self.problem.source_array("states")
+        self.assertFalse(states.flags.owndata)
+        self.assertEqual(states.shape[1], 2)
+        self.assertEqual(states.dtype, np.float32)
+        actions = self.problem.source_array("actions")
+        self.assertEqual(len(actions), len(states))
+        self.assertTrue(np.shares_memory(states, self.problem.source_array("states")))
+
+    def test_bad_input_raises_with_the_clis_message(self):
+        with self.assertRaisesRegex(ValueError, "state genes"):
+            self.problem.fitness("x,x_dot|Neutral,Left,Right,Left,Right")
+        with self.assertRaisesRegex(ValueError, "unknown algorithm 'anneal'"):
+            self.problem.evolve("anneal")
+        with self.assertRaisesRegex(ValueError, "unknown key 'pop'"):
+            self.problem.evolve("game", {"pop": 4})
+        with self.assertRaisesRegex(OSError, "nothing.pt"):
+            gamerl.load_mapping_problem(self.models, os.path.join(self.dir.name, "nothing.pt"))
+        with self.assertRaisesRegex(ValueError, "both for"):
+            gamerl.load_mapping_problem(self.models, self.target)
+
+
+if __name__ == "__main__":
+    unittest.main()
