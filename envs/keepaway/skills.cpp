@@ -184,7 +184,7 @@ void hold_ball(KeepawayWorld& world, int id, const std::vector<int>& opponents, 
     const BodyState& them = world.player(opponent);
     const double away = direction(me.position - them.position);
     // To the side the opponent does not face (sign(0) counts as negative, as the framework's).
-    const double side = std::remainder(them.seen_facing - away, 2 * M_PI) > 0 ? -1.0 : 1.0;
+    const double side = std::remainder(them.facing - away, 2 * M_PI) > 0 ? -1.0 : 1.0;
     angle = std::remainder(away + side * kHoldSideAngle - me.facing, 2 * M_PI);
   }
   // (The framework's holdBall also turns the body toward the opponents' goal when the ball sits

@@ -5,14 +5,11 @@
 // turn to the ball, mark. Each rule names the framework function it follows.
 //
 // Where we depart from the sources. The framework's players act on a world model built from
-// noisy sights every 150 ms; ours see the world exactly, which made the takers both blind and
-// sharp in ways the published episode lengths rule out, so two rules stand in for perception:
-//   - interceptors plan a ball that a keeper can kick as standing (its one-cycle jumps under
-//     the holder's kicks sent them after points the ball never reaches; measured on 3v2 20 x 20
-//     m, 300 episodes: hand-coded 14.2 s without this, 10.3 s with it, published 9.6 s);
-//   - a player reacts to another's facing of a cycle ago (world.h BodyState::seen_facing), so a
-//     holder cannot flip the ball away from a taker's turn in the cycle it is made (always
-//     hold 2.4 -> 3.7 s before the interception rule above).
+// noisy sights every 150 ms; ours see the world exactly. One rule stands in for perception:
+// interceptors plan a ball that a keeper can kick as standing (with exact velocities, its
+// one-cycle jumps under the holder's kicks sent them turning after points the ball never
+// reaches; measured on 3v2 20 x 20 m, 300 episodes: hand-coded 14.2 s without this rule,
+// 10.3 s with it, published 9.6 s; always hold 3.5 s and 2.3 s, published 4.8 s).
 // Left out as not meaningful without a goal or a pitch: holdBall's turn toward the opponents'
 // goal, and the marker's 1 m shift toward its own goal (BasicPlayer getMarkingPosition).
 

@@ -92,7 +92,7 @@ void KeepawayWorld::place(const std::vector<Point>& players, Point ball) {
   for (std::size_t p = 0; p < players_.size(); ++p) {
     players_[p].velocity = {};
     const Point to_ball = ball_.position - players_[p].position;
-    players_[p].facing = players_[p].seen_facing = std::atan2(to_ball.y, to_ball.x);
+    players_[p].facing = std::atan2(to_ball.y, to_ball.x);
   }
   ball_.velocity = {};
 }
@@ -133,7 +133,6 @@ void KeepawayWorld::step(Rng& rng) {
   Point ball_accel;
   for (std::size_t p = 0; p < players_.size(); ++p) {
     BodyState& me = players_[p];
-    me.seen_facing = me.facing;
     Point v = me.velocity;
     if (command_[p] == Command::Dash) v = clamp_length(v + player_accel_[p], kPlayerSpeedMax);
     if (command_[p] == Command::Kick) ball_accel = ball_accel + player_accel_[p];

@@ -35,10 +35,6 @@ struct BodyState {
   Point position;      // m
   Point velocity;      // m/cycle, after the last cycle's decay
   double facing = 0;   // radians (players): the direction a dash accelerates in
-  // The facing a cycle ago: what other players know of it. The framework's players learn others'
-  // facings from the server's see messages, which come every 150 ms about sights up to a cycle
-  // or two old, so nobody reacts to a turn in the cycle it is made.
-  double seen_facing = 0;
 };
 
 class KeepawayWorld {
@@ -66,7 +62,7 @@ class KeepawayWorld {
   void place(const std::vector<Point>& players, Point ball);
   // For constructed positions (tests, tools): a player's facing (radians), and an object's
   // velocity (m/cycle; `id` a player id or ball_id()).
-  void set_facing(int id, double facing) { players_[static_cast<std::size_t>(id)].facing = players_[static_cast<std::size_t>(id)].seen_facing = facing; }
+  void set_facing(int id, double facing) { players_[static_cast<std::size_t>(id)].facing = facing; }
   void set_velocity(int id, Point velocity) { object(static_cast<std::size_t>(id)).velocity = velocity; }
 
   const BodyState& player(int id) const { return players_[static_cast<std::size_t>(id)]; }

@@ -7,9 +7,9 @@
 // Why shared: the state is egocentric (K1 is whoever has the ball, the others sorted by
 // distance), so every keeper faces the same decision problem, and one set of weights gets N
 // keepers' experience. Measured (experiments/keepaway_figures.sh, 3v2 on 20 x 20 m, 30
-// simulated hours, seeds 1-3, greedy mean episode over 1000 episodes): shared 17.0, 15.5,
-// 18.9 s; independent 10.7, 13.2, 12.8 s; hand-coded keepers 10.8 s. Shared keepers pass the
-// hand-coded ones after 3-5 simulated hours; independent ones after 14-22.
+// simulated hours, seeds 1-3, greedy mean episode over 1000 episodes): shared 14.7, 18.2,
+// 14.9 s; independent 11.0, 12.0, 13.4 s; hand-coded keepers 10.7 s. Shared keepers pass the
+// hand-coded ones after 3-5 simulated hours; independent ones after 15-20.
 //
 // A keeper's reward for a decision is the cycles until its own next decision (or the end of
 // the episode), which is also the duration of that SMDP step.
