@@ -82,6 +82,8 @@ class GymnasiumStyle(unittest.TestCase):
             env.reset(options={"begin": [0, 0]})
         with self.assertRaisesRegex(ValueError, "outside"):
             env.reset(options={"start": [5.0, 0.0, 0.0, 0.0]})
+        with self.assertRaisesRegex(ValueError, "non-negative integer"):
+            env.reset(seed=-3)
 
 
 class SameAsTheCli(unittest.TestCase):
@@ -178,6 +180,8 @@ class KeepawayAec(unittest.TestCase):
             env.step(7)
         with self.assertRaisesRegex(ValueError, "unknown keeper policy"):
             env.fixed_policy("greedy", 1)
+        with self.assertRaisesRegex(ValueError, "non-negative integer"):
+            env.reset(seed=1.5)
 
 
 class MappingTools(unittest.TestCase):

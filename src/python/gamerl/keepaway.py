@@ -68,6 +68,8 @@ class KeepawayEnv:
         if options:
             raise ValueError(f"reset: Keepaway takes no options, got {sorted(options)}")
         if seed is not None:
+            if int(seed) != seed or seed < 0:
+                raise ValueError(f"reset: seed must be a non-negative integer, got {seed!r}")
             self._seed, self._episode = int(seed), 0
         elif self._seed is None:
             self._seed = 0

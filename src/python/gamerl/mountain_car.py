@@ -26,6 +26,8 @@ class MountainCarEnv:
         """Starts an episode. `seed` fixes the start draw; without one, the episodes go on
         from the last seed given (or 0). options={"start": [...]} starts from that state."""
         if seed is not None:
+            if int(seed) != seed or seed < 0:
+                raise ValueError(f"reset: seed must be a non-negative integer, got {seed!r}")
             self._seed, self._episode = int(seed), 0
         elif self._seed is None:
             self._seed = 0
