@@ -45,6 +45,12 @@ TEST(Master, Counts240FesForMountainCarAndFindsTheOptimum) {
   EXPECT_EQ(r.best, kOptimum);
   EXPECT_DOUBLE_EQ(r.fitness, 1.0);
   EXPECT_EQ(r.trace.size(), 240u);
+  // The single action scores of the best state mapping, kept for the paper's score and the blend.
+  ASSERT_EQ(r.action_scores.size(), 5u);
+  for (int a = 0; a < 5; ++a) {
+    ASSERT_EQ(r.action_scores[static_cast<std::size_t>(a)].size(), 3u);
+    for (int b = 0; b < 3; ++b) EXPECT_DOUBLE_EQ(r.action_scores[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)], fitness.action_score(kOptimum.state, a, b));
+  }
 }
 
 TEST(Master, RefusesKeepawayUnlessForced) {

@@ -26,6 +26,14 @@ nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank&
                        {"comparisons_to_best", r.comparisons_to_best},
                        {"seconds", r.seconds},
                        {"trace", r.trace}});
+    if (!r.action_scores.empty()) {
+      double sum = 0;
+      std::size_t n = 0;
+      for (const auto& row : r.action_scores)
+        for (double score : row) sum += score, ++n;
+      records.back()["action_scores"] = r.action_scores;
+      records.back()["mean_action_score"] = sum / static_cast<double>(n);
+    }
     if (on_trial) on_trial(t, r);
   }
   return {{"algorithm", searcher.name()}, {"settings", searcher.settings_json()}, {"fes", fes}, {"source_task", source.name},

@@ -2,8 +2,10 @@
 // Independent trials of one searcher on the mapped fitness, as `game evolve` and the
 // experiment runner record them: {"algorithm", "settings", "fes", "trials": [{"seed", "state",
 // "action", "names", "description", "fitness", "fes", "comparisons", "fes_to_best",
-// "comparisons_to_best", "seconds", "trace"}]}. Each trial gets a fresh fitness cache, so
-// trials are timed alike; trial t uses seed derive_seed(seed, 60, t).
+// "comparisons_to_best", "seconds", "trace"}]}; MASTER's trials add "action_scores" (target
+// action x source action, of its best state mapping) and "mean_action_score" (their mean, the
+// score the paper reports). Each trial gets a fresh fitness cache, so trials are timed alike;
+// trial t uses seed derive_seed(seed, 60, t).
 
 #include <cstdint>
 #include <functional>

@@ -32,13 +32,17 @@ SearchResult MasterSearch::run(MappingFitness& fitness, long, std::uint64_t) con
   double best_score = -1;
   double best_fitness = 0;
   IntertaskMapping best;
+  std::vector<std::vector<double>> best_scores;
   while (true) {
     IntertaskMapping candidate{state, std::vector<int>(static_cast<std::size_t>(space.target_actions), 0)};
+    std::vector<std::vector<double>> scores(static_cast<std::size_t>(space.target_actions),
+                                            std::vector<double>(static_cast<std::size_t>(space.source_actions)));
     double sum = 0;
     for (int a = 0; a < space.target_actions; ++a) {
       double best_single = -1;
       for (int b = 0; b < space.source_actions; ++b) {
         const double score = fitness.action_score(state, a, b);
+        scores[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = score;
         sum += score;
         log.count_comparisons();
         if (score > best_single) {
@@ -53,6 +57,7 @@ SearchResult MasterSearch::run(MappingFitness& fitness, long, std::uint64_t) con
       best_score = mean;
       best_fitness = fitness.fitness(candidate);  // assembled from the scores above: no new FE
       best = candidate;
+      best_scores = std::move(scores);
     }
     log.count_fes(static_cast<long>(space.source_actions) * space.target_actions, best_fitness);
     // Next state mapping, odometer order.
@@ -63,7 +68,9 @@ SearchResult MasterSearch::run(MappingFitness& fitness, long, std::uint64_t) con
   // MASTER's answer exists only once every state mapping is scored: its FEs to the best are
   // all of them (the paper's 240 for Mountain Car).
   log.set_best(best, best_fitness);
-  return log.finish();
+  SearchResult result = log.finish();
+  result.action_scores = std::move(best_scores);
+  return result;
 }
 
 }  // namespace game

@@ -25,6 +25,10 @@ struct SearchResult {
   std::vector<double> trace;  // best fitness after FE 1, 2, ...
   // Population searches: (FEs so far, best fitness in the current population) per generation.
   std::vector<std::pair<long, double>> generations;
+  // MASTER: the score of every single action mapping (target action a -> source action b) of
+  // its best state mapping, [a][b]; empty for other searches. Their mean is the score the paper
+  // reports for MASTER, and they weight MASTER's blended transfer agent.
+  std::vector<std::vector<double>> action_scores;
 };
 
 class SearchLog {
