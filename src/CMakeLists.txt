@@ -34,5 +34,6 @@ add_library(game_stats STATIC stats/rank_sum.cpp stats/summary.cpp)
 target_link_libraries(game_stats PUBLIC game_util fmt::fmt)
 
 # Transfer: Q-value reuse (Mountain Car) and CMAC weight transfer (Keepaway). Plain C++.
-add_library(game_transfer STATIC transfer/q_value_reuse.cpp transfer/target_learning.cpp transfer/cmac_weight_transfer.cpp)
+add_library(game_transfer STATIC transfer/q_value_reuse.cpp transfer/blended_q_value_reuse.cpp transfer/target_learning.cpp
+  transfer/cmac_weight_transfer.cpp)
 target_link_libraries(game_transfer PUBLIC game_rl game_mapping fmt::fmt)

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "envs/registry.h"
 #include "rl/episode_runner.h"
 #include "rl/learning_defaults.h"
+#include "transfer/blended_q_value_reuse.h"
 #include "transfer/q_value_reuse.h"
 #include "transfer/target_learning.h"
 #include "util/errors.h"
@@ -51,6 +54,53 @@ TEST(QValueReuse, UnmappedSourceVariablesTakeTheMiddle) {
     EXPECT_DOUBLE_EQ(state[1], 0.5);
   }
   EXPECT_THROW(QValueReuse(source, t.source->spec(), t.target->spec(), {{0, 1}, {0}}), InputError);
+}
+
+TEST(BlendedQValueReuse, WeightsAreInverseMsesNormalisedPerTargetAction) {
+  // Scores 0.9, 0.8, 0.6: MSEs 0.1, 0.2, 0.4, inverse 10, 5, 2.5, total 17.5.
+  const auto w = inverse_mse_weights({{0.9, 0.8, 0.6}, {0.5, 0.5, 0.5}, {1.0, 0.7, 1.0}});
+  EXPECT_NEAR(w[0][0], 10 / 17.5, 1e-15);
+  EXPECT_NEAR(w[0][1], 5 / 17.5, 1e-15);
+  EXPECT_NEAR(w[0][2], 2.5 / 17.5, 1e-15);
+  for (double x : w[1]) EXPECT_NEAR(x, 1.0 / 3, 1e-15);
+  EXPECT_EQ(w[2], (std::vector<double>{0.5, 0.0, 0.5}));  // MSE 0: the limit of 1/MSE
+  EXPECT_THROW(inverse_mse_weights({{0.5, 1.2, 0.1}}), InputError);
+  EXPECT_THROW(inverse_mse_weights({{0.5, 0.5}, {0.5}}), InputError);
+}
+
+TEST(BlendedQValueReuse, EqualsTheHandComputationOnAConstructedCase) {
+  Tasks t;
+  auto source = trained_source(*t.source, 20);
+  // MASTER-like scores for the 5 target actions over the 3 source actions, and the hand-coded
+  // state genes (x, y -> x; x_dot, y_dot -> x_dot).
+  const std::vector<std::vector<double>> scores{
+      {0.99, 0.98, 0.97}, {0.999, 0.99, 0.9}, {0.9, 0.99, 0.999}, {0.95, 0.95, 0.95}, {0.8, 0.6, 0.99}};
+  const std::vector<int> state{0, 1, 0, 1};
+  const BlendedQValueReuse blend(source, t.source->spec(), t.target->spec(), state, inverse_mse_weights(scores));
+  for (const std::vector<double>& s : {std::vector<double>{0.1, 0.5, 0.7, 0.4}, std::vector<double>{0.9, 0.2, 0.3, 0.8}}) {
+    double out[5];
+    blend(s.data(), out);
+    const double xs[2] = {s[0], s[1]}, ys[2] = {s[2], s[3]};
+    for (int a = 0; a < 5; ++a) {
+      // By hand: w_ab = (1 / (1 - score_ab)) / sum_b' 1 / (1 - score_ab'), and
+      // Q(s, a) = sum_b w_ab (Q_src(x, x_dot, b) + Q_src(y, y_dot, b)).
+      double inverse[3], total = 0;
+      for (int b = 0; b < 3; ++b) total += inverse[b] = 1 / (1 - scores[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)]);
+      double expected = 0;
+      for (int b = 0; b < 3; ++b) expected += inverse[b] / total * (source->q_value(xs, b) + source->q_value(ys, b));
+      EXPECT_NEAR(out[a], expected, 1e-9 * (1 + std::abs(expected)));
+    }
+  }
+  // One source action with all the weight is plain Q-value reuse with that action gene.
+  const std::vector<std::vector<double>> one_hot{{0, 1, 0}, {1, 0, 0}, {0, 0, 1}, {1, 0, 0}, {0, 0, 1}};
+  const BlendedQValueReuse picked(source, t.source->spec(), t.target->spec(), state, one_hot);
+  const QValueReuse reuse(source, t.source->spec(), t.target->spec(), {state, {1, 0, 2, 0, 2}});
+  const double s[4] = {0.3, 0.6, 0.2, 0.5};
+  double a[5], b[5];
+  picked(s, a);
+  reuse(s, b);
+  for (int i = 0; i < 5; ++i) EXPECT_DOUBLE_EQ(a[i], b[i]);
+  EXPECT_THROW(BlendedQValueReuse(source, t.source->spec(), t.target->spec(), state, {{1, 0, 0}}), InputError);
 }
 
 TEST(QValueReuse, PriorEntersActionValuesAndLearningStartsFromIt) {

@@ -26,13 +26,19 @@ std::vector<double> QValueReuse::source_state(const double* target_scaled, int k
   return state;
 }
 
-void QValueReuse::operator()(const double* target_scaled, double* out) const {
-  std::vector<double> sum(static_cast<std::size_t>(source_actions_), 0.0), q(sum.size());
+void QValueReuse::source_values(const double* target_scaled, double* out) const {
+  std::vector<double> q(static_cast<std::size_t>(source_actions_));
+  std::fill(out, out + source_actions_, 0.0);
   for (int k = 0; k < copies_; ++k) {
     const std::vector<double> state = source_state(target_scaled, k);
     source_->q_values(state.data(), q.data());
-    for (std::size_t b = 0; b < q.size(); ++b) sum[b] += q[b];
+    for (std::size_t b = 0; b < q.size(); ++b) out[b] += q[b];
   }
+}
+
+void QValueReuse::operator()(const double* target_scaled, double* out) const {
+  std::vector<double> sum(static_cast<std::size_t>(source_actions_));
+  source_values(target_scaled, sum.data());
   for (std::size_t a = 0; a < mapping_.action.size(); ++a) out[a] = sum[static_cast<std::size_t>(mapping_.action[a])];
 }
 

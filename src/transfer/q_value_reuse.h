@@ -24,6 +24,10 @@ class QValueReuse {
 
   // The reused values for every target action at a scaled target state.
   void operator()(const double* target_scaled, double* out) const;
+  // sum_k Q_source(pi_k(s), b) for every source action b (the action genes play no part): what
+  // operator() picks from by action[a], and what a blend over source actions weights.
+  void source_values(const double* target_scaled, double* out) const;
+  int source_actions() const { return source_actions_; }
   // The k-th source state (scaled), 0 <= k < copies().
   std::vector<double> source_state(const double* target_scaled, int k) const;
   int copies() const { return copies_; }
