@@ -30,7 +30,7 @@ add_library(game_fitness STATIC fitness/mapped_fitness.cpp fitness/search_trials
 target_link_libraries(game_fitness PUBLIC game_search game_models game_data_torch ${TORCH_LIBRARIES})
 
 # Statistics: the rank-sum test and summaries. Plain C++.
-add_library(game_stats STATIC stats/rank_sum.cpp stats/summary.cpp)
+add_library(game_stats STATIC stats/rank_sum.cpp stats/summary.cpp stats/curve_shape.cpp)
 target_link_libraries(game_stats PUBLIC game_util fmt::fmt)
 
 # Transfer: Q-value reuse (Mountain Car) and CMAC weight transfer (Keepaway). Plain C++.
