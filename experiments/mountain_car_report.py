@@ -4,7 +4,8 @@ usage: mountain_car_report.py OUT_DIR
 Reads OUT/summary.json, OUT/search/*.json and OUT/transfer/*/trial-*.json; writes
 OUT/report.md, OUT/figure1.png (best fitness vs FEs, mean over trials) and OUT/figure3.png
 (learning curves: steps per episode, moving window of 10, mean over trials; right panel
-shifted by the source agent's episodes). Statistics come from summary.json (computed in C++).
+shifted by the source agent's episodes). Statistics, the agents' settings and their tuning
+grids come from summary.json (computed in C++).
 """
 import glob
 import json
@@ -42,6 +43,67 @@ def mean_curve(curves):
     return [sum(c[i] for c in curves) / len(curves) for i in range(length)]
 
 
+PAPER_EPISODES = "no transfer 513.9, hand-coded 0, GAME 199.2, MASTER 200.1"
+
+
+def settings_sentence(cfg):
+    fixed = cfg["transfer_sarsa"]
+    if cfg.get("tuning"):
+        t = cfg["tuning"]
+        return (f"No transfer uses the paper's settings (alpha 0.75, lambda 0.99, gamma 1, epsilon 0.01, 8 tilings); each transfer "
+                f"agent takes the best of a grid (alpha {t['alpha']} x lambda {t['lambda']}"
+                + (f" x epsilon {t['epsilon']}" if t["epsilon"] else "")
+                + f"), each setting scored by the mean steps per episode over {t['episodes']} episodes on {t['seeds']} tuning "
+                "seeds that no trial uses; no transfer runs the same grid once to show whether its settings still win here.")
+    return (f"No transfer uses the paper's settings (alpha 0.75, lambda 0.99, gamma 1, epsilon 0.01, 8 tilings); transfer agents "
+            f"use alpha {fixed['alpha']:g}, lambda {fixed['lambda']:g}, epsilon {fixed['epsilon']:g}, not tuned.")
+
+
+def settings_lines(summary, cfg):
+    """Each agent's Sarsa settings and, when tuned, its grid (mean steps per episode)."""
+    lines = ["", "## Target agents' settings", "", "| agent | method | alpha | lambda | epsilon | chosen by | grid's best |",
+             "|---|---|---|---|---|---|---|"]
+    for row in summary["transfer"]:
+        s, best = row["sarsa"], row["tuning_best"]
+        how = ("the paper (kept)" if row["method"] == "none" else "tuning") if best else "config"
+        best_text = f"alpha {best['alpha']:g}, lambda {best['lambda']:g}, epsilon {best['epsilon']:g}" if best else "-"
+        lines.append(f"| {row['agent']} | {row['method']} | {s['alpha']:g} | {s['lambda']:g} | {s['epsilon']:g} | {how} | {best_text} |")
+    if not cfg.get("tuning"):
+        return lines
+    t = cfg["tuning"]
+    lines += ["", f"### Tuning grids: mean steps per episode over {t['episodes']} episodes and {t['seeds']} tuning seeds "
+              "(lower is better; the best in bold)", ""]
+    for row in summary["transfer"]:
+        table = row["tuning"]
+        lambdas = sorted({p["lambda"] for p in table})
+        best = min(table, key=lambda p: p["mean_steps"])
+        lines += [f"**{row['agent']}**", "", "| alpha | epsilon | " + " | ".join(f"lambda {l:g}" for l in lambdas) + " |",
+                  "|---|---|" + "---|" * len(lambdas)]
+        for alpha, epsilon in sorted({(p["alpha"], p["epsilon"]) for p in table}):
+            cells = []
+            for l in lambdas:
+                point = next(p for p in table if p["alpha"] == alpha and p["epsilon"] == epsilon and p["lambda"] == l)
+                text = f"{point['mean_steps']:.1f}"
+                cells.append(f"**{text}**" if point is best else text)
+            lines.append(f"| {alpha:g} | {epsilon:g} | " + " | ".join(cells) + " |")
+        lines.append("")
+    return lines
+
+
+def curve_lines(summary):
+    """Whether each agent's mean curve keeps falling: means over blocks of the threshold window."""
+    lines = ["## Learning curves: do they keep falling?", "",
+             "Mean steps per episode over trials, in consecutive blocks of the threshold window; a curve falls when its last "
+             "block is below its first and no block is above the first.", "",
+             "| agent | episodes | first block | last block | worst block (episodes) | falls |", "|---|---|---|---|---|---|"]
+    for row in summary["transfer"]:
+        for c in row["curve_shape"]:
+            start = c["worst_block"] * c["block"]
+            lines.append(f"| {row['agent']} | {c['episodes']} | {c['first']:.1f} | {c['last']:.1f} | {c['worst']:.1f} "
+                         f"({start + 1}-{start + c['block']}) | {'yes' if c['falls'] else 'no'} |")
+    return lines
+
+
 def main(out):
     summary = json.load(open(os.path.join(out, "summary.json")))
     searches = {a: json.load(open(os.path.join(out, "search", f"{a}.json"))) for a in ("game", "rmhc", "master")}
@@ -75,28 +137,38 @@ def main(out):
     lines = ["# Mountain Car: MC2D -> MC3D", "",
              f"Seed {cfg['seed']}; {cfg['source_episodes']} source episodes, {cfg['target_exploration_episodes']} target exploration "
              f"episodes; {cfg['search_trials']} search trials of {cfg['search_fes']} FEs; {cfg['transfer_trials']} transfer trials per agent; "
-             f"threshold: mean steps over {cfg['threshold_window']} episodes <= {cfg['threshold_steps']:g}. Target agents use the paper's "
-             "settings (alpha 0.75, lambda 0.99, gamma 1, epsilon 0.01, 8 tilings), not re-tuned.", "",
+             f"threshold: mean steps over {cfg['threshold_window']} episodes <= {cfg['threshold_steps']:g}. "
+             + settings_sentence(cfg), "",
              "## Table I", ""]
     lines += table1_lines(searches, summary["hand_coded_fitness"])
     lines += ["## Mappings transferred", ""]
     for row in summary["transfer"]:
         if row["mapping"]:
             found = f", found by {', '.join(NAMES[a] for a in row['found_by'])}" if row["found_by"] else ""
-            lines.append(f"- **{row['agent']}**: `{row['mapping']}`, offline fitness {row['offline_fitness']:.6f}{found}")
+            lines.append(f"- **{row['agent']}** ({row['method']}): `{row['mapping']}`, offline fitness {row['offline_fitness']:.6f}{found}")
+            if row["blend_weights"]:
+                lines.append("  - blend weights (1/MSE of each single action mapping, normalised per target action; "
+                             "rows: target actions, columns: source actions): "
+                             + "; ".join(", ".join(f"{w:.3f}" for w in ws) for ws in row["blend_weights"]))
+    lines += settings_lines(summary, cfg)
     lines += ["", "## Time to threshold", "",
               "| agent | trials | mean steps | median steps | IQR (steps) | mean episodes | median episodes | never reached |",
               "|---|---|---|---|---|---|---|---|"]
     for row in summary["transfer"]:
         lines.append(f"| {row['agent']} | {row['trials']} | {row['mean_steps']:.0f} | {row['median_steps']:.0f} | {row['q1_steps']:.0f}-{row['q3_steps']:.0f} "
                      f"| {row['mean_episodes']:.1f} | {row['median_episodes']:.1f} | {row['never_reached']} |")
+    lines += ["", f"Paper (authors' notebook, episodes to threshold, mean of 30): {PAPER_EPISODES}. "
+              "Their finding: every transfer agent beats no transfer (H3), the hand-coded mapping is first, and GAME's agent "
+              "is about as fast as MASTER's.", ""]
+    lines += curve_lines(summary)
     lines += ["", "Time is counted in environment steps until the moving average first reaches the threshold (episodes saturate at "
               f"the window of {cfg['threshold_window']} once transfer makes the first episodes short); a trial that never reaches it "
               f"within {cfg['max_episodes']} episodes counts with all its steps and is listed as never reached. The tests below use steps.", "",
               "## Rank-sum tests (two-sided Wilcoxon / Mann-Whitney U)", "",
-              "| hypothesis | a | b | U | p | method | median a | median b |", "|---|---|---|---|---|---|---|---|"]
+              "| hypothesis | claim | a | b | U | p | method | median a | median b |", "|---|---|---|---|---|---|---|---|---|"]
     for t in summary["tests"]:
-        lines.append(f"| {t['hypothesis']} | {t['a']} | {t['b']} | {t['u']:g} | {t['p']:.3g} | {t['method']} | {t['median_a']:g} | {t['median_b']:g} |")
+        lines.append(f"| {t['hypothesis']} | {t.get('claim', '')} | {t['a']} | {t['b']} | {t['u']:g} | {t['p']:.3g} | {t['method']} "
+                     f"| {t['median_a']:g} | {t['median_b']:g} |")
     lines += ["", "## Hypotheses", ""]
     for h in summary["hypotheses"]:
         lines.append(f"- **{h['id']}** ({'supported' if h['supported'] else 'not supported'}): {h['claim']}. {h['evidence']}.")

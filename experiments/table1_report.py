@@ -20,17 +20,27 @@ NAMES = {"game": "GAME", "rmhc": "GAME-RMHC", "master": "MASTER"}
 def table1_lines(runs, hand_fitness):
     """Table I (Markdown lines) and the mappings found, from the three searches' JSON."""
     best = max(t["fitness"] for r in runs.values() for t in r["trials"])
-    lines = ["| algorithm | trials | mean comparisons to best | mean FEs to best | found the best | best fitness "
-             "| paper: comparisons | paper: FEs | paper: fitness |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| algorithm | trials | mean comparisons to best | mean FEs to best | found the best | best mapping's fitness "
+             "| score as the paper reports it | paper: comparisons | paper: FEs | paper: fitness |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for algo, run in runs.items():
         trials = run["trials"]
         found = sum(1 for t in trials if abs(t["fitness"] - best) < 1e-12)
+        best_fitness = max(t["fitness"] for t in trials)
+        # MASTER's paper figure is the mean of its single action mappings' scores, not its mapping's fitness.
+        scores = [t["mean_action_score"] for t in trials if "mean_action_score" in t]
+        score = f"{max(scores):.6f}" if scores else f"{best_fitness:.6f}"
         lines.append(f"| {NAMES[algo]} | {len(trials)} | {mean(t['comparisons_to_best'] for t in trials):.1f} "
                      f"| {mean(t['fes_to_best'] for t in trials):.1f} | {found}/{len(trials)} "
-                     f"| {max(t['fitness'] for t in trials):.6f} | {PAPER[algo]['comparisons']} | {PAPER[algo]['fes']} "
+                     f"| {best_fitness:.6f} | {score} | {PAPER[algo]['comparisons']} | {PAPER[algo]['fes']} "
                      f"| {PAPER[algo]['fitness']} |")
-    lines += ["", f"Hand-coded mapping: fitness {hand_fitness:.6f} (paper: 0.999944).", "", "## Mappings found", ""]
+    lines += [""]
+    master = [t for t in runs.get("master", {}).get("trials", []) if "mean_action_score" in t]
+    if master:
+        lines += [f"MASTER's score as the paper reports it: {master[0]['mean_action_score']:.6f}, the mean over the single action "
+                  f"mappings of its best state mapping (paper: 0.999946); its best mapping's fitness, {master[0]['fitness']:.6f}, is "
+                  "that of the mapping it assembles from them (the best source action per target action).", ""]
+    lines += [f"Hand-coded mapping: fitness {hand_fitness:.6f} (paper: 0.999944).", "", "## Mappings found", ""]
     seen = {}
     for algo, run in runs.items():
         for t in run["trials"]:

@@ -30,6 +30,9 @@ game_test(cli_test game_util nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>" GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_test game)
 
+game_test(experiment_config_test game_experiments)
+target_compile_definitions(experiment_config_test PRIVATE GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 game_test(experiment_test game_util nlohmann_json::nlohmann_json)
 target_compile_definitions(experiment_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>")
 add_dependencies(experiment_test game)

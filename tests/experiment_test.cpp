@@ -28,7 +28,8 @@ using game::testing::ScratchDir;
 
 const char* kTinyConfig = R"({"source_episodes": 20, "target_exploration_episodes": 3, "folds": 2,
   "grid": {"hidden_layers": [[8]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [3], "refit_restarts": 1},
-  "search_trials": 2, "transfer_trials": 4, "curve_episodes": 20, "max_episodes": 80})";
+  "search_trials": 2, "transfer_trials": 4, "curve_episodes": 20, "max_episodes": 80,
+  "tuning": {"alpha": [0.2, 0.75], "lambda": [0.9], "seeds": 1, "episodes": 10}})";
 
 int run(const std::string& args) {
   const int status = std::system((std::string(GAME_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
@@ -56,8 +57,20 @@ TEST(Experiment, TinyRunProducesACompleteReport) {
   EXPECT_EQ(summary["table1"].size(), 3u);
   EXPECT_GE(summary["transfer"].size(), 3u);  // no transfer, hand-coded, at least one found mapping
   EXPECT_EQ(summary["hypotheses"].size(), 5u);
+  // MASTER's blend is an agent of its own, every agent went through the tuning grid, and
+  // MASTER's score as the paper reports it stands beside its mapping's fitness.
+  bool blend = false;
+  for (const auto& agent : summary["transfer"]) {
+    blend |= agent["agent"] == "master-blend" && agent["method"] == "master blend";
+    EXPECT_EQ(agent["tuning"].size(), 2u) << agent["agent"];
+    EXPECT_TRUE(fs::exists(fs::path(out) / "tuning" / (agent["agent"].get<std::string>() + ".json"))) << agent["agent"];
+    if (agent["agent"] == "no-transfer") EXPECT_EQ(agent["sarsa"]["alpha"], 0.75);  // kept, whatever the grid says
+  }
+  EXPECT_TRUE(blend);
+  EXPECT_TRUE(summary["table1"][2].contains("master_score"));
   const std::string report = game::read_file(out + "/report.md");
-  for (const char* section : {"## Table I", "## Time to threshold", "## Rank-sum tests", "## Hypotheses", "figure3.png"})
+  for (const char* section : {"## Table I", "score as the paper reports it", "## Target agents' settings", "### Tuning grids",
+                              "## Time to threshold", "keep falling", "## Rank-sum tests", "## Hypotheses", "figure3.png"})
     EXPECT_NE(report.find(section), std::string::npos) << section;
 
   // Refusals: the same folder without --resume; another config in it; a config typo.

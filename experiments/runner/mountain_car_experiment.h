@@ -4,14 +4,18 @@
 //   2. D_target: `target_exploration_episodes` random MC3D episodes;
 //   3. the MC3D transition networks (grid search, k-fold CV);
 //   4. GAME, GAME-RMHC (search_trials x search_fes) and MASTER;
-//   5. MC3D agents trained to the threshold (moving average of steps over threshold_window
-//      episodes <= threshold_steps) with no transfer, the hand-coded mapping and the best mapping
-//      of each searcher (Q-value reuse), `transfer_trials` trials each; trial k of every agent
-//      uses seed + k (common random numbers across agents);
-//   6. summary.json (Table I, time to threshold, rank-sum tests, hypotheses) and, through
-//      experiments/mountain_car_report.py, report.md with Figure 1 and Figure 3.
-// Every target agent uses the paper's MC3D settings (alpha 0.75, lambda 0.99, gamma 1, epsilon
-// 0.01, 8 tilings of 8 tiles per variable), unchanged by transfer: no re-tuning.
+//   5. the target agents: no transfer; Q-value reuse through the hand-coded mapping and through
+//      GAME's and GAME-RMHC's best mappings (one agent where they found the same mapping); and
+//      MASTER's blended agent (blended_q_value_reuse.h: its best state mapping, every source
+//      action weighted by 1/MSE of its single action mapping);
+//   6. with `tuning`, each agent's Sarsa settings from the grid on tuning seeds (not trial
+//      seeds; mountain_car_config.h), written to tuning/AGENT.json;
+//   7. every agent trained to the threshold (moving average of steps over threshold_window
+//      episodes <= threshold_steps), `transfer_trials` trials each; trial k of every agent uses
+//      seed + k (common random numbers across agents);
+//   8. summary.json (Table I with MASTER's score as the paper reports it, the chosen settings
+//      and tuning grids, time to threshold, curve shapes, rank-sum tests, hypotheses) and,
+//      through experiments/mountain_car_report.py, report.md with Figure 1 and Figure 3.
 //
 // Files go to the output folder as each step finishes (written atomically); a killed run goes
 // on with resume and ends with the same results as an uninterrupted one.
@@ -23,33 +27,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "models/grid.h"
-#include "search/game_search.h"
+#include "experiments/runner/mountain_car_config.h"
 
 namespace game {
-
-struct MountainCarExperimentConfig {
-  std::uint64_t seed = 1;
-  int source_episodes = 100;
-  int target_exploration_episodes = 50;
-  int folds = 5;
-  double test_fraction = 0.2;
-  GridSpec grid;
-  nlohmann::json grid_json = nlohmann::json::object();
-  int search_trials = 10;
-  long search_fes = 240;
-  GameSettings game;
-  int transfer_trials = 30;
-  double threshold_steps = 1000;
-  int threshold_window = 10;
-  int curve_episodes = 100;
-  int max_episodes = 1000;
-
-  // Defaults overridden by the keys present; an unknown key or a wrong type is refused with
-  // `origin` and the key named.
-  static MountainCarExperimentConfig from_json(const nlohmann::json& j, const std::string& origin);
-  nlohmann::json to_json() const;
-};
 
 struct ExperimentOptions {
   std::string out = "results/mc";

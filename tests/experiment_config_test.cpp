@@ -1,0 +1,81 @@
+// The Mountain Car experiment's config: a config without the tuning keys loads with the stated
+// defaults (every agent at the paper's settings), the shipped configs load, bad values are
+// refused naming the file and the field.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "experiments/runner/mountain_car_config.h"
+#include "util/errors.h"
+
+namespace game {
+namespace {
+
+nlohmann::json shipped(const std::string& name) {
+  std::ifstream in(std::string(GAME_SOURCE_DIR) + "/experiments/" + name);
+  std::stringstream text;
+  text << in.rdbuf();
+  return nlohmann::json::parse(text.str());
+}
+
+std::string refusal(const nlohmann::json& j) {
+  try {
+    MountainCarExperimentConfig::from_json(j, "my.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ExperimentConfig, WithoutTheNewKeysEveryAgentKeepsThePapersSettings) {
+  // The config as it was before transfer agents had settings of their own.
+  const auto c = MountainCarExperimentConfig::from_json({{"seed", 3}, {"transfer_trials", 5}}, "old.json");
+  EXPECT_FALSE(c.tuning.has_value());
+  EXPECT_EQ(c.transfer_sarsa.alpha, 0.75);
+  EXPECT_EQ(c.transfer_sarsa.lambda, 0.99);
+  EXPECT_EQ(c.transfer_sarsa.epsilon, 0.01);
+  EXPECT_EQ(c.transfer_sarsa.gamma, 1.0);
+  EXPECT_EQ(c.to_json()["tuning"], nullptr);
+}
+
+TEST(ExperimentConfig, TuningKeysTakeTheirDefaultsWhereAbsent) {
+  const auto c = MountainCarExperimentConfig::from_json({{"tuning", {{"seeds", 2}}}, {"transfer_sarsa", {{"alpha", 0.5}, {"lambda", 0.5}}}}, "t.json");
+  ASSERT_TRUE(c.tuning.has_value());
+  EXPECT_EQ(c.tuning->alpha, (std::vector<double>{0.1, 0.2, 0.5, 0.75}));
+  EXPECT_EQ(c.tuning->lambda, (std::vector<double>{0.5, 0.9, 0.99}));
+  EXPECT_EQ(c.tuning->seeds, 2);
+  EXPECT_EQ(c.tuning->episodes, 250);
+  EXPECT_EQ(c.transfer_sarsa.alpha, 0.5);
+  EXPECT_EQ(c.transfer_sarsa.epsilon, 0.01);
+  // What to_json writes reads back the same (the run folder's identity).
+  EXPECT_EQ(MountainCarExperimentConfig::from_json(c.to_json(), "again").to_json(), c.to_json());
+  EXPECT_FALSE(MountainCarExperimentConfig::from_json({{"tuning", nullptr}}, "n.json").tuning.has_value());
+}
+
+TEST(ExperimentConfig, ShippedConfigsLoad) {
+  const auto tuned = MountainCarExperimentConfig::from_json(shipped("mountain_car.json"), "mountain_car.json");
+  EXPECT_TRUE(tuned.tuning.has_value());
+  const auto fixed = MountainCarExperimentConfig::from_json(shipped("mountain_car_fixed.json"), "mountain_car_fixed.json");
+  EXPECT_FALSE(fixed.tuning.has_value());
+}
+
+TEST(ExperimentConfig, RefusesBadValuesNamingFileAndField) {
+  for (const auto& [j, field] : std::vector<std::pair<nlohmann::json, std::string>>{
+           {{{"tuning", {{"alpha", nlohmann::json::array()}}}}, "tuning.alpha"},
+           {{{"tuning", {{"lambda", {0.5, 1.5}}}}}, "lambda"},
+           {{{"tuning", {{"seeds", 0}}}}, "tuning.seeds"},
+           {{{"tuning", {{"episode", 10}}}}, "tuning.episode"},
+           {{{"tuning", 3}}, "tuning"},
+           {{{"transfer_sarsa", {{"alpha", 0}}}}, "alpha"},
+           {{{"transfer_sarsa", {{"gamma", 0.9}}}}, "transfer_sarsa.gamma"},
+           {{{"transfer_sarsa", {{"alpha", "big"}}}}, "transfer_sarsa"}}) {
+    const std::string message = refusal(j);
+    EXPECT_NE(message.find("my.json"), std::string::npos) << j.dump() << ": " << message;
+    EXPECT_NE(message.find(field), std::string::npos) << j.dump() << ": " << message;
+  }
+}
+
+}  // namespace
+}  // namespace game
