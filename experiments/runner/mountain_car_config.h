@@ -11,7 +11,8 @@
 //     runs the same grid once to show whether the paper's settings still win here (it keeps
 //     them either way). Without both keys every agent uses the paper's settings, as before.
 //   "tuning": {"alpha": [0.1, 0.2, 0.5, 0.75], "lambda": [0.5, 0.9, 0.99], "epsilon": [],
-//              "seeds": 3, "episodes": 250}   (absent keys take these values; null: no tuning)
+//              "seeds": 3, "episodes": 250}   (absent keys take these values; an empty epsilon
+//              list keeps each agent's own, transfer_sarsa's for transfer agents; null: no tuning)
 
 #include <cstdint>
 #include <optional>

@@ -159,11 +159,13 @@ bool trial_done(const fs::path& file, const TransferAgent& agent, int trial, std
   }
 }
 
-// The grid of one agent, on the tuning seeds; read back when a run resumes.
+// The grid of one agent, on the tuning seeds, around `base.sarsa` (the agent's untuned settings:
+// an empty epsilon list keeps theirs); read back when a run resumes.
 nlohmann::json tune_agent(const fs::path& file, const TransferAgent& agent, const SarsaGrid& grid, const std::vector<std::uint64_t>& seeds,
                           const TargetLearningSpec& base, const QPrior& prior, int threads, const ExperimentProgress& report) {
   nlohmann::json identity = agent_identity(agent);
-  identity.update({{"seeds", seeds}, {"episodes", grid.episodes}, {"base", sarsa_json(base.sarsa)}});
+  identity.update({{"seeds", seeds}, {"episodes", grid.episodes}, {"base", sarsa_json(base.sarsa)},
+                   {"grid", {{"alpha", grid.alpha}, {"lambda", grid.lambda}, {"epsilon", grid.epsilon}}}});
   if (fs::exists(file)) {
     try {
       const nlohmann::json j = read_json(file);
@@ -299,7 +301,9 @@ nlohmann::json run_mountain_car_experiment(const MountainCarExperimentConfig& co
     const std::vector<std::uint64_t> seeds = tuning_seeds(config.seed, config.tuning->seeds, trial_seeds);
     for (TransferAgent& agent : agents) {
       report("tuning: " + agent.name, 0, 1);
-      agent.tuning = tune_agent(out / "tuning" / (agent.name + ".json"), agent, *config.tuning, seeds, base_learning,
+      TargetLearningSpec around = base_learning;
+      around.sarsa = agent.sarsa;
+      agent.tuning = tune_agent(out / "tuning" / (agent.name + ".json"), agent, *config.tuning, seeds, around,
                                 prior_of(agent, frozen_source, source_task, target_task), options.threads, progress);
       if (agent.mapping) agent.sarsa = settings_from(agent.tuning["best_sarsa"], agent.sarsa);
     }
