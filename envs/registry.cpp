@@ -4,7 +4,9 @@
 #include <fmt/ranges.h>
 
 #include "envs/keepaway/keepaway_config.h"
+#include "envs/keepaway/keepaway_decision_process.h"
 #include "envs/keepaway/state_features.h"
+#include "envs/mdp_decision_process.h"
 #include "envs/mountain_car.h"
 #include "util/errors.h"
 
@@ -28,6 +30,11 @@ std::unique_ptr<Environment> make_environment(const std::string& name, const Env
     throw InputError(fmt::format("{} is a multi-keeper SMDP without the single-agent step interface this command needs", name));
   }
   throw InputError(fmt::format("unknown environment '{}' (known: {})", name, fmt::join(environment_names(), ", ")));
+}
+
+std::unique_ptr<DecisionProcess> make_decision_process(const std::string& name, const EnvironmentOptions& options) {
+  if (keepaway::is_keepaway_name(name)) return std::make_unique<keepaway::KeepawayDecisionProcess>(keepaway::parse_keepaway_name(name));
+  return std::make_unique<MdpDecisionProcess>(make_environment(name, options));
 }
 
 }  // namespace game

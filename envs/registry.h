@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "envs/decision_process.h"
 #include "envs/environment.h"
 
 namespace game {
@@ -18,6 +19,10 @@ struct EnvironmentOptions {
 
 // Throws InputError naming the unknown name and the known ones.
 std::unique_ptr<Environment> make_environment(const std::string& name, const EnvironmentOptions& options = {});
+
+// Any registered task as a decision process (Mountain Car: one decider, a decision a step;
+// Keepaway: the keepers, a decision with the ball). Throws InputError for an unknown name.
+std::unique_ptr<DecisionProcess> make_decision_process(const std::string& name, const EnvironmentOptions& options = {});
 
 // The names for help texts: "mc2d", "mc3d", "keepaway-NvM", "keepaway-NvM-LxL".
 std::vector<std::string> environment_names();

@@ -192,6 +192,21 @@ TEST_F(CliKeepaway, TrainForSimulatedHoursThenRollOutTheAgentWithATrace) {
   const std::string agent = path("keepers.bin"), curve = path("curve.csv"), trace = path("trace.jsonl");
   CommandRun r = game("agent train --env keepaway-3v2 --hours 0.2 --seed 2 --out " + agent + " --curve " + curve);
   ASSERT_EQ(r.status, 0) << r.err;
+  // Recording while learning trains the same keepers as agent train (the paper's D_source).
+  const std::string recorded = path("recorded.bin"), d_source = path("d_source.pt");
+  CommandRun c = game("data collect --env keepaway-3v2 --train --hours 0.2 --seed 2 --save-agent " + recorded + " --out " + d_source);
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_EQ(game::read_file(recorded), game::read_file(agent));
+  const auto collected = nlohmann::json::parse(c.out);
+  EXPECT_EQ(collected["transition"], "cycle");
+  EXPECT_EQ(collected["collection"], "train");
+  EXPECT_EQ(collected["tuples"], collected["base_steps"]);  // one cycle each
+  c = game("data collect --agent " + agent + " --episodes 5 --transition decision --out " + path("replay.pt"));
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_EQ(nlohmann::json::parse(c.out)["collection"], "agent");
+  c = game("data collect --env keepaway-4v3 --random --episodes 10 --out " + path("d_target.pt"));
+  ASSERT_EQ(c.status, 0) << c.err;
+  EXPECT_EQ(nlohmann::json::parse(c.out)["episodes"], 10);
   const auto summary = nlohmann::json::parse(r.out);
   EXPECT_GE(summary["sim_hours"].get<double>(), 0.2);
   EXPECT_EQ(summary["weights"], "shared");
@@ -262,7 +277,9 @@ TEST_F(CliKeepaway, BadInputGivesOneLineAndExitTwo) {
   expect_error("env rollout --env mc2d --trace " + path("t.jsonl"), "--trace is for Keepaway");
   expect_error("agent train --env keepaway-3v2 --hours 0", "--hours must be > 0");
   expect_error("agent train --env mc2d --hours 1", "--hours counts simulated time");
-  expect_error("data collect --env keepaway-3v2 --random --out " + path("d.pt"), "multi-keeper SMDP");
+  expect_error("data collect --env keepaway-3v2 --random --max-steps 10 --out " + path("d.pt"), "--max-steps is for Mountain Car");
+  expect_error("data collect --env keepaway-3v2 --random --transition step --out " + path("d.pt"), "'decision' or 'cycle'");
+  expect_error("data collect --env mc2d --random --hours 1 --out " + path("d.pt"), "--hours and --independent are for Keepaway");
   const std::string garbage = path("garbage.bin");
   game::write_file_atomically(garbage, std::string("not an agent"), true);
   expect_error("env rollout --env keepaway-3v2 --agent " + garbage, "not a GAME agent file");

@@ -131,8 +131,10 @@ TEST_F(BadDatasetFile, NamesTheFileAndField) {
     d.insert_or_assign("actions", a);
   });
   EXPECT_NE(e.find("actions[3] = 7 is out of range 0..1"), std::string::npos) << e;
-  e = error_after([](auto& d) { d.insert_or_assign("meta", std::string("{\"format\": \"game.transitions\", \"version\": 2}")); });
-  EXPECT_NE(e.find("meta.version 2 is not supported"), std::string::npos) << e;
+  e = error_after([](auto& d) { d.insert_or_assign("meta", std::string("{\"format\": \"game.transitions\", \"version\": 3}")); });
+  EXPECT_NE(e.find("meta.version 3 is not supported (this build reads 1 to 2)"), std::string::npos) << e;
+  e = error_after([](auto& d) { d.erase("durations"); });
+  EXPECT_NE(e.find("bad.pt: missing field 'durations'"), std::string::npos) << e;
 }
 
 TEST_F(BadDatasetFile, RefusesTruncatedAndForeignFiles) {

@@ -56,6 +56,7 @@ void KeepawaySmdp::reset_to(const std::vector<Point>& players, Point ball, std::
   rng_.reseed(seed);
   end_ = EpisodeEnd::None;
   last_pass_ = {};
+  cycle_keeper_ = -1;
   if (observer_) observer_(*this);
   run_until_decision();
 }
@@ -64,6 +65,7 @@ void KeepawaySmdp::act(int action) {
   if (done()) throw InputError("keepaway: act() after the episode ended");
   if (action < 0 || action >= spec_.num_actions())
     throw InputError(fmt::format("keepaway: action {} out of range 0..{} for {}", action, spec_.num_actions() - 1, spec_.name));
+  cycle_decided_ = true;
   run_cycle(decider_, action);
   run_until_decision();
 }
@@ -86,6 +88,7 @@ void KeepawaySmdp::run_until_decision() {
       // A keeper whose pass of the last cycle left it the ball passes again, with no new
       // decision (KeepawayPlayer::keeperWithBall): the kick before was a repositioning one.
       if (last_pass_.keeper == holder && last_pass_.cycle == world_.cycle() - 1) {
+        cycle_decided_ = false;
         run_cycle(holder, last_pass_.action);
         continue;
       }
@@ -97,6 +100,8 @@ void KeepawaySmdp::run_until_decision() {
 }
 
 void KeepawaySmdp::run_cycle(int acting_keeper, int action) {
+  cycle_keeper_ = acting_keeper;
+  cycle_action_ = action;
   if (acting_keeper >= 0) {
     if (action == 0) {
       hold_ball(world_, acting_keeper, taker_ids_, kKeeperHoldRatio);

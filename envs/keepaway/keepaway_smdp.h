@@ -60,6 +60,12 @@ class KeepawaySmdp {
   double seconds() const;
   int taker_cycles() const { return referee_.taker_cycles(); }
 
+  // Of the cycle just run: the keeper that acted with the ball (-1: none), its action, and
+  // whether that was a decision (false: a pass repeated without one).
+  int cycle_keeper() const { return cycle_keeper_; }
+  int cycle_action() const { return cycle_action_; }
+  bool cycle_decided() const { return cycle_decided_; }
+
   // Called after every cycle (trace writers, viewers).
   void set_cycle_observer(std::function<void(const KeepawaySmdp&)> observer) { observer_ = std::move(observer); }
 
@@ -87,6 +93,9 @@ class KeepawaySmdp {
   std::vector<double> state_;
   std::vector<int> teammates_;
   LastPass last_pass_;
+  int cycle_keeper_ = -1;
+  int cycle_action_ = 0;
+  bool cycle_decided_ = false;
   std::vector<int> taker_ids_;
   std::vector<int> keeper_ids_;
   std::vector<int> takers_by_ball_;

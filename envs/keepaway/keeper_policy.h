@@ -10,21 +10,16 @@
 #include <string>
 #include <vector>
 
+#include "envs/decision_process.h"
 #include "envs/keepaway/keepaway_smdp.h"
 #include "util/random.h"
 
 namespace game::keepaway {
 
-class KeeperPolicy {
- public:
-  virtual ~KeeperPolicy() = default;
-  virtual void begin_episode() {}
-  // Keeper `keeper` can kick at `cycle`: returns an action index (0 = Hold, i - 1 = Pass i).
-  virtual int choose(int keeper, const std::vector<double>& state, long cycle) = 0;
-  // The episode ended at `cycle`; `truncated`: cut off by the time limit, not by the referee
-  // (a learner then must not treat the last state as terminal).
-  virtual void end_episode(long cycle, bool truncated) { (void)cycle, (void)truncated; }
-};
+// A keeper policy is a decision process's policy: choose(keeper, state, cycle) when keeper
+// `keeper` can kick at `cycle` returns an action index (0 = Hold, i - 1 = Pass i), and
+// end_episode(cycle, truncated) is told whether the time limit cut the episode off.
+using KeeperPolicy = DecisionPolicy;
 
 class RandomKeeper final : public KeeperPolicy {
  public:

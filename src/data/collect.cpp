@@ -1,36 +1,95 @@
 #include "data/collect.h"
 
+#include <fmt/format.h>
+
+#include "envs/mdp_decision_process.h"
 #include "rl/episode_runner.h"
-#include "util/random.h"
+#include "util/errors.h"
 
 namespace game {
 
+TransitionKind parse_transition_kind(const std::string& name) {
+  if (name == "decision") return TransitionKind::Decision;
+  if (name == "cycle") return TransitionKind::Cycle;
+  throw InputError(fmt::format("--transition must be 'decision' or 'cycle', got '{}'", name));
+}
+
+const char* transition_kind_name(TransitionKind kind) { return kind == TransitionKind::Cycle ? "cycle" : "decision"; }
+
 namespace {
-constexpr std::uint64_t kRandomActionStream = 3;
+
+// Each decider's decision waiting for its outcome (the decider's next decision, or the end).
+struct Pending {
+  bool open = false;
+  std::vector<double> state;
+  int action = 0;
+  long time = 0;
+};
+
+void record_decisions(DecisionProcess& process, DecisionPolicy& policy, TransitionDataset& data, std::vector<Pending>& pending) {
+  const double rate = process.reward_per_step();
+  std::vector<double> next;
+  auto close = [&](Pending& p, const std::vector<double>& next_state, bool terminal) {
+    const long duration = process.time() - p.time;
+    data.add(p.state, p.action, rate * static_cast<double>(duration), next_state, terminal, duration);
+    p.open = false;
+  };
+  while (!process.done()) {
+    const int d = process.decider();
+    Pending& p = pending[static_cast<std::size_t>(d)];
+    if (p.open) close(p, process.state(), false);
+    const int action = policy.choose(d, process.state(), process.time());
+    p = {true, process.state(), action, process.time()};
+    process.act(action);
+  }
+  for (std::size_t d = 0; d < pending.size(); ++d) {
+    if (!pending[d].open) continue;
+    process.observe(static_cast<int>(d), next);
+    close(pending[d], next, !process.truncated());
+  }
+}
+
+}  // namespace
+
+TransitionDataset collect(DecisionProcess& process, DecisionPolicy& policy, const CollectionPlan& plan, const EpisodeProgress& progress) {
+  if (plan.episodes <= 0 && plan.simulated_hours <= 0) throw InputError("a collection needs a number of episodes or of simulated hours");
+  if (plan.simulated_hours > 0 && process.seconds_per_step() <= 0)
+    throw InputError(fmt::format("{} counts no simulated time: give a number of episodes", process.spec().name));
+  TransitionDataset data;
+  data.task = process.spec();
+  data.seed = plan.seed;
+  data.collection = plan.collection;
+  data.transition = transition_kind_name(plan.transition);
+  if (plan.transition == TransitionKind::Cycle) {
+    const double rate = process.reward_per_step();
+    process.set_base_step_observer([&](const BaseStepTransition& t) { data.add(*t.state, t.action, rate, *t.next_state, t.terminated, 1); });
+  }
+  const double budget_steps = plan.simulated_hours > 0 ? plan.simulated_hours * 3600.0 / process.seconds_per_step() : 0.0;
+  double steps = 0;
+  std::vector<Pending> pending(static_cast<std::size_t>(process.num_deciders()));
+  for (long i = 0; plan.episodes <= 0 || i < plan.episodes; ++i) {
+    if (budget_steps > 0 && steps >= budget_steps) break;
+    policy.begin_episode();
+    process.reset(derive_seed(plan.seed, kEpisodeStream, static_cast<std::uint64_t>(i)));
+    if (plan.transition == TransitionKind::Decision) {
+      for (auto& p : pending) p.open = false;
+      record_decisions(process, policy, data, pending);
+    } else {
+      while (!process.done()) process.act(policy.choose(process.decider(), process.state(), process.time()));
+    }
+    policy.end_episode(process.time(), process.truncated());
+    steps += static_cast<double>(process.time());
+    data.episodes = i + 1;
+    if (progress) progress(static_cast<int>(i), static_cast<long>(data.size()));
+  }
+  process.set_base_step_observer({});
+  return data;
 }
 
 TransitionDataset collect_random(Environment& env, int episodes, std::uint64_t seed, const EpisodeProgress& progress) {
-  TransitionDataset data;
-  data.task = env.spec();
-  data.seed = seed;
-  data.collection = "random";
-  data.episodes = episodes;
-  Rng actions(derive_seed(seed, kRandomActionStream));
-  StepResult step;
-  for (int i = 0; i < episodes; ++i) {
-    std::vector<double> state = env.reset(derive_seed(seed, kEpisodeStream, static_cast<std::uint64_t>(i)));
-    int steps = 0;
-    while (true) {
-      const int action = static_cast<int>(actions.below(static_cast<std::uint64_t>(env.num_actions())));
-      env.step_into(action, step);
-      ++steps;
-      data.add(state, action, step.reward, step.observation, step.terminated);
-      if (step.terminated || step.truncated) break;
-      state = step.observation;
-    }
-    if (progress) progress(i, steps);
-  }
-  return data;
+  MdpDecisionProcess process(env);
+  RandomDecisions policy(env.num_actions(), seed);
+  return collect(process, policy, {episodes, 0.0, seed, TransitionKind::Decision, "random"}, progress);
 }
 
 TransitionDataset collect_with_agent(Environment& env, SarsaLambda& agent, int episodes, std::uint64_t seed,
@@ -41,7 +100,7 @@ TransitionDataset collect_with_agent(Environment& env, SarsaLambda& agent, int e
   data.collection = agent.learning() ? "train" : "agent";
   data.episodes = episodes;
   train_agent(
-      env, agent, episodes, seed, [&](int i, const EpisodeResult& r) { if (progress) progress(i, r.steps); },
+      env, agent, episodes, seed, [&](int i, const EpisodeResult&) { if (progress) progress(i, static_cast<long>(data.size())); },
       [&](const std::vector<double>& s, int a, double r, const std::vector<double>& s2, bool terminal) { data.add(s, a, r, s2, terminal); });
   return data;
 }

@@ -51,6 +51,7 @@ void save_dataset(const std::string& path, const TransitionDataset& data) {
   meta["seed"] = data.seed;
   meta["collection"] = data.collection;
   meta["episodes"] = data.episodes;
+  meta["transition"] = data.transition;
 
   c10::impl::GenericDict dict(c10::StringType::get(), c10::AnyType::get());
   dict.insert("states", to_tensor(data.states, {n, m}, torch::kFloat32));
@@ -58,6 +59,7 @@ void save_dataset(const std::string& path, const TransitionDataset& data) {
   dict.insert("rewards", to_tensor(data.rewards, {n}, torch::kFloat32));
   dict.insert("next_states", to_tensor(data.next_states, {n, m}, torch::kFloat32));
   dict.insert("terminated", to_tensor(data.terminated, {n}, torch::kUInt8).to(torch::kBool));
+  dict.insert("durations", to_tensor(data.durations, {n}, torch::kInt64));
   dict.insert("meta", meta.dump());
   const std::vector<char> bytes = torch::pickle_save(c10::IValue(dict));
   write_file_atomically(path, std::string(bytes.begin(), bytes.end()), /*binary=*/true);
@@ -76,9 +78,12 @@ TransitionDataset load_dataset(const std::string& path) {
   if (!dict.contains("meta") || !dict.at("meta").isString()) throw IoError(fmt::format("{}: missing field 'meta' (a JSON string)", path));
 
   TransitionDataset data;
+  int version = kDatasetFormatVersion;
   try {
     const auto meta = nlohmann::json::parse(dict.at("meta").toStringRef());
-    data.task = task_from_file_meta(meta, "game.transitions", kDatasetFormatVersion, path);
+    data.task = task_from_file_meta(meta, "game.transitions", kDatasetFormatVersion, path, kOldestDatasetFormatVersion);
+    version = meta.at("version").get<int>();
+    data.transition = meta.value("transition", std::string("decision"));
     data.seed = meta.at("seed").get<std::uint64_t>();
     data.collection = meta.at("collection").get<std::string>();
     data.episodes = meta.at("episodes").get<long>();
@@ -95,6 +100,8 @@ TransitionDataset load_dataset(const std::string& path) {
   data.rewards = to_vector<float>(field(dict, path, "rewards", torch::kFloat32, {n}));
   data.next_states = to_vector<float>(field(dict, path, "next_states", torch::kFloat32, {n, m}));
   data.terminated = to_vector<std::uint8_t>(field(dict, path, "terminated", torch::kBool, {n}).to(torch::kUInt8));
+  data.durations = version >= 2 ? to_vector<std::int64_t>(field(dict, path, "durations", torch::kInt64, {n}))
+                                : std::vector<std::int64_t>(static_cast<std::size_t>(n), 1);
   data.validate(path);
   return data;
 }

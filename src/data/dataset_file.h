@@ -1,9 +1,10 @@
 #pragma once
 // The dataset file: torch::pickle_save of a dict
 //   {states [N, m] float32, actions [N] int64, rewards [N] float32, next_states [N, m] float32,
-//    terminated [N] bool, meta: JSON string}
-// with meta = {"format": "game.transitions", "version": 1, "env", "state_variables": [{name,
-// low, high}], "actions": [names], "seed", "collection", "episodes"}; values in raw units.
+//    terminated [N] bool, durations [N] int64, meta: JSON string}
+// with meta = {"format": "game.transitions", "version": 2, "env", "state_variables": [{name,
+// low, high}], "actions": [names], "seed", "collection", "episodes", "transition"}; values in raw
+// units. Version 1 files (no durations, no transition) still load, every duration 1.
 // Python reads it with plain `torch.load(path)`.
 
 #include <string>
@@ -12,7 +13,8 @@
 
 namespace game {
 
-inline constexpr int kDatasetFormatVersion = 1;
+inline constexpr int kDatasetFormatVersion = 2;
+inline constexpr int kOldestDatasetFormatVersion = 1;
 
 // Validates, then writes atomically.
 void save_dataset(const std::string& path, const TransitionDataset& data);

@@ -9,12 +9,13 @@
 namespace game {
 
 void TransitionDataset::add(const std::vector<double>& state, int action, double reward, const std::vector<double>& next_state,
-                            bool terminal) {
+                            bool terminal, std::int64_t duration) {
   for (double v : state) states.push_back(static_cast<float>(v));
   for (double v : next_state) next_states.push_back(static_cast<float>(v));
   actions.push_back(action);
   rewards.push_back(static_cast<float>(reward));
   terminated.push_back(terminal ? 1 : 0);
+  durations.push_back(duration);
 }
 
 std::vector<long> TransitionDataset::action_counts() const {
@@ -36,9 +37,11 @@ void TransitionDataset::validate(const std::string& origin) const {
   check_size("next_states", next_states.size(), n * m);
   check_size("rewards", rewards.size(), n);
   check_size("terminated", terminated.size(), n);
+  check_size("durations", durations.size(), n);
   for (std::size_t i = 0; i < n; ++i) {
     if (actions[i] < 0 || actions[i] >= task.num_actions())
       throw IoError(fmt::format("{}: actions[{}] = {} is out of range 0..{}", origin, i, actions[i], task.num_actions() - 1));
+    if (durations[i] < 1) throw IoError(fmt::format("{}: durations[{}] = {} (refused: a transition lasts at least one step)", origin, i, durations[i]));
     if (!std::isfinite(rewards[i])) throw IoError(fmt::format("{}: rewards[{}] is {} (refused)", origin, i, rewards[i]));
     for (std::size_t j = 0; j < m; ++j) {
       const auto& name = task.state_variables[j].name;

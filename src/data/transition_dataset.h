@@ -1,6 +1,8 @@
 #pragma once
-// A dataset of transitions (s, a, r, s', terminated) of one task, in raw units, as the
-// paper's D_source and D_target. Plain C++ (the file format and the tensor view live in
+// A dataset of transitions (s, a, r, s', terminated, duration) of one task, in raw units, as
+// the paper's D_source and D_target. The duration is the transition's length in the task's base
+// steps: 1 for an MDP step, the cycles between a keeper's decisions for Keepaway's SMDP
+// transitions, 1 for its per-cycle ones. Plain C++ (the file format and the tensor view live in
 // dataset_file.h and dataset_tensors.h, on the torch side).
 
 #include <cstdint>
@@ -23,6 +25,10 @@ struct TransitionDataset {
   std::vector<float> rewards;
   std::vector<float> next_states;
   std::vector<std::uint8_t> terminated;
+  std::vector<std::int64_t> durations;
+  // How the rows were cut: "decision" (from a decision to the same decider's next) or "cycle"
+  // (one base step of the decider in control; for an MDP the two are the same).
+  std::string transition = "decision";
 
   std::size_t size() const { return actions.size(); }
   int num_state_variables() const { return task.num_state_variables(); }
@@ -31,7 +37,8 @@ struct TransitionDataset {
     return next_states[row * static_cast<std::size_t>(num_state_variables()) + static_cast<std::size_t>(j)];
   }
 
-  void add(const std::vector<double>& state, int action, double reward, const std::vector<double>& next_state, bool terminal);
+  void add(const std::vector<double>& state, int action, double reward, const std::vector<double>& next_state, bool terminal,
+           std::int64_t duration = 1);
   // Tuples per action.
   std::vector<long> action_counts() const;
 

@@ -106,6 +106,7 @@ class Problem {
     if (which == "next_states") return py::array_t<float>({rows, cols}, d.next_states.data(), self);
     if (which == "actions") return py::array_t<std::int64_t>({rows}, d.actions.data(), self);
     if (which == "rewards") return py::array_t<float>({rows}, d.rewards.data(), self);
+    if (which == "durations") return py::array_t<std::int64_t>({rows}, d.durations.data(), self);
     return py::array_t<std::uint8_t>({rows}, d.terminated.data(), self);
   }
 

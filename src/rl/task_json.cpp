@@ -30,10 +30,13 @@ nlohmann::json file_meta(const TaskSpec& task, const std::string& format, int ve
   return meta;
 }
 
-TaskSpec task_from_file_meta(const nlohmann::json& meta, const std::string& format, int version, const std::string& path) {
+TaskSpec task_from_file_meta(const nlohmann::json& meta, const std::string& format, int version, const std::string& path, int oldest) {
   if (meta.value("format", "") != format) throw IoError(fmt::format("{}: meta.format is not '{}'", path, format));
   const int found = meta.at("version").get<int>();
-  if (found != version) throw IoError(fmt::format("{}: meta.version {} is not supported (this build reads {})", path, found, version));
+  if (oldest <= 0) oldest = version;
+  if (found < oldest || found > version)
+    throw IoError(oldest == version ? fmt::format("{}: meta.version {} is not supported (this build reads {})", path, found, version)
+                                    : fmt::format("{}: meta.version {} is not supported (this build reads {} to {})", path, found, oldest, version));
   nlohmann::json task = meta;
   task["name"] = meta.at("env");
   return task_from_json(task);

@@ -16,6 +16,7 @@ TaskSpec task_from_json(const nlohmann::json& j);
 // "actions"} (plus whatever the caller adds).
 nlohmann::json file_meta(const TaskSpec& task, const std::string& format, int version);
 // Checks format and version (IoError naming `path`) and returns the task.
-TaskSpec task_from_file_meta(const nlohmann::json& meta, const std::string& format, int version, const std::string& path);
+// Reads versions `oldest` .. `version` (default: only `version`).
+TaskSpec task_from_file_meta(const nlohmann::json& meta, const std::string& format, int version, const std::string& path, int oldest = 0);
 
 }  // namespace game

@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -9,7 +10,10 @@
 
 #include "data/collect.h"
 #include "data/dataset_file.h"
+#include "envs/keepaway/keepaway_config.h"
 #include "envs/registry.h"
+#include "game/keepaway_commands.h"
+#include "rl/sarsa_keepers.h"
 #include "game/cli.h"
 #include "game/progress.h"
 #include "rl/agent_file.h"
@@ -25,14 +29,20 @@ namespace {
 
 struct CollectOptions {
   std::string env;
-  int episodes = 50;
+  std::optional<int> episodes;
+  std::optional<double> hours;
   std::string agent;
   bool train = false;
   bool random = false;
+  bool independent = false;
+  std::string transition = "cycle";
   std::string save_agent;
   int max_steps = 5000;
   std::string out;
 };
+
+constexpr int kDefaultEpisodes = 50;
+constexpr double kDefaultKeepawayTrainHours = 4.0;  // the paper's 3v2 source keepers
 
 nlohmann::json dataset_summary(const TransitionDataset& data) {
   nlohmann::json per_action = nlohmann::json::object();
@@ -40,45 +50,99 @@ nlohmann::json dataset_summary(const TransitionDataset& data) {
   for (std::size_t a = 0; a < counts.size(); ++a) per_action[data.task.actions[a]] = counts[a];
   long terminal = 0;
   for (auto t : data.terminated) terminal += t;
-  return {{"env", data.task.name},           {"collection", data.collection}, {"episodes", data.episodes}, {"seed", data.seed},
-          {"tuples", data.size()},           {"terminal_tuples", terminal},  {"tuples_per_action", per_action}};
+  long steps = 0;
+  for (auto d : data.durations) steps += d;
+  return {{"env", data.task.name},  {"collection", data.collection}, {"transition", data.transition},       {"episodes", data.episodes},
+          {"seed", data.seed},      {"tuples", data.size()},         {"terminal_tuples", terminal},        {"tuples_per_action", per_action},
+          {"base_steps", steps}};
+}
+
+// The SMDP path: Keepaway, with random, learning or replayed keepers (any registered task
+// runs through its decision process; Mountain Car's learner keeps its step-based runner).
+TransitionDataset collect_keepaway(const CollectOptions& o, const GlobalOptions& global, std::optional<LoadedAgent>& loaded,
+                                   std::unique_ptr<SarsaKeepers>& keepers, const EpisodeProgress& on_episode) {
+  auto process = make_decision_process(o.env);
+  CollectionPlan plan{o.episodes.value_or(0), o.hours.value_or(0.0), global.seed, parse_transition_kind(o.transition), "random"};
+  if (!o.episodes && !o.hours) {
+    if (o.train) plan.simulated_hours = kDefaultKeepawayTrainHours;
+    else plan.episodes = kDefaultEpisodes;
+  }
+  std::unique_ptr<DecisionPolicy> random;
+  DecisionPolicy* policy = nullptr;
+  if (o.random) {
+    random = std::make_unique<RandomDecisions>(process->spec().num_actions(), global.seed);
+    policy = random.get();
+  } else {
+    const int n = process->num_deciders();
+    if (o.train) {
+      const auto d = learning_defaults(process->spec());
+      keepers = std::make_unique<SarsaKeepers>(process->spec(), n, d.tile_coding, d.sarsa, !o.independent, derive_seed(global.seed, kAgentStream));
+      plan.collection = "train";
+    } else {
+      keepers = keepers_from(std::move(*loaded), o.agent, process->spec(), n, derive_seed(global.seed, kAgentStream));
+      keepers->set_learning(false);
+      keepers->set_epsilon(0.0);
+      plan.collection = "agent";
+    }
+    policy = keepers.get();
+  }
+  return collect(*process, *policy, plan, on_episode);
 }
 
 void run_collect(const CollectOptions& o, const GlobalOptions& global) {
   if ((o.train ? 1 : 0) + (o.random ? 1 : 0) + (o.agent.empty() ? 0 : 1) != 1)
     throw InputError("give exactly one of --random, --train, --agent FILE");
-  if (o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", o.episodes));
+  if (o.episodes && *o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", *o.episodes));
+  if (o.hours && !(*o.hours > 0)) throw InputError(fmt::format("--hours must be > 0, got {}", *o.hours));
   if (!o.save_agent.empty() && !o.train) throw InputError("--save-agent needs --train");
-  std::unique_ptr<Environment> env;
-  std::unique_ptr<SarsaLambda> agent;
+  std::string env_name = o.env;
+  std::optional<LoadedAgent> loaded;
   if (!o.agent.empty()) {
-    LoadedAgent loaded = load_agent(o.agent, derive_seed(global.seed, kAgentStream));
-    if (!o.env.empty() && o.env != loaded.info.task.name)
-      throw InputError(fmt::format("{}: the agent was trained on '{}', not on --env '{}'", o.agent, loaded.info.task.name, o.env));
-    env = make_environment(loaded.info.task.name, {o.max_steps});
-    if (env->spec() != loaded.info.task) throw InputError(fmt::format("{}: the agent's task metadata does not match '{}'", o.agent, loaded.info.task.name));
-    agent = std::move(loaded.agent);
-    agent->set_learning(false);
+    loaded = load_agent(o.agent, derive_seed(global.seed, kAgentStream));
+    if (!o.env.empty() && o.env != loaded->info.task.name)
+      throw InputError(fmt::format("{}: the agent was trained on '{}', not on --env '{}'", o.agent, loaded->info.task.name, o.env));
+    env_name = loaded->info.task.name;
+  }
+  if (env_name.empty()) throw InputError("--env is required with --random or --train");
+  const bool keepaway = keepaway::is_keepaway_name(env_name);
+  if (keepaway && o.max_steps != 5000) throw InputError("--max-steps is for Mountain Car; Keepaway episodes end by the referee");
+  if (!keepaway && (o.hours || o.independent)) throw InputError("--hours and --independent are for Keepaway");
+  parse_transition_kind(o.transition);
+
+  Progress progress("data collect " + env_name);
+  const auto on_episode = [&](int i, long tuples) {
+    progress.update([&] { return fmt::format("episode {}  {} tuples  {:.1f}s", i + 1, tuples, progress.elapsed_seconds()); });
+  };
+  TransitionDataset data;
+  std::unique_ptr<SarsaKeepers> keepers;
+  std::unique_ptr<SarsaLambda> agent;
+  std::unique_ptr<Environment> env;
+  if (keepaway) {
+    CollectOptions with_env = o;
+    with_env.env = env_name;
+    data = collect_keepaway(with_env, global, loaded, keepers, on_episode);
   } else {
-    if (o.env.empty()) throw InputError("--env is required with --random or --train");
-    env = make_environment(o.env, {o.max_steps});
-    if (o.train) {
+    env = make_environment(env_name, {o.max_steps});
+    const int episodes = o.episodes.value_or(kDefaultEpisodes);
+    if (loaded) {
+      if (env->spec() != loaded->info.task) throw InputError(fmt::format("{}: the agent's task metadata does not match '{}'", o.agent, env_name));
+      agent = std::move(loaded->agent);
+      agent->set_learning(false);
+    } else if (o.train) {
       const auto d = learning_defaults(env->spec());
       agent = std::make_unique<SarsaLambda>(std::shared_ptr<const TileCoder>(make_tile_coder(d.tile_coding)), env->num_actions(), d.sarsa,
                                             derive_seed(global.seed, kAgentStream));
     }
+    data = agent ? collect_with_agent(*env, *agent, episodes, global.seed, on_episode) : collect_random(*env, episodes, global.seed, on_episode);
   }
-  Progress progress("data collect " + env->spec().name);
-  long tuples = 0;
-  const auto on_episode = [&](int i, int steps) {
-    tuples += steps;
-    progress.update([&] { return fmt::format("episode {}/{}  {} tuples  {:.1f}s", i + 1, o.episodes, tuples, progress.elapsed_seconds()); });
-  };
-  const TransitionDataset data =
-      agent ? collect_with_agent(*env, *agent, o.episodes, global.seed, on_episode) : collect_random(*env, o.episodes, global.seed, on_episode);
-  progress.finish(fmt::format("{} episodes, {} tuples, {:.2f}s", o.episodes, data.size(), progress.elapsed_seconds()));
+  progress.finish(fmt::format("{} episodes, {} tuples, {:.2f}s", data.episodes, data.size(), progress.elapsed_seconds()));
   save_dataset(o.out, data);
-  if (!o.save_agent.empty()) save_agent(o.save_agent, *agent, {env->spec(), global.seed, o.episodes});
+  if (!o.save_agent.empty()) {
+    if (keepers)
+      save_agents(o.save_agent, keepers->weight_sets(), {data.task, global.seed, data.episodes});
+    else
+      save_agent(o.save_agent, *agent, {data.task, global.seed, data.episodes});
+  }
   nlohmann::json summary = dataset_summary(data);
   summary["out"] = o.out;
   if (!o.save_agent.empty()) summary["agent"] = o.save_agent;
@@ -93,8 +157,14 @@ void register_data_commands(CLI::App& app, const GlobalOptions& global, CommandT
 
   auto o = std::make_shared<CollectOptions>();
   auto* collect = data->add_subcommand("collect", "Record (s, a, r, s', terminated) tuples in raw units to a torch.load-able file");
-  collect->add_option("--env", o->env, "Environment name (implied by --agent)");
-  collect->add_option("--episodes", o->episodes, "Episodes to record")->capture_default_str();
+  collect->add_option("--env", o->env, "Environment name (implied by --agent): mc2d, mc3d, keepaway-NvM[-LxL]");
+  collect->add_option("--episodes", o->episodes, "Episodes to record (default 50; Keepaway --train: --hours 4 instead)");
+  collect->add_option("--hours", o->hours, "Keepaway: simulated hours to record (the paper's source keepers: 4)");
+  collect->add_option("--transition", o->transition,
+                      "cycle: one tuple per cycle a keeper acts on the ball (the authors' miner); decision: from a decision to that "
+                      "keeper's next, with its duration (Mountain Car: the same)")
+      ->capture_default_str();
+  collect->add_flag("--independent", o->independent, "Keepaway --train: every keeper its own weights (the paper's design; default shared)");
   collect->add_flag("--random", o->random, "Uniformly random actions (the paper's target exploration)");
   collect->add_flag("--train", o->train, "Learn with Sarsa(lambda) at the task's defaults while recording (the paper's source data)");
   collect->add_option("--agent", o->agent, "Replay this saved agent, learning off");

@@ -46,19 +46,18 @@ nlohmann::json seconds_summary(const std::vector<double>& seconds) {
   return {{"episodes", s.n}, {"mean_seconds", s.mean}, {"median_seconds", s.median}, {"stderr_seconds", stderr_}};
 }
 
-// Keepers from a loaded agent file trained on (or transferred to) `task`; learning on.
-std::unique_ptr<SarsaKeepers> keepers_from(LoadedAgent&& loaded, const std::string& path, const KeepawaySmdp& task, std::uint64_t seed) {
-  if (loaded.info.task != task.spec())
-    throw InputError(fmt::format("{}: the agent was trained on {}, not {} (its state variables or bounds differ)", path,
-                                 loaded.info.task.name, task.spec().name));
+}  // namespace
+
+std::unique_ptr<SarsaKeepers> keepers_from(LoadedAgent&& loaded, const std::string& path, const TaskSpec& task, int keepers, std::uint64_t seed) {
+  if (loaded.info.task != task)
+    throw InputError(fmt::format("{}: the agent was trained on {}, not {} (its state variables or bounds differ)", path, loaded.info.task.name,
+                                 task.name));
   try {
-    return std::make_unique<SarsaKeepers>(task.spec(), task.config().keepers, loaded.release_weight_sets(), seed);
+    return std::make_unique<SarsaKeepers>(task, keepers, loaded.release_weight_sets(), seed);
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", path, e.what()));
   }
 }
-
-}  // namespace
 
 void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions& global) {
   LoadedAgent loaded = load_agent(o.source, derive_seed(global.seed, kAgentStream));
@@ -96,7 +95,7 @@ void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
   const LearningDefaults d = learning_settings(o, task.spec());
   auto keepers_ptr = o.init.empty() ? std::make_unique<SarsaKeepers>(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, !o.independent,
                                                                       derive_seed(global.seed, kAgentStream))
-                                     : keepers_from(load_agent(o.init, derive_seed(global.seed, kAgentStream)), o.init, task,
+                                     : keepers_from(load_agent(o.init, derive_seed(global.seed, kAgentStream)), o.init, task.spec(), task.config().keepers,
                                                     derive_seed(global.seed, kAgentStream));
   SarsaKeepers& keepers = *keepers_ptr;
 
@@ -149,7 +148,7 @@ void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& 
     if (!policy_name.empty() && policy_name != "learned")
       throw InputError(fmt::format("--agent gives the policy; it excludes --policy {}", policy_name));
     policy_name = "learned";
-    auto learned = keepers_from(loaded ? std::move(*loaded) : load_agent(o.agent, derive_seed(global.seed, kAgentStream)), o.agent, task,
+    auto learned = keepers_from(loaded ? std::move(*loaded) : load_agent(o.agent, derive_seed(global.seed, kAgentStream)), o.agent, task.spec(), task.config().keepers,
                                 derive_seed(global.seed, kAgentStream));
     learned->set_learning(false);
     learned->set_epsilon(o.epsilon);

@@ -2,6 +2,7 @@
 // The Keepaway side of `game agent train`, `game agent eval` and `game env rollout`: Keepaway
 // runs as a multi-keeper SMDP (envs/keepaway/keepaway_smdp.h), counted in simulated time.
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -9,7 +10,15 @@
 #include "rl/agent_file.h"
 #include "game/train_options.h"
 
+namespace game {
+class SarsaKeepers;
+}
+
 namespace game::cli {
+
+// Keepers from a loaded agent file (`path`, for messages) trained on (or transferred to)
+// `task`, learning on; throws InputError naming the file when its task differs.
+std::unique_ptr<SarsaKeepers> keepers_from(LoadedAgent&& loaded, const std::string& path, const TaskSpec& task, int keepers, std::uint64_t seed);
 
 // `game agent train --env keepaway-NvM --hours H`: prints a JSON summary; --curve writes
 // episode,sim_hours,seconds.

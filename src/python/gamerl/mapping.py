@@ -3,7 +3,7 @@ this module, not with `import gamerl`). A mapping is written as for `game fitnes
 "s0,s1,...|a0,a1,..." by index or by source name, or given as (state_genes, action_genes)."""
 from . import _mapping
 
-_ARRAYS = ("states", "actions", "rewards", "next_states", "terminated")
+_ARRAYS = ("states", "actions", "rewards", "next_states", "terminated", "durations")
 
 
 def _text(mapping):
@@ -43,7 +43,7 @@ class MappingProblem:
 
     def source_array(self, which):
         """The source dataset's arrays as NumPy views (no copies): states, actions, rewards,
-        next_states, terminated."""
+        next_states, terminated, durations."""
         if which not in _ARRAYS:
             raise ValueError(f"source_array: unknown array {which!r} (known: {', '.join(_ARRAYS)})")
         return self._problem.source_array(which)
