@@ -19,6 +19,7 @@
 #include "rl/sarsa_keepers.h"
 #include "stats/summary.h"
 #include "transfer/cmac_weight_transfer.h"
+#include "transfer/keeper_learning.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 
@@ -29,13 +30,6 @@ using namespace keepaway;
 namespace {
 
 constexpr double kSecondsPerHour = 3600.0;
-
-double mean_of(const std::vector<double>& v, std::size_t first, std::size_t last) {
-  if (last <= first) return 0.0;
-  double sum = 0.0;
-  for (std::size_t i = first; i < last; ++i) sum += v[i];
-  return sum / static_cast<double>(last - first);
-}
 
 nlohmann::json seconds_summary(const std::vector<double>& seconds) {
   const SampleSummary s = summarize(seconds);
@@ -100,39 +94,36 @@ void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
   SarsaKeepers& keepers = *keepers_ptr;
 
   Progress progress("agent train " + task.spec().name);
-  std::vector<double> seconds;
-  double simulated = 0.0;
-  const double budget = hours * kSecondsPerHour;
-  std::string curve = "episode,sim_hours,seconds\n";
-  while (simulated < budget && (!o.episodes || static_cast<int>(seconds.size()) < *o.episodes)) {
-    const auto r = run_keepaway_episode(task, keepers, derive_seed(global.seed, kEpisodeStream, seconds.size()));
-    seconds.push_back(r.seconds);
-    simulated += r.seconds;
-    curve += fmt::format("{},{:.6f},{:.1f}\n", seconds.size(), simulated / kSecondsPerHour, r.seconds);
+  KeeperLearningSpec spec;
+  spec.hours = hours;
+  if (o.episodes) spec.max_episodes = *o.episodes;
+  const KeeperLearningResult learned = learn_keepers(task, keepers, spec, global.seed, [&](const KeeperLearningResult& r) {
     progress.update([&] {
-      const std::size_t n = seconds.size();
-      return fmt::format("{:.2f}/{} sim hours  episode {}  mean(100) {:.2f}s  {:.1f}s", simulated / kSecondsPerHour, hours, n,
-                         mean_of(seconds, n > 100 ? n - 100 : 0, n), progress.elapsed_seconds());
+      const std::size_t n = r.seconds.size();
+      return fmt::format("{:.2f}/{} sim hours  episode {}  mean(100) {:.2f}s  {:.1f}s", r.simulated_hours(), hours, n,
+                         r.mean_seconds(n > 100 ? n - 100 : 0, n), progress.elapsed_seconds());
     });
-  }
+  });
   const double wall = progress.elapsed_seconds();
-  const std::size_t n = seconds.size();
-  progress.finish(fmt::format("{} episodes, {:.2f} sim hours, mean(100) {:.2f}s, {:.1f}s", n, simulated / kSecondsPerHour,
-                              mean_of(seconds, n > 100 ? n - 100 : 0, n), wall));
+  const std::size_t n = learned.seconds.size();
+  const double first_100 = learned.mean_seconds(0, std::min<std::size_t>(n, 100)), last_100 = learned.mean_seconds(n > 100 ? n - 100 : 0, n);
+  progress.finish(fmt::format("{} episodes, {:.2f} sim hours, mean(100) {:.2f}s, {:.1f}s", n, learned.simulated_hours(), last_100, wall));
+  std::string curve = "episode,sim_hours,seconds\n";
+  for (std::size_t i = 0; i < n; ++i) curve += fmt::format("{},{:.6f},{:.1f}\n", i + 1, learned.sim_hours[i], learned.seconds[i]);
 
   if (!o.out.empty()) save_agents(o.out, keepers.weight_sets(), {task.spec(), global.seed, static_cast<long>(n)});
   if (!o.curve.empty()) write_file_atomically(o.curve, [&](std::ostream& out) { out << curve; });
 
   nlohmann::json summary = {{"env", task.spec().name},
                             {"seed", global.seed},
-                            {"sim_hours", simulated / kSecondsPerHour},
+                            {"sim_hours", learned.simulated_hours()},
                             {"episodes", n},
                             {"decisions", keepers.decisions()},
                             {"weights", keepers.shared() ? "shared" : "independent"},
-                            {"mean_seconds_first_100", mean_of(seconds, 0, std::min<std::size_t>(n, 100))},
-                            {"mean_seconds_last_100", mean_of(seconds, n > 100 ? n - 100 : 0, n)},
+                            {"mean_seconds_first_100", first_100},
+                            {"mean_seconds_last_100", last_100},
                             {"wall_seconds", wall},
-                            {"sim_seconds_per_wall_second", wall > 0 ? simulated / wall : 0.0},
+                            {"sim_seconds_per_wall_second", wall > 0 ? learned.simulated_hours() * kSecondsPerHour / wall : 0.0},
                             {"agent", o.out.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.out)},
                             {"curve", o.curve.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.curve)}};
   summary.update(settings_json(keepers.agent(0).settings(), keepers.agent(0).coder().spec()));

@@ -1,0 +1,53 @@
+// Keepers learning for simulated hours, or until the mean episode of a window passes a
+// threshold (the 4v3 transfer trials' criterion).
+
+#include <gtest/gtest.h>
+
+#include "envs/keepaway/keepaway_config.h"
+#include "rl/learning_defaults.h"
+#include "transfer/keeper_learning.h"
+#include "util/errors.h"
+
+namespace game {
+namespace {
+
+SarsaKeepers fresh_keepers(const keepaway::KeepawaySmdp& task) {
+  const auto d = learning_defaults(task.spec());
+  return SarsaKeepers(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, /*shared=*/true, 3);
+}
+
+TEST(KeeperLearning, RunsTheSimulatedBudgetOrTheEpisodeCap) {
+  keepaway::KeepawaySmdp task(keepaway::parse_keepaway_name("keepaway-3v2"));
+  SarsaKeepers keepers = fresh_keepers(task);
+  const auto r = learn_keepers(task, keepers, {0.05, std::nullopt, std::nullopt, 10}, 7);
+  EXPECT_GE(r.simulated_hours(), 0.05);
+  EXPECT_LT(r.simulated_hours() - r.seconds.back() / 3600, 0.05);  // the last episode started within the budget
+  EXPECT_FALSE(r.hours_to_threshold);
+  double sum = 0;
+  for (double s : r.seconds) sum += s;
+  EXPECT_NEAR(r.simulated_hours(), sum / 3600, 1e-12);
+  SarsaKeepers capped = fresh_keepers(task);
+  EXPECT_EQ(learn_keepers(task, capped, {1.0, 25L, std::nullopt, 10}, 7).seconds.size(), 25u);
+}
+
+TEST(KeeperLearning, StopsWhenTheWindowsMeanPassesTheThreshold) {
+  keepaway::KeepawaySmdp task(keepaway::parse_keepaway_name("keepaway-3v2"));
+  SarsaKeepers keepers = fresh_keepers(task);
+  // 3 s is below what fresh 3v2 keepers keep the ball (random keepers: 5.5 s): the first full
+  // window passes it.
+  const auto r = learn_keepers(task, keepers, {1.0, std::nullopt, 3.0, 20}, 7);
+  ASSERT_TRUE(r.hours_to_threshold);
+  EXPECT_EQ(*r.hours_to_threshold, r.simulated_hours());
+  EXPECT_GT(r.mean_seconds(r.seconds.size() - 20, r.seconds.size()), 3.0);
+  EXPECT_LE(r.seconds.size(), 40u);
+  // An unreachable threshold runs the whole budget.
+  SarsaKeepers again = fresh_keepers(task);
+  const auto never = learn_keepers(task, again, {0.05, std::nullopt, 1000.0, 20}, 7);
+  EXPECT_FALSE(never.hours_to_threshold);
+  EXPECT_GE(never.simulated_hours(), 0.05);
+  EXPECT_THROW(learn_keepers(task, again, {0.0, std::nullopt, std::nullopt, 20}, 7), InputError);
+  EXPECT_THROW(learn_keepers(task, again, {1.0, std::nullopt, 3.0, 0}, 7), InputError);
+}
+
+}  // namespace
+}  // namespace game
