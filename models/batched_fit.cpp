@@ -12,6 +12,7 @@
 #include "models/batched_adam.h"
 #include "util/errors.h"
 #include "util/random.h"
+#include "util/seed_streams.h"
 
 namespace game {
 
@@ -35,7 +36,7 @@ class PoolOrder {
       epoch_ = epoch;
       order_.resize(static_cast<std::size_t>(pool_.size()));
       for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<std::int64_t>(i);
-      Rng rng(derive_seed(pool_.order_seed, 40, static_cast<std::uint64_t>(epoch)));
+      Rng rng(derive_seed(pool_.order_seed, seed_streams::kEpochOrder, static_cast<std::uint64_t>(epoch)));
       for (std::size_t i = order_.size(); i > 1; --i) std::swap(order_[i - 1], order_[rng.below(i)]);
     }
     const std::size_t first = static_cast<std::size_t>((step % steps_per_epoch_) * batch_);

@@ -15,13 +15,15 @@
 #include "rl/task_json.h"
 #include "util/errors.h"
 #include "util/random.h"
+#include "util/seed_streams.h"
 
 namespace game {
 
 namespace {
 
 // Streams of derive_seed under the training seed.
-constexpr std::uint64_t kSplitStream = 50, kFoldOrderStream = 51, kFoldInitStream = 52, kRefitOrderStream = 53, kRefitInitStream = 54;
+constexpr std::uint64_t kSplitStream = seed_streams::kSplit, kFoldOrderStream = seed_streams::kFoldOrder, kFoldInitStream = seed_streams::kFoldInit,
+                        kRefitOrderStream = seed_streams::kRefitOrder, kRefitInitStream = seed_streams::kRefitInit;
 
 SamplePool pool_of_rows(const ScaledTransitions& t, const RowIndices& rows, std::uint64_t order_seed) {
   const torch::Tensor index = torch::tensor(rows, torch::kInt64);

@@ -10,6 +10,7 @@
 #include "envs/keepaway/server_constants.h"
 #include "envs/keepaway/skills.h"
 #include "util/errors.h"
+#include "util/seed_streams.h"
 
 namespace game::keepaway {
 
@@ -45,7 +46,7 @@ void KeepawaySmdp::reset(std::uint64_t seed) {
     }
   }
   for (int j = 0; j < config().takers; ++j) players.push_back({spread(), side - spread()});
-  reset_to(players, {kStartBallFromCorner, kStartBallFromCorner}, derive_seed(seed, 1));
+  reset_to(players, {kStartBallFromCorner, kStartBallFromCorner}, derive_seed(seed, seed_streams::kKeepawayNoise));
 }
 
 void KeepawaySmdp::reset_to(const std::vector<Point>& players, Point ball, std::uint64_t seed) {

@@ -32,6 +32,7 @@
 #include "transfer/target_learning.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/seed_streams.h"
 
 namespace game {
 
@@ -239,7 +240,7 @@ nlohmann::json run_mountain_car_experiment(const MountainCarExperimentConfig& co
   }
   if (!fs::exists(target_file)) {
     report("target: exploring MC3D", 0, 1);
-    save_dataset(target_file.string(), collect_random(*target_env, config.target_exploration_episodes, derive_seed(config.seed, 70)));
+    save_dataset(target_file.string(), collect_random(*target_env, config.target_exploration_episodes, derive_seed(config.seed, seed_streams::kTargetExploration)));
   }
   const TransitionDataset source_data = load_dataset(source_file.string());
   const TransitionDataset target_data = load_dataset(target_file.string());
@@ -247,7 +248,7 @@ nlohmann::json run_mountain_car_experiment(const MountainCarExperimentConfig& co
   // 3. The target's transition networks.
   const fs::path models_file = out / "models.pt";
   if (!fs::exists(models_file)) {
-    TrainerOptions trainer{config.grid, config.folds, config.test_fraction, derive_seed(config.seed, 71), true};
+    TrainerOptions trainer{config.grid, config.folds, config.test_fraction, derive_seed(config.seed, seed_streams::kModels), true};
     const TrainedBank trained = train_transition_bank(target_data, trainer, [&](const std::string& stage, double done) {
       report("models: " + stage, static_cast<long>(1000 * done), 1000);
     });
@@ -260,7 +261,7 @@ nlohmann::json run_mountain_car_experiment(const MountainCarExperimentConfig& co
 
   // 4. The searches.
   report("search", 0, 3);
-  const std::uint64_t search_seed = derive_seed(config.seed, 72);
+  const std::uint64_t search_seed = derive_seed(config.seed, seed_streams::kSearch);
   std::map<std::string, nlohmann::json> searches;
   searches["game"] = search_stage(out, "game", GameSearch(config.game), models.bank, source_data, config.search_trials, config.search_fes, search_seed);
   searches["rmhc"] = search_stage(out, "rmhc", RmhcSearch(), models.bank, source_data, config.search_trials, config.search_fes, search_seed);

@@ -14,6 +14,7 @@
 #include "envs/environment.h"
 #include "rl/sarsa_lambda.h"
 #include "util/random.h"
+#include "util/seed_streams.h"
 
 namespace game {
 
@@ -43,7 +44,7 @@ class RandomDecisions final : public DecisionPolicy {
  public:
   RandomDecisions(int num_actions, std::uint64_t seed) : num_actions_(num_actions), rng_(derive_seed(seed, kRandomActionStream)) {}
   int choose(int, const std::vector<double>&, long) override { return static_cast<int>(rng_.below(static_cast<std::uint64_t>(num_actions_))); }
-  static constexpr std::uint64_t kRandomActionStream = 3;
+  static constexpr std::uint64_t kRandomActionStream = seed_streams::kRandomAction;
 
  private:
   int num_actions_;

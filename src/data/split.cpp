@@ -6,6 +6,7 @@
 
 #include "util/errors.h"
 #include "util/random.h"
+#include "util/seed_streams.h"
 
 namespace game {
 
@@ -30,7 +31,7 @@ ActionSplit split_by_action(const TransitionDataset& data, double test_fraction,
   split.folds.resize(static_cast<std::size_t>(actions));
   for (int a = 0; a < actions; ++a) {
     RowIndices& rows = by_action[static_cast<std::size_t>(a)];
-    Rng rng(derive_seed(seed, 10, static_cast<std::uint64_t>(a)));
+    Rng rng(derive_seed(seed, seed_streams::kSplitShuffle, static_cast<std::uint64_t>(a)));
     for (std::size_t i = rows.size(); i > 1; --i) std::swap(rows[i - 1], rows[rng.below(i)]);
     if (max_per_action > 0 && rows.size() > static_cast<std::size_t>(max_per_action)) rows.resize(static_cast<std::size_t>(max_per_action));
     const auto n_test = static_cast<std::size_t>(std::lround(test_fraction * static_cast<double>(rows.size())));

@@ -2,6 +2,7 @@
 
 #include "fitness/mapped_fitness.h"
 #include "util/random.h"
+#include "util/seed_streams.h"
 
 namespace game {
 
@@ -11,7 +12,7 @@ nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank&
   const TaskSpec& target = target_models.task();
   nlohmann::json records = nlohmann::json::array();
   for (int t = 0; t < trials; ++t) {
-    const std::uint64_t trial_seed = derive_seed(seed, 60, static_cast<std::uint64_t>(t));
+    const std::uint64_t trial_seed = derive_seed(seed, seed_streams::kSearchTrial, static_cast<std::uint64_t>(t));
     MappedFitness fitness(target_models, source_data);
     const SearchResult r = searcher.run(fitness, fes, trial_seed);
     records.push_back({{"seed", trial_seed},

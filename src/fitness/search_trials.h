@@ -5,7 +5,7 @@
 // "comparisons_to_best", "seconds", "trace"}]}; MASTER's trials add "action_scores" (target
 // action x source action, of its best state mapping) and "mean_action_score" (their mean, the
 // score the paper reports). Each trial gets a fresh fitness cache, so trials are timed alike;
-// trial t uses seed derive_seed(seed, 60, t).
+// trial t uses seed derive_seed(seed, seed_streams::kSearchTrial, t).
 
 #include <cstdint>
 #include <functional>

@@ -9,6 +9,7 @@
 
 #include "envs/environment.h"
 #include "rl/sarsa_lambda.h"
+#include "util/seed_streams.h"
 
 namespace game {
 
@@ -33,7 +34,7 @@ std::vector<EpisodeResult> train_agent(Environment& env, SarsaLambda& agent, int
                                        const std::function<void(int, const EpisodeResult&)>& on_episode = {},
                                        const TransitionObserver& observe = {});
 
-inline constexpr std::uint64_t kEpisodeStream = 1;
-inline constexpr std::uint64_t kAgentStream = 2;
+inline constexpr std::uint64_t kEpisodeStream = seed_streams::kEpisode;
+inline constexpr std::uint64_t kAgentStream = seed_streams::kAgent;
 
 }  // namespace game

@@ -6,12 +6,13 @@
 
 #include "util/errors.h"
 #include "util/random.h"
+#include "util/seed_streams.h"
 
 namespace game {
 
 namespace {
 
-constexpr std::uint64_t kTuningStream = 80;
+constexpr std::uint64_t kTuningStream = seed_streams::kTuning;
 
 }  // namespace
 

@@ -17,6 +17,7 @@
 #include "rl/task_json.h"
 #include "util/errors.h"
 #include "util/random.h"
+#include "util/seed_streams.h"
 
 namespace game::cli {
 
@@ -100,7 +101,7 @@ void run_rollout(const RolloutOptions& o, CLI::App& command, const GlobalOptions
   const std::vector<int> scripted = o.actions.empty() ? std::vector<int>{} : parse_actions(o.actions, task);
 
   std::vector<double> state = o.start.empty() ? env->reset(global.seed) : env->reset_to(parse_number_list(o.start, "--start"));
-  Rng policy_rng(derive_seed(global.seed, 1));
+  Rng policy_rng(derive_seed(global.seed, seed_streams::kRolloutPolicy));
 
   std::string csv = "step";
   for (const auto& v : task.state_variables) csv += "," + v.name;

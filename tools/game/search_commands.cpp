@@ -18,6 +18,7 @@
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/random.h"
+#include "util/seed_streams.h"
 
 namespace game::cli {
 
@@ -72,7 +73,7 @@ void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
   fmt::print("{:>5} {:>20} {:>12} {:>6} {:>11} {:>11} {:>11} {:>8}  mapping\n", "trial", "seed", "fitness", "FEs", "FEs to best", "comparisons",
              "cmp to best", "seconds");
   nlohmann::json result = run_search_trials(*searcher, p.models.bank, p.source, o.trials, o.fes, global.seed, [&](int t, const SearchResult& r) {
-    fmt::print("{:>5} {:>20} {:>12.8f} {:>6} {:>11} {:>11} {:>11} {:>8.3f}  {}\n", t + 1, derive_seed(global.seed, 60, static_cast<std::uint64_t>(t)),
+    fmt::print("{:>5} {:>20} {:>12.8f} {:>6} {:>11} {:>11} {:>11} {:>8.3f}  {}\n", t + 1, derive_seed(global.seed, seed_streams::kSearchTrial, static_cast<std::uint64_t>(t)),
                r.fitness, r.fes, r.fes_to_best, r.comparisons, r.comparisons_to_best, r.seconds, describe(r.best, p.source.task, target));
     std::fflush(stdout);
     progress.update([&] { return fmt::format("trial {}/{}  {:.1f}s", t + 1, o.trials, progress.elapsed_seconds()); });

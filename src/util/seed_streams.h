@@ -1,0 +1,33 @@
+#pragma once
+// Every seed stream of the project, in one place: derive_seed(seed, stream, index) (random.h)
+// gives each stochastic part of a run its own reproducible stream. Changing a value changes
+// every result that draws from it; adding a stream needs a value no other stream uses.
+
+#include <cstdint>
+
+namespace game::seed_streams {
+
+// Episodes and agents (the CLI, collection, training, transfer trials).
+inline constexpr std::uint64_t kEpisode = 1;        // episode i starts from derive_seed(seed, kEpisode, i)
+inline constexpr std::uint64_t kAgent = 2;          // an agent's action selection
+inline constexpr std::uint64_t kRandomAction = 3;   // uniformly random actions (collection)
+inline constexpr std::uint64_t kRolloutPolicy = 1;  // `game env rollout --policy random` on Mountain Car
+inline constexpr std::uint64_t kKeepawayNoise = 1;  // a Keepaway episode's movement noise, under its start seed
+
+// Datasets and models.
+inline constexpr std::uint64_t kSplitShuffle = 10;  // the per-action shuffle of split_by_action
+inline constexpr std::uint64_t kEpochOrder = 40;    // minibatch order per epoch (batched fit)
+inline constexpr std::uint64_t kSplit = 50;         // the trainer's train/test split
+inline constexpr std::uint64_t kFoldOrder = 51;
+inline constexpr std::uint64_t kFoldInit = 52;
+inline constexpr std::uint64_t kRefitOrder = 53;
+inline constexpr std::uint64_t kRefitInit = 54;
+
+// Searches and experiments.
+inline constexpr std::uint64_t kSearchTrial = 60;        // search trial t: derive_seed(seed, kSearchTrial, t)
+inline constexpr std::uint64_t kTargetExploration = 70;  // the experiment's D_target
+inline constexpr std::uint64_t kModels = 71;             // the experiment's transition networks
+inline constexpr std::uint64_t kSearch = 72;             // the experiment's searches
+inline constexpr std::uint64_t kTuning = 80;             // transfer agents' tuning seeds
+
+}  // namespace game::seed_streams
