@@ -11,6 +11,7 @@
 
 #include "envs/keepaway/keepaway_config.h"
 #include "util/errors.h"
+#include "util/comma_list.h"
 
 namespace game {
 
@@ -52,9 +53,7 @@ namespace {
 
 std::vector<int> parse_genes(const std::string& text, const std::vector<std::string>& names, const char* chromosome) {
   std::vector<int> genes;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
+  for (const std::string& item : split_comma_list(text)) {
     int gene = -1;
     for (std::size_t k = 0; k < names.size(); ++k)
       if (names[k] == item) gene = static_cast<int>(k);

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "util/comma_list.h"
 #include "util/errors.h"
 
 namespace game::cli {
@@ -24,20 +25,11 @@ bool CommandTable::run_parsed() const {
 
 namespace {
 
-std::vector<std::string> split_list(const std::string& text) {
-  std::vector<std::string> items;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) items.push_back(item);
-  if (!text.empty() && text.back() == ',') items.emplace_back();
-  return items;
-}
-
 }  // namespace
 
 std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
   std::vector<double> values;
-  for (const auto& item : split_list(text)) {
+  for (const auto& item : split_comma_list(text)) {
     char* end = nullptr;
     errno = 0;
     const double value = std::strtod(item.c_str(), &end);
@@ -51,7 +43,7 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
 
 std::vector<int> parse_int_list(const std::string& text, const std::string& option) {
   std::vector<int> values;
-  for (const auto& item : split_list(text)) {
+  for (const auto& item : split_comma_list(text)) {
     char* end = nullptr;
     errno = 0;
     const long value = std::strtol(item.c_str(), &end, 10);

@@ -18,6 +18,7 @@
 #include "util/errors.h"
 #include "util/random.h"
 #include "util/seed_streams.h"
+#include "util/comma_list.h"
 
 namespace game::cli {
 
@@ -46,9 +47,7 @@ void run_keepaway(const RolloutOptions& o, CLI::App& command, const GlobalOption
 // Actions given by index or by name ("Right", "North").
 std::vector<int> parse_actions(const std::string& text, const TaskSpec& task) {
   std::vector<int> actions;
-  std::stringstream stream(text);
-  std::string item;
-  while (std::getline(stream, item, ',')) {
+  for (const std::string& item : split_comma_list(text)) {
     int index = task.action_index(item);
     if (index < 0) {
       char* end = nullptr;
