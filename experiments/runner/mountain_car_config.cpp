@@ -61,17 +61,8 @@ MountainCarExperimentConfig MountainCarExperimentConfig::from_json(const nlohman
         c.grid_json = value;
       } else if (key == "search_trials") c.search_trials = value.get<int>();
       else if (key == "search_fes") c.search_fes = value.get<long>();
-      else if (key == "game") {
-        for (const auto& [g, v] : value.items()) {
-          if (g == "population") c.game.population = v.get<int>();
-          else if (g == "crossover_rate") c.game.crossover_rate = v.get<double>();
-          else if (g == "mutation_rate") c.game.mutation_rate = v.get<double>();
-          else if (g == "crossover") c.game.crossover = parse_crossover(v.get<std::string>());
-          else if (g == "tournament") c.game.tournament = v.get<int>();
-          else if (g == "elite") c.game.elite = v.get<int>();
-          else throw InputError(fmt::format("{}: unknown key 'game.{}'", origin, g));
-        }
-      } else if (key == "transfer_trials") c.transfer_trials = value.get<int>();
+      else if (key == "game") c.game = GameSettings::from_json(value, origin, c.game);
+      else if (key == "transfer_trials") c.transfer_trials = value.get<int>();
       else if (key == "threshold_steps") c.threshold_steps = value.get<double>();
       else if (key == "threshold_window") c.threshold_window = value.get<int>();
       else if (key == "curve_episodes") c.curve_episodes = value.get<int>();

@@ -34,10 +34,28 @@ GameSearch::GameSearch(const GameSettings& s) : settings_(s) {
     throw InputError(fmt::format("game: elite must be in 0..population-1 ({}), got {}", s.population - 1, s.elite));
 }
 
-nlohmann::json GameSearch::settings_json() const {
-  return {{"population", settings_.population}, {"crossover_rate", settings_.crossover_rate}, {"mutation_rate", settings_.mutation_rate},
-          {"crossover", crossover_name(settings_.crossover)}, {"tournament", settings_.tournament}, {"elite", settings_.elite}};
+GameSettings GameSettings::from_json(const nlohmann::json& j, const std::string& origin, GameSettings base) {
+  if (!j.is_object()) throw InputError(fmt::format("{}: 'game' must be an object, got {}", origin, j.dump()));
+  for (const auto& [key, v] : j.items()) {
+    if (key == "population") base.population = v.get<int>();
+    else if (key == "crossover_rate") base.crossover_rate = v.get<double>();
+    else if (key == "mutation_rate") base.mutation_rate = v.get<double>();
+    else if (key == "crossover") base.crossover = parse_crossover(v.get<std::string>());
+    else if (key == "tournament") base.tournament = v.get<int>();
+    else if (key == "elite") base.elite = v.get<int>();
+    else
+      throw InputError(fmt::format("{}: unknown key 'game.{}' (known: population, crossover_rate, mutation_rate, crossover, tournament, elite)",
+                                   origin, key));
+  }
+  return base;
 }
+
+nlohmann::json GameSettings::to_json() const {
+  return {{"population", population}, {"crossover_rate", crossover_rate}, {"mutation_rate", mutation_rate},
+          {"crossover", crossover_name(crossover)}, {"tournament", tournament}, {"elite", elite}};
+}
+
+nlohmann::json GameSearch::settings_json() const { return settings_.to_json(); }
 
 SearchResult GameSearch::run(MappingFitness& fitness, long budget_fes, std::uint64_t seed) const {
   if (budget_fes < 1) throw InputError(fmt::format("game: the FE budget must be >= 1, got {}", budget_fes));

@@ -33,6 +33,12 @@ struct GameSettings {
   int elite = 1;
 
   static GameSettings mountain_car() { return {}; }
+  // The keys population, crossover_rate, mutation_rate, crossover ("fusion" | "one-point"),
+  // tournament and elite over `base`; an unknown key is refused naming `origin` and the key
+  // ('game.KEY'); a value of the wrong type throws nlohmann::json's type error for the caller
+  // to name. The values are checked by GameSearch's constructor.
+  static GameSettings from_json(const nlohmann::json& j, const std::string& origin, GameSettings base);
+  nlohmann::json to_json() const;
   static GameSettings keepaway() { return {100, 0.8, 0.04, CrossoverKind::Fusion, 10, 5}; }
 };
 

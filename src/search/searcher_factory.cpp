@@ -38,17 +38,11 @@ std::vector<std::string> searcher_names() { return {"game", "rmhc", "master"}; }
 
 std::unique_ptr<Searcher> make_searcher(const std::string& name, const nlohmann::json& settings) {
   if (name == "game") {
-    refuse_unknown_keys(settings, name, {"population", "crossover_rate", "mutation_rate", "crossover", "tournament", "elite"});
-    GameSettings s = GameSettings::mountain_car();
-    std::string crossover = "fusion";
-    read(settings, name, "population", s.population);
-    read(settings, name, "crossover_rate", s.crossover_rate);
-    read(settings, name, "mutation_rate", s.mutation_rate);
-    read(settings, name, "crossover", crossover);
-    read(settings, name, "tournament", s.tournament);
-    read(settings, name, "elite", s.elite);
-    s.crossover = parse_crossover(crossover);
-    return std::make_unique<GameSearch>(s);
+    try {
+      return std::make_unique<GameSearch>(GameSettings::from_json(settings, "game settings", GameSettings::mountain_car()));
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(fmt::format("game settings: a value has the wrong type in {}", settings.dump()));
+    }
   }
   if (name == "rmhc") {
     refuse_unknown_keys(settings, name, {});

@@ -236,7 +236,7 @@ class MappingTools(unittest.TestCase):
             self.problem.fitness("x,x_dot|Neutral,Left,Right,Left,Right")
         with self.assertRaisesRegex(ValueError, "unknown algorithm 'anneal'"):
             self.problem.evolve("anneal")
-        with self.assertRaisesRegex(ValueError, "unknown key 'pop'"):
+        with self.assertRaisesRegex(ValueError, "unknown key 'game.pop'"):
             self.problem.evolve("game", {"pop": 4})
         with self.assertRaisesRegex(OSError, "nothing.pt"):
             gamerl.load_mapping_problem(self.models, os.path.join(self.dir.name, "nothing.pt"))
