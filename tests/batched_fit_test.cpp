@@ -122,5 +122,38 @@ TEST(StackedMlp, SharedAndPerNetworkForwardAgree) {
   EXPECT_TRUE(torch::equal(other.flat()[0], nets.flat()[2]));
 }
 
+// Against an MLP written out with plain tensor ops, network by network: h = act(h W_l + b_l)
+// through the hidden layers, then a linear output. The stacked forms must agree with it, not
+// only with each other.
+TEST(StackedMlp, EveryForwardIsAPlainMlpPerNetwork) {
+  for (const Activation activation : {Activation::Tanh, Activation::Relu, Activation::Logistic}) {
+    StackedMlp nets({3, {5, 4}, activation}, 4);
+    for (int k = 0; k < 4; ++k) nets.initialize(k, static_cast<std::uint64_t>(k) + 20);
+    ASSERT_EQ(nets.weight(0).sizes(), (std::vector<std::int64_t>{4, 3, 5}));
+    ASSERT_EQ(nets.weight(2).sizes(), (std::vector<std::int64_t>{4, 4, 1}));
+    auto plain = [&](int k, const torch::Tensor& input) {  // [B, 3] -> [B]
+      torch::Tensor h = input;
+      for (int l = 0; l < nets.layers(); ++l) {
+        const torch::Tensor z = torch::matmul(h, nets.weight(l)[k]) + nets.bias(l)[k];
+        if (l + 1 == nets.layers()) return z.squeeze(1);
+        h = activation == Activation::Tanh ? torch::tanh(z) : activation == Activation::Relu ? torch::relu(z) : torch::sigmoid(z);
+      }
+      return h;
+    };
+    const torch::Tensor x = torch::rand({4, 6, 3}) * 2 - 1;
+    std::vector<torch::Tensor> own, shared, pooled;
+    for (int k = 0; k < 4; ++k) {
+      own.push_back(plain(k, x[k]));
+      shared.push_back(plain(k, x[0]));
+      pooled.push_back(plain(k, x[k / 2]));  // 2 pools: networks 0-1 read batch 0, 2-3 batch 1
+    }
+    const std::string name = activation_name(activation);
+    EXPECT_TRUE(torch::allclose(nets.forward(x), torch::stack(own), 1e-5, 1e-6)) << name;
+    EXPECT_TRUE(torch::allclose(nets.forward_shared(x[0]), torch::stack(shared), 1e-5, 1e-6)) << name;
+    EXPECT_TRUE(torch::allclose(nets.forward_pooled(x.slice(0, 0, 2)), torch::stack(pooled), 1e-5, 1e-6)) << name;
+    EXPECT_FALSE(torch::allclose(own[0], own[1], 1e-3, 1e-3));  // the networks differ, so the checks mean something
+  }
+}
+
 }  // namespace
 }  // namespace game

@@ -112,6 +112,20 @@ TEST(KeepawayKicks, KicksOfOneCycleAreSummedAndCapped) {
     world.step(rng);
     EXPECT_NEAR(norm(world.ball().velocity), kBallDecay * kBallAccelMax, 1e-5);
   }
+  {
+    // A ball already moving at 2 m/cycle kicked on along its way by 2 m/cycle^2: 4 m/cycle,
+    // capped at ball_speed_max (2.7) before the decay. From rest no kick reaches that cap
+    // (ball_accel_max is 2.7 too).
+    KeepawayWorld world(quiet("keepaway-3v2"));
+    Rng rng(1);
+    world.place(players, ball);
+    world.set_velocity(world.ball_id(), {2.0, 0.0});
+    ASSERT_GT(world.kick_power(0), 2.0);
+    world.kick(0, {2.0, 0.0});
+    world.step(rng);
+    EXPECT_NEAR(world.ball().velocity.x, kBallDecay * kBallSpeedMax, 1e-5);
+    EXPECT_NEAR(world.ball().velocity.y, 0.0, 1e-9);
+  }
 }
 
 TEST(KeepawayKicks, PowerFallsWithTheBallsAngleFromTheFacingAndItsDistance) {

@@ -66,9 +66,27 @@ TEST(JointTileCoder, OffsetsAreAsymmetricAsInTiles3) {
       EXPECT_EQ(tile_coordinate(edge + 1e-9, 4, 8, t, i), 1) << "tiling " << t << " variable " << i;
     }
   }
-  // The displacement vectors (t, 3t) mod 8 are not all on the diagonal, unlike uniform offsets.
+  // Through the coder itself: sweeping one variable at a time from 0 in steps of 1/32, the
+  // step where tiling t's active tile changes is (8 - displacement) / 32, with displacement t for
+  // variable 0 and 3t mod 8 for variable 1. The two variables' edges differ in 6 of the 8
+  // tilings (t = 0 and 4 excepted): the displacement vectors are not on the diagonal, as
+  // uniform offsets would put them.
+  JointTileCoder coder(joint(8, {4, 4}));
+  auto edge = [&](int t, int variable) {
+    std::vector<double> s{0.5 / 32, 0.5 / 32};
+    const FeatureIndex first = coder.active_features(s)[static_cast<std::size_t>(t)];
+    for (int k = 1; k <= 8; ++k) {
+      s[static_cast<std::size_t>(variable)] = (k + 0.5) / 32;
+      if (coder.active_features(s)[static_cast<std::size_t>(t)] != first) return k;
+    }
+    return -1;
+  };
   int off_diagonal = 0;
-  for (int t = 0; t < 8; ++t) off_diagonal += (t % 8) != (3 * t % 8);
+  for (int t = 0; t < 8; ++t) {
+    EXPECT_EQ(edge(t, 0), 8 - t % 8) << "tiling " << t;
+    EXPECT_EQ(edge(t, 1), 8 - (3 * t) % 8) << "tiling " << t;
+    off_diagonal += edge(t, 0) != edge(t, 1);
+  }
   EXPECT_EQ(off_diagonal, 6);
 }
 
