@@ -162,11 +162,12 @@ TEST(KeepawayPolicies, HandCodedKeepsTheBallLongerThanRandomAndRandomThanHold) {
     auto hold = make_fixed_policy("hold", task, 1);
     auto handcoded = make_fixed_policy("handcoded", task, 1);
     const double r = mean_seconds(task, *random, 200, 7), h = mean_seconds(task, *hold, 200, 7), c = mean_seconds(task, *handcoded, 200, 7);
-    // Measured (1000 episodes, seed 1): hand-coded over random 2.5x in 3v2 on 20 x 20 m, 2.9x
-    // on 25 x 25 m, 1.55x in 4v3, where the third taker marks a keeper.
+    // Measured over 10 seeds of 200 episodes each (policy seeds 1-10, episode seeds 7-16):
+    // hand-coded over random 2.57-3.13x in 3v2 on 25 x 25 m, 2.09-2.66x on 20 x 20 m,
+    // 1.48-1.68x in 4v3 (where the third taker marks a keeper); random over always hold
+    // 1.45-1.84x in all three. The thresholds sit well inside those ranges.
     EXPECT_GT(c, (std::string(name) == "keepaway-4v3" ? 1.25 : 1.8) * r) << name;
-    EXPECT_GT(c, h) << name;
-    EXPECT_GT(r, h) << name;
+    EXPECT_GT(r, 1.2 * h) << name;
   }
   KeepawaySmdp task(parse_keepaway_name("keepaway-3v2"));
   EXPECT_THROW(make_fixed_policy("greedy", task, 1), InputError);
@@ -218,6 +219,144 @@ TEST(KeepawayLearning, AgentFileKeepsEveryKeepersWeights) {
   two.push_back(std::move(loaded.agent));
   two.push_back(std::move(loaded.others[0]));
   EXPECT_THROW(SarsaKeepers(task.spec(), 3, std::move(two), 1), InputError);  // neither 1 nor 3 sets
+}
+
+// The server's start layout (KeepawayRef::resetField), seen by the cycle observer before the
+// first cycle: keepers from a drawn slot on, slots 0..2 within 3 m of the corners (0, 0),
+// (L, 0), (L, L) on both axes, further keepers within 1 m of the centre, every taker within
+// 3 m of (0, L), the ball at (4, 4). Every start slot is drawn.
+TEST(KeepawaySmdp, StartsFromTheServersLayout) {
+  for (const char* name : {"keepaway-4v3", "keepaway-3v2-20x20", "keepaway-5v4"}) {
+    KeepawaySmdp task(parse_keepaway_name(name));
+    const double side = task.config().field_size;
+    const int keepers = task.config().keepers;
+    std::vector<Point> start;
+    Point ball;
+    bool first = true;
+    task.set_cycle_observer([&](const KeepawaySmdp& t) {
+      if (!first) return;
+      first = false;
+      start.clear();
+      for (int id = 0; id < t.world().num_players(); ++id) start.push_back(t.world().player(id).position);
+      ball = t.world().ball().position;
+    });
+    // Slot of a keeper's start, -1 if it is in none.
+    auto slot_of = [&](Point p) {
+      auto near = [](double v, double edge) { return std::abs(v - edge) <= 3.0 + 1e-12; };
+      if (near(p.x, 0) && near(p.y, 0)) return 0;
+      if (near(p.x, side) && near(p.y, 0)) return 1;
+      if (near(p.x, side) && near(p.y, side)) return 2;
+      if (std::abs(p.x - side / 2) <= 1.0 + 1e-12 && std::abs(p.y - side / 2) <= 1.0 + 1e-12) return 3;
+      return -1;
+    };
+    std::vector<int> first_slots(static_cast<std::size_t>(keepers), 0);
+    for (std::uint64_t seed = 0; seed < 80; ++seed) {
+      first = true;
+      task.reset(seed);
+      ASSERT_EQ(start.size(), static_cast<std::size_t>(task.world().num_players()));
+      EXPECT_NEAR(ball.x, 4.0, 1e-12);
+      EXPECT_NEAR(ball.y, 4.0, 1e-12);
+      const int s0 = slot_of(start[0]);
+      ASSERT_GE(s0, 0) << name << " seed " << seed;
+      // Keeper i takes slot (s0' + i) mod N, where s0' is the drawn slot (slots 3.. share the centre).
+      int drawn = -1;
+      for (int candidate = 0; candidate < keepers && drawn < 0; ++candidate) {
+        bool fits = true;
+        for (int i = 0; i < keepers && fits; ++i) fits = slot_of(start[static_cast<std::size_t>(i)]) == std::min((candidate + i) % keepers, 3);
+        if (fits) drawn = candidate;
+      }
+      ASSERT_GE(drawn, 0) << name << " seed " << seed << ": keepers are not in consecutive slots";
+      ++first_slots[static_cast<std::size_t>(drawn)];
+      for (int j = keepers; j < task.world().num_players(); ++j) {
+        const Point p = start[static_cast<std::size_t>(j)];
+        EXPECT_TRUE(p.x >= 0 && p.x <= 3.0 && p.y >= side - 3.0 && p.y <= side) << name << " taker at " << p.x << "," << p.y;
+      }
+    }
+    // With 3 keepers every slot is a corner and the draw is identifiable; with more, slots 3..
+    // look alike, but slots 0..2 must each be drawn.
+    for (int s = 0; s < std::min(keepers, 3); ++s) EXPECT_GT(first_slots[static_cast<std::size_t>(s)], 0) << name << " slot " << s;
+  }
+}
+
+// K1 at the ball, teammates 5 m north, 8 m south and 10 m east of it, takers far off.
+std::vector<Point> pass_layout() { return {{12, 12}, {12.5, 17}, {12.5, 4}, {22.5, 12}, {2, 2}, {2, 23}, {23, 23}}; }
+
+TEST(KeepawaySmdp, HoldLastsOneCycle) {
+  KeepawaySmdp task(quiet("keepaway-4v3"));
+  task.reset_to(pass_layout(), {12.6, 12}, 1);
+  ASSERT_EQ(task.decider(), 0);
+  ASSERT_EQ(task.cycle(), 0);
+  for (int i = 1; i <= 3; ++i) {
+    task.act(0);
+    EXPECT_EQ(task.cycle(), i);  // the next decision comes one cycle later
+    EXPECT_EQ(task.decider(), 0);
+  }
+}
+
+// Pass k kicks the ball toward the k-th teammate in the decider's order (nearest first):
+// the first cycle the ball moves fast, it heads for that teammate and for no other.
+TEST(KeepawaySmdp, PassKGoesToTheKthNearestTeammate) {
+  for (int k = 2; k <= 4; ++k) {
+    KeepawaySmdp task(quiet("keepaway-4v3"));
+    task.reset_to(pass_layout(), {12.6, 12}, 1);
+    ASSERT_EQ(task.decider(), 0);
+    ASSERT_EQ(task.teammates(), (std::vector<int>{1, 2, 3}));  // 5, 8 and 10.5 m away
+    const std::vector<int> mates = task.teammates();
+    double heading = std::nan("");
+    task.set_cycle_observer([&](const KeepawaySmdp& t) {
+      const Point v = t.world().ball().velocity;
+      if (std::isnan(heading) && norm(v) > 0.5) heading = std::atan2(v.y, v.x);
+    });
+    task.act(k - 1);
+    ASSERT_FALSE(std::isnan(heading)) << "Pass" << k << " never kicked the ball";
+    int closest = -1;
+    double best = 10;
+    const Point from{12.6, 12};
+    for (int m : mates) {
+      const Point to = pass_layout()[static_cast<std::size_t>(m)];
+      const double off = std::abs(std::remainder(std::atan2(to.y - from.y, to.x - from.x) - heading, 2 * M_PI));
+      if (off < best) {
+        best = off;
+        closest = m;
+      }
+    }
+    EXPECT_EQ(closest, mates[static_cast<std::size_t>(k - 2)]) << "Pass" << k;
+    EXPECT_LT(best, 0.2) << "Pass" << k;  // within about 11 degrees of the teammate
+  }
+}
+
+// A keeper's reward for a decision is the cycles until its own next decision (or the end),
+// not until the next decision of any keeper. Independent learners, lambda 0, gamma 1, zero
+// weights: each update adds alpha x reward to the value of the decision it ends.
+TEST(KeepawayLearning, EachKeepersRewardCountsFromItsOwnLastDecision) {
+  const TaskSpec spec = task_spec("keepaway-3v2");
+  const auto d = learning_defaults(spec);
+  const double alpha = 0.25;
+  auto at = [&](double f) {  // every variable at fraction f of its range
+    std::vector<double> s;
+    for (const auto& v : spec.state_variables) s.push_back(v.low + f * (v.high - v.low));
+    return s;
+  };
+  const std::vector<double> s0 = at(0.1), s1 = at(0.5), s2 = at(0.9);
+  for (const bool truncated : {false, true}) {
+    SarsaKeepers keepers(spec, 3, d.tile_coding, {alpha, 0.0, 1.0, 0.0, 0.01}, /*shared=*/false, 1);
+    keepers.begin_episode();
+    const int a0 = keepers.choose(0, s0, 0);   // K0 decides at cycle 0
+    const int a1 = keepers.choose(1, s1, 3);   // K1 at cycle 3
+    const int a2 = keepers.choose(0, s2, 10);  // K0 again at 10: its reward is 10 cycles, not 7
+    keepers.end_episode(12, truncated);
+    auto q = [&](int keeper, const std::vector<double>& s, int a) { return keepers.agent(keeper).q_value(spec.scaled(s).data(), a); };
+    EXPECT_NEAR(q(0, s0, a0), alpha * 10, 1e-9) << "truncated " << truncated;
+    if (!truncated) {
+      EXPECT_NEAR(q(1, s1, a1), alpha * 9, 1e-9);  // 12 - 3: the end counts from K1's own decision
+      EXPECT_NEAR(q(0, s2, a2), alpha * 2, 1e-9);
+    } else {
+      // A cut-off episode is not terminal: no terminal update for any keeper.
+      EXPECT_EQ(q(1, s1, a1), 0.0);
+      EXPECT_EQ(q(0, s2, a2), 0.0);
+    }
+    EXPECT_EQ(q(2, s0, a0), 0.0);  // K2 never decided
+  }
 }
 
 }  // namespace

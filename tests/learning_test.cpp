@@ -19,24 +19,25 @@ std::vector<EpisodeResult> train(const std::string& env_name, int episodes, std:
 }
 
 TEST(Learning, Mc2dReachesUnder200StepsWithin100Episodes) {
-  int successes = 0;
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     const auto episodes = train("mc2d", 100, seed);
     const double last10 = mean_steps(episodes, 100, 10);
-    EXPECT_LT(last10, 400) << "seed " << seed;
-    EXPECT_GT(episodes[0].steps, last10) << "seed " << seed;
-    successes += last10 < 200;
+    // Measured over seeds 1-12: the last 10 of 100 episodes average 98.5-146.9 steps, the
+    // first episode takes 528-2985; every seed must be under 200, and well below its start.
+    EXPECT_LT(last10, 200) << "seed " << seed;
+    EXPECT_GT(episodes[0].steps, 2 * last10) << "seed " << seed;
   }
-  EXPECT_GE(successes, 4);
 }
 
 TEST(Learning, Mc3dPaperSettingsReachTheThreshold) {
-  int successes = 0;
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    const auto episodes = train("mc3d", 300, seed);
-    successes += episodes_to_threshold(episodes, 1000).has_value();
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const auto episodes = train("mc3d", 150, seed);
+    // Measured over seeds 1-10: the mean of 10 episodes first reaches 1000 steps after 38-63
+    // episodes; every seed must within 120.
+    const auto reached = episodes_to_threshold(episodes, 1000);
+    ASSERT_TRUE(reached.has_value()) << "seed " << seed;
+    EXPECT_LE(*reached, 120) << "seed " << seed;
   }
-  EXPECT_GE(successes, 2);
 }
 
 TEST(Learning, SameSeedSameCurve) {

@@ -126,12 +126,15 @@ TEST(Transfer, HandCodedMappingBeatsNoTransferEarly) {
                                                          hand_coded_mountain_car_mapping(t.source->spec(), t.target->spec()));
   const auto d = learning_defaults(t.target->spec());
   const TargetLearningSpec spec{d.tile_coding, d.sarsa, 1000, 10, 10, 10};
-  long with = 0, without = 0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    long with = 0, without = 0;
     for (int s : learn_target(*t.target, spec, QValueReuse::as_prior(reuse), seed).steps) with += s;
     for (int s : learn_target(*t.target, spec, {}, seed).steps) without += s;
+    // Steps over the first 10 episodes, no transfer over hand-coded transfer: measured
+    // 13.8-18.9x over 3 source agents x target seeds 1-10 (about 2,500 steps against 42,000);
+    // 8x is well inside it, and a prior that did nothing would give about 1x.
+    EXPECT_GT(without, 8 * with) << "seed " << seed << ": " << with << " steps with transfer, " << without << " without";
   }
-  EXPECT_LT(with, without);  // fewer steps over the first 10 episodes, summed over 3 seeds
 }
 
 TEST(TargetLearning, StopsAtTheThresholdAfterTheMinimum) {
