@@ -91,5 +91,54 @@ TEST(HandCodedKeepawayMapping, ExtraKeepersAndTakersMapToTheLastOnes) {
   EXPECT_THROW(hand_coded_keepaway_mapping(task_spec("mc2d"), target), InputError);
 }
 
+// Several tilings and different tile counts: target tile c of tiling t covers scaled values
+// [(4c - t) / 4n, (4c - t + 4) / 4n) (n tiles, 4 tilings, tiles3's offsets); it takes the
+// weight of the source tile that holds that interval's centre in the same tiling, found here
+// through the source coder's own active features.
+TEST(CmacWeightTransfer, SeveralTilingsAndOtherTileCountsReadTheSourceTileAtTheCentre) {
+  SarsaLambda source = per_variable_agent({10, 7}, 2, 4);
+  Rng rng(5);
+  for (double& w : source.mutable_weights()) w = rng.uniform(-1, 1);
+  SarsaLambda target = per_variable_agent({6, 9, 13}, 3, 4);
+  const IntertaskMapping mapping{{1, 0, 1}, {1, 0, 1}};
+  transfer_cmac_weights(source, mapping, target);
+  const auto& to = dynamic_cast<const PerVariableTileCoder&>(target.coder());
+  const auto& from = dynamic_cast<const PerVariableTileCoder&>(source.coder());
+  const std::vector<int> target_tiles{6, 9, 13};
+  int checked = 0;
+  for (int j = 0; j < 3; ++j) {
+    const int n = target_tiles[static_cast<std::size_t>(j)];
+    const int sv = mapping.state[static_cast<std::size_t>(j)];
+    for (int t = 0; t < 4; ++t)
+      for (int c = 1; c < n; ++c) {  // interior tiles: the interval lies inside [0, 1]
+        const double centre = (4.0 * c - t + 2.0) / (4.0 * n);
+        std::vector<double> probe(2, centre);
+        FeatureIndex source_feature = 0;
+        bool found = false;
+        for (FeatureIndex f : from.active_features(probe)) {
+          const TileAddress address = from.address(f);
+          if (address.variable == sv && address.tiling == t) {
+            source_feature = f;
+            found = true;
+          }
+        }
+        ASSERT_TRUE(found);
+        // And the target tile is the one that holds the centre too.
+        std::vector<double> target_probe(3, centre);
+        bool holds = false;
+        for (FeatureIndex f : to.active_features(target_probe)) holds |= f == to.feature({j, t, c});
+        ASSERT_TRUE(holds) << "variable " << j << " tiling " << t << " tile " << c;
+        for (int a = 0; a < 3; ++a) {
+          const int sa = mapping.action[static_cast<std::size_t>(a)];
+          EXPECT_EQ(target.weights()[static_cast<std::size_t>(a) * to.num_features() + to.feature({j, t, c})],
+                    source.weights()[static_cast<std::size_t>(sa) * from.num_features() + source_feature])
+              << "variable " << j << " tiling " << t << " tile " << c << " action " << a;
+        }
+        ++checked;
+      }
+  }
+  EXPECT_EQ(checked, 4 * (5 + 8 + 12));
+}
+
 }  // namespace
 }  // namespace game

@@ -3,8 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 
+#include "envs/environment.h"
+#include "rl/episode_runner.h"
 #include "rl/per_variable_tile_coder.h"
 #include "rl/sarsa_lambda.h"
 #include "util/errors.h"
@@ -122,6 +125,44 @@ TEST(SarsaSettings, RejectsOutOfRangeValues) {
   EXPECT_THROW((SarsaSettings{0.5, 0.9, -0.1, 0.0, 0.01}.validate()), InputError);
   EXPECT_THROW((SarsaSettings{0.5, 0.9, 1.0, 2.0, 0.01}.validate()), InputError);
   EXPECT_THROW(SarsaLambda(two_tiles(), 0, {}, 1), InputError);
+}
+
+// One step from p = 0.2 to p = 0.7 with reward -1, then the episode stops: terminated (the
+// goal) or truncated (the step limit, not terminal).
+class OneStepTask final : public Environment {
+ public:
+  explicit OneStepTask(bool terminal) : terminal_(terminal) {}
+  const TaskSpec& spec() const override { return spec_; }
+  std::vector<double> reset(std::uint64_t) override { return {0.2}; }
+  std::vector<double> reset_to(const std::vector<double>& s) override { return s; }
+  void step_into(int, StepResult& out) override {
+    out.observation = {0.7};
+    out.reward = -1;
+    out.terminated = terminal_;
+    out.truncated = !terminal_;
+  }
+
+ private:
+  bool terminal_;
+  TaskSpec spec_{"one-step", {{"p", 0.0, 1.0}}, {"A", "B"}};
+};
+
+// With a prior of 4 everywhere and alpha 0.5, lambda 0, gamma 1: a truncated episode
+// bootstraps, delta = -1 + Q(0.7, a') - Q(0.2, a) = -1, so Q(0.2, a) = 3.5; a terminated one
+// does not, delta = -1 - 4, so Q(0.2, a) = 1.5. The action not taken keeps 4.
+TEST(EpisodeRunner, TruncatedEpisodesBootstrapAndTerminatedOnesDoNot) {
+  for (const bool terminal : {false, true}) {
+    SarsaLambda agent(two_tiles(), 2, {0.5, 0.0, 1.0, 0.0, 0.0}, 3);
+    agent.set_prior([](const double*, double* out) { out[0] = out[1] = 4.0; });
+    OneStepTask task(terminal);
+    const EpisodeResult r = run_episode(task, agent, 0);
+    EXPECT_EQ(r.steps, 1);
+    EXPECT_EQ(r.terminated, terminal);
+    const double start = 0.2;
+    const double q0 = agent.q_value(&start, 0), q1 = agent.q_value(&start, 1);
+    EXPECT_DOUBLE_EQ(std::min(q0, q1), terminal ? 1.5 : 3.5) << (terminal ? "terminated" : "truncated");
+    EXPECT_DOUBLE_EQ(std::max(q0, q1), 4.0);
+  }
 }
 
 }  // namespace

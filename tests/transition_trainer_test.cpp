@@ -53,6 +53,44 @@ TEST(TransitionTrainer, RecoversKnownLinearDynamics) {
   }
 }
 
+// Every network takes the setting with the lowest mean CV MSE in the report's CV table (and
+// reports that mean), and the choice is not the same setting everywhere by construction: the
+// grid's first setting (1 epoch at the smallest rate) is the worst for every network here.
+TEST(TransitionTrainer, ChoosesTheLowestMeanCvMseForEveryNetwork) {
+  const TransitionDataset data = testing::linear_dataset(900, 4);
+  GridSpec grid;
+  grid.hidden_layers = {{6}};
+  grid.activations = {Activation::Tanh, Activation::Relu};
+  grid.learning_rates = {0.001, 0.03};
+  grid.epochs = {1, 15};
+  grid.batch_size = 50;
+  grid.max_tuples_per_action = 0;
+  const TrainedBank trained = train_transition_bank(data, {grid, 3, 0.2, 5});
+  ASSERT_EQ(trained.networks.size(), 4u);
+  const auto& table = trained.report["cv_results"];
+  ASSERT_EQ(table.size(), 4u * 8u);
+  int not_first = 0;
+  for (const auto& n : trained.networks) {
+    const std::string action = data.task.actions[static_cast<std::size_t>(n.action)];
+    const std::string variable = data.task.state_variables[static_cast<std::size_t>(n.variable)].name;
+    const nlohmann::json* best = nullptr;
+    const nlohmann::json* first = nullptr;
+    for (const auto& row : table) {
+      if (row["action"] != action || row["variable"] != variable) continue;
+      if (!first) first = &row;
+      if (!best || row["cv_mse"].get<double>() < (*best)["cv_mse"].get<double>()) best = &row;
+    }
+    ASSERT_NE(best, nullptr);
+    EXPECT_DOUBLE_EQ(n.cv_mse, (*best)["cv_mse"].get<double>()) << action << " " << variable;
+    EXPECT_EQ(activation_name(n.chosen.activation), (*best)["activation"].get<std::string>()) << action << " " << variable;
+    EXPECT_EQ(n.chosen.learning_rate, (*best)["learning_rate"].get<double>()) << action << " " << variable;
+    EXPECT_EQ(n.chosen.epochs, (*best)["epochs"].get<int>()) << action << " " << variable;
+    EXPECT_EQ(n.chosen.hidden, (*best)["hidden"].get<std::vector<int>>());
+    not_first += best != first;
+  }
+  EXPECT_EQ(not_first, 4);
+}
+
 TEST(TransitionTrainer, SameSeedSameBank) {
   const TransitionDataset data = testing::linear_dataset(600, 2);
   GridSpec grid = small_grid();
