@@ -1,50 +1,67 @@
 include(GoogleTest)
 
-# One test binary per unit keeps rebuilds small; all run under ctest.
-function(game_test name)
+# One test binary per unit keeps rebuilds small; all run under ctest. Every test carries a
+# label, `unit` (in-process) or `e2e` (drives the `game` binary or Python), and a TIMEOUT in
+# seconds: `ctest -L unit` is the quick run. game_test(name label timeout libraries...)
+function(game_test name label timeout)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label} TIMEOUT ${timeout})
 endfunction()
 
-game_test(mountain_car_test game_envs)
-game_test(keepaway_test game_rl)
-game_test(keepaway_server_rules_test game_rl)
-game_test(tile_coder_test game_rl)
-game_test(sarsa_lambda_test game_rl)
-game_test(agent_file_test game_rl)
-game_test(learning_test game_rl)
-game_test(dataset_test game_data_torch)
-game_test(search_test game_search)
-game_test(rank_sum_test game_stats)
-game_test(curve_shape_test game_stats)
-game_test(transfer_test game_transfer)
-game_test(sarsa_tuning_test game_transfer)
-game_test(cmac_weight_transfer_test game_transfer)
-game_test(mapped_fitness_test game_fitness game_data)
-game_test(batched_fit_test game_models)
-game_test(transition_trainer_test game_models)
+game_test(mountain_car_test unit 120 game_envs)
+game_test(keepaway_test unit 300 game_rl)
+game_test(keepaway_server_rules_test unit 120 game_rl)
+game_test(tile_coder_test unit 120 game_rl)
+game_test(sarsa_lambda_test unit 120 game_rl)
+game_test(agent_file_test unit 120 game_rl)
+game_test(learning_test unit 300 game_rl)
+game_test(dataset_test unit 120 game_data_torch)
+game_test(search_test unit 120 game_search)
+game_test(rank_sum_test unit 120 game_stats nlohmann_json::nlohmann_json)
+game_test(curve_shape_test unit 120 game_stats)
+game_test(transfer_test unit 300 game_transfer)
+game_test(sarsa_tuning_test unit 300 game_transfer)
+game_test(cmac_weight_transfer_test unit 120 game_transfer)
+game_test(mapped_fitness_test unit 120 game_fitness game_data)
+game_test(batched_fit_test unit 120 game_models)
+game_test(transition_trainer_test unit 300 game_models)
 target_compile_definitions(transition_trainer_test PRIVATE GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # End to end: drives the real `game` binary.
-game_test(cli_test game_util nlohmann_json::nlohmann_json)
+game_test(cli_test e2e 600 game_util nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>" GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_test game)
 
-game_test(experiment_config_test game_experiments)
+game_test(experiment_config_test unit 120 game_experiments)
 target_compile_definitions(experiment_config_test PRIVATE GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-game_test(experiment_test game_util nlohmann_json::nlohmann_json)
-target_compile_definitions(experiment_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>")
+# The command line in-process through run_cli(): argument and error cases without a process
+# (and LibTorch's start-up) per case.
+game_test(cli_args_test unit 120 game_cli)
+
+# The experiment end to end. One tiny run is the fixture the others compare against, so each
+# test is its own ctest entry with the fixture properties (gtest_discover_tests cannot set them).
+add_executable(experiment_test experiment_test.cpp)
+target_link_libraries(experiment_test PRIVATE game_util game_stats nlohmann_json::nlohmann_json fmt::fmt GTest::gtest GTest::gtest_main)
+target_include_directories(experiment_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(experiment_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>" GAME_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixtures")
 add_dependencies(experiment_test game)
+add_test(NAME Experiment.TinyRunProducesACompleteReport COMMAND experiment_test --gtest_filter=Experiment.TinyRunProducesACompleteReport)
+set_tests_properties(Experiment.TinyRunProducesACompleteReport PROPERTIES FIXTURES_SETUP tiny_experiment LABELS e2e TIMEOUT 300)
+foreach(case RefusesTheFolderWithoutResumeAndAnotherConfig ResumeAfterKillsInTheModelsSearchAndTransferStagesGivesTheSameResults
+             ForceReplacesAnotherRunAndOneThreadGivesTheSameResults)
+  add_test(NAME Experiment.${case} COMMAND experiment_test --gtest_filter=Experiment.${case})
+  set_tests_properties(Experiment.${case} PROPERTIES FIXTURES_REQUIRED tiny_experiment LABELS e2e TIMEOUT 300)
+endforeach()
 
 # The gamerl Python package, through Debian's /usr/bin/python3: one ctest per test class.
 if(GAME_BUILD_PYTHON)
   foreach(case GymnasiumStyle SameAsTheCli KeepawayAec MappingTools)
     add_test(NAME gamerl.${case} COMMAND /usr/bin/python3 -m unittest -v test_gamerl.${case}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-    set_tests_properties(gamerl.${case} PROPERTIES TIMEOUT 300
+    set_tests_properties(gamerl.${case} PROPERTIES TIMEOUT 300 LABELS e2e
                          ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR};GAME_BINARY=$<TARGET_FILE:game>;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()

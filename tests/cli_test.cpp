@@ -139,38 +139,14 @@ TEST_F(Cli, AgentTrainWritesAgentCurveAndSummary) {
   EXPECT_EQ(game::read_file(agent), game::read_file(again));
 }
 
-TEST_F(Cli, HelpExitsZeroOnEveryCommand) {
-  for (const char* command : {"--help", "env --help", "env info --help", "env rollout --help", "agent train --help", "agent eval --help"}) {
-    const CommandRun r = game(command);
-    EXPECT_EQ(r.status, 0) << command;
-    EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
-  }
-}
-
-TEST_F(Cli, BadInputGivesOneLineAndExitTwo) {
+// Help and argument errors are tested in-process (cli_args_test.cpp, through run_cli); here the
+// binary itself: main() is run_cli, with its exit status and its one line on stderr.
+TEST_F(Cli, TheBinaryExitsTwoWithOneLineOnBadInputAndZeroOnHelp) {
   expect_error("env info --env mc4d", "unknown environment 'mc4d'");
-  expect_error("env rollout --env mc2d --actions 0,3", "action 3 out of range");
-  expect_error("env rollout --env mc2d --actions Up", "'Up'");
-  expect_error("env rollout --env mc2d --start=-1.5,0", "start x = -1.5 is outside");
-  expect_error("env rollout --env mc2d --start=-0.5", "needs 2 values");
-  expect_error("env rollout --env mc2d --policy greedy", "unknown policy 'greedy'");
-  expect_error("agent train --env mc2d --episodes 1 --tiles 8,8,8", "--tiles");
-  expect_error("agent train --env mc2d --alpha 0", "alpha");
   expect_error("agent train --env mc2d --frobnicate", "frobnicate");
-  expect_error("env", "subcommand");
-  expect_error("agent eval --agent " + path("missing.bin"), "missing.bin: cannot open");
-
-  const std::string agent = path("agent.bin");
-  ASSERT_EQ(game("agent train --env mc2d --episodes 2 --out " + agent).status, 0);
-  std::string bytes = game::read_file(agent);
-  game::write_file_atomically(agent, bytes.substr(0, bytes.size() / 2), true);
-  expect_error("agent eval --agent " + agent, "agent.bin: corrupt or truncated");
-}
-
-TEST_F(Cli, FailedTrainingLeavesNoOutput) {
-  const std::string agent = path("agent.bin");
-  EXPECT_EQ(game("agent train --env mc2d --episodes 2 --lambda 3 --out " + agent).status, 2);
-  EXPECT_FALSE(std::filesystem::exists(agent));
+  const CommandRun r = game("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("Usage"), std::string::npos);
 }
 
 class CliKeepaway : public Cli {};
@@ -251,24 +227,6 @@ TEST_F(CliKeepaway, TransferTo4v3ThenTrainOnFromTheTransferredWeights) {
   expect_error("agent transfer --source " + source + " --target-env keepaway-4v3 --mapping '0,1|0' --out " + path("x.bin"), "mapping");
   expect_error("agent train --env keepaway-3v2 --hours 0.01 --init " + target, "trained on keepaway-4v3, not keepaway-3v2");
   EXPECT_FALSE(std::filesystem::exists(path("x.bin")));
-}
-
-TEST_F(CliKeepaway, BadInputGivesOneLineAndExitTwo) {
-  expect_error("env info --env keepaway-3v3", "takers < keepers");
-  expect_error("env info --env keepaway-9v2", "keepers <= 7");
-  expect_error("env rollout --env keepaway-3v2-5x5", "field size must be in [10, 60] m, got 5");
-  expect_error("env rollout --env keepaway-3v2 --policy greedy", "unknown keeper policy 'greedy'");
-  expect_error("env rollout --env keepaway-3v2 --steps 4", "--steps is for Mountain Car");
-  expect_error("env rollout --env mc2d --trace " + path("t.jsonl"), "--trace is for Keepaway");
-  expect_error("agent train --env keepaway-3v2 --hours 0", "--hours must be > 0");
-  expect_error("agent train --env mc2d --hours 1", "--hours counts simulated time");
-  expect_error("data collect --env keepaway-3v2 --random --out " + path("d.pt"), "multi-keeper SMDP");
-  const std::string garbage = path("garbage.bin");
-  game::write_file_atomically(garbage, std::string("not an agent"), true);
-  expect_error("env rollout --env keepaway-3v2 --agent " + garbage, "not a GAME agent file");
-  const std::string agent = path("keepers.bin");
-  ASSERT_EQ(game("agent train --env keepaway-3v2 --hours 0.01 --out " + agent).status, 0);
-  expect_error("env rollout --env keepaway-4v3 --agent " + agent, "trained on keepaway-3v2, not keepaway-4v3");
 }
 
 }  // namespace

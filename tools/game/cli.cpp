@@ -2,7 +2,9 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <sstream>
 
 #include <CLI/CLI.hpp>
@@ -61,6 +63,59 @@ std::vector<int> parse_int_list(const std::string& text, const std::string& opti
   }
   if (values.empty()) throw InputError(fmt::format("{}: expected a comma-separated list of integers", option));
   return values;
+}
+
+namespace {
+
+int fail(const std::string& line, std::string* error) {
+  std::fprintf(stderr, "game: error: %s\n", line.c_str());
+  std::fflush(stderr);
+  if (error) *error = "game: error: " + line;
+  return 2;
+}
+
+}  // namespace
+
+int run_cli(int argc, const char* const* argv, std::string* error) {
+  CLI::App app{"GAME: evolve intertask mappings for transfer in reinforcement learning (Mountain Car 2D -> 3D)", "game"};
+  app.set_help_all_flag("--help-all", "Show the help of every subcommand");
+  app.require_subcommand(1);
+  app.fallthrough();  // global options may follow the subcommand
+
+  GlobalOptions global;
+  app.add_option("--threads", global.threads, "LibTorch intra-op threads, and parallel trials of an experiment (0 = all cores)")->capture_default_str();
+  auto* seed = app.add_option("--seed", global.seed, "Base seed of everything stochastic in the command (overrides an experiment config's seed)")
+                   ->capture_default_str();
+
+  CommandTable table;
+  register_env_commands(app, global, table);
+  register_agent_commands(app, global, table);
+  register_data_commands(app, global, table);
+  register_models_commands(app, global, table);
+  register_search_commands(app, global, table);
+  register_experiment_commands(app, global, table);
+  register_stats_commands(app, table);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    return fail(std::string(e.what()) + " (see --help)", error);
+  }
+  global.seed_given = seed->count() > 0;
+  try {
+    configure_threads(global.threads);
+    table.run_parsed();
+  } catch (const std::exception& e) {
+    return fail(e.what(), error);
+  }
+  return 0;
+}
+
+int run_cli(const std::vector<std::string>& args, std::string* error) {
+  std::vector<const char*> argv{"game"};
+  for (const auto& a : args) argv.push_back(a.c_str());
+  return run_cli(static_cast<int>(argv.size()), argv.data(), error);
 }
 
 }  // namespace game::cli

@@ -43,6 +43,14 @@ void register_stats_commands(CLI::App& app, CommandTable& table);
 std::vector<double> parse_number_list(const std::string& text, const std::string& option);
 std::vector<int> parse_int_list(const std::string& text, const std::string& option);
 
+// The whole `game` command line: parses argv (argv[0] is the program name), runs the parsed
+// command and returns the exit status: 0, or 2 after printing one line "game: error: ..." on
+// stderr (also stored in *error when given, without the newline). --help prints and returns 0.
+// main() is this call; tests drive argument and error cases through it in-process.
+int run_cli(int argc, const char* const* argv, std::string* error = nullptr);
+// The same with the arguments after the program name.
+int run_cli(const std::vector<std::string>& args, std::string* error = nullptr);
+
 // Sets LibTorch's intra-op threads (0 = all cores); returns the count in force.
 int configure_threads(int requested);
 

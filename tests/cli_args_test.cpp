@@ -1,0 +1,144 @@
+// The `game` command line in-process, through run_cli(): argument errors, refusals and help,
+// without starting a process (and LibTorch) per case. Exit status 2 and exactly one line
+// "game: error: ..." on stderr for every failure, as main() gives them.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "game/cli.h"
+#include "test_support.h"
+#include "util/atomic_file.h"
+
+namespace {
+
+using game::testing::ScratchDir;
+
+struct Ran {
+  int status = -1;
+  std::string out, err, error;
+};
+
+// Splits like a shell for the simple cases used here: spaces, and '...' quoting.
+std::vector<std::string> words(const std::string& line) {
+  std::vector<std::string> out;
+  std::string word;
+  bool quoted = false, any = false;
+  for (char c : line) {
+    if (c == '\'') {
+      quoted = !quoted;
+      any = true;
+    } else if (c == ' ' && !quoted) {
+      if (any) out.push_back(word);
+      word.clear();
+      any = false;
+    } else {
+      word += c;
+      any = true;
+    }
+  }
+  if (any) out.push_back(word);
+  return out;
+}
+
+Ran game(const std::string& args) {
+  Ran r;
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  r.status = game::cli::run_cli(words(args), &r.error);
+  r.err = ::testing::internal::GetCapturedStderr();
+  r.out = ::testing::internal::GetCapturedStdout();
+  return r;
+}
+
+// A failure: status 2 and exactly one line on stderr, "game: error: ..." mentioning `needle`.
+void expect_error(const std::string& args, const std::string& needle) {
+  const Ran r = game(args);
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
+  EXPECT_EQ(r.err.rfind("game: error: ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\nstderr: " << r.err;
+  EXPECT_EQ(r.err, r.error + "\n");
+}
+
+TEST(RunCli, HelpExitsZeroOnEveryCommand) {
+  for (const char* command : {"--help", "env --help", "env info --help", "env rollout --help", "agent train --help", "agent eval --help",
+                              "data collect --help", "models train --help", "evolve --help", "experiment mountain-car --help", "stats ranksum --help"}) {
+    const Ran r = game(command);
+    EXPECT_EQ(r.status, 0) << command;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
+  }
+}
+
+TEST(RunCli, MountainCarBadInputGivesOneLineAndExitTwo) {
+  ScratchDir dir;
+  expect_error("env info --env mc4d", "unknown environment 'mc4d'");
+  expect_error("env rollout --env mc2d --actions 0,3", "action 3 out of range");
+  expect_error("env rollout --env mc2d --actions Up", "'Up'");
+  expect_error("env rollout --env mc2d --start=-1.5,0", "start x = -1.5 is outside");
+  expect_error("env rollout --env mc2d --start=-0.5", "needs 2 values");
+  expect_error("env rollout --env mc2d --policy greedy", "unknown policy 'greedy'");
+  expect_error("agent train --env mc2d --episodes 1 --tiles 8,8,8", "--tiles");
+  expect_error("agent train --env mc2d --alpha 0", "alpha");
+  expect_error("agent train --env mc2d --frobnicate", "frobnicate");
+  expect_error("env", "subcommand");
+  expect_error("--threads x env info --env mc2d", "--threads");
+  expect_error("agent eval --agent " + dir.file("missing.bin"), "missing.bin: cannot open");
+
+  const std::string agent = dir.file("agent.bin");
+  ASSERT_EQ(game("agent train --env mc2d --episodes 2 --out " + agent).status, 0);
+  std::string bytes = game::read_file(agent);
+  game::write_file_atomically(agent, bytes.substr(0, bytes.size() / 2), true);
+  expect_error("agent eval --agent " + agent, "agent.bin: corrupt or truncated");
+
+  // A failed training leaves no output.
+  const std::string none = dir.file("none.bin");
+  expect_error("agent train --env mc2d --episodes 2 --lambda 3 --out " + none, "lambda");
+  EXPECT_FALSE(std::filesystem::exists(none));
+}
+
+TEST(RunCli, KeepawayBadInputGivesOneLineAndExitTwo) {
+  ScratchDir dir;
+  expect_error("env info --env keepaway-3v3", "takers < keepers");
+  expect_error("env info --env keepaway-9v2", "keepers <= 7");
+  expect_error("env rollout --env keepaway-3v2-5x5", "field size must be in [10, 60] m, got 5");
+  expect_error("env rollout --env keepaway-3v2 --policy greedy", "unknown keeper policy 'greedy'");
+  expect_error("env rollout --env keepaway-3v2 --steps 4", "--steps is for Mountain Car");
+  expect_error("env rollout --env mc2d --trace " + dir.file("t.jsonl"), "--trace is for Keepaway");
+  expect_error("agent train --env keepaway-3v2 --hours 0", "--hours must be > 0");
+  expect_error("agent train --env mc2d --hours 1", "--hours counts simulated time");
+  expect_error("data collect --env keepaway-3v2 --random --out " + dir.file("d.pt"), "multi-keeper SMDP");
+  const std::string garbage = dir.file("garbage.bin");
+  game::write_file_atomically(garbage, std::string("not an agent"), true);
+  expect_error("env rollout --env keepaway-3v2 --agent " + garbage, "not a GAME agent file");
+  const std::string agent = dir.file("keepers.bin");
+  ASSERT_EQ(game("agent train --env keepaway-3v2 --hours 0.01 --out " + agent).status, 0);
+  expect_error("env rollout --env keepaway-4v3 --agent " + agent, "trained on keepaway-3v2, not keepaway-4v3");
+  expect_error("agent transfer --source " + agent + " --target-env keepaway-4v3 --mapping '0,1|0' --out " + dir.file("x.bin"), "mapping");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.bin")));
+}
+
+TEST(RunCli, DataModelsAndSearchBadInput) {
+  ScratchDir dir;
+  expect_error("data collect --env mc3d --episodes 1 --out " + dir.file("x.pt"), "exactly one of --random, --train, --agent");
+  expect_error("models info " + dir.file("nothing.pt"), "nothing.pt: cannot open");
+  expect_error("models train --data " + dir.file("nothing.pt") + " --out " + dir.file("m3.pt"), "nothing.pt");
+  const std::string one = dir.file("one.pt");
+  ASSERT_EQ(game("data collect --env mc2d --episodes 1 --random --max-steps 3 --out " + one).status, 0);
+  expect_error("models train --data " + one + " --out " + dir.file("m4.pt"), "too few");
+  expect_error("stats ranksum --a 1,2,x --b 3,4", "'x' is not a finite number");
+}
+
+TEST(RunCli, ExperimentRefusesConfigErrors) {
+  ScratchDir dir;
+  game::write_file_atomically(dir.file("typo.json"), std::string(R"({"transfer_trails": 3})"));
+  expect_error("experiment mountain-car --config " + dir.file("typo.json") + " --out " + dir.file("other"), "transfer_trails");
+  game::write_file_atomically(dir.file("type.json"), std::string(R"({"transfer_trials": "three"})"));
+  expect_error("experiment mountain-car --config " + dir.file("type.json") + " --out " + dir.file("other"), "transfer_trials");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("other") + "/summary.json"));
+}
+
+}  // namespace
