@@ -9,6 +9,7 @@
 #include "rl/episode_runner.h"
 #include "rl/learning_defaults.h"
 #include "util/atomic_file.h"
+#include "test_support.h"
 #include "util/errors.h"
 
 namespace game {
@@ -17,16 +18,12 @@ namespace {
 class AgentFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("game_agent_file_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
     env_ = make_environment("mc2d");
-    const auto d = learning_defaults(env_->spec());
-    agent_ = std::make_unique<SarsaLambda>(std::shared_ptr<const TileCoder>(make_tile_coder(d.tile_coding)), 3, d.sarsa, 1);
+    agent_ = game::testing::agent_from_defaults(env_->spec(), 1);
     train_agent(*env_, *agent_, 3, 9);
-    path_ = (dir_ / "agent.bin").string();
+    path_ = dir_.file("agent.bin");
     save_agent(path_, *agent_, {env_->spec(), 9, 3});
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
 
   std::string bytes() const { return read_file(path_); }
   void write(const std::string& content) const {
@@ -34,15 +31,10 @@ class AgentFileTest : public ::testing::Test {
     out << content;
   }
   std::string load_error() const {
-    try {
-      load_agent(path_);
-    } catch (const IoError& e) {
-      return e.what();
-    }
-    return "";
+    return game::testing::message_of<IoError>([&] { load_agent(path_); });
   }
 
-  std::filesystem::path dir_;
+  game::testing::ScratchDir dir_;
   std::unique_ptr<Environment> env_;
   std::unique_ptr<SarsaLambda> agent_;
   std::string path_;
@@ -62,7 +54,7 @@ TEST_F(AgentFileTest, RoundTripsWeightsSettingsAndTask) {
   EXPECT_TRUE(nonzero);
   // No temporary files left beside it.
   int files = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir_)) files += entry.is_regular_file();
+  for (const auto& entry : std::filesystem::directory_iterator(dir_.path())) files += entry.is_regular_file();
   EXPECT_EQ(files, 1);
 }
 

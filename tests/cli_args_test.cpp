@@ -121,14 +121,36 @@ TEST(RunCli, KeepawayBadInputGivesOneLineAndExitTwo) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("x.bin")));
 }
 
+// Small data and networks made in-process (a fraction of a second without a process per step),
+// then every refusal of the data, models, fitness and search commands.
 TEST(RunCli, DataModelsAndSearchBadInput) {
   ScratchDir dir;
+  const std::string d3 = dir.file("d3.pt"), d2 = dir.file("d2.pt"), m = dir.file("m.pt"), grid = dir.file("grid.json");
+  ASSERT_EQ(game("data collect --env mc3d --episodes 2 --random --max-steps 1000 --seed 1 --out " + d3).status, 0);
+  ASSERT_EQ(game("data collect --env mc2d --episodes 3 --train --seed 1 --out " + d2).status, 0);
+  game::write_file_atomically(grid, std::string(R"({"hidden_layers": [[6]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [2], "refit_restarts": 1})"));
+  ASSERT_EQ(game("models train --data " + d3 + " --out " + m + " --grid " + grid + " --folds 0").status, 0);
+
+  // Data and models: mismatched task, unknown grid key, missing files, an action without tuples.
   expect_error("data collect --env mc3d --episodes 1 --out " + dir.file("x.pt"), "exactly one of --random, --train, --agent");
+  expect_error("models eval --models " + m + " --data " + d2, "does not match the models' task");
+  game::write_file_atomically(grid, std::string(R"({"hidden": [[6]]})"));
+  expect_error("models train --data " + d3 + " --out " + dir.file("m2.pt") + " --grid " + grid, "unknown key 'hidden'");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("m2.pt")));
   expect_error("models info " + dir.file("nothing.pt"), "nothing.pt: cannot open");
   expect_error("models train --data " + dir.file("nothing.pt") + " --out " + dir.file("m3.pt"), "nothing.pt");
   const std::string one = dir.file("one.pt");
   ASSERT_EQ(game("data collect --env mc2d --episodes 1 --random --max-steps 3 --out " + one).status, 0);
   expect_error("models train --data " + one + " --out " + dir.file("m4.pt"), "too few");
+
+  // Fitness and search.
+  const std::string models = " --models " + m + " --source " + d2;
+  expect_error("fitness" + models + " --mapping 0,1,0|1,0,2,0,2", "3 state genes given");
+  expect_error("fitness" + models + " --mapping 0,1,0,5|1,0,2,0,2", "state gene 3 = 5 is out of range 0..1");
+  expect_error("fitness --models " + m + " --source " + d3 + " --mapping 0,1,0,1|1,0,2,0,2", "both for 'mc3d'");
+  expect_error("evolve --algo anneal" + models, "unknown algorithm 'anneal'");
+  expect_error("evolve --algo game --pop 1" + models, "population must be >= 2");
+  expect_error("evolve --algo master --master-limit 100" + models, "exceeds the limit");
   expect_error("stats ranksum --a 1,2,x --b 3,4", "'x' is not a finite number");
 }
 

@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "test_support.h"
 #include "util/atomic_file.h"
 
 namespace {
@@ -24,14 +25,9 @@ struct CommandRun {
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("game_cli_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
 
   CommandRun game(const std::string& args) const {
-    const std::string err_path = (dir_ / "stderr.txt").string();
+    const std::string err_path = dir_.file("stderr.txt");
     const std::string command = std::string(GAME_BINARY) + " " + args + " 2>" + err_path;
     CommandRun run;
     FILE* pipe = ::popen(command.c_str(), "r");
@@ -43,7 +39,7 @@ class Cli : public ::testing::Test {
     run.err = game::read_file(err_path);
     return run;
   }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return dir_.file(name); }
 
   // A failure: exit 2 and exactly one line on stderr that mentions `needle`.
   void expect_error(const std::string& args, const std::string& needle) const {
@@ -53,7 +49,7 @@ class Cli : public ::testing::Test {
     EXPECT_NE(r.err.find(needle), std::string::npos) << "stderr: " << r.err;
   }
 
-  std::filesystem::path dir_;
+  game::testing::ScratchDir dir_;
 };
 
 std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
@@ -274,17 +270,7 @@ TEST_F(CliModels, CollectTrainInspectAndEvaluate) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["networks"].size(), 20u);
 
-  // Bad input: mismatched task, unknown grid key, missing files, an action without tuples.
-  expect_error("models eval --models " + m + " --data " + d2, "does not match the models' task");
-  game::write_file_atomically(grid, std::string(R"({"hidden": [[6]]})"));
-  expect_error("models train --data " + d3 + " --out " + path("m2.pt") + " --grid " + grid, "unknown key 'hidden'");
-  EXPECT_FALSE(std::filesystem::exists(path("m2.pt")));
-  expect_error("models info " + path("nothing.pt"), "nothing.pt: cannot open");
-  expect_error("models train --data " + path("nothing.pt") + " --out " + path("m3.pt"), "nothing.pt");
-  expect_error("data collect --env mc3d --episodes 1 --out " + path("x.pt"), "exactly one of --random, --train, --agent");
-  const std::string one = path("one.pt");
-  ASSERT_EQ(game("data collect --env mc2d --episodes 1 --random --max-steps 3 --out " + one).status, 0);
-  expect_error("models train --data " + one + " --out " + path("m4.pt"), "too few");
+  // Its refusals are tested in-process (cli_args_test.cpp).
 }
 
 }  // namespace
@@ -336,13 +322,7 @@ TEST_F(CliSearch, FitnessAndEvolveOnMountainCar) {
   ASSERT_EQ(game("evolve --algo game --models " + m + " --source " + source + " --trials 2 --seed 4 --out " + path("again.json")).status, 0);
   EXPECT_EQ(without_seconds(path("again.json")), without_seconds(path("game.json")));
 
-  // Bad input.
-  expect_error("fitness --models " + m + " --source " + source + " --mapping 0,1,0\\|1,0,2,0,2", "3 state genes given");
-  expect_error("fitness --models " + m + " --source " + source + " --mapping 0,1,0,5\\|1,0,2,0,2", "state gene 3 = 5 is out of range 0..1");
-  expect_error("fitness --models " + m + " --source " + target + " --mapping 0,1,0,1\\|1,0,2,0,2", "both for 'mc3d'");
-  expect_error("evolve --algo anneal --models " + m + " --source " + source, "unknown algorithm 'anneal'");
-  expect_error("evolve --algo game --pop 1 --models " + m + " --source " + source, "population must be >= 2");
-  expect_error("evolve --algo master --master-limit 100 --models " + m + " --source " + source, "exceeds the limit");
+  // Its refusals are tested in-process (cli_args_test.cpp).
 }
 
 }  // namespace

@@ -93,12 +93,7 @@ class BadDatasetFile : public ::testing::Test {
     change(dict);
     const auto out = torch::pickle_save(c10::IValue(dict));
     write_file_atomically(dir_.file("bad.pt"), std::string(out.begin(), out.end()), true);
-    try {
-      load_dataset(dir_.file("bad.pt"));
-    } catch (const IoError& e) {
-      return e.what();
-    }
-    return "";
+    return testing::message_of<IoError>([&] { load_dataset(dir_.file("bad.pt")); });
   }
   ScratchDir dir_;
   TransitionDataset data_;
@@ -183,12 +178,8 @@ TEST(Split, SubsamplesAndRefusesTooFewTuples) {
   EXPECT_EQ(capped.train[0].size() + capped.test[0].size(), 100u);
   TransitionDataset tiny = testing::linear_dataset(1000, 4);
   for (auto& a : tiny.actions) a = 0;  // no tuples for Push
-  try {
-    split_by_action(tiny, 0.2, 5, 1);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("action 'Push' has 0 tuples"), std::string::npos) << e.what();
-  }
+  const std::string no_push = testing::message_of<InputError>([&] { split_by_action(tiny, 0.2, 5, 1); });
+  EXPECT_NE(no_push.find("action 'Push' has 0 tuples"), std::string::npos) << no_push;
   EXPECT_THROW(split_by_action(data, 1.0, 5, 1), InputError);
   EXPECT_THROW(split_by_action(data, 0.2, 1, 1), InputError);
 }

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "experiments/runner/mountain_car_config.h"
+#include "test_support.h"
 #include "util/errors.h"
 
 namespace game {
@@ -21,12 +22,7 @@ nlohmann::json shipped(const std::string& name) {
 }
 
 std::string refusal(const nlohmann::json& j) {
-  try {
-    MountainCarExperimentConfig::from_json(j, "my.json");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::message_of<InputError>([&] { MountainCarExperimentConfig::from_json(j, "my.json"); });
 }
 
 TEST(ExperimentConfig, WithoutTheNewKeysEveryAgentKeepsThePapersSettings) {

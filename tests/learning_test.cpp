@@ -6,16 +6,15 @@
 #include "rl/episode_runner.h"
 #include "rl/learning_curve.h"
 #include "rl/learning_defaults.h"
+#include "test_support.h"
 
 namespace game {
 namespace {
 
 std::vector<EpisodeResult> train(const std::string& env_name, int episodes, std::uint64_t seed) {
   auto env = make_environment(env_name);
-  const auto d = learning_defaults(env->spec());
-  SarsaLambda agent(std::shared_ptr<const TileCoder>(make_tile_coder(d.tile_coding)), env->num_actions(), d.sarsa,
-                    derive_seed(seed, kAgentStream));
-  return train_agent(*env, agent, episodes, seed);
+  const auto agent = testing::agent_from_defaults(env->spec(), derive_seed(seed, kAgentStream));
+  return train_agent(*env, *agent, episodes, seed);
 }
 
 TEST(Learning, Mc2dReachesUnder200StepsWithin100Episodes) {

@@ -9,6 +9,7 @@
 #include <set>
 
 #include "transfer/sarsa_tuning.h"
+#include "test_support.h"
 #include "util/errors.h"
 
 namespace game {
@@ -78,13 +79,9 @@ TEST(SarsaTuning, RefusesAnEmptyOrOutOfRangeGrid) {
   EXPECT_THROW(grid.validate("cfg.json", {}), InputError);
   grid = {};
   grid.alpha = {0.5, -1};
-  try {
-    grid.validate("cfg.json", {});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("cfg.json"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("alpha"), std::string::npos) << e.what();
-  }
+  const std::string refusal = testing::message_of<InputError>([&] { grid.validate("cfg.json", {}); });
+  EXPECT_NE(refusal.find("cfg.json"), std::string::npos) << refusal;
+  EXPECT_NE(refusal.find("alpha"), std::string::npos) << refusal;
   grid = {};
   grid.episodes = 0;
   EXPECT_THROW(grid.validate("cfg.json", {}), InputError);

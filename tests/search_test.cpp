@@ -13,6 +13,7 @@
 #include "search/genetic_operators.h"
 #include "search/master_search.h"
 #include "search/rmhc_search.h"
+#include "test_support.h"
 #include "util/errors.h"
 
 namespace game {
@@ -126,12 +127,8 @@ TEST(Master, RefusesKeepawayUnlessForced) {
   EXPECT_DOUBLE_EQ(MasterSearch::count({3, 13, 4, 3}), 2197.0 * 12);  // small enough to be exact
   EXPECT_DOUBLE_EQ(MasterSearch::count({2, 3, 5, 2}), 9.0 * 10);
   ToyFitness fitness(keepaway, {std::vector<int>(19, 0), std::vector<int>(4, 0)});
-  try {
-    MasterSearch().run(fitness, 0, 1);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("13^19"), std::string::npos) << e.what();
-  }
+  const std::string refusal = testing::message_of<InputError>([&] { MasterSearch().run(fitness, 0, 1); });
+  EXPECT_NE(refusal.find("13^19"), std::string::npos) << refusal;
 }
 
 TEST(Game, FindsTheToyOptimumAndIsReproducible) {
@@ -506,14 +503,7 @@ TEST(Mapping, ParsesValidatesAndNames) {
   EXPECT_EQ(hand.id(), "0,1,0,1|1,0,2,0,2");
   EXPECT_EQ(parse_mapping("0,1,0,1|1,0,2,0,2", source, target), hand);
   EXPECT_EQ(describe(hand, source, target), "{x->x, x_dot->x_dot, y->x, y_dot->x_dot | Neutral->Neutral, West->Left, East->Right, South->Left, North->Right}");
-  auto error = [&](const std::string& text) {
-    try {
-      parse_mapping(text, source, target);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  auto error = [&](const std::string& text) { return testing::message_of<InputError>([&] { parse_mapping(text, source, target); }); };
   EXPECT_NE(error("0,1,0|1,0,2,0,2").find("3 state genes given, the target task has 4"), std::string::npos);
   EXPECT_NE(error("0,1,0,2|1,0,2,0,2").find("state gene 3 = 2 is out of range 0..1"), std::string::npos);
   EXPECT_NE(error("0,1,0,1|1,0,2,0,3").find("action gene 4 = 3 is out of range 0..2"), std::string::npos);

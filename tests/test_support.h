@@ -1,14 +1,19 @@
 #pragma once
-// Helpers shared by tests: a scratch folder per test, and small synthetic tasks and datasets.
+// Helpers shared by tests: a scratch folder per test, the message of an expected exception,
+// agents from a task's default learning settings, and small synthetic tasks and datasets.
 
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
+#include <exception>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "data/transition_dataset.h"
+#include "rl/learning_defaults.h"
+#include "rl/sarsa_lambda.h"
 #include "util/random.h"
 
 namespace game::testing {
@@ -29,6 +34,24 @@ class ScratchDir {
  private:
   std::filesystem::path path_;
 };
+
+// The message of the exception of type E that f() throws, or "" when it throws none (so a
+// check that the message names something fails then too).
+template <class E = std::exception, class F>
+std::string message_of(F&& f) {
+  try {
+    f();
+  } catch (const E& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A fresh Sarsa(lambda) agent with the task's default tile coding and learning settings.
+inline std::unique_ptr<SarsaLambda> agent_from_defaults(const TaskSpec& task, std::uint64_t seed) {
+  const auto d = learning_defaults(task);
+  return std::make_unique<SarsaLambda>(std::shared_ptr<const TileCoder>(make_tile_coder(d.tile_coding)), task.num_actions(), d.sarsa, seed);
+}
 
 // A two-variable, two-action task with bounds [0, 10] and [-1, 1].
 inline TaskSpec toy_task() { return {"toy", {{"p", 0.0, 10.0}, {"q", -1.0, 1.0}}, {"Stay", "Push"}}; }

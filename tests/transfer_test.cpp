@@ -8,6 +8,7 @@
 #include "transfer/blended_q_value_reuse.h"
 #include "transfer/q_value_reuse.h"
 #include "transfer/target_learning.h"
+#include "test_support.h"
 #include "util/errors.h"
 
 namespace game {
@@ -19,8 +20,7 @@ struct Tasks {
 };
 
 std::shared_ptr<SarsaLambda> trained_source(Environment& env, int episodes) {
-  const auto d = learning_defaults(env.spec());
-  auto agent = std::make_shared<SarsaLambda>(std::shared_ptr<const TileCoder>(make_tile_coder(d.tile_coding)), 3, d.sarsa, 1);
+  std::shared_ptr<SarsaLambda> agent = testing::agent_from_defaults(env.spec(), 1);
   train_agent(env, *agent, episodes, 2);
   return agent;
 }

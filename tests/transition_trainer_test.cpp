@@ -115,12 +115,7 @@ TEST(Grid, ParsesKnownKeysAndNamesUnknownOnes) {
   EXPECT_EQ(grid.hidden_layers, (std::vector<std::vector<int>>{{3}}));
   EXPECT_EQ(grid.learning_rates.size(), 4u);  // default kept
   auto error = [](const std::string& text) {
-    try {
-      grid_from_json(nlohmann::json::parse(text), "g.json");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return testing::message_of<InputError>([&] { grid_from_json(nlohmann::json::parse(text), "g.json"); });
   };
   EXPECT_NE(error(R"({"learning_rate": [0.1]})").find("g.json: unknown key 'learning_rate'"), std::string::npos);
   EXPECT_NE(error(R"({"epochs": "ten"})").find("g.json: key 'epochs' has the wrong type"), std::string::npos);
