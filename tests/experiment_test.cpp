@@ -196,7 +196,9 @@ void run_and_kill(const fs::path& out, const std::string& extra, const std::func
   }
   bool killed = false;
   int status = 0;
-  for (int i = 0; i < 6000 && !killed; ++i) {
+  // Polls until the stage is reached or the run ends (at most about 4 minutes, inside the
+  // test's TIMEOUT; a loaded machine can take tens of seconds per stage).
+  for (int i = 0; i < 48000 && !killed; ++i) {
     if (ready()) {
       killed = kill(child, SIGKILL) == 0;
       break;
@@ -205,6 +207,11 @@ void run_and_kill(const fs::path& out, const std::string& extra, const std::func
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   if (killed) waitpid(child, &status, 0);
+  else if (waitpid(child, &status, WNOHANG) == 0) {  // still running after the whole wait: stop it, and say so
+    kill(child, SIGKILL);
+    waitpid(child, &status, 0);
+    FAIL() << "the " << stage << " stage was not reached within the wait";
+  }
   ASSERT_TRUE(killed && WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the kill in the " << stage << " stage missed: the run ended first";
   ASSERT_FALSE(fs::exists(out / "summary.json")) << stage;
 }
