@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "test_support.h"
 #include "util/atomic_file.h"
 
 namespace {
@@ -24,14 +25,9 @@ struct CommandRun {
 
 class Cli : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / ("game_cli_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
 
   CommandRun game(const std::string& args) const {
-    const std::string err_path = (dir_ / "stderr.txt").string();
+    const std::string err_path = dir_.file("stderr.txt");
     const std::string command = std::string(GAME_BINARY) + " " + args + " 2>" + err_path;
     CommandRun run;
     FILE* pipe = ::popen(command.c_str(), "r");
@@ -43,7 +39,7 @@ class Cli : public ::testing::Test {
     run.err = game::read_file(err_path);
     return run;
   }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
+  std::string path(const std::string& name) const { return dir_.file(name); }
 
   // A failure: exit 2 and exactly one line on stderr that mentions `needle`.
   void expect_error(const std::string& args, const std::string& needle) const {
@@ -53,7 +49,7 @@ class Cli : public ::testing::Test {
     EXPECT_NE(r.err.find(needle), std::string::npos) << "stderr: " << r.err;
   }
 
-  std::filesystem::path dir_;
+  game::testing::ScratchDir dir_;
 };
 
 std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
@@ -139,38 +135,14 @@ TEST_F(Cli, AgentTrainWritesAgentCurveAndSummary) {
   EXPECT_EQ(game::read_file(agent), game::read_file(again));
 }
 
-TEST_F(Cli, HelpExitsZeroOnEveryCommand) {
-  for (const char* command : {"--help", "env --help", "env info --help", "env rollout --help", "agent train --help", "agent eval --help"}) {
-    const CommandRun r = game(command);
-    EXPECT_EQ(r.status, 0) << command;
-    EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
-  }
-}
-
-TEST_F(Cli, BadInputGivesOneLineAndExitTwo) {
+// Help and argument errors are tested in-process (cli_args_test.cpp, through run_cli); here the
+// binary itself: main() is run_cli, with its exit status and its one line on stderr.
+TEST_F(Cli, TheBinaryExitsTwoWithOneLineOnBadInputAndZeroOnHelp) {
   expect_error("env info --env mc4d", "unknown environment 'mc4d'");
-  expect_error("env rollout --env mc2d --actions 0,3", "action 3 out of range");
-  expect_error("env rollout --env mc2d --actions Up", "'Up'");
-  expect_error("env rollout --env mc2d --start=-1.5,0", "start x = -1.5 is outside");
-  expect_error("env rollout --env mc2d --start=-0.5", "needs 2 values");
-  expect_error("env rollout --env mc2d --policy greedy", "unknown policy 'greedy'");
-  expect_error("agent train --env mc2d --episodes 1 --tiles 8,8,8", "--tiles");
-  expect_error("agent train --env mc2d --alpha 0", "alpha");
   expect_error("agent train --env mc2d --frobnicate", "frobnicate");
-  expect_error("env", "subcommand");
-  expect_error("agent eval --agent " + path("missing.bin"), "missing.bin: cannot open");
-
-  const std::string agent = path("agent.bin");
-  ASSERT_EQ(game("agent train --env mc2d --episodes 2 --out " + agent).status, 0);
-  std::string bytes = game::read_file(agent);
-  game::write_file_atomically(agent, bytes.substr(0, bytes.size() / 2), true);
-  expect_error("agent eval --agent " + agent, "agent.bin: corrupt or truncated");
-}
-
-TEST_F(Cli, FailedTrainingLeavesNoOutput) {
-  const std::string agent = path("agent.bin");
-  EXPECT_EQ(game("agent train --env mc2d --episodes 2 --lambda 3 --out " + agent).status, 2);
-  EXPECT_FALSE(std::filesystem::exists(agent));
+  const CommandRun r = game("--help");
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.out.find("Usage"), std::string::npos);
 }
 
 class CliKeepaway : public Cli {};
@@ -268,26 +240,6 @@ TEST_F(CliKeepaway, TransferTo4v3ThenTrainOnFromTheTransferredWeights) {
   EXPECT_FALSE(std::filesystem::exists(path("x.bin")));
 }
 
-TEST_F(CliKeepaway, BadInputGivesOneLineAndExitTwo) {
-  expect_error("env info --env keepaway-3v3", "takers < keepers");
-  expect_error("env info --env keepaway-9v2", "keepers <= 7");
-  expect_error("env rollout --env keepaway-3v2-5x5", "field size must be in [10, 60] m, got 5");
-  expect_error("env rollout --env keepaway-3v2 --policy greedy", "unknown keeper policy 'greedy'");
-  expect_error("env rollout --env keepaway-3v2 --steps 4", "--steps is for Mountain Car");
-  expect_error("env rollout --env mc2d --trace " + path("t.jsonl"), "--trace is for Keepaway");
-  expect_error("agent train --env keepaway-3v2 --hours 0", "--hours must be > 0");
-  expect_error("agent train --env mc2d --hours 1", "--hours counts simulated time");
-  expect_error("data collect --env keepaway-3v2 --random --max-steps 10 --out " + path("d.pt"), "--max-steps is for Mountain Car");
-  expect_error("data collect --env keepaway-3v2 --random --transition step --out " + path("d.pt"), "'decision' or 'cycle'");
-  expect_error("data collect --env mc2d --random --hours 1 --out " + path("d.pt"), "--hours and --independent are for Keepaway");
-  const std::string garbage = path("garbage.bin");
-  game::write_file_atomically(garbage, std::string("not an agent"), true);
-  expect_error("env rollout --env keepaway-3v2 --agent " + garbage, "not a GAME agent file");
-  const std::string agent = path("keepers.bin");
-  ASSERT_EQ(game("agent train --env keepaway-3v2 --hours 0.01 --out " + agent).status, 0);
-  expect_error("env rollout --env keepaway-4v3 --agent " + agent, "trained on keepaway-3v2, not keepaway-4v3");
-}
-
 }  // namespace
 
 namespace {
@@ -333,17 +285,7 @@ TEST_F(CliModels, CollectTrainInspectAndEvaluate) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["networks"].size(), 20u);
 
-  // Bad input: mismatched task, unknown grid key, missing files, an action without tuples.
-  expect_error("models eval --models " + m + " --data " + d2, "does not match the models' task");
-  game::write_file_atomically(grid, std::string(R"({"hidden": [[6]]})"));
-  expect_error("models train --data " + d3 + " --out " + path("m2.pt") + " --grid " + grid, "unknown key 'hidden'");
-  EXPECT_FALSE(std::filesystem::exists(path("m2.pt")));
-  expect_error("models info " + path("nothing.pt"), "nothing.pt: cannot open");
-  expect_error("models train --data " + path("nothing.pt") + " --out " + path("m3.pt"), "nothing.pt");
-  expect_error("data collect --env mc3d --episodes 1 --out " + path("x.pt"), "exactly one of --random, --train, --agent");
-  const std::string one = path("one.pt");
-  ASSERT_EQ(game("data collect --env mc2d --episodes 1 --random --max-steps 3 --out " + one).status, 0);
-  expect_error("models train --data " + one + " --out " + path("m4.pt"), "too few");
+  // Its refusals are tested in-process (cli_args_test.cpp).
 }
 
 }  // namespace
@@ -395,13 +337,7 @@ TEST_F(CliSearch, FitnessAndEvolveOnMountainCar) {
   ASSERT_EQ(game("evolve --algo game --models " + m + " --source " + source + " --trials 2 --seed 4 --out " + path("again.json")).status, 0);
   EXPECT_EQ(without_seconds(path("again.json")), without_seconds(path("game.json")));
 
-  // Bad input.
-  expect_error("fitness --models " + m + " --source " + source + " --mapping 0,1,0\\|1,0,2,0,2", "3 state genes given");
-  expect_error("fitness --models " + m + " --source " + source + " --mapping 0,1,0,5\\|1,0,2,0,2", "state gene 3 = 5 is out of range 0..1");
-  expect_error("fitness --models " + m + " --source " + target + " --mapping 0,1,0,1\\|1,0,2,0,2", "both for 'mc3d'");
-  expect_error("evolve --algo anneal --models " + m + " --source " + source, "unknown algorithm 'anneal'");
-  expect_error("evolve --algo game --pop 1 --models " + m + " --source " + source, "population must be >= 2");
-  expect_error("evolve --algo master --master-limit 100 --models " + m + " --source " + source, "exceeds the limit");
+  // Its refusals are tested in-process (cli_args_test.cpp).
 }
 
 }  // namespace

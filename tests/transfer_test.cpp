@@ -8,6 +8,7 @@
 #include "transfer/blended_q_value_reuse.h"
 #include "transfer/q_value_reuse.h"
 #include "transfer/target_learning.h"
+#include "test_support.h"
 #include "util/errors.h"
 
 namespace game {
@@ -19,8 +20,7 @@ struct Tasks {
 };
 
 std::shared_ptr<SarsaLambda> trained_source(Environment& env, int episodes) {
-  const auto d = learning_defaults(env.spec());
-  auto agent = std::make_shared<SarsaLambda>(std::shared_ptr<const TileCoder>(make_tile_coder(d.tile_coding)), 3, d.sarsa, 1);
+  std::shared_ptr<SarsaLambda> agent = testing::agent_from_defaults(env.spec(), 1);
   train_agent(env, *agent, episodes, 2);
   return agent;
 }
@@ -126,12 +126,15 @@ TEST(Transfer, HandCodedMappingBeatsNoTransferEarly) {
                                                          hand_coded_mountain_car_mapping(t.source->spec(), t.target->spec()));
   const auto d = learning_defaults(t.target->spec());
   const TargetLearningSpec spec{d.tile_coding, d.sarsa, 1000, 10, 10, 10};
-  long with = 0, without = 0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    long with = 0, without = 0;
     for (int s : learn_target(*t.target, spec, QValueReuse::as_prior(reuse), seed).steps) with += s;
     for (int s : learn_target(*t.target, spec, {}, seed).steps) without += s;
+    // Steps over the first 10 episodes, no transfer over hand-coded transfer: measured
+    // 13.8-18.9x over 3 source agents x target seeds 1-10 (about 2,500 steps against 42,000);
+    // 8x is well inside it, and a prior that did nothing would give about 1x.
+    EXPECT_GT(without, 8 * with) << "seed " << seed << ": " << with << " steps with transfer, " << without << " without";
   }
-  EXPECT_LT(with, without);  // fewer steps over the first 10 episodes, summed over 3 seeds
 }
 
 TEST(TargetLearning, StopsAtTheThresholdAfterTheMinimum) {

@@ -152,7 +152,8 @@ bool trial_done(const fs::path& file, const TransferAgent& agent, int trial, std
   if (!fs::exists(file)) return false;
   try {
     const nlohmann::json j = nlohmann::json::parse(read_file(file.string()));
-    for (const auto& [key, value] : agent_identity(agent).items())
+    const nlohmann::json identity = agent_identity(agent);  // named: items() of a temporary would dangle
+    for (const auto& [key, value] : identity.items())
       if (j.at(key) != value) return false;
     return j.at("trial") == trial && j.at("seed") == seed && j.at("sarsa") == sarsa_json(agent.sarsa);
   } catch (const std::exception&) {
