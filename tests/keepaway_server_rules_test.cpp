@@ -13,15 +13,12 @@
 #include "envs/keepaway/world.h"
 #include "rl/learning_defaults.h"
 #include "envs/registry.h"
+#include "test_support.h"
 
 namespace game::keepaway {
 namespace {
 
-KeepawayConfig quiet(const std::string& name) {
-  KeepawayConfig config = parse_keepaway_name(name);
-  config.noise = false;
-  return config;
-}
+KeepawayConfig quiet(const std::string& name) { return testing::quiet_keepaway(name); }
 
 // Keepers at (5, 5), (20, 5), (5, 20); takers at (20, 20), (22, 22) unless moved.
 std::vector<Point> far_apart() { return {{5, 5}, {20, 5}, {5, 20}, {20, 20}, {22, 22}}; }

@@ -20,11 +20,7 @@
 namespace game::keepaway {
 namespace {
 
-KeepawayConfig quiet(const std::string& name) {
-  KeepawayConfig config = parse_keepaway_name(name);
-  config.noise = false;
-  return config;
-}
+KeepawayConfig quiet(const std::string& name) { return testing::quiet_keepaway(name); }
 
 double mean_seconds(KeepawaySmdp& task, KeeperPolicy& policy, int episodes, std::uint64_t seed) {
   double total = 0.0;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "data/transition_dataset.h"
+#include "envs/keepaway/keepaway_config.h"
 #include "rl/learning_defaults.h"
 #include "rl/sarsa_lambda.h"
 #include "util/random.h"
@@ -71,6 +72,13 @@ inline TransitionDataset linear_dataset(std::size_t n, std::uint64_t seed) {
     data.add({10 * p, 2 * q - 1}, a, -1.0, {10 * p2, 2 * q2 - 1}, false);
   }
   return data;
+}
+
+// A Keepaway task by name with the movement noise off, for constructed positions.
+inline keepaway::KeepawayConfig quiet_keepaway(const std::string& name) {
+  keepaway::KeepawayConfig config = keepaway::parse_keepaway_name(name);
+  config.noise = false;
+  return config;
 }
 
 }  // namespace game::testing

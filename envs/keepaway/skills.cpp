@@ -34,6 +34,14 @@ Point polar(double length, double angle) { return {length * std::cos(angle), len
 Point perpendicular(Point u) { return {-u.y, u.x}; }
 double cross(Point a, Point b) { return a.x * b.y - a.y * b.x; }
 
+// The kick of full `power` turned so that the ball's new velocity points along `direction`
+// (accelerateBallToVelocity's asin correction), as far as the power allows.
+Point full_power_along(Point ball_velocity, Point direction, double power) {
+  const Point along = with_length(direction, 1.0);
+  const double sideways = power > 0 ? std::clamp(dot(ball_velocity, perpendicular(along)) / power, -1.0, 1.0) : 0.0;
+  return power * (std::sqrt(1.0 - sideways * sideways) * along - sideways * perpendicular(along));
+}
+
 // Where a player that does not dash is after `cycles` cycles (predictAgentPos(n, 0)).
 Point coasting(const BodyState& me, int cycles) {
   Point p = me.position, v = me.velocity;
@@ -144,10 +152,7 @@ void accelerate_ball_to_velocity(KeepawayWorld& world, int id, Point velocity) {
     world.kick(id, change);
     return;
   }
-  // Full power, turned so that the ball's new velocity points along the wanted one.
-  const Point along = with_length(velocity, 1.0);
-  const double sideways = power > 0 ? std::clamp(dot(ball_velocity, perpendicular(along)) / power, -1.0, 1.0) : 0.0;
-  world.kick(id, power * (std::sqrt(1.0 - sideways * sideways) * along - sideways * perpendicular(along)));
+  world.kick(id, full_power_along(ball_velocity, velocity, power));
 }
 
 void freeze_ball(KeepawayWorld& world, int id) {
@@ -212,9 +217,7 @@ void kick_to(KeepawayWorld& world, int id, Point target, double end_speed, const
   }
   const double power = world.kick_power(id);
   if (norm(wanted) > kBallSpeedMax) {
-    const Point along = with_length(wanted, 1.0);
-    const double sideways = power > 0 ? std::clamp(dot(ball.velocity, perpendicular(along)) / power, -1.0, 1.0) : 0.0;
-    const Point best = ball.velocity + power * (std::sqrt(1.0 - sideways * sideways) * along - sideways * perpendicular(along));
+    const Point best = ball.velocity + full_power_along(ball.velocity, wanted, power);
     if (norm(best) > kFreezeFraction * kBallAccelMax)
       accelerate_ball_to_velocity(world, id, wanted);
     else if (power > kFreezeFraction * kKickAccelMax)

@@ -54,14 +54,7 @@ def keepaway(episodes=2000):
     decisions, simulated = 0, 0.0
     start = time.perf_counter()
     for e in range(episodes):
-        env.reset(seed=gamerl.derive_seed(1, gamerl.EPISODE_STREAM, e))
-        while env.agents:
-            obs, _, terminated, truncated, _ = env.last()
-            if terminated or truncated:
-                env.step(None)
-            else:
-                env.step(policy(obs))
-                decisions += 1
+        decisions += env.play_episode(policy, seed=gamerl.derive_seed(1, gamerl.EPISODE_STREAM, e))
         simulated += env.seconds
     wall = time.perf_counter() - start
     return {"keepaway_3v2_decisions_per_second": decisions / wall, "keepaway_3v2_x_real_time": simulated / wall}

@@ -13,6 +13,7 @@
 #include "envs/keepaway/keepaway_config.h"
 #include "envs/registry.h"
 #include "python/errors.h"
+#include "python/task_dict.h"
 #include "rl/episode_runner.h"
 #include "util/errors.h"
 #include "util/random.h"
@@ -25,22 +26,13 @@ namespace {
 
 py::array_t<double> to_array(const std::vector<double>& values) { return py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data()); }
 
-py::dict spec_dict(const TaskSpec& spec) {
-  py::list variables;
-  for (const auto& v : spec.state_variables) variables.append(py::make_tuple(v.name, v.low, v.high));
-  py::dict d;
-  d["name"] = spec.name;
-  d["variables"] = variables;
-  d["actions"] = spec.actions;
-  return d;
-}
 
 // One step-based environment (Mountain Car).
 class StepEnv {
  public:
   StepEnv(const std::string& name, int max_steps) : env_(make_environment(name, EnvironmentOptions{max_steps})) {}
 
-  py::dict spec() const { return spec_dict(env_->spec()); }
+  py::dict spec() const { return task_dict(env_->spec()); }
   py::array_t<double> reset(std::uint64_t seed) { return to_array(env_->reset(seed)); }
   py::array_t<double> reset_to(const std::vector<double>& state) { return to_array(env_->reset_to(state)); }
   py::tuple step(int action) {
@@ -98,7 +90,7 @@ class Keepaway {
  public:
   Keepaway(const std::string& name, bool noise, double max_episode_seconds) : task_(config(name, noise, max_episode_seconds)) {}
 
-  py::dict spec() const { return spec_dict(task_.spec()); }
+  py::dict spec() const { return task_dict(task_.spec()); }
   int keepers() const { return task_.config().keepers; }
   int takers() const { return task_.config().takers; }
   double field_size() const { return task_.config().field_size; }

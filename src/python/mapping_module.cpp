@@ -19,6 +19,7 @@
 #include "fitness/search_trials.h"
 #include "mapping/intertask_mapping.h"
 #include "python/errors.h"
+#include "python/task_dict.h"
 #include "search/searcher_factory.h"
 
 namespace py = pybind11;
@@ -116,15 +117,6 @@ class Problem {
   std::string models_path_, source_path_;
 };
 
-py::dict task_dict(const TaskSpec& spec) {
-  py::list variables;
-  for (const auto& v : spec.state_variables) variables.append(py::make_tuple(v.name, v.low, v.high));
-  py::dict d;
-  d["name"] = spec.name;
-  d["variables"] = variables;
-  d["actions"] = spec.actions;
-  return d;
-}
 
 }  // namespace
 

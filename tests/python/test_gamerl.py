@@ -125,17 +125,8 @@ class KeepawayAec(unittest.TestCase):
         policy = env.fixed_policy("random", gamerl.derive_seed(seed, gamerl.AGENT_STREAM))
         seconds, decisions = [], []
         for e in range(episodes):
-            env.reset(seed=gamerl.derive_seed(seed, gamerl.EPISODE_STREAM, e))
-            n = 0
-            while env.agents:
-                obs, reward, terminated, truncated, info = env.last()
-                if terminated or truncated:
-                    env.step(None)
-                else:
-                    env.step(policy(obs))
-                    n += 1
+            decisions.append(env.play_episode(policy, seed=gamerl.derive_seed(seed, gamerl.EPISODE_STREAM, e)))
             seconds.append(env.seconds)
-            decisions.append(n)
         return seconds, decisions
 
     def test_random_keepers_play_the_episodes_game_env_rollout_plays(self):

@@ -59,9 +59,9 @@ nlohmann::json dataset_summary(const TransitionDataset& data) {
 
 // The SMDP path: Keepaway, with random, learning or replayed keepers (any registered task
 // runs through its decision process; Mountain Car's learner keeps its step-based runner).
-TransitionDataset collect_keepaway(const CollectOptions& o, const GlobalOptions& global, std::optional<LoadedAgent>& loaded,
+TransitionDataset collect_keepaway(const std::string& env, const CollectOptions& o, const GlobalOptions& global, std::optional<LoadedAgent>& loaded,
                                    std::unique_ptr<SarsaKeepers>& keepers, const EpisodeProgress& on_episode) {
-  auto process = make_decision_process(o.env);
+  auto process = make_decision_process(env);
   CollectionPlan plan{o.episodes.value_or(0), o.hours.value_or(0.0), global.seed, parse_transition_kind(o.transition), "random"};
   if (!o.episodes && !o.hours) {
     if (o.train) plan.simulated_hours = kDefaultKeepawayTrainHours;
@@ -118,9 +118,7 @@ void run_collect(const CollectOptions& o, const GlobalOptions& global) {
   std::unique_ptr<SarsaLambda> agent;
   std::unique_ptr<Environment> env;
   if (keepaway) {
-    CollectOptions with_env = o;
-    with_env.env = env_name;
-    data = collect_keepaway(with_env, global, loaded, keepers, on_episode);
+    data = collect_keepaway(env_name, o, global, loaded, keepers, on_episode);
   } else {
     env = make_environment(env_name, {o.max_steps});
     const int episodes = o.episodes.value_or(kDefaultEpisodes);

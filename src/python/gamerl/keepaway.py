@@ -8,6 +8,7 @@ its last reward; PettingZoo's protocol then steps None for each until `agents` i
 import numpy as np
 
 from . import _envs
+from .seeding import EpisodeSeeds
 from .spaces import Box, Discrete
 
 CYCLE_SECONDS = 0.1
@@ -32,8 +33,7 @@ class KeepawayEnv:
         self._action_space = Discrete(len(self.action_names))
         self.render_mode = render_mode
         self.pixels_per_metre = pixels_per_metre
-        self._seed = None
-        self._episode = 0
+        self._seeds = EpisodeSeeds()
         self.agents = []
 
     def observation_space(self, agent):
@@ -67,16 +67,7 @@ class KeepawayEnv:
     def reset(self, seed=None, options=None):
         if options:
             raise ValueError(f"reset: Keepaway takes no options, got {sorted(options)}")
-        if seed is not None:
-            if int(seed) != seed or seed < 0:
-                raise ValueError(f"reset: seed must be a non-negative integer, got {seed!r}")
-            self._seed, self._episode = int(seed), 0
-        elif self._seed is None:
-            self._seed = 0
-        else:
-            self._episode += 1
-        episode_seed = self._seed if self._episode == 0 else _envs.derive_seed(self._seed, _envs.EPISODE_STREAM, self._episode)
-        self._task.reset(episode_seed)
+        self._task.reset(self._seeds.next(seed))
         self.agents = list(self.possible_agents)
         self.rewards = {a: 0.0 for a in self.agents}
         self._cumulative_rewards = {a: 0.0 for a in self.agents}
@@ -139,6 +130,20 @@ class KeepawayEnv:
         derive_seed(S, AGENT_STREAM)."""
         keeper = _envs.FixedKeeper(name, self._task, int(seed))
         return lambda observation: keeper.choose(self._task.decider, observation, self._task.cycle)
+
+    def play_episode(self, policy, seed=None):
+        """One whole episode through the AEC protocol, `policy(observation) -> action` deciding
+        for whichever keeper has the ball; returns the number of decisions."""
+        self.reset(seed=seed)
+        decisions = 0
+        while self.agents:
+            obs, _, terminated, truncated, _ = self.last()
+            if terminated or truncated:
+                self.step(None)
+            else:
+                self.step(policy(obs))
+                decisions += 1
+        return decisions
 
     def render(self):
         if self.render_mode != "rgb_array":

@@ -4,6 +4,7 @@ truncated, info). The same seed gives the episode `game env rollout --seed` runs
 import numpy as np
 
 from . import _envs
+from .seeding import EpisodeSeeds
 from .spaces import Box, Discrete
 
 
@@ -19,20 +20,12 @@ class MountainCarEnv:
         self.observation_space = Box([v[1] for v in spec["variables"]], [v[2] for v in spec["variables"]])
         self.action_space = Discrete(len(self.action_names))
         self.render_mode = None
-        self._seed = None
-        self._episode = 0
+        self._seeds = EpisodeSeeds()
 
     def reset(self, seed=None, options=None):
         """Starts an episode. `seed` fixes the start draw; without one, the episodes go on
         from the last seed given (or 0). options={"start": [...]} starts from that state."""
-        if seed is not None:
-            if int(seed) != seed or seed < 0:
-                raise ValueError(f"reset: seed must be a non-negative integer, got {seed!r}")
-            self._seed, self._episode = int(seed), 0
-        elif self._seed is None:
-            self._seed = 0
-        else:
-            self._episode += 1
+        episode_seed = self._seeds.next(seed)
         options = options or {}
         unknown = set(options) - {"start"}
         if unknown:
@@ -40,7 +33,6 @@ class MountainCarEnv:
         if "start" in options:
             obs = self._env.reset_to([float(x) for x in options["start"]])
         else:
-            episode_seed = self._seed if self._episode == 0 else _envs.derive_seed(self._seed, _envs.EPISODE_STREAM, self._episode)
             obs = self._env.reset(episode_seed)
         return obs, {}
 
@@ -52,7 +44,7 @@ class MountainCarEnv:
         """Runs many actions in one call (no Python per step): arrays of observations [k, n],
         rewards, terminated and truncated for the k steps taken. Stops at the end of an episode
         unless `autoreset`, which restarts from the start distribution and goes on."""
-        return self._env.step_many(np.ascontiguousarray(actions, dtype=np.int64), autoreset, self._seed or 0)
+        return self._env.step_many(np.ascontiguousarray(actions, dtype=np.int64), autoreset, self._seeds.base or 0)
 
     def render(self):
         return None

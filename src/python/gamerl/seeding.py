@@ -1,0 +1,22 @@
+"""Gymnasium's reset(seed=None) convention, shared by the environments: a seed fixes the
+episode's draw; without one, episodes go on from the last seed given (or 0), episode k after
+it starting from derive_seed(seed, EPISODE_STREAM, k), as the CLI numbers episodes."""
+from . import _envs
+
+
+class EpisodeSeeds:
+    def __init__(self):
+        self.base = None
+        self._episode = 0
+
+    def next(self, seed=None):
+        """The seed of the episode a reset(seed) starts."""
+        if seed is not None:
+            if int(seed) != seed or seed < 0:
+                raise ValueError(f"reset: seed must be a non-negative integer, got {seed!r}")
+            self.base, self._episode = int(seed), 0
+        elif self.base is None:
+            self.base = 0
+        else:
+            self._episode += 1
+        return self.base if self._episode == 0 else _envs.derive_seed(self.base, _envs.EPISODE_STREAM, self._episode)
