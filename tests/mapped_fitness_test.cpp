@@ -129,6 +129,34 @@ TEST_F(MappedFitnessTest, MasterRunsOnTheRealFitness) {
   EXPECT_EQ(r.fes, 240);
   EXPECT_EQ(fitness.blocks_computed(), 16 * 15);  // every (a, b) block of every state mapping, once
   EXPECT_NEAR(r.fitness, fitness.fitness(r.best), 1e-12);
+  // Every state mapping pushes all source tuples through all 4 networks of each of 5 target
+  // actions, once per source action's block: 16 x 5 x 4 x N network-tuple evaluations.
+  EXPECT_EQ(r.network_tuples, 16L * 5 * 4 * static_cast<long>(source_data_->size()));
+}
+
+TEST_F(MappedFitnessTest, CountsNetworkTupleEvaluationsWhateverTheCache) {
+  MappedFitness fitness(bank_->bank, *source_data_);
+  const std::vector<long> n = source_data_->action_counts();
+  const IntertaskMapping a{{0, 1, 0, 1}, {1, 0, 2, 0, 2}};
+  // By hand: target action t pushes the tuples of source action a.action[t] through m = 4 networks.
+  const long by_hand = 4 * (n[1] + n[0] + n[2] + n[0] + n[2]);
+  EXPECT_EQ(fitness.fitness_cost(a), by_hand);
+  SearchLog log("test", fitness);
+  log.evaluate(a);
+  log.evaluate(a);  // cached: no block computed, the same cost counted
+  EXPECT_EQ(log.network_tuples(), 2 * by_hand);
+  EXPECT_EQ(log.fes(), 2);
+  // A batch counts and scores as one-at-a-time evaluation does.
+  Rng rng(9);
+  std::vector<IntertaskMapping> population;
+  for (int i = 0; i < 5; ++i) population.push_back(random_mapping(fitness.space(), rng));
+  SearchLog batch("batch", fitness), single("single", fitness);
+  const std::vector<double> scores = batch.evaluate_batch(population);
+  for (std::size_t i = 0; i < population.size(); ++i) EXPECT_EQ(scores[i], single.evaluate(population[i]));
+  const SearchResult rb = batch.finish(), rs = single.finish();
+  EXPECT_EQ(rb.trace, rs.trace);
+  EXPECT_EQ(rb.network_tuples, rs.network_tuples);
+  EXPECT_EQ(rb.fes_to_best, rs.fes_to_best);
 }
 
 }  // namespace

@@ -49,6 +49,8 @@ class MappedFitness final : public MappingFitness {
 
   MappingSpace space() const override { return space_; }
   double action_score(const std::vector<int>& state, int target_action, int source_action) override;
+  // m networks x source_action's tuples.
+  long action_cost(int /*target_action*/, int source_action) const override { return space_.target_variables * source_tuples(source_action); }
 
   // Per (target action, target variable): MSE and tuple count.
   std::vector<PairError> pairs(const IntertaskMapping& mapping);

@@ -25,6 +25,8 @@ nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank&
                        {"comparisons", r.comparisons},
                        {"fes_to_best", r.fes_to_best},
                        {"comparisons_to_best", r.comparisons_to_best},
+                       {"network_tuples", r.network_tuples},
+                       {"network_tuples_to_best", r.network_tuples_to_best},
                        {"seconds", r.seconds},
                        {"trace", r.trace}});
     if (!r.action_scores.empty()) {
@@ -34,6 +36,13 @@ nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank&
         for (double score : row) sum += score, ++n;
       records.back()["action_scores"] = r.action_scores;
       records.back()["mean_action_score"] = sum / static_cast<double>(n);
+    }
+    if (!r.archive.empty()) {
+      nlohmann::json archive = nlohmann::json::array();
+      for (const ArchiveCell& cell : r.archive)
+        archive.push_back({{"descriptors", cell.descriptors}, {"state", cell.elite.state}, {"action", cell.elite.action},
+                           {"names", mapping_names_json(cell.elite, source, target)}, {"fitness", cell.fitness}});
+      records.back()["archive"] = archive;
     }
     if (on_trial) on_trial(t, r);
   }

@@ -2,7 +2,8 @@
 // Independent trials of one searcher on the mapped fitness, as `game evolve` and the
 // experiment runner record them: {"algorithm", "settings", "fes", "trials": [{"seed", "state",
 // "action", "names", "description", "fitness", "fes", "comparisons", "fes_to_best",
-// "comparisons_to_best", "seconds", "trace"}]}; MASTER's trials add "action_scores" (target
+// "comparisons_to_best", "network_tuples", "network_tuples_to_best", "seconds", "trace"}]};
+// quality-diversity searchers add "archive" ([{descriptors, state, action, names, fitness}]); MASTER's trials add "action_scores" (target
 // action x source action, of its best state mapping) and "mean_action_score" (their mean, the
 // score the paper reports). Each trial gets a fresh fitness cache, so trials are timed alike;
 // trial t uses seed derive_seed(seed, seed_streams::kSearchTrial, t).

@@ -65,11 +65,8 @@ SearchResult GameSearch::run(MappingFitness& fitness, long budget_fes, std::uint
   long& comparisons = log.comparison_counter();
 
   std::vector<IntertaskMapping> population;
-  std::vector<double> scores;
-  for (int i = 0; i < settings_.population && log.fes() < budget_fes; ++i) {
-    population.push_back(random_mapping(space, rng));
-    scores.push_back(log.evaluate(population.back()));
-  }
+  for (int i = 0; i < settings_.population && i < budget_fes; ++i) population.push_back(random_mapping(space, rng));
+  std::vector<double> scores = log.evaluate_batch(population);
 
   while (log.fes() < budget_fes) {
     // Elitism: a full sort by fitness, counting the comparator's calls.
@@ -79,14 +76,19 @@ SearchResult GameSearch::run(MappingFitness& fitness, long budget_fes, std::uint
       ++comparisons;
       return scores[a] > scores[b];
     });
+    // The children of a generation are made first (from the parents' scores) and evaluated as
+    // one batch; the FEs they will use count against the budget as they are made.
     std::vector<IntertaskMapping> next;
     std::vector<double> next_scores;
     for (int e = 0; e < settings_.elite; ++e) {
       next.push_back(population[order[static_cast<std::size_t>(e)]]);
       next_scores.push_back(scores[order[static_cast<std::size_t>(e)]]);
     }
+    std::vector<IntertaskMapping> brood;
+    std::vector<long> made_at;
+    auto budget_left = [&] { return log.fes() + static_cast<long>(brood.size()) < budget_fes; };
 
-    while (static_cast<int>(next.size()) < settings_.population && log.fes() < budget_fes) {
+    while (static_cast<int>(next.size() + brood.size()) < settings_.population && budget_left()) {
       const std::size_t first = tournament(scores, settings_.tournament, rng, comparisons);
       std::size_t second = first;
       for (int attempt = 0; attempt < kParentRedraws; ++attempt) {
@@ -108,13 +110,16 @@ SearchResult GameSearch::run(MappingFitness& fitness, long budget_fes, std::uint
         children = {population[first], population[second]};
       }
       for (auto& child : children) {
-        if (static_cast<int>(next.size()) >= settings_.population || log.fes() >= budget_fes) break;
+        if (static_cast<int>(next.size() + brood.size()) >= settings_.population || !budget_left()) break;
         uniform_mutation(child, settings_.mutation_rate, space, rng);
         ++comparisons;
-        next_scores.push_back(log.evaluate(child));
-        next.push_back(std::move(child));
+        brood.push_back(std::move(child));
+        made_at.push_back(comparisons);
       }
     }
+    const std::vector<double> brood_scores = log.evaluate_batch(brood, made_at);
+    next.insert(next.end(), std::make_move_iterator(brood.begin()), std::make_move_iterator(brood.end()));
+    next_scores.insert(next_scores.end(), brood_scores.begin(), brood_scores.end());
     population = std::move(next);
     scores = std::move(next_scores);
     log.log_generation(*std::max_element(scores.begin(), scores.end()));

@@ -41,7 +41,7 @@ SearchResult MasterSearch::run(MappingFitness& fitness, long, std::uint64_t) con
     for (int a = 0; a < space.target_actions; ++a) {
       double best_single = -1;
       for (int b = 0; b < space.source_actions; ++b) {
-        const double score = fitness.action_score(state, a, b);
+        const double score = log.score_action(state, a, b);
         scores[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] = score;
         sum += score;
         log.count_comparisons();
@@ -55,7 +55,7 @@ SearchResult MasterSearch::run(MappingFitness& fitness, long, std::uint64_t) con
     const bool improved = mean > best_score;
     if (improved) {
       best_score = mean;
-      best_fitness = fitness.fitness(candidate);  // assembled from the scores above: no new FE
+      best_fitness = log.uncounted_fitness(candidate);  // assembled from the scores above: no new FE
       best = candidate;
       best_scores = std::move(scores);
     }

@@ -4,6 +4,9 @@
 // FEs), one comparison each time two mappings are compared and each mutation or crossover.
 // The log also keeps the best mapping, its fitness, the FE at which it was found (after
 // which the best never changes: the search's convergence), and the best fitness after every FE.
+// Beside FEs it counts the cost in network-tuple evaluations (MappingFitness::action_cost):
+// the work an FE stands for, the same with or without the cache, so that searchers that spend
+// an FE differently (MASTER's single action scores, exact action genes) compare fairly.
 
 #include <chrono>
 #include <string>
@@ -13,6 +16,12 @@
 
 namespace game {
 
+struct ArchiveCell {
+  std::vector<int> descriptors;
+  IntertaskMapping elite;
+  double fitness = 0;
+};
+
 struct SearchResult {
   std::string algorithm;
   IntertaskMapping best;
@@ -21,6 +30,8 @@ struct SearchResult {
   long comparisons = 0;
   long fes_to_best = 0;
   long comparisons_to_best = 0;  // comparisons made when the best was found (the paper's count)
+  long network_tuples = 0;        // network-tuple evaluations, all of the search
+  long network_tuples_to_best = 0;
   double seconds = 0;
   std::vector<double> trace;  // best fitness after FE 1, 2, ...
   // Population searches: (FEs so far, best fitness in the current population) per generation.
@@ -29,6 +40,8 @@ struct SearchResult {
   // its best state mapping, [a][b]; empty for other searches. Their mean is the score the paper
   // reports for MASTER, and they weight MASTER's blended transfer agent.
   std::vector<std::vector<double>> action_scores;
+  // Quality-diversity searches: every cell's elite; empty for other searches.
+  std::vector<ArchiveCell> archive;
 };
 
 class SearchLog {
@@ -37,6 +50,14 @@ class SearchLog {
 
   // One FE: evaluates, updates the best (a strictly better fitness replaces it).
   double evaluate(const IntertaskMapping& mapping);
+  // One FE per mapping, through MappingFitness::fitness_batch; counted as evaluate() would
+  // count them one after another (the same trace and best). made_at[i], when given, is the
+  // comparison count when mapping i was made, so a best found in the batch records the
+  // comparisons it took, as if it had been evaluated then.
+  std::vector<double> evaluate_batch(const std::vector<IntertaskMapping>& mappings, const std::vector<long>& made_at = {});
+  // A single action score: costs network-tuple evaluations but no FE (count_fes says what the
+  // scores stand for).
+  double score_action(const std::vector<int>& state, int target_action, int source_action);
   // FEs that action scores stand for (MASTER counts one per single action mapping scored).
   void count_fes(long fes, double best_after);
   void count_comparisons(long n = 1) { comparisons_ += n; }
@@ -49,16 +70,20 @@ class SearchLog {
 
   long fes() const { return fes_; }
   long comparisons() const { return comparisons_; }
-  MappingFitness& fitness() { return fitness_; }
+  long network_tuples() const { return network_tuples_; }
+  // The fitness of a mapping assembled from scores already counted: no FE, no cost.
+  double uncounted_fitness(const IntertaskMapping& mapping) { return fitness_.fitness(mapping); }
   SearchResult finish();
 
  private:
-  void record_best(const IntertaskMapping& mapping, double fitness);
+  void record_best(const IntertaskMapping& mapping, double fitness, long comparisons);
+  void count_fe(const IntertaskMapping& mapping, double fitness, long comparisons);
 
   SearchResult result_;
   MappingFitness& fitness_;
   long fes_ = 0;
   long comparisons_ = 0;
+  long network_tuples_ = 0;
   bool have_best_ = false;
   std::chrono::steady_clock::time_point start_;
 };
