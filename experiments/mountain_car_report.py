@@ -12,20 +12,9 @@ import json
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from report_common import mean_curve, plt, save, write_text  # noqa: E402
 from table1_report import NAMES, table1_lines  # noqa: E402  (one Table I for both drivers)
-
-
-def save(fig, path):
-    fig.tight_layout()
-    fig.savefig(path + ".tmp.png", dpi=110)
-    os.replace(path + ".tmp.png", path)
-    plt.close(fig)
 
 
 def moving_average(values, window=10):
@@ -36,11 +25,6 @@ def moving_average(values, window=10):
             total -= values[i - window]
         out.append(total / min(i + 1, window))
     return out
-
-
-def mean_curve(curves):
-    length = min(len(c) for c in curves)
-    return [sum(c[i] for c in curves) / len(curves) for i in range(length)]
 
 
 PAPER_EPISODES = "no transfer 513.9, hand-coded 0, GAME 199.2, MASTER 200.1"
@@ -173,9 +157,7 @@ def main(out):
     for h in summary["hypotheses"]:
         lines.append(f"- **{h['id']}** ({'supported' if h['supported'] else 'not supported'}): {h['claim']}. {h['evidence']}.")
     lines += ["", "![Figure 1](figure1.png)", "", "![Figure 3](figure3.png)", ""]
-    with open(os.path.join(out, "report.md.tmp"), "w") as f:
-        f.write("\n".join(lines))
-    os.replace(os.path.join(out, "report.md.tmp"), os.path.join(out, "report.md"))
+    write_text(os.path.join(out, "report.md"), lines)
 
 
 if __name__ == "__main__":

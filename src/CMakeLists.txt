@@ -35,5 +35,5 @@ target_link_libraries(game_stats PUBLIC game_util fmt::fmt)
 
 # Transfer: Q-value reuse (Mountain Car) and CMAC weight transfer (Keepaway). Plain C++.
 add_library(game_transfer STATIC transfer/q_value_reuse.cpp transfer/blended_q_value_reuse.cpp transfer/target_learning.cpp
-  transfer/cmac_weight_transfer.cpp transfer/keeper_learning.cpp transfer/sarsa_tuning.cpp)
+  transfer/cmac_weight_transfer.cpp transfer/keeper_learning.cpp transfer/random_weight_control.cpp transfer/sarsa_tuning.cpp)
 target_link_libraries(game_transfer PUBLIC game_rl game_mapping fmt::fmt)

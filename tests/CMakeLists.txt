@@ -27,6 +27,7 @@ game_test(sarsa_tuning_test unit 300 game_transfer)
 game_test(cmac_weight_transfer_test unit 120 game_transfer)
 game_test(keeper_learning_test unit 120 game_transfer)
 game_test(mapped_fitness_test unit 120 game_fitness game_data)
+game_test(pipeline_test unit 300 game_experiments)
 game_test(batched_fit_test unit 120 game_models)
 game_test(transition_trainer_test unit 300 game_models)
 target_compile_definitions(transition_trainer_test PRIVATE GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -56,6 +57,18 @@ foreach(case RefusesTheFolderWithoutResumeAndAnotherConfig ResumeAfterKillsInThe
              ForceReplacesAnotherRunAndOneThreadGivesTheSameResults)
   add_test(NAME Experiment.${case} COMMAND experiment_test --gtest_filter=Experiment.${case})
   set_tests_properties(Experiment.${case} PROPERTIES FIXTURES_REQUIRED tiny_experiment LABELS e2e TIMEOUT 300)
+endforeach()
+
+# The Keepaway experiment end to end on a tiny config (its own runs; no fixture).
+add_executable(keepaway_experiment_test keepaway_experiment_test.cpp)
+target_link_libraries(keepaway_experiment_test PRIVATE game_util nlohmann_json::nlohmann_json fmt::fmt GTest::gtest GTest::gtest_main)
+target_include_directories(keepaway_experiment_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(keepaway_experiment_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>")
+add_dependencies(keepaway_experiment_test game)
+foreach(case TinyRunHasEveryStageTableTwoBothFiguresAndAllHypothesesAndResumesAfterAKill MasterIsRefusedWithItsCountBeforeAnyWork
+             ConfigValuesAreCheckedInTheirTypeAndRange)
+  add_test(NAME KeepawayExperiment.${case} COMMAND keepaway_experiment_test --gtest_filter=KeepawayExperiment.${case})
+  set_tests_properties(KeepawayExperiment.${case} PROPERTIES LABELS e2e TIMEOUT 400)
 endforeach()
 
 # The gamerl Python package, through Debian's /usr/bin/python3: one ctest per test class.

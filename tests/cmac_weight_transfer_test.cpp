@@ -3,10 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <set>
+
 #include "envs/registry.h"
 #include "mapping/intertask_mapping.h"
 #include "rl/per_variable_tile_coder.h"
 #include "transfer/cmac_weight_transfer.h"
+#include "transfer/random_weight_control.h"
 #include "util/errors.h"
 #include "util/random.h"
 
@@ -27,6 +31,34 @@ double source_part(const SarsaLambda& source, int v, double x, int a) {
     q += source.weights()[static_cast<std::size_t>(a) * coder.num_features() + coder.feature({v, t, tile})];
   }
   return q;
+}
+
+TEST(RandomWeightControl, DrawsEveryTargetWeightFromTheSourceWeights) {
+  SarsaLambda a = per_variable_agent({4, 6}, 2), b = per_variable_agent({4, 6}, 2);
+  // Distinct values, so each target weight names the source weight it came from.
+  double next = 1;
+  for (SarsaLambda* source : {&a, &b})
+    for (double& w : source->mutable_weights()) w = next++;
+  SarsaLambda target = per_variable_agent({4, 6, 4}, 3), other = per_variable_agent({4, 6, 4}, 3);
+  sample_source_weights({&a, &b}, {&target, &other}, 7, 0.5);
+  std::set<double> drawn;
+  for (const SarsaLambda* t : {&target, &other})
+    for (double w : t->weights()) {
+      const double source_value = w / 0.5;
+      EXPECT_EQ(source_value, std::floor(source_value));
+      EXPECT_GE(source_value, 1.0);
+      EXPECT_LT(source_value, next);
+      drawn.insert(source_value);
+    }
+  // Both source sets are drawn from (a's values are below b's), and many values appear.
+  EXPECT_LE(*drawn.begin(), static_cast<double>(a.weights().size()));
+  EXPECT_GT(*drawn.rbegin(), static_cast<double>(a.weights().size()));
+  EXPECT_GT(drawn.size(), target.weights().size() / 3);
+  // The same seed, the same weights.
+  SarsaLambda again = per_variable_agent({4, 6, 4}, 3), again_other = per_variable_agent({4, 6, 4}, 3);
+  sample_source_weights({&a, &b}, {&again, &again_other}, 7, 0.5);
+  EXPECT_EQ(again.weights(), target.weights());
+  EXPECT_THROW(sample_source_weights({}, {&again}, 7), InputError);
 }
 
 TEST(CmacWeightTransfer, TargetValuesAreTheSumOfMappedSourceParts) {

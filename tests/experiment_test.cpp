@@ -25,13 +25,17 @@
 
 #include "stats/rank_sum.h"
 #include "stats/summary.h"
+#include "run_and_kill.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using game::testing::finished_files;
+using game::testing::run_and_kill;
 using game::testing::ScratchDir;
+using game::testing::Stamp;
 
 const char* kTinyConfig = R"({"source_episodes": 20, "target_exploration_episodes": 3, "folds": 2,
   "grid": {"hidden_layers": [[8]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [3], "refit_restarts": 1},
@@ -155,25 +159,6 @@ TEST(Experiment, RefusesTheFolderWithoutResumeAndAnotherConfig) {
   EXPECT_EQ(run("experiment mountain-car --out " + tiny_out()), 2);  // the default config is another one
 }
 
-// A file's bytes and modification time.
-struct Stamp {
-  std::string content;
-  fs::file_time_type written;
-  bool operator==(const Stamp& o) const { return content == o.content && written == o.written; }
-};
-
-std::map<std::string, Stamp> finished_files(const fs::path& out) {
-  std::map<std::string, Stamp> files;
-  for (const auto& entry : fs::recursive_directory_iterator(out)) {
-    const std::string name = fs::relative(entry.path(), out).string();
-    // Temporary files are unfinished; experiment.json, the folder's claim, is rewritten by
-    // every run with the same content.
-    if (!entry.is_regular_file() || name.find(".tmp.") != std::string::npos || name == "experiment.json") continue;
-    files[name] = {game::read_file(entry.path().string()), fs::last_write_time(entry.path())};
-  }
-  return files;
-}
-
 int transfer_trials_in(const fs::path& out) {
   int trials = 0;
   if (fs::exists(out / "transfer"))
@@ -181,39 +166,8 @@ int transfer_trials_in(const fs::path& out) {
   return trials;
 }
 
-// Starts the experiment in `out` (with `extra` options) and SIGKILLs it as soon as `ready`
-// holds. Fails the test if the run ended before the kill.
-void run_and_kill(const fs::path& out, const std::string& extra, const std::function<bool()>& ready, const std::string& stage) {
-  const pid_t child = fork();
-  if (child == 0) {
-    // exec: the shell becomes the game process, so the child's pid is the one to kill.
-    execl("/bin/sh", "sh", "-c",
-          ("exec " + std::string(GAME_BINARY) + " experiment mountain-car --threads 2 --config " + tiny_config() + " --out " + out.string() + extra +
-           " >/dev/null 2>&1")
-              .c_str(),
-          static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  bool killed = false;
-  int status = 0;
-  // Polls until the stage is reached or the run ends (at most about 4 minutes, inside the
-  // test's TIMEOUT; a loaded machine can take tens of seconds per stage).
-  for (int i = 0; i < 48000 && !killed; ++i) {
-    if (ready()) {
-      killed = kill(child, SIGKILL) == 0;
-      break;
-    }
-    if (waitpid(child, &status, WNOHANG) == child) break;  // ended before the stage was reached
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  if (killed) waitpid(child, &status, 0);
-  else if (waitpid(child, &status, WNOHANG) == 0) {  // still running after the whole wait: stop it, and say so
-    kill(child, SIGKILL);
-    waitpid(child, &status, 0);
-    FAIL() << "the " << stage << " stage was not reached within the wait";
-  }
-  ASSERT_TRUE(killed && WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the kill in the " << stage << " stage missed: the run ended first";
-  ASSERT_FALSE(fs::exists(out / "summary.json")) << stage;
+std::string tiny_run(const fs::path& out, const std::string& extra = "") {
+  return "experiment mountain-car --threads 2 --config " + tiny_config() + " --out " + out.string() + extra;
 }
 
 TEST(Experiment, ResumeAfterKillsInTheModelsSearchAndTransferStagesGivesTheSameResults) {
@@ -222,20 +176,19 @@ TEST(Experiment, ResumeAfterKillsInTheModelsSearchAndTransferStagesGivesTheSameR
   const fs::path cut = dir.file("cut");
   std::vector<std::map<std::string, Stamp>> before_kills;
   // Models: the target data is written, the networks are not yet.
-  run_and_kill(cut, "", [&] { return fs::exists(cut / "d_target.pt"); }, "models");
+  run_and_kill(tiny_run(cut), cut, [&] { return fs::exists(cut / "d_target.pt"); }, "models");
   before_kills.push_back(finished_files(cut));
   // Search: the networks are written, a search is under way.
-  run_and_kill(cut, " --resume", [&] { return fs::exists(cut / "models.pt"); }, "search");
+  run_and_kill(tiny_run(cut, " --resume"), cut, [&] { return fs::exists(cut / "models.pt"); }, "search");
   before_kills.push_back(finished_files(cut));
   // Transfer: some trials are written.
-  run_and_kill(cut, " --resume", [&] { return transfer_trials_in(cut) >= 2; }, "transfer");
+  run_and_kill(tiny_run(cut, " --resume"), cut, [&] { return transfer_trials_in(cut) >= 2; }, "transfer");
   before_kills.push_back(finished_files(cut));
   ASSERT_LT(transfer_trials_in(cut), 4 * 5);
 
   ASSERT_EQ(run("experiment mountain-car --threads 2 --config " + tiny_config() + " --out " + cut.string() + " --resume"), 0);
   EXPECT_EQ(results_of(cut), results_of(tiny_out()));
   // What was finished before each kill is kept as it was: not rewritten, not recomputed.
-  // KNOWN BUG (left for the runner's owner, see issue 20's closing note): trial_done() in
   const auto after = finished_files(cut);
   for (std::size_t k = 0; k < before_kills.size(); ++k)
     for (const auto& [name, stamp] : before_kills[k]) {

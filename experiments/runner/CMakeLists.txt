@@ -1,5 +1,9 @@
 # Experiment drivers that run the whole chain in one process.
-add_library(game_experiments STATIC mountain_car_config.cpp mountain_car_experiment.cpp parallel_jobs.cpp)
+add_library(game_experiments STATIC
+  run_folder.cpp parallel_jobs.cpp pipeline.cpp search_summary.cpp transfer_tests.cpp
+  config_reader.cpp
+  mountain_car_config.cpp mountain_car_domain.cpp mountain_car_summary.cpp mountain_car_experiment.cpp
+  keepaway_config.cpp keepaway_domain.cpp keepaway_summary.cpp)
 target_include_directories(game_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(game_experiments PUBLIC game_fitness game_transfer game_stats game_search game_models game_data_torch game_data game_rl)
 find_package(Threads REQUIRED)

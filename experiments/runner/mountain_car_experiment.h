@@ -28,19 +28,9 @@
 #include <nlohmann/json.hpp>
 
 #include "experiments/runner/mountain_car_config.h"
+#include "experiments/runner/run_folder.h"
 
 namespace game {
-
-struct ExperimentOptions {
-  std::string out = "results/mc";
-  bool resume = false;
-  bool force = false;
-  int threads = 1;
-  std::string report_script;  // experiments/mountain_car_report.py
-};
-
-// stage, done, total, seconds elapsed
-using ExperimentProgress = std::function<void(const std::string& stage, long done, long total)>;
 
 // Returns the summary (also written to OUT/summary.json).
 nlohmann::json run_mountain_car_experiment(const MountainCarExperimentConfig& config, const ExperimentOptions& options,

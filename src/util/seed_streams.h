@@ -29,5 +29,6 @@ inline constexpr std::uint64_t kTargetExploration = 70;  // the experiment's D_t
 inline constexpr std::uint64_t kModels = 71;             // the experiment's transition networks
 inline constexpr std::uint64_t kSearch = 72;             // the experiment's searches
 inline constexpr std::uint64_t kTuning = 80;             // transfer agents' tuning seeds
+inline constexpr std::uint64_t kRandomWeights = 81;      // the random-weights control of a Keepaway trial
 
 }  // namespace game::seed_streams

@@ -59,12 +59,14 @@ std::vector<int> parse_int_list(const std::string& text, const std::string& opti
 
 namespace {
 
-int fail(const std::string& line, std::string* error) {
-  std::fprintf(stderr, "game: error: %s\n", line.c_str());
+int fail(const std::string& line, std::string* error, const char* kind = "error", int status = 2) {
+  std::fprintf(stderr, "game: %s: %s\n", kind, line.c_str());
   std::fflush(stderr);
-  if (error) *error = "game: error: " + line;
-  return 2;
+  if (error) *error = fmt::format("game: {}: {}", kind, line);
+  return status;
 }
+
+constexpr int kInternalErrorStatus = 70;  // EX_SOFTWARE
 
 }  // namespace
 
@@ -98,6 +100,8 @@ int run_cli(int argc, const char* const* argv, std::string* error) {
   try {
     configure_threads(global.threads);
     table.run_parsed();
+  } catch (const ProgrammingError& e) {
+    return fail(std::string(e.what()) + " (a bug in game; please report it)", error, "internal error", kInternalErrorStatus);
   } catch (const std::exception& e) {
     return fail(e.what(), error);
   }

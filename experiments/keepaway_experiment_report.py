@@ -1,0 +1,121 @@
+"""The Keepaway experiment's report, from the files `game experiment keepaway` writes.
+
+usage: keepaway_experiment_report.py OUT_DIR
+Reads OUT/summary.json and OUT/search/*.json; writes OUT/report.md, OUT/figure2.png (best
+fitness vs FEs: mean over trials, the band from the worst to the best trial) and
+OUT/figure4.png (episode seconds against simulated hours: each trial's mean over the threshold
+window, mean over trials; right panel shifted by the source keepers' hours). Statistics come
+from summary.json (computed in C++).
+"""
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from report_common import mean_curve, plt, save, write_text  # noqa: E402
+
+NAMES = {"game": "GAME", "rmhc": "GAME-RMHC", "master": "MASTER", "exact-actions": "exact actions", "map-elites": "MAP-Elites"}
+
+
+def name(algo):
+    return NAMES.get(algo, algo)
+
+
+def figure2(out, summary, searches):
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for algo, search in searches.items():
+        traces = [t["trace"] for t in search["trials"]]
+        mean = mean_curve(traces)
+        length = len(mean)
+        low = [min(t[i] for t in traces) for i in range(length)]
+        high = [max(t[i] for t in traces) for i in range(length)]
+        xs = range(1, length + 1)
+        ax.plot(xs, mean, label=name(algo))
+        ax.fill_between(xs, low, high, alpha=0.2)
+    ax.axhline(summary["hand_coded_fitness"], color="gray", linestyle="--", label="hand-coded")
+    ax.set(xlabel="fitness evaluations", ylabel="best fitness", title="Figure 2: best fitness vs FEs (mean, range over trials)")
+    ax.legend()
+    save(fig, os.path.join(out, "figure2.png"))
+
+
+def figure4(out, summary):
+    cfg = summary["config"]
+    offset = summary["source_hours_offset"]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4), sharey=True)
+    for row in summary["transfer"]:
+        hours, seconds = row["curve"]["hours"], row["curve"]["mean_seconds"]
+        axes[0].plot(hours, seconds, label=row["agent"])
+        shift = offset if row["method"] != "none" else 0
+        axes[1].plot([h + shift for h in hours], seconds, label=row["agent"])
+    for ax, title in zip(axes, ("Figure 4: 4v3 learning curves", f"transfer agents shifted by the {offset:g} source hours")):
+        ax.axhline(cfg["threshold_seconds"], color="gray", linestyle=":", label=f"threshold {cfg['threshold_seconds']:g} s")
+        ax.set(xlabel="simulated hours", title=title)
+    axes[0].set_ylabel(f"episode seconds (mean of {cfg['threshold_window']} episodes)")
+    axes[0].legend()
+    save(fig, os.path.join(out, "figure4.png"))
+
+
+def table2_lines(summary):
+    lines = ["| searcher | trials | best fitness (min-max) | mean | paper (min-max) | mean FEs to best (paper) | "
+             "mean comparisons to best (paper) | mean network tuples to best | found best | distinct source actions |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for row in summary["table2"]:
+        p = row["paper"] or {}
+        paper_range = f"{p['best_fitness_min']:.5f}-{p['best_fitness_max']:.5f}" if p else "-"
+        paper_fes = f" ({p['mean_fes_to_best']:g})" if p else ""
+        paper_cmp = f" ({p['mean_comparisons_to_best']:g})" if p else ""
+        lines.append(f"| {name(row['algorithm'])} | {row['trials']} | {row['best_fitness_min']:.5f}-{row['best_fitness_max']:.5f} "
+                     f"| {row['best_fitness_mean']:.5f} | {paper_range} | {row['mean_fes_to_best']:.1f}{paper_fes} "
+                     f"| {row['mean_comparisons_to_best']:.1f}{paper_cmp} | {row['mean_network_tuples_to_best']:.3g} "
+                     f"| {row['found_best']} | {row['distinct_source_actions']} |")
+    lines += ["", f"Hand-coded mapping: fitness {summary['hand_coded_fitness']:.5f} (paper {summary['paper_hand_coded_fitness']:.5f}). "
+              f"MASTER cannot run here: {summary['master_count']:.3g} single action evaluations.", ""]
+    for row in summary["table2"]:
+        lines.append(f"- best of {name(row['algorithm'])}: `{row['best_mapping']}`")
+    return lines
+
+
+def transfer_lines(summary):
+    cfg = summary["config"]
+    lines = ["| agent | method | mapping fitness | distinct source actions | trials | mean hours | median hours | IQR (hours) "
+             "| never reached | jump start (s, first 100 episodes) | last window (s) |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    for row in summary["transfer"]:
+        fit = f"{row['offline_fitness']:.5f}" if row["offline_fitness"] is not None else "-"
+        actions = row["distinct_source_actions"] if row["distinct_source_actions"] is not None else "-"
+        lines.append(f"| {row['agent']} | {row['method']} | {fit} | {actions} | {row['trials']} | {row['mean_hours']:.2f} | "
+                     f"{row['median_hours']:.2f} | {row['q1_hours']:.2f}-{row['q3_hours']:.2f} | {row['never_reached']} | "
+                     f"{row['mean_jump_start_seconds']:.2f} | {row['mean_final_window_seconds']:.2f} |")
+    lines += ["", f"Time to threshold: simulated hours of 4v3 learning until the mean episode over {cfg['threshold_window']} episodes "
+              f"exceeds {cfg['threshold_seconds']:g} s; a trial that does not within {cfg['max_hours']:g} hours counts with all of them "
+              "(a lower bound) and is listed as never reached. Trial k of every agent uses the same seed."]
+    return lines
+
+
+def main(out):
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    cfg = summary["config"]
+    searches = {algo: json.load(open(os.path.join(out, "search", f"{algo}.json"))) for algo in cfg["searchers"]}
+    figure2(out, summary, searches)
+    figure4(out, summary)
+    lines = [f"# Keepaway: {cfg['source_env']} -> {cfg['target_env']}", "",
+             f"Seed {cfg['seed']}; D_source: the source keepers learning for {cfg['source_hours']:g} simulated hours "
+             f"({summary['source_tuples']} tuples, transitions cut by **{summary['transition']}**); D_target: "
+             f"{cfg['target_episodes']} random episodes ({summary['target_tuples']} tuples); {cfg['search_trials']} search trials "
+             f"of {cfg['search_fes']} FEs; {cfg['transfer_trials']} transfer trials per agent, CMAC weights x {cfg['weight_scale']:g}.",
+             "", "## Table II", ""]
+    lines += table2_lines(summary)
+    lines += ["", "## Time to threshold", ""] + transfer_lines(summary)
+    lines += ["", "## Rank-sum tests (two-sided Wilcoxon / Mann-Whitney U, simulated hours)", "",
+              "| hypothesis | claim | a | b | U | p | method | median a | median b |", "|---|---|---|---|---|---|---|---|---|"]
+    for t in summary["tests"]:
+        lines.append(f"| {t['hypothesis']} | {t['claim']} | {t['a']} | {t['b']} | {t['u']:g} | {t['p']:.3g} | {t['method']} "
+                     f"| {t['median_a']:.2f} | {t['median_b']:.2f} |")
+    lines += ["", "## Hypotheses", ""]
+    for h in summary["hypotheses"]:
+        lines.append(f"- **{h['id']}** ({'supported' if h['supported'] else 'not supported'}): {h['claim']}. {h['evidence']}.")
+    lines += ["", "![Figure 2](figure2.png)", "", "![Figure 4](figure4.png)", ""]
+    write_text(os.path.join(out, "report.md"), lines)
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

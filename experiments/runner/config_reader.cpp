@@ -1,0 +1,42 @@
+#include "experiments/runner/config_reader.h"
+
+#include <fmt/ranges.h>
+
+namespace game {
+
+ConfigReader::ConfigReader(const nlohmann::json& config, std::string origin) : config_(config), origin_(std::move(origin)) {
+  if (!config_.is_object()) throw InputError(fmt::format("{}: the config is a JSON object, got {}", origin_, config_.dump()));
+}
+
+const nlohmann::json& ConfigReader::raw(const std::string& key) {
+  static const nlohmann::json absent;
+  known_.insert(key);
+  const auto found = config_.find(key);
+  return found == config_.end() ? absent : *found;
+}
+
+void ConfigReader::read(const std::string& key, bool& out) {
+  const nlohmann::json& v = raw(key);
+  if (v.is_null()) return;
+  if (!v.is_boolean()) fail(key, fmt::format("must be true or false, got {}", v.dump()));
+  out = v.get<bool>();
+}
+
+void ConfigReader::read(const std::string& key, std::string& out, const std::set<std::string>& allowed) {
+  const nlohmann::json& v = raw(key);
+  if (v.is_null()) return;
+  if (!v.is_string() || (!allowed.empty() && !allowed.count(v.get<std::string>())))
+    fail(key, fmt::format("must be one of {}, got {}", fmt::join(allowed, ", "), v.dump()));
+  out = v.get<std::string>();
+}
+
+void ConfigReader::refuse_unknown() const {
+  for (const auto& [key, value] : config_.items())
+    if (!known_.count(key)) throw InputError(fmt::format("{}: unknown key '{}' (known: {})", origin_, key, fmt::join(known_, ", ")));
+}
+
+void ConfigReader::fail(const std::string& key, const std::string& what) const {
+  throw InputError(fmt::format("{}: '{}' {}", origin_, key, what));
+}
+
+}  // namespace game

@@ -1,0 +1,63 @@
+#pragma once
+// Reading an experiment config's keys strictly: each key once, in its declared type and range.
+// An integer key takes only a JSON integer that fits its type (not true, not 2.5, not 2^40 for
+// an int, not -1 for an unsigned seed); a real takes a finite number; a key the config does not
+// know is refused with the keys it does. Every message names the origin, the key and the value.
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <set>
+#include <string>
+#include <type_traits>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "util/errors.h"
+
+namespace game {
+
+class ConfigReader {
+ public:
+  ConfigReader(const nlohmann::json& config, std::string origin);
+
+  // Reads `key` into `out` when present, keeping `out` (the default) when absent.
+  template <typename T>
+  void read(const std::string& key, T& out, T min = std::numeric_limits<T>::lowest(), T max = std::numeric_limits<T>::max());
+  void read(const std::string& key, bool& out);
+  void read(const std::string& key, std::string& out, const std::set<std::string>& allowed);
+  // The raw value of `key` (null when absent), marked as known.
+  const nlohmann::json& raw(const std::string& key);
+
+  // Refuses any key not read. Call once all keys are read.
+  void refuse_unknown() const;
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  const std::string& origin() const { return origin_; }
+
+ private:
+  const nlohmann::json& config_;
+  std::string origin_;
+  std::set<std::string> known_;
+};
+
+template <typename T>
+void ConfigReader::read(const std::string& key, T& out, T min, T max) {
+  static_assert(std::is_arithmetic_v<T> && !std::is_same_v<T, bool>);
+  const nlohmann::json& v = raw(key);
+  if (v.is_null()) return;
+  if constexpr (std::is_integral_v<T>) {
+    if (!v.is_number_integer()) fail(key, fmt::format("must be an integer in [{}, {}], got {}", min, max, v.dump()));
+    // long double holds every 64-bit integer exactly, signed or not.
+    const long double x = v.is_number_unsigned() ? static_cast<long double>(v.get<std::uint64_t>()) : static_cast<long double>(v.get<std::int64_t>());
+    if (x < static_cast<long double>(min) || x > static_cast<long double>(max))
+      fail(key, fmt::format("must be an integer in [{}, {}], got {}", min, max, v.dump()));
+    out = v.get<T>();
+  } else {
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < min || v.get<double>() > max)
+      fail(key, fmt::format("must be a number in [{}, {}], got {}", min, max, v.dump()));
+    out = v.get<T>();
+  }
+}
+
+}  // namespace game

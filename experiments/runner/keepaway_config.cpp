@@ -1,0 +1,100 @@
+#include "experiments/runner/keepaway_config.h"
+
+#include <fmt/format.h>
+
+#include "envs/keepaway/keepaway_config.h"
+#include "envs/registry.h"
+#include "experiments/runner/config_reader.h"
+#include "search/master_search.h"
+#include "search/searcher_factory.h"
+
+namespace game {
+
+namespace {
+
+nlohmann::json paper_game_settings() {
+  return {{"population", 100}, {"crossover_rate", 0.8}, {"mutation_rate", 0.04}, {"crossover", "fusion"}, {"tournament", 10}, {"elite", 5}};
+}
+
+// MASTER's cost as the paper counts it: every state mapping times every action pair.
+void refuse_master(const KeepawayExperimentConfig& c, const std::string& origin) {
+  const MappingSpace space = MappingSpace::between(task_spec(c.source_env), task_spec(c.target_env));
+  throw InputError(fmt::format("{}: searchers: MASTER cannot run on {} -> {}: {} x {} x {}^{} = {:.3g} single action evaluations "
+                               "(the space holds {}^{} x {}^{} mappings); remove 'master'",
+                               origin, c.source_env, c.target_env, space.target_actions, space.source_actions, space.source_variables,
+                               space.target_variables, MasterSearch::count(space), space.source_variables, space.target_variables,
+                               space.source_actions, space.target_actions));
+}
+
+}  // namespace
+
+KeepawayExperimentConfig::KeepawayExperimentConfig() : searchers{{"game", paper_game_settings()}, {"rmhc", nlohmann::json::object()}} {}
+
+KeepawayExperimentConfig KeepawayExperimentConfig::from_json(const nlohmann::json& j, const std::string& origin) {
+  KeepawayExperimentConfig c;
+  ConfigReader r(j, origin);
+  r.read("seed", c.seed);
+  r.read("source_env", c.source_env, {});
+  r.read("target_env", c.target_env, {});
+  r.read("source_hours", c.source_hours, 1e-3, 1e4);
+  r.read("transition", c.transition, {"cycle", "decision"});
+  r.read("shared_weights", c.shared_weights);
+  r.read("target_episodes", c.target_episodes, 1, 10'000'000);
+  r.read("folds", c.folds, 0, 100);
+  r.read("test_fraction", c.test_fraction, 0.0, 0.9);
+  if (const auto& grid = r.raw("grid"); !grid.is_null()) {
+    c.grid = grid_from_json(grid, origin + ": grid");
+    c.grid_json = grid;
+  }
+  r.read("search_trials", c.search_trials, 1, 100'000);
+  r.read("search_fes", c.search_fes, 1L, 1'000'000'000L);
+  if (const auto& searchers = r.raw("searchers"); !searchers.is_null()) {
+    if (!searchers.is_object() || searchers.empty()) r.fail("searchers", fmt::format("must name at least one searcher, got {}", searchers.dump()));
+    c.searchers.clear();
+    for (const auto& [name, settings] : searchers.items()) c.searchers.emplace_back(name, settings);
+  }
+  r.read("transfer_trials", c.transfer_trials, 1, 100'000);
+  r.read("threshold_seconds", c.threshold_seconds, 0.0, 1e6);
+  r.read("threshold_window", c.threshold_window, 1, 10'000'000);
+  r.read("max_hours", c.max_hours, 1e-3, 1e5);
+  r.read("weight_scale", c.weight_scale, 0.0, 1e3);
+  r.read("curve_step_hours", c.curve_step_hours, 1e-4, 1e3);
+  r.refuse_unknown();
+  for (const std::string& env : {c.source_env, c.target_env})
+    if (!keepaway::is_keepaway_name(env)) throw InputError(fmt::format("{}: '{}' is not a Keepaway task", origin, env));
+  for (const auto& [name, settings] : c.searchers) {
+    if (name == "master") refuse_master(c, origin);
+    try {
+      make_searcher(name, settings);  // validates the name and settings before any work
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: searchers: {}", origin, e.what()));
+    }
+  }
+  return c;
+}
+
+nlohmann::json KeepawayExperimentConfig::to_json() const {
+  nlohmann::json searcher_json = nlohmann::json::object();
+  for (const auto& [name, settings] : searchers) searcher_json[name] = make_searcher(name, settings)->settings_json();
+  return {{"seed", seed},
+          {"source_env", source_env},
+          {"target_env", target_env},
+          {"source_hours", source_hours},
+          {"transition", transition},
+          {"shared_weights", shared_weights},
+          {"target_episodes", target_episodes},
+          {"folds", folds},
+          {"test_fraction", test_fraction},
+          {"grid", grid_json},
+          {"search_trials", search_trials},
+          {"search_fes", search_fes},
+          {"searchers", searcher_json},
+          {"transfer_trials", transfer_trials},
+          {"threshold_seconds", threshold_seconds},
+          {"threshold_window", threshold_window},
+          {"max_hours", max_hours},
+          {"weight_scale", weight_scale},
+          {"curve_step_hours", curve_step_hours}};
+}
+
+}  // namespace game

@@ -1,0 +1,59 @@
+#pragma once
+// The Keepaway experiment's settings: experiments/keepaway.json's keys, each with the default
+// it takes when the key is absent (the paper's sizes, from Section V and the authors' scripts):
+//   seed 1; source_env "keepaway-3v2", target_env "keepaway-4v3";
+//   source_hours 4       the source keepers learn this long while recorded (D_source);
+//   transition "cycle"   the authors' miner (one tuple per cycle with the ball), or "decision";
+//   shared_weights true  one weight set for all keepers (rl/sarsa_keepers.h says why);
+//   target_episodes 1000 random 4v3 episodes (D_target);
+//   folds 5, test_fraction 0.2, grid {} (models/grid.h keys; the authors' 4v3 grid in keepaway.json);
+//   search_trials 10, search_fes 2000;
+//   searchers {"game": {population 100, crossover_rate 0.8, fusion, mutation_rate 0.04,
+//              tournament 10, elite 5}, "rmhc": {}} (registered names, search/searcher_factory.h;
+//              MASTER is refused: 4 x 3 x 13^19 single action evaluations);
+//   transfer_trials 30, threshold_seconds 9, threshold_window 1000 (episodes), max_hours 30
+//              (a trial that has not reached the threshold by then is "never reached");
+//   weight_scale 1 (the transferred weights' factor; 1 = the paper's copy);
+//   curve_step_hours 0.25 (Figure 4's sampling of each trial's windowed mean).
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "models/grid.h"
+
+namespace game {
+
+struct KeepawayExperimentConfig {
+  std::uint64_t seed = 1;
+  std::string source_env = "keepaway-3v2";
+  std::string target_env = "keepaway-4v3";
+  double source_hours = 4.0;
+  std::string transition = "cycle";
+  bool shared_weights = true;
+  int target_episodes = 1000;
+  int folds = 5;
+  double test_fraction = 0.2;
+  GridSpec grid;
+  nlohmann::json grid_json = nlohmann::json::object();
+  int search_trials = 10;
+  long search_fes = 2000;
+  std::vector<std::pair<std::string, nlohmann::json>> searchers;  // in run order
+  int transfer_trials = 30;
+  double threshold_seconds = 9.0;
+  int threshold_window = 1000;
+  double max_hours = 30.0;
+  double weight_scale = 1.0;
+  double curve_step_hours = 0.25;
+
+  KeepawayExperimentConfig();
+  // Defaults overridden by the keys present; refuses unknown keys and values out of range,
+  // naming `origin` and the key.
+  static KeepawayExperimentConfig from_json(const nlohmann::json& j, const std::string& origin);
+  nlohmann::json to_json() const;
+};
+
+}  // namespace game

@@ -1,0 +1,129 @@
+#include "experiments/runner/keepaway_domain.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "data/collect.h"
+#include "data/dataset_file.h"
+#include "envs/keepaway/keepaway_config.h"
+#include "envs/keepaway/keepaway_smdp.h"
+#include "envs/registry.h"
+#include "experiments/runner/search_summary.h"
+#include "rl/episode_runner.h"
+#include "rl/learning_defaults.h"
+#include "rl/sarsa_keepers.h"
+#include "transfer/cmac_weight_transfer.h"
+#include "transfer/keeper_learning.h"
+#include "transfer/random_weight_control.h"
+#include "util/errors.h"
+#include "util/seed_streams.h"
+
+namespace game {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kCmacWeights = "cmac weights";
+constexpr const char* kRandomWeights = "random weights";
+constexpr std::size_t kJumpStartEpisodes = 100;
+
+// The windowed mean episode (the last `window` episodes, fewer at the start) at every multiple
+// of `step` simulated hours the trial reached: Figure 4's curve of one trial.
+std::pair<std::vector<double>, std::vector<double>> sampled_curve(const KeeperLearningResult& r, int window, double step) {
+  std::vector<double> hours, seconds;
+  double sum = 0;
+  double next = step;
+  for (std::size_t i = 0; i < r.seconds.size(); ++i) {
+    sum += r.seconds[i];
+    if (i >= static_cast<std::size_t>(window)) sum -= r.seconds[i - static_cast<std::size_t>(window)];
+    const std::size_t n = std::min(i + 1, static_cast<std::size_t>(window));
+    while (r.sim_hours[i] >= next) {
+      hours.push_back(next);
+      seconds.push_back(sum / static_cast<double>(n));
+      next += step;
+    }
+  }
+  return {hours, seconds};
+}
+
+}  // namespace
+
+KeepawayDomain::KeepawayDomain(KeepawayExperimentConfig config) : config_(std::move(config)) {}
+
+void KeepawayDomain::make_source(const fs::path& dataset, const fs::path& agent_file, const ExperimentProgress& progress) {
+  auto process = make_decision_process(config_.source_env);
+  const auto d = learning_defaults(process->spec());
+  SarsaKeepers keepers(process->spec(), process->num_deciders(), d.tile_coding, d.sarsa, config_.shared_weights,
+                       derive_seed(config_.seed, kAgentStream));
+  const CollectionPlan plan{0, config_.source_hours, config_.seed, parse_transition_kind(config_.transition), "train"};
+  const std::string stage = fmt::format("source: {} keepers learning for {:g} simulated hours while recorded", config_.source_env, config_.source_hours);
+  progress(stage, 0, 1);
+  const TransitionDataset data = collect(*process, keepers, plan, [&](int episode, long tuples) {
+    if (episode % 500 == 0) progress(fmt::format("{} (episode {}, {} tuples)", stage, episode, tuples), 0, 1);
+  });
+  save_agents(agent_file.string(), keepers.weight_sets(), {data.task, config_.seed, data.episodes});
+  save_dataset(dataset.string(), data);
+}
+
+TransitionDataset KeepawayDomain::make_target(const ExperimentProgress& progress) {
+  progress(fmt::format("target: {} random episodes of {}", config_.target_episodes, config_.target_env), 0, 1);
+  auto process = make_decision_process(config_.target_env);
+  const std::uint64_t seed = derive_seed(config_.seed, seed_streams::kTargetExploration);
+  RandomDecisions random(process->spec().num_actions(), seed);
+  return collect(*process, random, {config_.target_episodes, 0, seed, parse_transition_kind(config_.transition), "random"});
+}
+
+TrainerOptions KeepawayDomain::models_options() const {
+  return {config_.grid, config_.folds, config_.test_fraction, derive_seed(config_.seed, seed_streams::kModels), true};
+}
+
+std::vector<SearchPlan> KeepawayDomain::searches() const {
+  std::vector<SearchPlan> plans;
+  for (const auto& [name, settings] : config_.searchers) plans.push_back({name, settings, config_.search_trials, config_.search_fes});
+  return plans;
+}
+
+std::vector<TransferAgent> KeepawayDomain::prepare_agents(const ExperimentData& data, const ExperimentOptions&, const ExperimentProgress&) {
+  const TaskSpec& source_task = data.source.task;
+  const TaskSpec& target_task = data.models.bank.task();
+  const IntertaskMapping hand = hand_coded_keepaway_mapping(source_task, target_task);
+  const nlohmann::json settings = {{"weight_scale", config_.weight_scale}, {"shared_weights", config_.shared_weights}};
+  agents_ = {{"no-transfer", "none", std::nullopt, {}, 0, settings}, {"hand-coded", kCmacWeights, hand, {}, data.fitness.fitness(hand), settings}};
+  std::vector<std::string> searchers;
+  for (const auto& plan : data.plans) searchers.push_back(plan.searcher);
+  add_search_agents(agents_, 2, data, searchers, kCmacWeights, settings);
+  agents_.push_back({"random-weights", kRandomWeights, std::nullopt, {}, 0, settings});
+  source_agent_ = std::make_shared<const LoadedAgent>(load_agent((data.out / source_agent_file()).string()));
+  if (source_agent_->info.task != source_task)
+    throw IoError(fmt::format("{}: the source agent's task is not the source dataset's ({})", (data.out / source_agent_file()).string(), source_task.name));
+  return agents_;
+}
+
+nlohmann::json KeepawayDomain::run_trial(std::size_t a, std::uint64_t seed) const {
+  const TransferAgent& agent = agents_[a];
+  keepaway::KeepawaySmdp task(keepaway::parse_keepaway_name(config_.target_env));
+  const LearningDefaults d = learning_defaults(task.spec());
+  SarsaKeepers keepers(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, config_.shared_weights, derive_seed(seed, kAgentStream));
+  if (agent.method == kCmacWeights) transfer_cmac_weights(source_agent_->weight_sets(), *agent.mapping, keepers.mutable_weight_sets(), config_.weight_scale);
+  if (agent.method == kRandomWeights)
+    sample_source_weights(source_agent_->weight_sets(), keepers.mutable_weight_sets(), derive_seed(seed, seed_streams::kRandomWeights), config_.weight_scale);
+  KeeperLearningSpec spec;
+  spec.hours = config_.max_hours;
+  spec.threshold_seconds = config_.threshold_seconds;
+  spec.window = config_.threshold_window;
+  const KeeperLearningResult r = learn_keepers(task, keepers, spec, seed);
+  const auto [curve_hours, curve_seconds] = sampled_curve(r, config_.threshold_window, config_.curve_step_hours);
+  const std::size_t n = r.seconds.size();
+  return {{"hours_to_threshold", r.hours_to_threshold ? nlohmann::json(*r.hours_to_threshold) : nlohmann::json(nullptr)},
+          // Never reached: all the hours it ran (a lower bound), as Mountain Car counts steps.
+          {"hours", r.hours_to_threshold.value_or(r.simulated_hours())},
+          {"episodes", n},
+          {"jump_start_seconds", r.mean_seconds(0, std::min(n, kJumpStartEpisodes))},
+          {"final_window_seconds", r.mean_seconds(n > static_cast<std::size_t>(config_.threshold_window) ? n - config_.threshold_window : 0, n)},
+          {"curve_hours", curve_hours},
+          {"curve_seconds", curve_seconds}};
+}
+
+}  // namespace game

@@ -1,0 +1,198 @@
+#include "experiments/runner/mountain_car_domain.h"
+
+#include <algorithm>
+#include <atomic>
+#include <mutex>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "data/collect.h"
+#include "data/dataset_file.h"
+#include "envs/registry.h"
+#include "experiments/runner/parallel_jobs.h"
+#include "experiments/runner/search_summary.h"
+#include "experiments/runner/transfer_tests.h"
+#include "rl/agent_file.h"
+#include "rl/episode_runner.h"
+#include "rl/learning_defaults.h"
+#include "stats/curve_shape.h"
+#include "stats/summary.h"
+#include "transfer/blended_q_value_reuse.h"
+#include "transfer/q_value_reuse.h"
+#include "transfer/sarsa_tuning.h"
+#include "util/errors.h"
+#include "util/seed_streams.h"
+
+namespace game {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kSource = "mc2d";
+constexpr const char* kTarget = "mc3d";
+
+nlohmann::json sarsa_json(const SarsaSettings& s) { return {{"alpha", s.alpha}, {"lambda", s.lambda}, {"epsilon", s.epsilon}}; }
+
+SarsaSettings settings_from(const nlohmann::json& j, SarsaSettings base) {
+  base.alpha = j.at("alpha").get<double>();
+  base.lambda = j.at("lambda").get<double>();
+  base.epsilon = j.at("epsilon").get<double>();
+  return base;
+}
+
+// MASTER's single action scores of its best state mapping, as its search file records them.
+std::vector<std::vector<double>> master_scores(const nlohmann::json& master, const fs::path& file) {
+  const nlohmann::json& trial = best_trial(master);
+  if (!trial.contains("action_scores"))
+    throw IoError(fmt::format("{}: MASTER's trial has no 'action_scores' (written by an older version; rerun with --force)", file.string()));
+  return trial["action_scores"].get<std::vector<std::vector<double>>>();
+}
+
+QPrior prior_of(const TransferAgent& agent, const std::vector<std::vector<double>>& blend, const std::shared_ptr<const SarsaLambda>& source,
+                const TaskSpec& source_task, const TaskSpec& target_task) {
+  if (!agent.mapping) return {};
+  if (blend.empty()) return QValueReuse::as_prior(std::make_shared<const QValueReuse>(source, source_task, target_task, *agent.mapping));
+  return BlendedQValueReuse::as_prior(std::make_shared<const BlendedQValueReuse>(source, source_task, target_task, agent.mapping->state, blend));
+}
+
+// The grid of one agent, on the tuning seeds, around `base.sarsa` (the agent's untuned settings:
+// an empty epsilon list keeps theirs); read back when a run resumes.
+nlohmann::json tune_agent(const fs::path& file, const nlohmann::json& agent_identity, const std::string& agent_name, const SarsaGrid& grid,
+                          const std::vector<std::uint64_t>& seeds, const TargetLearningSpec& base, const QPrior& prior, int threads,
+                          const ExperimentProgress& report) {
+  nlohmann::json identity = agent_identity;
+  identity.update({{"seeds", seeds}, {"episodes", grid.episodes}, {"base", sarsa_json(base.sarsa)},
+                   {"grid", {{"alpha", grid.alpha}, {"lambda", grid.lambda}, {"epsilon", grid.epsilon}}}});
+  if (fs::exists(file)) {
+    try {
+      const nlohmann::json j = read_json(file);
+      if (j.at("identity") == identity) return j;
+    } catch (const std::exception&) {
+    }
+  }
+  // Each (setting, seed): `episodes` episodes of learning, no stop at the threshold.
+  const long jobs = static_cast<long>(grid_settings(base.sarsa, grid).size() * seeds.size());
+  std::atomic<long> done{0};
+  std::mutex report_mutex;
+  const SettingScore score = [&](const SarsaSettings& settings, std::uint64_t seed) {
+    auto env = make_environment(kTarget);
+    TargetLearningSpec spec = base;
+    spec.sarsa = settings;
+    spec.min_episodes = spec.max_episodes = grid.episodes;
+    const TargetLearningResult r = learn_target(*env, spec, prior, seed);
+    double total = 0;
+    for (int steps : r.steps) total += steps;
+    const long finished = ++done;
+    if (report) {
+      std::lock_guard<std::mutex> lock(report_mutex);
+      report("tuning: " + agent_name, finished, jobs);
+    }
+    return total / static_cast<double>(r.steps.size());
+  };
+  const TuningResult result = tune_sarsa(base.sarsa, grid, seeds, score, [&](std::size_t count, const std::function<void(std::size_t)>& job) {
+    run_parallel_jobs(count, threads, job);
+  });
+  nlohmann::json table = nlohmann::json::array();
+  for (const GridPoint& p : result.points) {
+    nlohmann::json row = sarsa_json(p.settings);
+    row.update({{"mean_steps", p.mean}, {"per_seed", p.scores}});
+    table.push_back(row);
+  }
+  const nlohmann::json j = {{"identity", identity}, {"table", table}, {"best", result.best},
+                            {"best_sarsa", sarsa_json(result.points[result.best].settings)}};
+  write_json(file, j);
+  return j;
+}
+
+}  // namespace
+
+MountainCarDomain::MountainCarDomain(MountainCarExperimentConfig config) : config_(std::move(config)) {
+  const auto d = learning_defaults(task_spec(kTarget));
+  base_learning_ = {d.tile_coding, d.sarsa, config_.threshold_steps, config_.threshold_window, config_.curve_episodes, config_.max_episodes};
+}
+
+void MountainCarDomain::make_source(const fs::path& dataset, const fs::path& agent_file, const ExperimentProgress& progress) {
+  progress("source: training MC2D while recording", 0, 1);
+  auto env = make_environment(kSource);
+  const auto d = learning_defaults(env->spec());
+  SarsaLambda agent(std::shared_ptr<const TileCoder>(make_tile_coder(d.tile_coding)), env->num_actions(), d.sarsa,
+                    derive_seed(config_.seed, kAgentStream));
+  const TransitionDataset data = collect_with_agent(*env, agent, config_.source_episodes, config_.seed);
+  save_agent(agent_file.string(), agent, {env->spec(), config_.seed, config_.source_episodes});
+  save_dataset(dataset.string(), data);
+}
+
+TransitionDataset MountainCarDomain::make_target(const ExperimentProgress& progress) {
+  progress("target: exploring MC3D", 0, 1);
+  auto env = make_environment(kTarget);
+  return collect_random(*env, config_.target_exploration_episodes, derive_seed(config_.seed, seed_streams::kTargetExploration));
+}
+
+TrainerOptions MountainCarDomain::models_options() const {
+  return {config_.grid, config_.folds, config_.test_fraction, derive_seed(config_.seed, seed_streams::kModels), true};
+}
+
+std::vector<SearchPlan> MountainCarDomain::searches() const {
+  return {{"game", config_.game.to_json(), config_.search_trials, config_.search_fes},
+          {"rmhc", nlohmann::json::object(), config_.search_trials, config_.search_fes},
+          {"master", nlohmann::json::object(), 1, config_.search_fes}};
+}
+
+std::vector<TransferAgent> MountainCarDomain::prepare_agents(const ExperimentData& data, const ExperimentOptions& options,
+                                                             const ExperimentProgress& progress) {
+  const TaskSpec& source_task = data.source.task;
+  const TaskSpec& target_task = data.models.bank.task();
+  const IntertaskMapping hand = hand_coded_mountain_car_mapping(source_task, target_task);
+  const nlohmann::json plain = {{"blend", nlohmann::json::array()}};
+  std::vector<TransferAgent> agents{{"no-transfer", "none", std::nullopt, {}, 0, plain},
+                                    {"hand-coded", "q-value reuse", hand, {}, data.fitness.fitness(hand), plain}};
+  add_search_agents(agents, 2, data, {"game", "rmhc"}, "q-value reuse", plain);
+  // MASTER's blend is never merged with another agent: it is another transfer method.
+  const nlohmann::json& master_best = best_trial(data.searches.at("master"));
+  const auto weights = inverse_mse_weights(master_scores(data.searches.at("master"), data.out / "search" / "master.json"));
+  agents.push_back({"master-blend", "master blend", mapping_of(master_best), {"master"}, master_best["fitness"].get<double>(), {{"blend", weights}}});
+
+  LoadedAgent loaded = load_agent((data.out / source_agent_file()).string());
+  const std::shared_ptr<const SarsaLambda> source(std::move(loaded.agent));
+  learners_.clear();
+  for (const TransferAgent& agent : agents) {
+    const auto blend = agent.settings["blend"].get<std::vector<std::vector<double>>>();
+    learners_.push_back({blend, agent.mapping ? config_.transfer_sarsa : base_learning_.sarsa, prior_of(agent, blend, source, source_task, target_task)});
+  }
+  if (config_.tuning) tune(data, agents, options, progress);
+  for (std::size_t a = 0; a < agents.size(); ++a) agents[a].settings["sarsa"] = sarsa_json(learners_[a].sarsa);
+  return agents;
+}
+
+// Every agent through the grid on seeds no trial uses; transfer agents take the best setting,
+// no transfer keeps the paper's (its grid shows whether they still win here).
+void MountainCarDomain::tune(const ExperimentData& data, const std::vector<TransferAgent>& agents, const ExperimentOptions& options,
+                             const ExperimentProgress& progress) {
+  std::vector<std::uint64_t> trial_seeds;
+  for (int t = 0; t < config_.transfer_trials; ++t) trial_seeds.push_back(trial_seed(t));
+  const std::vector<std::uint64_t> seeds = tuning_seeds(config_.seed, config_.tuning->seeds, trial_seeds);
+  fs::create_directories(data.out / "tuning");
+  for (std::size_t a = 0; a < agents.size(); ++a) {
+    Learner& learner = learners_[a];
+    progress("tuning: " + agents[a].name, 0, 1);
+    TargetLearningSpec around = base_learning_;
+    around.sarsa = learner.sarsa;
+    learner.tuning = tune_agent(data.out / "tuning" / (agents[a].name + ".json"), agents[a].identity(), agents[a].name, *config_.tuning, seeds,
+                                around, learner.prior, options.threads, progress);
+    if (agents[a].mapping) learner.sarsa = settings_from(learner.tuning["best_sarsa"], learner.sarsa);
+  }
+}
+
+nlohmann::json MountainCarDomain::run_trial(std::size_t agent, std::uint64_t seed) const {
+  TargetLearningSpec learning = base_learning_;
+  learning.sarsa = learners_[agent].sarsa;
+  auto env = make_environment(kTarget);
+  const TargetLearningResult r = learn_target(*env, learning, learners_[agent].prior, seed);
+  return {{"episodes_to_threshold", r.episodes_to_threshold ? nlohmann::json(*r.episodes_to_threshold) : nlohmann::json(nullptr)},
+          {"steps_to_threshold", r.steps_to_threshold},
+          {"steps", r.steps}};
+}
+
+}  // namespace game

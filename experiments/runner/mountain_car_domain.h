@@ -1,0 +1,61 @@
+#pragma once
+// Mountain Car as a TransferDomain (transfer_domain.h): MC2D -> MC3D, transfer by Q-value
+// reuse (and MASTER's blend), time measured in environment steps to the paper's threshold.
+//   source   the MC2D agent, trained for `source_episodes` while recorded;
+//   target   `target_exploration_episodes` random MC3D episodes;
+//   search   GAME, GAME-RMHC (search_trials x search_fes) and MASTER;
+//   agents   no transfer; Q-value reuse through the hand-coded mapping and through GAME's and
+//            GAME-RMHC's best mappings (one agent where they found the same mapping); MASTER's
+//            blended agent (blended_q_value_reuse.h: its best state mapping, every source
+//            action weighted by 1/MSE of its single action mapping); with `tuning`, each
+//            agent's Sarsa settings from the grid on tuning seeds, written to tuning/AGENT.json;
+//   trials   every agent trained to the threshold (moving average of steps over
+//            threshold_window episodes <= threshold_steps);
+//   summary  Table I with MASTER's score as the paper reports it, the chosen settings and
+//            tuning grids, time to threshold, curve shapes, rank-sum tests and H1-H5.
+
+#include <memory>
+#include <vector>
+
+#include "experiments/runner/mountain_car_config.h"
+#include "experiments/runner/transfer_domain.h"
+#include "rl/sarsa_lambda.h"
+#include "transfer/target_learning.h"
+
+namespace game {
+
+class MountainCarDomain final : public TransferDomain {
+ public:
+  explicit MountainCarDomain(MountainCarExperimentConfig config);
+
+  std::string name() const override { return "mountain-car"; }
+  nlohmann::json config_json() const override { return config_.to_json(); }
+  std::uint64_t seed() const override { return config_.seed; }
+  std::string source_agent_file() const override { return "mc2d.agent"; }
+  void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) override;
+  TransitionDataset make_target(const ExperimentProgress& progress) override;
+  TrainerOptions models_options() const override;
+  std::vector<SearchPlan> searches() const override;
+  std::vector<TransferAgent> prepare_agents(const ExperimentData& data, const ExperimentOptions& options, const ExperimentProgress& progress) override;
+  int transfer_trials() const override { return config_.transfer_trials; }
+  nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const override;
+  nlohmann::json summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const override;
+
+ private:
+  // What a trial of each agent needs beside its identity, parallel to the agents.
+  struct Learner {
+    std::vector<std::vector<double>> blend;  // [target action][source action]; empty: plain reuse
+    SarsaSettings sarsa;
+    QPrior prior;
+    nlohmann::json tuning = nullptr;  // its tuning file, when tuned
+  };
+  void tune(const ExperimentData& data, const std::vector<TransferAgent>& agents, const ExperimentOptions& options, const ExperimentProgress& progress);
+  nlohmann::json transfer_rows(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const;
+  nlohmann::json curve_shapes(const std::vector<nlohmann::json>& trials) const;
+
+  MountainCarExperimentConfig config_;
+  TargetLearningSpec base_learning_;
+  std::vector<Learner> learners_;
+};
+
+}  // namespace game

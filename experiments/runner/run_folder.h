@@ -1,0 +1,37 @@
+#pragma once
+// An experiment's run folder: it belongs to one experiment and config (experiment.json says
+// which), each stage leaves its file there as it finishes (written atomically), and a stage
+// whose file exists is read back instead of run again, so a killed run resumes where it was.
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace game {
+
+struct ExperimentOptions {
+  std::string out = "results/mc";
+  bool resume = false;
+  bool force = false;
+  int threads = 1;
+  std::string report_script;  // drawn after the summary (python3 SCRIPT OUT); empty: none
+};
+
+// stage, done, total
+using ExperimentProgress = std::function<void(const std::string& stage, long done, long total)>;
+
+nlohmann::json read_json(const std::filesystem::path& path);
+void write_json(const std::filesystem::path& path, const nlohmann::json& j);
+
+// The folder is new (created with `subfolders`), or holds this experiment and config and
+// --resume is given; --force empties it first. Anything else is refused with InputError.
+void claim_run_folder(const std::filesystem::path& out, const nlohmann::json& identity, const ExperimentOptions& options,
+                      const std::vector<std::string>& subfolders);
+
+// A stage's JSON file: read back when it exists, otherwise made and written.
+nlohmann::json stage_json(const std::filesystem::path& file, const std::function<nlohmann::json()>& make);
+
+}  // namespace game

@@ -1,0 +1,32 @@
+#pragma once
+// What every domain's summary says of its searches: the best trial of each, the table row of
+// each searcher (Tables I and II), and the transfer agents made from their best mappings.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "experiments/runner/transfer_domain.h"
+
+namespace game {
+
+// The fittest trial of a search file (the first of equals).
+const nlohmann::json& best_trial(const nlohmann::json& search);
+IntertaskMapping mapping_of(const nlohmann::json& trial);
+
+// One row per plan, in plan order: {"algorithm", "trials", "mean_fes_to_best",
+// "mean_comparisons_to_best", "best_fitness", "found_best"}, found_best counting the trials
+// that reached the best fitness of any searcher (to 1e-12).
+nlohmann::json search_table(const ExperimentData& data);
+
+// The agent whose mapping `searcher` found.
+const TransferAgent& agent_of(const std::vector<TransferAgent>& agents, const std::string& searcher);
+
+// Adds one agent per searcher's best mapping; searchers that found the same mapping share one
+// agent (named "game+rmhc"), as their trials would be identical. Agents before `first` are
+// never merged with (no transfer, the hand-coded mapping).
+void add_search_agents(std::vector<TransferAgent>& agents, std::size_t first, const ExperimentData& data, const std::vector<std::string>& searchers,
+                       const std::string& method, const nlohmann::json& settings);
+
+}  // namespace game

@@ -1,0 +1,95 @@
+#pragma once
+// One domain of the paper's experiment (Mountain Car, Keepaway, a test's toy): what the
+// generic pipeline (pipeline.h) cannot know. The pipeline runs the stages and owns the run
+// folder; a domain says how its datasets are made, which networks and searchers to fit and
+// run, which target agents learn (the transfer method, the hand-coded mapping, controls), how
+// one transfer trial runs, and what its summary reports (time measure, threshold, hypotheses).
+//
+// The stages, in order, each skipped on resume when its file exists:
+//   source   make_source: D_source (OUT/d_source.pt) and the source agent (OUT/source_agent_file())
+//   target   make_target: D_target (OUT/d_target.pt)
+//   models   the target's transition networks, trained on D_target (OUT/models.pt)
+//   search   every SearchPlan, `trials` trials of `fes` FEs (OUT/search/NAME.json)
+//   agents   prepare_agents: the target agents (a domain may tune them, writing its own files)
+//   transfer transfer_trials() trials of every agent (OUT/transfer/AGENT/trial-NNN.json)
+//   summary  summarize (OUT/summary.json), then the report script.
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "data/transition_dataset.h"
+#include "experiments/runner/run_folder.h"
+#include "fitness/mapped_fitness.h"
+#include "mapping/intertask_mapping.h"
+#include "models/bank_file.h"
+#include "models/transition_trainer.h"
+
+namespace game {
+
+// One target agent of the transfer trials.
+struct TransferAgent {
+  std::string name;
+  std::string method;                       // "none", "q-value reuse", "cmac weights", ...
+  std::optional<IntertaskMapping> mapping;  // none: the agent uses no mapping
+  std::vector<std::string> found_by;        // searchers whose best mapping it is
+  double fitness = 0;                       // the mapping's offline fitness
+  nlohmann::json settings = nlohmann::json::object();  // what else identifies its trials
+
+  // What a trial file must hold to count as this agent's: name, method, mapping, settings.
+  nlohmann::json identity() const;
+};
+
+struct SearchPlan {
+  std::string searcher;  // a registered name (search/searcher_factory.h)
+  nlohmann::json settings = nlohmann::json::object();
+  int trials = 1;
+  long fes = 0;
+};
+
+// What the stages made, for the domain's later steps.
+struct ExperimentData {
+  std::filesystem::path out;
+  const TransitionDataset& source;
+  const TransitionDataset& target;
+  const LoadedBank& models;
+  MappedFitness& fitness;
+  std::vector<SearchPlan> plans;
+  std::map<std::string, nlohmann::json> searches;  // by searcher name
+};
+
+// trials[agent][trial]: every trial file, in agent and trial order.
+using TrialFiles = std::vector<std::vector<nlohmann::json>>;
+
+class TransferDomain {
+ public:
+  virtual ~TransferDomain() = default;
+
+  virtual std::string name() const = 0;             // "mountain-car"
+  virtual nlohmann::json config_json() const = 0;   // identifies the run folder with name()
+  virtual std::uint64_t seed() const = 0;
+
+  virtual std::string source_agent_file() const = 0;  // in OUT
+  virtual void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) = 0;
+  virtual TransitionDataset make_target(const ExperimentProgress& progress) = 0;
+  virtual TrainerOptions models_options() const = 0;
+  virtual std::vector<SearchPlan> searches() const = 0;
+
+  virtual std::vector<TransferAgent> prepare_agents(const ExperimentData& data, const ExperimentOptions& options,
+                                                    const ExperimentProgress& progress) = 0;
+  virtual int transfer_trials() const = 0;
+  // Trial k of every agent uses the same seed (common random numbers across agents).
+  virtual std::uint64_t trial_seed(int trial) const { return seed() + static_cast<std::uint64_t>(trial); }
+  // Runs agent `agent` (an index into prepare_agents' list) from `seed`: the trial's results,
+  // which the pipeline files with the agent's identity. Called from several threads at once.
+  virtual nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const = 0;
+
+  virtual nlohmann::json summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const = 0;
+};
+
+}  // namespace game

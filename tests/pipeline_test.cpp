@@ -1,0 +1,137 @@
+// The experiment pipeline on a toy domain: a linear two-variable task as both source and
+// target, and a toy transfer whose "time to threshold" is a known function of the mapping's
+// fitness and the trial seed. Every stage runs, the files land where the pipeline promises,
+// agents share trial seeds, and a resumed run redoes nothing and gives the same summary.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "data/dataset_file.h"
+#include "experiments/runner/pipeline.h"
+#include "experiments/runner/search_summary.h"
+#include "experiments/runner/transfer_tests.h"
+#include "test_support.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+
+namespace game {
+namespace {
+
+namespace fs = std::filesystem;
+
+class ToyDomain final : public TransferDomain {
+ public:
+  explicit ToyDomain(int trials = 3) : trials_(trials) {}
+
+  std::string name() const override { return "toy"; }
+  nlohmann::json config_json() const override { return {{"trials", trials_}}; }
+  std::uint64_t seed() const override { return 5; }
+  std::string source_agent_file() const override { return "toy.agent"; }
+  void make_source(const fs::path& dataset, const fs::path& agent, const ExperimentProgress&) override {
+    ++made_;
+    save_dataset(dataset.string(), testing::linear_dataset(300, 1));
+    write_file_atomically(agent.string(), std::string("toy agent\n"));
+  }
+  TransitionDataset make_target(const ExperimentProgress&) override {
+    ++made_;
+    return testing::linear_dataset(400, 2);
+  }
+  TrainerOptions models_options() const override {
+    GridSpec grid;
+    grid.hidden_layers = {{4}};
+    grid.activations = {Activation::Tanh};
+    grid.learning_rates = {0.01};
+    grid.epochs = {3};
+    grid.refit_restarts = 1;
+    return {grid, 0, 0.2, 3, true};
+  }
+  std::vector<SearchPlan> searches() const override {
+    return {{"game", {{"population", 4}, {"tournament", 2}, {"elite", 1}}, 2, 20}, {"rmhc", nlohmann::json::object(), 2, 20}, {"master", nlohmann::json::object(), 1, 0}};
+  }
+  std::vector<TransferAgent> prepare_agents(const ExperimentData& data, const ExperimentOptions&, const ExperimentProgress&) override {
+    const IntertaskMapping identity{{0, 1}, {0, 1}};
+    agents_ = {{"none", "none", std::nullopt, {}, 0, {}}, {"identity", "toy", identity, {}, data.fitness.fitness(identity), {}}};
+    add_search_agents(agents_, 2, data, {"game", "rmhc", "master"}, "toy", {});
+    return agents_;
+  }
+  int transfer_trials() const override { return trials_; }
+  // Time: 100 x (1 - fitness) for a mapping, 100 without, plus the seed's share.
+  nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const override {
+    ++trials_run_;
+    const TransferAgent& a = agents_[agent];
+    return {{"time", 100.0 * (a.mapping ? 1.0 - a.fitness : 1.0) + static_cast<double>(seed % 7)}};
+  }
+  nlohmann::json summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const override {
+    TimesByAgent times;
+    for (std::size_t a = 0; a < agents.size(); ++a)
+      for (const auto& t : trials[a]) times[agents[a].name].push_back(t["time"].get<double>());
+    TransferTests tests(times);
+    for (std::size_t a = 1; a < agents.size(); ++a) tests.test("faster", agents[a].name, "none");
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& agent : agents) rows.push_back(agent.identity());
+    return {{"table", search_table(data)}, {"agents", rows}, {"tests", tests.rows()}};
+  }
+
+  int made_ = 0;
+  mutable std::atomic<int> trials_run_{0};
+
+ private:
+  int trials_;
+  std::vector<TransferAgent> agents_;
+};
+
+TEST(Pipeline, RunsEveryStageOfAToyDomainAndResumesWithoutRedoingAny) {
+  testing::ScratchDir dir;
+  ExperimentOptions options;
+  options.out = dir.file("toy");
+  options.threads = 2;
+  ToyDomain toy;
+  const nlohmann::json summary = run_experiment(toy, options);
+  for (const char* file : {"experiment.json", "d_source.pt", "toy.agent", "d_target.pt", "models.pt", "models.report.json", "search/game.json",
+                           "search/rmhc.json", "search/master.json", "summary.json"})
+    EXPECT_TRUE(fs::exists(fs::path(options.out) / file)) << file;
+  EXPECT_EQ(toy.made_, 2);
+  const int agents = static_cast<int>(summary["agents"].size());
+  EXPECT_GE(agents, 3);  // none, identity, and at least one searcher's mapping
+  EXPECT_EQ(toy.trials_run_, agents * 3);
+  // Table rows in plan order, each counting its trials.
+  ASSERT_EQ(summary["table"].size(), 3u);
+  EXPECT_EQ(summary["table"][0]["algorithm"], "game");
+  EXPECT_EQ(summary["table"][0]["trials"], 2);
+  EXPECT_EQ(summary["table"][2]["trials"], 1);
+  // Trial files carry the agent's identity and the common seeds 5, 6, 7.
+  for (const auto& agent : summary["agents"])
+    for (int t = 0; t < 3; ++t) {
+      const auto file = fs::path(options.out) / "transfer" / agent["agent"].get<std::string>() / fmt::format("trial-{:03d}.json", t);
+      const auto j = nlohmann::json::parse(read_file(file.string()));
+      EXPECT_EQ(j["seed"], 5 + t);
+      EXPECT_EQ(j["agent"], agent["agent"]);
+      EXPECT_EQ(j["mapping"], agent["mapping"]);
+    }
+
+  // Resumed: no stage and no trial runs again, and the summary is the same.
+  options.resume = true;
+  ToyDomain again;
+  EXPECT_EQ(run_experiment(again, options), summary);
+  EXPECT_EQ(again.made_, 0);
+  EXPECT_EQ(again.trials_run_, 0);
+  // A removed trial file is the only thing redone.
+  fs::remove(fs::path(options.out) / "transfer" / "identity" / "trial-001.json");
+  ToyDomain third;
+  EXPECT_EQ(run_experiment(third, options), summary);
+  EXPECT_EQ(third.trials_run_, 1);
+
+  // Another config is refused without --force; with it the folder starts over.
+  ToyDomain other(2);
+  EXPECT_THROW(run_experiment(other, options), InputError);
+  options.force = true;
+  run_experiment(other, options);
+  EXPECT_EQ(other.made_, 2);
+}
+
+}  // namespace
+}  // namespace game
