@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "experiments/runner/keepaway_config.h"
 #include "experiments/runner/mountain_car_config.h"
 #include "test_support.h"
 #include "util/errors.h"
@@ -55,6 +56,16 @@ TEST(ExperimentConfig, ShippedConfigsLoad) {
   EXPECT_TRUE(tuned.tuning.has_value());
   const auto fixed = MountainCarExperimentConfig::from_json(shipped("mountain_car_fixed.json"), "mountain_car_fixed.json");
   EXPECT_FALSE(fixed.tuning.has_value());
+}
+
+TEST(KeepawayExperimentConfig, TheShippedConfigIsTheDefaultsAndTheOthersLoad) {
+  EXPECT_EQ(KeepawayExperimentConfig::from_json(shipped("keepaway.json"), "keepaway.json").to_json(), KeepawayExperimentConfig().to_json());
+  const auto one_point = KeepawayExperimentConfig::from_json(shipped("keepaway_one_point.json"), "keepaway_one_point.json");
+  EXPECT_EQ(one_point.to_json()["searchers"]["game"]["crossover"], "one-point");
+  const auto authors = KeepawayExperimentConfig::from_json(shipped("keepaway_authors_grid.json"), "keepaway_authors_grid.json");
+  EXPECT_EQ(authors.grid.settings(), 6u * 3 * 4 * 3);
+  // What to_json writes reads back the same (the run folder's identity).
+  EXPECT_EQ(KeepawayExperimentConfig::from_json(authors.to_json(), "again").to_json(), authors.to_json());
 }
 
 TEST(ExperimentConfig, RefusesBadValuesNamingFileAndField) {

@@ -26,9 +26,19 @@ void refuse_master(const KeepawayExperimentConfig& c, const std::string& origin)
                                space.source_actions, space.target_actions));
 }
 
+// The networks' grid: a sixth of the authors' 4v3 grid (experiments/keepaway_authors_grid.json
+// has all of it), so that the models stage takes minutes on 2 cores instead of about an hour.
+nlohmann::json default_grid() {
+  return nlohmann::json::parse(R"({"hidden_layers": [[20], [40], [20, 20]], "activations": ["tanh", "relu"],
+                                   "learning_rates": [0.01, 0.1], "epochs": [10, 30]})");
+}
+
 }  // namespace
 
-KeepawayExperimentConfig::KeepawayExperimentConfig() : searchers{{"game", paper_game_settings()}, {"rmhc", nlohmann::json::object()}} {}
+KeepawayExperimentConfig::KeepawayExperimentConfig()
+    : grid(grid_from_json(default_grid(), "the Keepaway default grid")),
+      grid_json(default_grid()),
+      searchers{{"game", paper_game_settings()}, {"rmhc", nlohmann::json::object()}} {}
 
 KeepawayExperimentConfig KeepawayExperimentConfig::from_json(const nlohmann::json& j, const std::string& origin) {
   KeepawayExperimentConfig c;

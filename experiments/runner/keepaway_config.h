@@ -6,7 +6,9 @@
 //   transition "cycle"   the authors' miner (one tuple per cycle with the ball), or "decision";
 //   shared_weights true  one weight set for all keepers (rl/sarsa_keepers.h says why);
 //   target_episodes 1000 random 4v3 episodes (D_target);
-//   folds 5, test_fraction 0.2, grid {} (models/grid.h keys; the authors' 4v3 grid in keepaway.json);
+//   folds 5, test_fraction 0.2, grid: hidden (20), (40), (20,20) x tanh, relu x learning rates
+//              0.01, 0.1 x epochs 10, 30 (models/grid.h keys; a sixth of the authors' 4v3 grid,
+//              which experiments/keepaway_authors_grid.json runs in full);
 //   search_trials 10, search_fes 2000;
 //   searchers {"game": {population 100, crossover_rate 0.8, fusion, mutation_rate 0.04,
 //              tournament 10, elite 5}, "rmhc": {}} (registered names, search/searcher_factory.h;
@@ -38,7 +40,7 @@ struct KeepawayExperimentConfig {
   int folds = 5;
   double test_fraction = 0.2;
   GridSpec grid;
-  nlohmann::json grid_json = nlohmann::json::object();
+  nlohmann::json grid_json;
   int search_trials = 10;
   long search_fes = 2000;
   std::vector<std::pair<std::string, nlohmann::json>> searchers;  // in run order

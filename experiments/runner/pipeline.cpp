@@ -1,6 +1,7 @@
 #include "experiments/runner/pipeline.h"
 
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <mutex>
 
@@ -110,6 +111,22 @@ void draw_report(const std::string& script, const fs::path& out) {
     throw IoError(fmt::format("{}: the report could not be drawn ({} failed; is python3-matplotlib installed?)", out.string(), command));
 }
 
+// Wall seconds of each stage this invocation ran (a resumed run times only what it redid),
+// written to OUT/timings.json: a record for the user, never an input.
+class StageClock {
+ public:
+  void lap(const std::string& stage) {
+    const auto now = std::chrono::steady_clock::now();
+    seconds_[stage] = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+  }
+  const nlohmann::json& seconds() const { return seconds_; }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  nlohmann::json seconds_ = nlohmann::json::object();
+};
+
 }  // namespace
 
 nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& options, const ExperimentProgress& progress) {
@@ -118,20 +135,27 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
   const ExperimentProgress report = [&](const std::string& stage, long done, long total) {
     if (progress) progress(stage, done, total);
   };
+  StageClock clock;
   dataset_stages(domain, out, report);
+  clock.lap("datasets");
   const TransitionDataset source_data = load_dataset((out / "d_source.pt").string());
   const TransitionDataset target_data = load_dataset((out / "d_target.pt").string());
   models_stage(domain, out, target_data, report);
+  clock.lap("models");
   const LoadedBank models = load_bank((out / "models.pt").string());
   const std::vector<SearchPlan> plans = domain.searches();
   auto searches = search_stage(plans, out, domain.seed(), models.bank, source_data, report);
+  clock.lap("search");
   MappedFitness fitness(models.bank, source_data);
   const ExperimentData data{out, source_data, target_data, models, fitness, plans, std::move(searches)};
 
   const std::vector<TransferAgent> agents = domain.prepare_agents(data, options, report);
+  clock.lap("agents");
   const TrialFiles trials = transfer_stage(domain, agents, out, options.threads, report);
+  clock.lap("transfer");
   const nlohmann::json summary = domain.summarize(data, agents, trials);
   write_json(out / "summary.json", summary);
+  write_json(out / "timings.json", {{"seconds", clock.seconds()}, {"threads", options.threads}});
   if (!options.report_script.empty()) {
     report("report", 0, 1);
     draw_report(options.report_script, out);
