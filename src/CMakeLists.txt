@@ -22,7 +22,8 @@ target_link_libraries(game_mapping PUBLIC game_envs game_util fmt::fmt nlohmann_
 
 # Mapping searches: GAME, GAME-RMHC, MASTER against the MappingFitness interface. Plain C++.
 add_library(game_search STATIC
-  search/search_log.cpp search/genetic_operators.cpp search/game_search.cpp search/rmhc_search.cpp search/master_search.cpp search/searcher_factory.cpp)
+  search/search_log.cpp search/genetic_operators.cpp search/game_search.cpp search/rmhc_search.cpp search/master_search.cpp search/searcher_factory.cpp
+  search/exact_actions_search.cpp search/map_elites_search.cpp)
 target_link_libraries(game_search PUBLIC game_mapping game_util fmt::fmt nlohmann_json::nlohmann_json)
 
 # The offline fitness on tensors: the target's transition networks on mapped source tuples.

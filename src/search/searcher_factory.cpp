@@ -5,7 +5,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "search/exact_actions_search.h"
 #include "search/game_search.h"
+#include "search/map_elites_search.h"
 #include "search/master_search.h"
 #include "search/rmhc_search.h"
 #include "util/errors.h"
@@ -34,7 +36,7 @@ void refuse_unknown_keys(const nlohmann::json& settings, const std::string& sear
 
 }  // namespace
 
-std::vector<std::string> searcher_names() { return {"game", "rmhc", "master"}; }
+std::vector<std::string> searcher_names() { return {"game", "rmhc", "master", "exact-actions", "map-elites"}; }
 
 std::unique_ptr<Searcher> make_searcher(const std::string& name, const nlohmann::json& settings) {
   if (name == "game") {
@@ -55,6 +57,8 @@ std::unique_ptr<Searcher> make_searcher(const std::string& name, const nlohmann:
     read(settings, name, "force", s.force);
     return std::make_unique<MasterSearch>(s);
   }
+  if (name == "exact-actions") return std::make_unique<ExactActionsSearch>(ExactActionsSettings::from_json(settings));
+  if (name == "map-elites") return std::make_unique<MapElitesSearch>(MapElitesSettings::from_json(settings));
   throw InputError(fmt::format("unknown algorithm '{}' (known: {})", name, fmt::join(searcher_names(), ", ")));
 }
 

@@ -4,6 +4,10 @@
 //              "one-point"), "tournament", "elite"} (missing keys: the Mountain Car defaults)
 //   "rmhc":   {}
 //   "master": {"limit", "force"}
+//   "exact-actions": {"search" ("game" | "rmhc"), and GAME's keys for the state search}
+//              (exact_actions_search.h)
+//   "map-elites": {"initial", "batch", "crossover_rate", "mutation_rate", "crossover"}
+//              (map_elites_search.h)
 // Throws InputError for an unknown name, an unknown key or a value of the wrong type.
 
 #include <memory>

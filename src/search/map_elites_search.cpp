@@ -1,0 +1,130 @@
+#include "search/map_elites_search.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "search/genetic_operators.h"
+#include "util/errors.h"
+
+namespace game {
+
+namespace {
+
+constexpr int kParentRedraws = 10;
+
+int distinct(const std::vector<int>& genes) { return static_cast<int>(std::set<int>(genes.begin(), genes.end()).size()); }
+
+}  // namespace
+
+std::vector<int> mapping_descriptors(const IntertaskMapping& mapping) { return {distinct(mapping.action), distinct(mapping.state)}; }
+
+MapElitesSettings MapElitesSettings::from_json(const nlohmann::json& j) {
+  if (!j.is_object()) throw InputError(fmt::format("map-elites settings must be a JSON object, got {}", j.dump()));
+  MapElitesSettings s;
+  for (const auto& [key, v] : j.items()) {
+    try {
+      if (key == "initial") s.initial = v.get<int>();
+      else if (key == "batch") s.batch = v.get<int>();
+      else if (key == "crossover_rate") s.crossover_rate = v.get<double>();
+      else if (key == "mutation_rate") s.mutation_rate = v.get<double>();
+      else if (key == "crossover") s.crossover = parse_crossover(v.get<std::string>());
+      else
+        throw InputError(fmt::format("map-elites settings: unknown key '{}' (known: initial, batch, crossover_rate, mutation_rate, crossover)", key));
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(fmt::format("map-elites settings: '{}' has the wrong type ({})", key, v.dump()));
+    }
+  }
+  return s;
+}
+
+nlohmann::json MapElitesSettings::to_json() const {
+  return {{"initial", initial}, {"batch", batch}, {"crossover_rate", crossover_rate}, {"mutation_rate", mutation_rate},
+          {"crossover", crossover_name(crossover)}};
+}
+
+MapElitesSearch::MapElitesSearch(const MapElitesSettings& s) : settings_(s) {
+  if (s.initial < 1) throw InputError(fmt::format("map-elites: initial must be >= 1, got {}", s.initial));
+  if (s.batch < 1) throw InputError(fmt::format("map-elites: batch must be >= 1, got {}", s.batch));
+  if (!(s.crossover_rate >= 0 && s.crossover_rate <= 1))
+    throw InputError(fmt::format("map-elites: crossover rate must be in [0, 1], got {}", s.crossover_rate));
+  if (!(s.mutation_rate >= 0 && s.mutation_rate <= 1))
+    throw InputError(fmt::format("map-elites: mutation rate must be in [0, 1], got {}", s.mutation_rate));
+}
+
+nlohmann::json MapElitesSearch::settings_json() const { return settings_.to_json(); }
+
+SearchResult MapElitesSearch::run(MappingFitness& fitness, long budget_fes, std::uint64_t seed) const {
+  if (budget_fes < 1) throw InputError(fmt::format("map-elites: the FE budget must be >= 1, got {}", budget_fes));
+  const MappingSpace space = fitness.space();
+  Rng rng(seed);
+  SearchLog log(name(), fitness);
+  long& comparisons = log.comparison_counter();
+  std::map<std::vector<int>, ArchiveCell> archive;
+
+  auto insert = [&](const std::vector<IntertaskMapping>& mappings, const std::vector<double>& scores) {
+    for (std::size_t i = 0; i < mappings.size(); ++i) {
+      const std::vector<int> d = mapping_descriptors(mappings[i]);
+      auto it = archive.find(d);
+      if (it == archive.end()) {
+        archive.emplace(d, ArchiveCell{d, mappings[i], scores[i]});
+        continue;
+      }
+      ++comparisons;
+      if (scores[i] > it->second.fitness) it->second = ArchiveCell{d, mappings[i], scores[i]};
+    }
+  };
+
+  std::vector<IntertaskMapping> first;
+  for (long i = 0; i < settings_.initial && i < budget_fes; ++i) first.push_back(random_mapping(space, rng));
+  insert(first, log.evaluate_batch(first));
+
+  while (log.fes() < budget_fes) {
+    std::vector<const ArchiveCell*> elites;
+    for (const auto& [d, cell] : archive) elites.push_back(&cell);
+    std::vector<IntertaskMapping> brood;
+    std::vector<long> made_at;
+    auto room = [&] { return static_cast<int>(brood.size()) < settings_.batch && log.fes() + static_cast<long>(brood.size()) < budget_fes; };
+    while (room()) {
+      const ArchiveCell& p1 = *elites[rng.below(elites.size())];
+      std::vector<IntertaskMapping> children;
+      if (elites.size() > 1 && rng.uniform() < settings_.crossover_rate) {
+        const ArchiveCell* p2 = &p1;
+        for (int attempt = 0; attempt < kParentRedraws && p2 == &p1; ++attempt) {
+          p2 = elites[rng.below(elites.size())];
+          ++comparisons;
+        }
+        ++comparisons;
+        const Chromosome chromosome = rng.uniform() < 0.5 ? Chromosome::State : Chromosome::Action;
+        if (settings_.crossover == CrossoverKind::OnePoint) {
+          auto [c1, c2] = one_point_crossover(p1.elite, p2->elite, chromosome, rng);
+          children = {c1, c2};
+        } else {
+          children = {fusion_crossover(p1.elite, p1.fitness, p2->elite, p2->fitness, chromosome, rng)};
+        }
+      } else {
+        children = {p1.elite};
+      }
+      for (auto& child : children) {
+        if (!room()) break;
+        uniform_mutation(child, settings_.mutation_rate, space, rng);
+        ++comparisons;
+        brood.push_back(std::move(child));
+        made_at.push_back(comparisons);
+      }
+    }
+    const std::vector<double> scores = log.evaluate_batch(brood, made_at);
+    insert(brood, scores);
+    double best = 0;
+    for (const auto& [d, cell] : archive) best = std::max(best, cell.fitness);
+    log.log_generation(best);
+  }
+  SearchResult result = log.finish();
+  for (const auto& [d, cell] : archive) result.archive.push_back(cell);
+  return result;
+}
+
+}  // namespace game
