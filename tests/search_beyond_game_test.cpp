@@ -237,6 +237,9 @@ TEST(MapElites, FillsTheReachableCellsAndKeepsEachCellsBest) {
     const SearchResult r = MapElitesSearch().run(fitness, 600, 9);
     EXPECT_EQ(r.fes, 600);
     EXPECT_EQ(fitness.seen.size(), 600u);
+    std::set<std::string> ids;
+    for (const auto& [m, f] : fitness.seen) ids.insert(m.id());
+    EXPECT_EQ(ids.size(), 600u);  // novel: no mapping evaluated twice
     // The cells: every (distinct source actions, distinct source variables) pair possible.
     std::set<std::vector<int>> reachable;
     for (int d1 = 1; d1 <= std::min(space.source_actions, space.target_actions); ++d1)

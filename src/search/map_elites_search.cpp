@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <unordered_set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@ namespace game {
 namespace {
 
 constexpr int kParentRedraws = 10;
+constexpr int kNoveltyTries = 100;
 
 int distinct(const std::vector<int>& genes) { return static_cast<int>(std::set<int>(genes.begin(), genes.end()).size()); }
 
@@ -28,12 +30,14 @@ MapElitesSettings MapElitesSettings::from_json(const nlohmann::json& j) {
   for (const auto& [key, v] : j.items()) {
     try {
       if (key == "initial") s.initial = v.get<int>();
+      else if (key == "tournament") s.tournament = v.get<int>();
+      else if (key == "novel") s.novel = v.get<bool>();
       else if (key == "batch") s.batch = v.get<int>();
       else if (key == "crossover_rate") s.crossover_rate = v.get<double>();
       else if (key == "mutation_rate") s.mutation_rate = v.get<double>();
       else if (key == "crossover") s.crossover = parse_crossover(v.get<std::string>());
       else
-        throw InputError(fmt::format("map-elites settings: unknown key '{}' (known: initial, batch, crossover_rate, mutation_rate, crossover)", key));
+        throw InputError(fmt::format("map-elites settings: unknown key '{}' (known: initial, batch, tournament, crossover_rate, mutation_rate, crossover, novel)", key));
     } catch (const nlohmann::json::exception&) {
       throw InputError(fmt::format("map-elites settings: '{}' has the wrong type ({})", key, v.dump()));
     }
@@ -42,13 +46,16 @@ MapElitesSettings MapElitesSettings::from_json(const nlohmann::json& j) {
 }
 
 nlohmann::json MapElitesSettings::to_json() const {
-  return {{"initial", initial}, {"batch", batch}, {"crossover_rate", crossover_rate}, {"mutation_rate", mutation_rate},
-          {"crossover", crossover_name(crossover)}};
+  return {{"initial", initial},         {"batch", batch},
+          {"tournament", tournament},   {"crossover_rate", crossover_rate},
+          {"mutation_rate", mutation_rate}, {"crossover", crossover_name(crossover)},
+          {"novel", novel}};
 }
 
 MapElitesSearch::MapElitesSearch(const MapElitesSettings& s) : settings_(s) {
   if (s.initial < 1) throw InputError(fmt::format("map-elites: initial must be >= 1, got {}", s.initial));
   if (s.batch < 1) throw InputError(fmt::format("map-elites: batch must be >= 1, got {}", s.batch));
+  if (s.tournament < 1) throw InputError(fmt::format("map-elites: tournament size must be >= 1, got {}", s.tournament));
   if (!(s.crossover_rate >= 0 && s.crossover_rate <= 1))
     throw InputError(fmt::format("map-elites: crossover rate must be in [0, 1], got {}", s.crossover_rate));
   if (!(s.mutation_rate >= 0 && s.mutation_rate <= 1))
@@ -78,23 +85,29 @@ SearchResult MapElitesSearch::run(MappingFitness& fitness, long budget_fes, std:
     }
   };
 
+  std::unordered_set<std::string> evaluated;  // ids of the mappings evaluated, when novel
   std::vector<IntertaskMapping> first;
-  for (long i = 0; i < settings_.initial && i < budget_fes; ++i) first.push_back(random_mapping(space, rng));
+  for (long i = 0; i < settings_.initial && i < budget_fes; ++i) {
+    first.push_back(random_mapping(space, rng));
+    if (settings_.novel) evaluated.insert(first.back().id());
+  }
   insert(first, log.evaluate_batch(first));
 
   while (log.fes() < budget_fes) {
     std::vector<const ArchiveCell*> elites;
-    for (const auto& [d, cell] : archive) elites.push_back(&cell);
+    std::vector<double> elite_fitness;
+    for (const auto& [d, cell] : archive) elites.push_back(&cell), elite_fitness.push_back(cell.fitness);
+    auto pick = [&] { return elites[tournament(elite_fitness, settings_.tournament, rng, comparisons)]; };
     std::vector<IntertaskMapping> brood;
     std::vector<long> made_at;
     auto room = [&] { return static_cast<int>(brood.size()) < settings_.batch && log.fes() + static_cast<long>(brood.size()) < budget_fes; };
     while (room()) {
-      const ArchiveCell& p1 = *elites[rng.below(elites.size())];
+      const ArchiveCell& p1 = *pick();
       std::vector<IntertaskMapping> children;
       if (elites.size() > 1 && rng.uniform() < settings_.crossover_rate) {
         const ArchiveCell* p2 = &p1;
         for (int attempt = 0; attempt < kParentRedraws && p2 == &p1; ++attempt) {
-          p2 = elites[rng.below(elites.size())];
+          p2 = pick();
           ++comparisons;
         }
         ++comparisons;
@@ -112,6 +125,13 @@ SearchResult MapElitesSearch::run(MappingFitness& fitness, long budget_fes, std:
         if (!room()) break;
         uniform_mutation(child, settings_.mutation_rate, space, rng);
         ++comparisons;
+        // A child evaluated before (in this batch or an earlier one) would cost an FE for
+        // nothing: it is mutated again, up to kNoveltyTries times.
+        for (int t = 0; settings_.novel && t < kNoveltyTries && evaluated.count(child.id()); ++t) {
+          ++comparisons;
+          uniform_mutation(child, settings_.mutation_rate, space, rng);
+        }
+        if (settings_.novel) evaluated.insert(child.id());
         brood.push_back(std::move(child));
         made_at.push_back(comparisons);
       }

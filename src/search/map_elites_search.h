@@ -10,15 +10,24 @@
 //     (the first found on a tie: a newcomer replaces the elite only if strictly fitter).
 //   - `initial` uniform random mappings first, evaluated as one batch.
 //   - Then batches of `batch` children, each batch evaluated at once and then inserted in
-//     order. A child: one elite drawn uniformly from the archive; with probability
-//     `crossover_rate` a second, different elite drawn uniformly (redrawn up to 10 times) and
+//     order. A child: one elite drawn from the archive by GAME's tournament of `tournament`
+//     over the elites' fitness (1: uniformly, as classic MAP-Elites draws); with probability
+//     `crossover_rate` a second, different elite drawn likewise (redrawn up to 10 times) and
 //     GAME's crossover of the two (`crossover`: fusion, one child, or one-point, two; inside one
 //     chromosome, state or action with equal odds), else a copy of the first; then GAME's
-//     uniform mutation of every gene with rate `mutation_rate`. Each child costs one FE.
+//     uniform mutation of every gene with rate `mutation_rate`. With `novel`, a child equal to
+//     a mapping already evaluated (in an earlier batch or this one) is mutated again, up to 100
+//     times, rather than spend an FE to learn nothing (GAME's mutation leaves about a third of
+//     the children unchanged at rate 0.14 on Mountain Car's 9 genes). Each child costs one FE.
+//   - Defaults (tuned on Mountain Car with --seed 99, 30 trials of 240 FEs, not the seed the
+//     measurements use): 20 initial, batches of 10, tournament 2, GAME's p_c 0.8 and p_m 0.14,
+//     fusion, novel. Without novelty 22/30 trials found the best mapping, with it 29/30;
+//     tournament 2 took the FEs to the best from 143 to 79 (30/30) and filled 5.9 of the 6
+//     cells; larger tournaments were a little faster and filled fewer cells.
 //   - The budget is in FEs like the others (the last batch may be cut short); the best
 //     mapping is the best elite (which is the best mapping evaluated).
-// Comparisons: one per distinct-parent check, per crossover, per mutated child, and one per
-// insertion into an occupied cell. SearchResult::archive holds every cell's elite, in the
+// Comparisons: k - 1 per tournament, one per distinct-parent check, per crossover, per mutation
+// (the novelty redraws included), and one per insertion into an occupied cell. SearchResult::archive holds every cell's elite, in the
 // order of the descriptors. The same seed gives the same archive.
 
 #include "search/game_search.h"
@@ -29,12 +38,14 @@ namespace game {
 struct MapElitesSettings {
   int initial = 20;
   int batch = 10;
-  double crossover_rate = 0.5;
-  double mutation_rate = 0.2;
+  int tournament = 2;  // parents by tournaments of this size over the elites (1: uniform, classic MAP-Elites)
+  double crossover_rate = 0.8;
+  double mutation_rate = 0.14;
   CrossoverKind crossover = CrossoverKind::Fusion;
+  bool novel = true;  // a child equal to a mapping evaluated before is mutated again
 
-  // The keys initial, batch, crossover_rate, mutation_rate, crossover ("fusion" |
-  // "one-point"); an unknown key throws InputError naming it.
+  // The keys initial, batch, tournament, crossover_rate, mutation_rate, crossover ("fusion" |
+  // "one-point"), novel; an unknown key throws InputError naming it.
   static MapElitesSettings from_json(const nlohmann::json& j);
   nlohmann::json to_json() const;
 };

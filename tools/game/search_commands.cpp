@@ -52,6 +52,7 @@ struct EvolveOptions {
   std::string crossover = "fusion";
   double master_limit = 1e7;
   bool force = false;
+  std::string settings;  // JSON object over the flags' settings
 };
 
 std::unique_ptr<Searcher> searcher_from(const EvolveOptions& o) {
@@ -60,6 +61,16 @@ std::unique_ptr<Searcher> searcher_from(const EvolveOptions& o) {
     settings = {{"population", o.game.population}, {"crossover_rate", o.game.crossover_rate}, {"mutation_rate", o.game.mutation_rate},
                 {"crossover", o.crossover},         {"tournament", o.game.tournament},         {"elite", o.game.elite}};
   if (o.algorithm == "master") settings = {{"limit", o.master_limit}, {"force", o.force}};
+  if (!o.settings.empty()) {
+    nlohmann::json extra;
+    try {
+      extra = nlohmann::json::parse(o.settings);
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(fmt::format("--settings must be a JSON object, got '{}'", o.settings));
+    }
+    if (!extra.is_object()) throw InputError(fmt::format("--settings must be a JSON object, got '{}'", o.settings));
+    settings.update(extra);
+  }
   return make_searcher(o.algorithm, settings);
 }
 
@@ -70,11 +81,12 @@ void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
   Problem p = load_mapping_problem(o.models, o.source);
   const TaskSpec& target = p.models.bank.task();
   Progress progress("evolve " + searcher->name());
-  fmt::print("{:>5} {:>20} {:>12} {:>6} {:>11} {:>11} {:>11} {:>8}  mapping\n", "trial", "seed", "fitness", "FEs", "FEs to best", "comparisons",
-             "cmp to best", "seconds");
+  fmt::print("{:>5} {:>20} {:>12} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8}  mapping\n", "trial", "seed", "fitness", "FEs", "FEs to best",
+             "comparisons", "cmp to best", "net tuples", "to best", "seconds");
   nlohmann::json result = run_search_trials(*searcher, p.models.bank, p.source, o.trials, o.fes, global.seed, [&](int t, const SearchResult& r) {
-    fmt::print("{:>5} {:>20} {:>12.8f} {:>6} {:>11} {:>11} {:>11} {:>8.3f}  {}\n", t + 1, derive_seed(global.seed, seed_streams::kSearchTrial, static_cast<std::uint64_t>(t)),
-               r.fitness, r.fes, r.fes_to_best, r.comparisons, r.comparisons_to_best, r.seconds, describe(r.best, p.source.task, target));
+    fmt::print("{:>5} {:>20} {:>12.8f} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8.3f}  {}\n", t + 1,
+               derive_seed(global.seed, seed_streams::kSearchTrial, static_cast<std::uint64_t>(t)), r.fitness, r.fes, r.fes_to_best, r.comparisons,
+               r.comparisons_to_best, r.network_tuples, r.network_tuples_to_best, r.seconds, describe(r.best, p.source.task, target));
     std::fflush(stdout);
     progress.update([&] { return fmt::format("trial {}/{}  {:.1f}s", t + 1, o.trials, progress.elapsed_seconds()); });
   });
@@ -96,8 +108,11 @@ void register_search_commands(CLI::App& app, const GlobalOptions& global, Comman
   table.add(fitness, [f] { run_fitness(*f); });
 
   auto e = std::make_shared<EvolveOptions>();
-  auto* evolve = app.add_subcommand("evolve", "Search mappings with GAME, GAME-RMHC or MASTER; prints a table, writes JSON");
-  evolve->add_option("--algo", e->algorithm, "game | rmhc | master")->capture_default_str();
+  auto* evolve = app.add_subcommand("evolve", "Search mappings with GAME, GAME-RMHC, MASTER, exact action genes or MAP-Elites; prints a table, writes JSON");
+  evolve->add_option("--algo", e->algorithm,
+                     "game | rmhc | master | exact-actions (state genes searched, action genes solved exactly per state mapping) | "
+                     "map-elites (an archive over distinct source actions x distinct source variables)")
+      ->capture_default_str();
   evolve->add_option("--models", e->models, "Target task's models bundle")->required();
   evolve->add_option("--source", e->source, "Source task's dataset")->required();
   evolve->add_option("--fes", e->fes, "Fitness-evaluation budget per trial (MASTER always does its full count)")->capture_default_str();
@@ -110,7 +125,12 @@ void register_search_commands(CLI::App& app, const GlobalOptions& global, Comman
   evolve->add_option("--elite", e->game.elite, "GAME elites kept per generation")->capture_default_str();
   evolve->add_option("--master-limit", e->master_limit, "MASTER refuses beyond this many FEs")->capture_default_str();
   evolve->add_flag("--force", e->force, "MASTER: go on beyond the limit");
-  evolve->add_option("--out", e->out, "Result JSON: {algorithm, settings, trials: [{seed, state, action, names, fitness, fes, comparisons, fes_to_best, seconds, trace}]}");
+  evolve->add_option("--settings", e->settings,
+                     "Searcher settings as a JSON object, over the flags above: exact-actions {\"search\": \"game\" | \"rmhc\", and GAME's "
+                     "population, crossover_rate, mutation_rate, crossover, tournament, elite}; map-elites {initial, batch, crossover_rate, "
+                     "mutation_rate, crossover}; game and master take their keys too");
+  evolve->add_option("--out", e->out, "Result JSON: {algorithm, settings, trials: [{seed, state, action, names, fitness, fes, comparisons, fes_to_best, network_tuples, "
+                     "network_tuples_to_best, seconds, trace, archive (map-elites)}]}");
   table.add(evolve, [e, &global] { run_evolve(*e, global); });
 }
 

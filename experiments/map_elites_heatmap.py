@@ -1,0 +1,72 @@
+#!/usr/bin/python3
+"""Heat map of a MAP-Elites archive: elite fitness over the two descriptors.
+
+usage: map_elites_heatmap.py SEARCH.json OUT.png [--trial N]
+
+SEARCH.json is a searcher's JSON (`game evolve --algo map-elites --out ...`): every trial's
+"archive" lists cells {descriptors: [distinct source actions, distinct source variables],
+fitness, names}. With --trial N (0-based) the map shows that trial's archive; without it, each
+cell shows the best elite over all trials and how many trials filled it. Empty cells are
+blank. Needs matplotlib (Debian: python3-matplotlib; run with /usr/bin/python3).
+"""
+import argparse
+import json
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.patheffects as patheffects  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def cells_of(run, trial):
+    """{(actions, variables): (best fitness, trials that filled the cell)}."""
+    trials = run["trials"] if trial is None else [run["trials"][trial]]
+    cells = {}
+    for t in trials:
+        for cell in t.get("archive", []):
+            key = tuple(cell["descriptors"][:2])
+            best, count = cells.get(key, (None, 0))
+            f = cell["fitness"]
+            cells[key] = (f if best is None or f > best else best, count + 1)
+    return cells, len(trials)
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("search_json")
+    parser.add_argument("out_png")
+    parser.add_argument("--trial", type=int, default=None, help="one trial's archive (0-based); default: the best over trials")
+    args = parser.parse_args(argv)
+    with open(args.search_json) as f:
+        run = json.load(f)
+    cells, n_trials = cells_of(run, args.trial)
+    if not cells:
+        sys.exit(f"{args.search_json}: no archive in its trials (is it a map-elites run?)")
+    actions = range(1, max(k[0] for k in cells) + 1)
+    variables = range(1, max(k[1] for k in cells) + 1)
+    grid = [[cells[(a, v)][0] if (a, v) in cells else float("nan") for v in variables] for a in actions]
+
+    fig, ax = plt.subplots(figsize=(1.6 + 1.3 * len(variables), 1.2 + 0.9 * len(actions)))
+    image = ax.imshow(grid, origin="lower", cmap="viridis", aspect="auto",
+                      extent=(0.5, len(variables) + 0.5, 0.5, len(actions) + 0.5))
+    for (a, v), (best, count) in cells.items():
+        label = f"{best:.7f}" if args.trial is not None else f"{best:.7f}\n{count}/{n_trials}"
+        ax.text(v, a, label, ha="center", va="center", fontsize=8, color="white",
+                path_effects=[patheffects.withStroke(linewidth=2, foreground="black")])
+    ax.set_xticks(list(variables))
+    ax.set_yticks(list(actions))
+    ax.set_xlabel("distinct source variables in the state genes")
+    ax.set_ylabel("distinct source actions in the action genes")
+    which = f"trial {args.trial}" if args.trial is not None else f"best over {n_trials} trials"
+    ax.set_title(f"{run.get('algorithm', '?')} archive, {run.get('source_task', '?')} -> {run.get('target_task', '?')}\n"
+                 f"{run.get('fes', '?')} FEs, {which}", fontsize=9)
+    fig.colorbar(image, ax=ax, label="elite fitness")
+    fig.tight_layout()
+    fig.savefig(args.out_png, dpi=120)
+    print(f"wrote {args.out_png}: {len(cells)} cells")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
