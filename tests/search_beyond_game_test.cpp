@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "data/collect.h"
+#include "game/cli.h"
 #include "envs/registry.h"
 #include "fitness/mapped_fitness.h"
 #include "models/transition_trainer.h"
@@ -20,6 +21,8 @@
 #include "search/map_elites_search.h"
 #include "search/master_search.h"
 #include "search/searcher_factory.h"
+#include "test_support.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/random.h"
 
@@ -304,6 +307,61 @@ TEST(SearchersBeyondGame, AreRegisteredWithTheirSettings) {
   HashFitness fitness(kMountainCar);
   EXPECT_THROW(MapElitesSearch().run(fitness, 0, 1), InputError);
   EXPECT_THROW(ExactActionsSearch().run(fitness, 0, 1), InputError);
+}
+
+// `game evolve` in-process: the new algorithms and --settings, on a tiny problem.
+int run_game(const std::vector<std::string>& args, std::string* err) {
+  ::testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStderr();
+  std::string error;
+  const int status = cli::run_cli(args, &error);
+  *err = ::testing::internal::GetCapturedStderr();
+  ::testing::internal::GetCapturedStdout();
+  return status;
+}
+
+TEST(SearchersBeyondGame, RunFromGameEvolveWithSettings) {
+  game::testing::ScratchDir dir;
+  const std::string d3 = dir.file("d3.pt"), d2 = dir.file("d2.pt"), m = dir.file("m.pt"), grid = dir.file("grid.json");
+  std::string err;
+  ASSERT_EQ(run_game({"data", "collect", "--env", "mc3d", "--episodes", "2", "--random", "--max-steps", "1000", "--seed", "1", "--out", d3}, &err), 0) << err;
+  ASSERT_EQ(run_game({"data", "collect", "--env", "mc2d", "--episodes", "2", "--random", "--seed", "1", "--out", d2}, &err), 0) << err;
+  write_file_atomically(grid, std::string(R"({"hidden_layers": [[6]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [2], "refit_restarts": 1})"));
+  ASSERT_EQ(run_game({"models", "train", "--data", d3, "--out", m, "--grid", grid, "--folds", "0"}, &err), 0) << err;
+  const std::vector<std::string> problem{"evolve", "--models", m, "--source", d2, "--trials", "2", "--fes", "40"};
+  auto evolve = [&](const std::string& algo, const std::string& settings, const std::string& out) {
+    std::vector<std::string> args = problem;
+    args.insert(args.end(), {"--algo", algo, "--out", out});
+    if (!settings.empty()) args.insert(args.end(), {"--settings", settings});
+    return run_game(args, &err);
+  };
+  ASSERT_EQ(evolve("exact-actions", R"({"search": "rmhc"})", dir.file("e.json")), 0) << err;
+  const nlohmann::json e = nlohmann::json::parse(read_file(dir.file("e.json")));
+  EXPECT_EQ(e["algorithm"], "exact-actions");
+  EXPECT_EQ(e["settings"]["search"], "rmhc");
+  for (const auto& t : e["trials"]) {
+    EXPECT_LE(t["fes"].get<long>(), 16);
+    EXPECT_GT(t["network_tuples"].get<long>(), 0);
+    EXPECT_LE(t["network_tuples_to_best"].get<long>(), t["network_tuples"].get<long>());
+  }
+  ASSERT_EQ(evolve("map-elites", R"({"batch": 4, "initial": 8})", dir.file("me.json")), 0) << err;
+  const nlohmann::json me = nlohmann::json::parse(read_file(dir.file("me.json")));
+  EXPECT_EQ(me["settings"]["batch"], 4);
+  for (const auto& t : me["trials"]) {
+    EXPECT_EQ(t["fes"], 40);
+    ASSERT_FALSE(t["archive"].empty());
+    double top = 0;
+    for (const auto& cell : t["archive"]) top = std::max(top, cell["fitness"].get<double>());
+    EXPECT_EQ(top, t["fitness"].get<double>());
+  }
+  EXPECT_EQ(evolve("map-elites", "[1]", dir.file("x.json")), 2);
+  EXPECT_NE(err.find("--settings must be a JSON object"), std::string::npos) << err;
+  EXPECT_EQ(evolve("map-elites", R"({"batch": 0})", dir.file("x.json")), 2);
+  EXPECT_NE(err.find("batch must be >= 1"), std::string::npos) << err;
+  EXPECT_EQ(evolve("exact-actions", R"({"search": "anneal"})", dir.file("x.json")), 2);
+  EXPECT_NE(err.find("'game' or 'rmhc'"), std::string::npos) << err;
+  EXPECT_EQ(evolve("game", R"({"population": 6})", dir.file("g.json")), 0) << err;
+  EXPECT_EQ(nlohmann::json::parse(read_file(dir.file("g.json")))["settings"]["population"], 6);
 }
 
 }  // namespace
