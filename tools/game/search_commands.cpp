@@ -57,7 +57,7 @@ struct EvolveOptions {
 
 std::unique_ptr<Searcher> searcher_from(const EvolveOptions& o) {
   nlohmann::json settings = nlohmann::json::object();
-  if (o.algorithm == "game")
+  if (o.algorithm == "game" || o.algorithm == "exact-actions")  // exact-actions' state search is GAME's by default
     settings = {{"population", o.game.population}, {"crossover_rate", o.game.crossover_rate}, {"mutation_rate", o.game.mutation_rate},
                 {"crossover", o.crossover},         {"tournament", o.game.tournament},         {"elite", o.game.elite}};
   if (o.algorithm == "master") settings = {{"limit", o.master_limit}, {"force", o.force}};
@@ -115,7 +115,8 @@ void register_search_commands(CLI::App& app, const GlobalOptions& global, Comman
       ->capture_default_str();
   evolve->add_option("--models", e->models, "Target task's models bundle")->required();
   evolve->add_option("--source", e->source, "Source task's dataset")->required();
-  evolve->add_option("--fes", e->fes, "Fitness-evaluation budget per trial (MASTER always does its full count)")->capture_default_str();
+  evolve->add_option("--fes", e->fes, "Fitness-evaluation budget per trial (MASTER always does its full count; exact-actions counts one FE per state mapping "
+                     "solved, whose u x v action scores show in the network-tuple count)")->capture_default_str();
   evolve->add_option("--trials", e->trials, "Independent trials (seeds derived from --seed)")->capture_default_str();
   evolve->add_option("--pop", e->game.population, "GAME population size")->capture_default_str();
   evolve->add_option("--pc", e->game.crossover_rate, "GAME crossover probability")->capture_default_str();
@@ -127,8 +128,8 @@ void register_search_commands(CLI::App& app, const GlobalOptions& global, Comman
   evolve->add_flag("--force", e->force, "MASTER: go on beyond the limit");
   evolve->add_option("--settings", e->settings,
                      "Searcher settings as a JSON object, over the flags above: exact-actions {\"search\": \"game\" | \"rmhc\", and GAME's "
-                     "population, crossover_rate, mutation_rate, crossover, tournament, elite}; map-elites {initial, batch, crossover_rate, "
-                     "mutation_rate, crossover}; game and master take their keys too");
+                     "population, crossover_rate, mutation_rate, crossover, tournament, elite, which the GAME flags also set}; map-elites "
+                     "{initial, batch, tournament, crossover_rate, mutation_rate, crossover, novel}; game and master take their keys too");
   evolve->add_option("--out", e->out, "Result JSON: {algorithm, settings, trials: [{seed, state, action, names, fitness, fes, comparisons, fes_to_best, network_tuples, "
                      "network_tuples_to_best, seconds, trace, archive (map-elites)}]}");
   table.add(evolve, [e, &global] { run_evolve(*e, global); });
