@@ -48,12 +48,13 @@ def main(argv):
     variables = range(1, max(k[1] for k in cells) + 1)
     grid = [[cells[(a, v)][0] if (a, v) in cells else float("nan") for v in variables] for a in actions]
 
-    fig, ax = plt.subplots(figsize=(1.6 + 1.3 * len(variables), 1.2 + 0.9 * len(actions)))
+    column = 1.3 if len(variables) <= 6 else 0.85
+    fig, ax = plt.subplots(figsize=(2.4 + column * len(variables), 1.4 + 0.9 * len(actions)))
     image = ax.imshow(grid, origin="lower", cmap="viridis", aspect="auto",
                       extent=(0.5, len(variables) + 0.5, 0.5, len(actions) + 0.5))
     for (a, v), (best, count) in cells.items():
         label = f"{best:.7f}" if args.trial is not None else f"{best:.7f}\n{count}/{n_trials}"
-        ax.text(v, a, label, ha="center", va="center", fontsize=8, color="white",
+        ax.text(v, a, label, ha="center", va="center", fontsize=8 if column > 1 else 6, color="white",
                 path_effects=[patheffects.withStroke(linewidth=2, foreground="black")])
     ax.set_xticks(list(variables))
     ax.set_yticks(list(actions))
