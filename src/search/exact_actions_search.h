@@ -33,6 +33,15 @@
 //     parent checks, crossovers, mutations, the elitist sort); for "rmhc" the mutation and
 //     the child-parent comparison; one per novelty check of a child against the solved set.
 // The fitness it reports for a mapping is MappingFitness::fitness of the assembled mapping.
+//
+// Measured (10 trials, 240 FEs, the main job's Mountain Car data): the best mapping in 10/10
+// trials after 2.8 M network-tuple evaluations on average, at most 5.0 M (all 16 state
+// mappings: MASTER's whole count), where GAME needs 15.0 M to its best and GAME-RMHC 7.7 M.
+// Where the collapse onto one source action is the answer, a GAME or RMHC FE costs only that
+// action's tuples while a solved state mapping pays for every source action's: on a reduced
+// Keepaway 3v2 -> 4v3 problem (0.5 simulated hours of source data, one tiny network per
+// pair) 411 state mappings, GAME-RMHC's 2000 FEs' worth of tuples, reached 0.99744 on average
+// against GAME-RMHC's 0.99778 (which had found the exact action genes, all -> Pass3, itself).
 
 #include "search/game_search.h"
 #include "search/searcher.h"
