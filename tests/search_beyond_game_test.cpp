@@ -298,6 +298,14 @@ TEST(SearchersBeyondGame, AreRegisteredWithTheirSettings) {
   const auto m = make_searcher("map-elites", {{"initial", 5}, {"batch", 3}, {"crossover", "one-point"}});
   EXPECT_EQ(m->name(), "map-elites");
   EXPECT_EQ(make_searcher("map-elites", m->settings_json())->settings_json(), m->settings_json());
+  const auto flag = make_searcher("rmhc", {{"exact_actions", true}});
+  EXPECT_EQ(flag->name(), "exact-actions");
+  EXPECT_EQ(flag->settings_json(), (nlohmann::json{{"search", "rmhc"}}));
+  EXPECT_EQ(make_searcher("game", {{"exact_actions", true}, {"population", 6}})->settings_json()["population"], 6);
+  EXPECT_EQ(make_searcher("game", {{"exact_actions", false}, {"population", 6}})->name(), "game");
+  EXPECT_THROW(make_searcher("game", {{"exact_actions", "yes"}}), InputError);
+  EXPECT_THROW(make_searcher("rmhc", {{"exact_actions", true}, {"population", 6}}), InputError);
+  EXPECT_THROW(make_searcher("game", {{"exact_actions", true}, {"population", 1}}), InputError);
   EXPECT_THROW(make_searcher("exact-actions", {{"search", "anneal"}}), InputError);
   EXPECT_THROW(make_searcher("exact-actions", {{"pop", 3}}), InputError);
   EXPECT_THROW(make_searcher("exact-actions", {{"population", 1}}), InputError);

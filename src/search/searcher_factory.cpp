@@ -39,6 +39,19 @@ void refuse_unknown_keys(const nlohmann::json& settings, const std::string& sear
 std::vector<std::string> searcher_names() { return {"game", "rmhc", "master", "exact-actions", "map-elites"}; }
 
 std::unique_ptr<Searcher> make_searcher(const std::string& name, const nlohmann::json& settings) {
+  // "exact_actions": true on GAME or RMHC is exact-actions with that state search.
+  if ((name == "game" || name == "rmhc") && settings.is_object() && settings.contains("exact_actions")) {
+    bool exact = false;
+    read(settings, name, "exact_actions", exact);
+    nlohmann::json rest = settings;
+    rest.erase("exact_actions");
+    if (exact) {
+      if (name == "rmhc") refuse_unknown_keys(rest, "rmhc", {});  // RMHC has no settings, with exact actions or without
+      rest["search"] = name;
+      return make_searcher("exact-actions", rest);
+    }
+    return make_searcher(name, rest);
+  }
   if (name == "game") {
     try {
       return std::make_unique<GameSearch>(GameSettings::from_json(settings, "game settings", GameSettings::mountain_car()));

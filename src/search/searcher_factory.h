@@ -5,7 +5,8 @@
 //   "rmhc":   {}
 //   "master": {"limit", "force"}
 //   "exact-actions": {"search" ("game" | "rmhc"), and GAME's keys for the state search}
-//              (exact_actions_search.h)
+//              (exact_actions_search.h); "game" and "rmhc" with "exact_actions": true are
+//              exact-actions with that state search (named "exact-actions")
 //   "map-elites": {"initial", "batch", "crossover_rate", "mutation_rate", "crossover"}
 //              (map_elites_search.h)
 // Throws InputError for an unknown name, an unknown key or a value of the wrong type.

@@ -129,7 +129,8 @@ void register_search_commands(CLI::App& app, const GlobalOptions& global, Comman
   evolve->add_option("--settings", e->settings,
                      "Searcher settings as a JSON object, over the flags above: exact-actions {\"search\": \"game\" | \"rmhc\", and GAME's "
                      "population, crossover_rate, mutation_rate, crossover, tournament, elite, which the GAME flags also set}; map-elites "
-                     "{initial, batch, tournament, crossover_rate, mutation_rate, crossover, novel}; game and master take their keys too");
+                     "{initial, batch, tournament, crossover_rate, mutation_rate, crossover, novel}; game and master take their keys too, and "
+                     "game and rmhc {\"exact_actions\": true} run exact-actions with that state search");
   evolve->add_option("--out", e->out, "Result JSON: {algorithm, settings, trials: [{seed, state, action, names, fitness, fes, comparisons, fes_to_best, network_tuples, "
                      "network_tuples_to_best, seconds, trace, archive (map-elites)}]}");
   table.add(evolve, [e, &global] { run_evolve(*e, global); });
