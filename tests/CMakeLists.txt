@@ -27,7 +27,6 @@ game_test(sarsa_tuning_test unit 300 game_transfer)
 game_test(cmac_weight_transfer_test unit 120 game_transfer)
 game_test(keeper_learning_test unit 120 game_transfer)
 game_test(mapped_fitness_test unit 120 game_fitness game_data)
-game_test(search_beyond_game_test unit 120 game_cli)
 game_test(batched_fit_test unit 120 game_models)
 game_test(transition_trainer_test unit 300 game_models)
 target_compile_definitions(transition_trainer_test PRIVATE GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -43,6 +42,9 @@ target_compile_definitions(experiment_config_test PRIVATE GAME_SOURCE_DIR="${PRO
 # The command line in-process through run_cli(): argument and error cases without a process
 # (and LibTorch's start-up) per case.
 game_test(cli_args_test unit 120 game_cli)
+
+# The searchers beyond GAME (exact action genes, MAP-Elites), with `game evolve` in-process.
+game_test(search_beyond_game_test unit 120 game_cli)
 
 # The experiment end to end. One tiny run is the fixture the others compare against, so each
 # test is its own ctest entry with the fixture properties (gtest_discover_tests cannot set them).
