@@ -44,6 +44,9 @@ target_compile_definitions(experiment_config_test PRIVATE GAME_SOURCE_DIR="${PRO
 # (and LibTorch's start-up) per case.
 game_test(cli_args_test unit 120 game_cli)
 
+# The searchers beyond GAME (exact action genes, MAP-Elites), with `game evolve` in-process.
+game_test(search_beyond_game_test unit 120 game_cli)
+
 # The experiment end to end. One tiny run is the fixture the others compare against, so each
 # test is its own ctest entry with the fixture properties (gtest_discover_tests cannot set them).
 add_executable(experiment_test experiment_test.cpp)
