@@ -14,6 +14,7 @@
 #include "experiments/runner/pipeline.h"
 #include "experiments/runner/search_summary.h"
 #include "experiments/runner/transfer_tests.h"
+#include "search/searcher_factory.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -22,6 +23,25 @@ namespace game {
 namespace {
 
 namespace fs = std::filesystem;
+
+// A searcher from outside the library, through the registry: it evaluates the mapping of
+// every target variable to source variable 0 and every target action to source action 0.
+class FirstGenesSearch final : public Searcher {
+ public:
+  std::string name() const override { return "first-genes"; }
+  nlohmann::json settings_json() const override { return nlohmann::json::object(); }
+  SearchResult run(MappingFitness& fitness, long, std::uint64_t) const override {
+    SearchLog log(name(), fitness);
+    const MappingSpace space = fitness.space();
+    log.evaluate({std::vector<int>(static_cast<std::size_t>(space.target_variables), 0), std::vector<int>(static_cast<std::size_t>(space.target_actions), 0)});
+    return log.finish();
+  }
+};
+
+const bool kRegistered = [] {
+  register_searcher("first-genes", [](const nlohmann::json&) { return std::make_unique<FirstGenesSearch>(); });
+  return true;
+}();
 
 class ToyDomain final : public TransferDomain {
  public:
@@ -50,12 +70,13 @@ class ToyDomain final : public TransferDomain {
     return {grid, 0, 0.2, 3, true};
   }
   std::vector<SearchPlan> searches() const override {
-    return {{"game", {{"population", 4}, {"tournament", 2}, {"elite", 1}}, 2, 20}, {"rmhc", nlohmann::json::object(), 2, 20}, {"master", nlohmann::json::object(), 1, 0}};
+    return {{"game", {{"population", 4}, {"tournament", 2}, {"elite", 1}}, 2, 20}, {"rmhc", nlohmann::json::object(), 2, 20}, {"master", nlohmann::json::object(), 1, 0},
+            {"first-genes", nlohmann::json::object(), 1, 1}};
   }
   std::vector<TransferAgent> prepare_agents(const ExperimentData& data, const ExperimentOptions&, const ExperimentProgress&) override {
     const IntertaskMapping identity{{0, 1}, {0, 1}};
     agents_ = {{"none", "none", std::nullopt, {}, 0, {}}, {"identity", "toy", identity, {}, data.fitness.fitness(identity), {}}};
-    add_search_agents(agents_, 2, data, {"game", "rmhc", "master"}, "toy", {});
+    add_search_agents(agents_, 2, data, {"game", "rmhc", "master", "first-genes"}, "toy", {});
     return agents_;
   }
   int transfer_trials() const override { return trials_; }
@@ -96,13 +117,22 @@ TEST(Pipeline, RunsEveryStageOfAToyDomainAndResumesWithoutRedoingAny) {
     EXPECT_TRUE(fs::exists(fs::path(options.out) / file)) << file;
   EXPECT_EQ(toy.made_, 2);
   const int agents = static_cast<int>(summary["agents"].size());
-  EXPECT_GE(agents, 3);  // none, identity, and at least one searcher's mapping
+  EXPECT_GE(agents, 4);  // none, identity, and at least the searchers' two distinct mappings
   EXPECT_EQ(toy.trials_run_, agents * 3);
   // Table rows in plan order, each counting its trials.
-  ASSERT_EQ(summary["table"].size(), 3u);
+  ASSERT_TRUE(kRegistered);
+  ASSERT_EQ(summary["table"].size(), 4u);
   EXPECT_EQ(summary["table"][0]["algorithm"], "game");
   EXPECT_EQ(summary["table"][0]["trials"], 2);
   EXPECT_EQ(summary["table"][2]["trials"], 1);
+  // The registered searcher ran as a stage of its own, its one mapping an agent.
+  EXPECT_EQ(summary["table"][3]["algorithm"], "first-genes");
+  const auto first = nlohmann::json::parse(read_file((fs::path(options.out) / "search" / "first-genes.json").string()));
+  EXPECT_EQ(first["trials"][0]["fes"], 1);
+  EXPECT_EQ(first["trials"][0]["state"], (std::vector<int>{0, 0}));
+  bool has_first_agent = false;
+  for (const auto& agent : summary["agents"]) has_first_agent |= agent["mapping"] == "0,0|0,0";
+  EXPECT_TRUE(has_first_agent);
   // Trial files carry the agent's identity and the common seeds 5, 6, 7.
   for (const auto& agent : summary["agents"])
     for (int t = 0; t < 3; ++t) {

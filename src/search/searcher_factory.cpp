@@ -34,9 +34,52 @@ void refuse_unknown_keys(const nlohmann::json& settings, const std::string& sear
       throw InputError(fmt::format("{} settings: unknown key '{}' (known: {})", searcher, key, fmt::join(known, ", ")));
 }
 
+std::unique_ptr<Searcher> make_game(const nlohmann::json& settings) {
+  try {
+    return std::make_unique<GameSearch>(GameSettings::from_json(settings, "game settings", GameSettings::mountain_car()));
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(fmt::format("game settings: a value has the wrong type in {}", settings.dump()));
+  }
+}
+
+std::unique_ptr<Searcher> make_rmhc(const nlohmann::json& settings) {
+  refuse_unknown_keys(settings, "rmhc", {});
+  return std::make_unique<RmhcSearch>();
+}
+
+std::unique_ptr<Searcher> make_master(const nlohmann::json& settings) {
+  refuse_unknown_keys(settings, "master", {"limit", "force"});
+  MasterSettings s;
+  read(settings, "master", "limit", s.limit);
+  read(settings, "master", "force", s.force);
+  return std::make_unique<MasterSearch>(s);
+}
+
+// The registry, in the order names are listed: the built-in searchers, then any registered.
+std::vector<std::pair<std::string, SearcherFactory>>& registry() {
+  static std::vector<std::pair<std::string, SearcherFactory>> searchers{
+      {"game", make_game},
+      {"rmhc", make_rmhc},
+      {"master", make_master},
+      {"exact-actions", [](const nlohmann::json& s) { return std::make_unique<ExactActionsSearch>(ExactActionsSettings::from_json(s)); }},
+      {"map-elites", [](const nlohmann::json& s) { return std::make_unique<MapElitesSearch>(MapElitesSettings::from_json(s)); }},
+  };
+  return searchers;
+}
+
 }  // namespace
 
-std::vector<std::string> searcher_names() { return {"game", "rmhc", "master", "exact-actions", "map-elites"}; }
+void register_searcher(const std::string& name, SearcherFactory factory) {
+  for (auto& [known, f] : registry())
+    if (known == name) throw ProgrammingError("searcher '" + name + "' is registered twice");
+  registry().emplace_back(name, std::move(factory));
+}
+
+std::vector<std::string> searcher_names() {
+  std::vector<std::string> names;
+  for (const auto& [name, factory] : registry()) names.push_back(name);
+  return names;
+}
 
 std::unique_ptr<Searcher> make_searcher(const std::string& name, const nlohmann::json& settings) {
   // "exact_actions": true on GAME or RMHC is exact-actions with that state search.
@@ -52,26 +95,8 @@ std::unique_ptr<Searcher> make_searcher(const std::string& name, const nlohmann:
     }
     return make_searcher(name, rest);
   }
-  if (name == "game") {
-    try {
-      return std::make_unique<GameSearch>(GameSettings::from_json(settings, "game settings", GameSettings::mountain_car()));
-    } catch (const nlohmann::json::exception&) {
-      throw InputError(fmt::format("game settings: a value has the wrong type in {}", settings.dump()));
-    }
-  }
-  if (name == "rmhc") {
-    refuse_unknown_keys(settings, name, {});
-    return std::make_unique<RmhcSearch>();
-  }
-  if (name == "master") {
-    refuse_unknown_keys(settings, name, {"limit", "force"});
-    MasterSettings s;
-    read(settings, name, "limit", s.limit);
-    read(settings, name, "force", s.force);
-    return std::make_unique<MasterSearch>(s);
-  }
-  if (name == "exact-actions") return std::make_unique<ExactActionsSearch>(ExactActionsSettings::from_json(settings));
-  if (name == "map-elites") return std::make_unique<MapElitesSearch>(MapElitesSettings::from_json(settings));
+  for (const auto& [known, factory] : registry())
+    if (known == name) return factory(settings);
   throw InputError(fmt::format("unknown algorithm '{}' (known: {})", name, fmt::join(searcher_names(), ", ")));
 }
 

@@ -10,7 +10,10 @@
 //   "map-elites": {"initial", "batch", "crossover_rate", "mutation_rate", "crossover"}
 //              (map_elites_search.h)
 // Throws InputError for an unknown name, an unknown key or a value of the wrong type.
+// A new searcher is one file and one line in the registry (searcher_factory.cpp), or, from
+// outside the library (a test, a plug-in), one register_searcher call.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +23,11 @@
 #include "search/searcher.h"
 
 namespace game {
+
+using SearcherFactory = std::function<std::unique_ptr<Searcher>(const nlohmann::json& settings)>;
+
+// Adds `name` after the built-in searchers; a name registered twice is a ProgrammingError.
+void register_searcher(const std::string& name, SearcherFactory factory);
 
 std::unique_ptr<Searcher> make_searcher(const std::string& name, const nlohmann::json& settings = nlohmann::json::object());
 std::vector<std::string> searcher_names();
