@@ -30,6 +30,8 @@ class QValueReuse {
   int source_actions() const { return source_actions_; }
   // The k-th source state (scaled), 0 <= k < copies().
   std::vector<double> source_state(const double* target_scaled, int k) const;
+  // The same into state[0 .. source variables), without allocating.
+  void fill_source_state(const double* target_scaled, int k, double* state) const;
   int copies() const { return copies_; }
 
   // A QPrior for SarsaLambda::set_prior (holds a shared copy of this object).
