@@ -26,8 +26,13 @@ add_library(game_search STATIC
 target_link_libraries(game_search PUBLIC game_mapping game_util fmt::fmt nlohmann_json::nlohmann_json)
 
 # The offline fitness on tensors: the target's transition networks on mapped source tuples.
-add_library(game_fitness STATIC fitness/mapped_fitness.cpp fitness/search_trials.cpp fitness/mapping_problem.cpp)
-target_link_libraries(game_fitness PUBLIC game_search game_models game_data_torch ${TORCH_LIBRARIES})
+find_package(Threads REQUIRED)
+add_library(game_fitness STATIC fitness/mapped_fitness.cpp fitness/network_kernel.cpp fitness/search_trials.cpp fitness/mapping_problem.cpp)
+target_link_libraries(game_fitness PUBLIC game_search game_models game_data_torch ${TORCH_LIBRARIES} Threads::Threads)
+# The kernel's multiply-adds may fuse (FMA on the AVX2 and AVX-512 paths); the rest of the
+# project keeps ISO C++'s no-contraction default. (-Wno-psabi: the 64-byte vector values stay inside
+# the file, so the ABI note GCC gives for them does not apply.)
+set_source_files_properties(fitness/network_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-Wno-psabi")
 
 # Statistics: the rank-sum test and summaries. Plain C++.
 add_library(game_stats STATIC stats/rank_sum.cpp stats/summary.cpp stats/curve_shape.cpp)

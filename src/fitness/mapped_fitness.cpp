@@ -1,5 +1,9 @@
 #include "fitness/mapped_fitness.h"
 
+#include <atomic>
+#include <exception>
+#include <thread>
+
 #include <torch/torch.h>
 
 #include <fmt/format.h>
@@ -8,6 +12,34 @@
 #include "util/errors.h"
 
 namespace game {
+
+namespace {
+
+// The kernel's buffers for the calling thread (fitness_batch's workers bring their own).
+KernelScratch& thread_scratch() {
+  thread_local KernelScratch scratch;
+  return scratch;
+}
+
+}  // namespace
+
+KernelNetwork kernel_network(const StackedMlp& stack, std::int64_t row) {
+  torch::NoGradGuard no_grad;
+  KernelNetwork net;
+  net.activation = stack.architecture().activation;
+  net.widths.push_back(stack.architecture().inputs);
+  for (int h : stack.architecture().hidden) net.widths.push_back(h);
+  net.widths.push_back(1);
+  for (int l = 0; l < net.layers(); ++l) {
+    // [in, out] -> [out][in]
+    const torch::Tensor w = stack.weight(l)[row].t().contiguous(), b = stack.bias(l)[row].reshape({-1}).contiguous();
+    net.weight_offset.push_back(net.weights.size());
+    net.bias_offset.push_back(net.biases.size());
+    net.weights.insert(net.weights.end(), w.data_ptr<float>(), w.data_ptr<float>() + w.numel());
+    net.biases.insert(net.biases.end(), b.data_ptr<float>(), b.data_ptr<float>() + b.numel());
+  }
+  return net;
+}
 
 MappedFitness::MappedFitness(const TransitionBank& target_models, const TransitionDataset& source_data)
     : bank_(target_models), source_task_(source_data.task), space_(MappingSpace::between(source_data.task, target_models.task())) {
@@ -20,9 +52,58 @@ MappedFitness::MappedFitness(const TransitionBank& target_models, const Transiti
   const auto counts = source_data.action_counts();
   block_start_.push_back(0);
   for (long c : counts) block_start_.push_back(block_start_.back() + c);
+  const int n_source = source_task_.num_state_variables();
+  const float* rows = states_.data_ptr<float>();
+  const float* next_rows = next_states_.data_ptr<float>();
+  for (int b = 0; b < space_.source_actions; ++b) {
+    const std::int64_t start = block_start_[static_cast<std::size_t>(b)], count = source_tuples(b), stride = kernel_padded(count);
+    std::vector<float> columns(static_cast<std::size_t>(stride * n_source), 0.0f), next_columns(columns.size(), 0.0f);
+    for (std::int64_t t = 0; t < count; ++t)
+      for (int v = 0; v < n_source; ++v) {
+        columns[static_cast<std::size_t>(v * stride + t)] = rows[(start + t) * n_source + v];
+        next_columns[static_cast<std::size_t>(v * stride + t)] = next_rows[(start + t) * n_source + v];
+      }
+    columns_.push_back(std::move(columns));
+    next_columns_.push_back(std::move(next_columns));
+  }
+  const int m = space_.target_variables;
+  for (int a = 0; a < space_.target_actions; ++a)
+    for (int j = 0; j < m; ++j) {
+      const auto [group, row] = bank_.locate(a, j);
+      networks_.push_back(kernel_network(bank_.groups()[static_cast<std::size_t>(group)].networks, row));
+    }
+}
+
+void MappedFitness::check_state(const std::vector<int>& state) const {
+  if (static_cast<int>(state.size()) != space_.target_variables)
+    throw InputError(fmt::format("fitness: {} state genes for {} target variables", state.size(), space_.target_variables));
+  for (int g : state)
+    if (g < 0 || g >= space_.source_variables) throw InputError(fmt::format("fitness: state gene {} is out of range", g));
+}
+
+void MappedFitness::block_errors_into(const std::vector<int>& state, int target_action, int source_action, double* sums,
+                                      KernelScratch& scratch) const {
+  const int m = space_.target_variables;
+  const std::int64_t count = source_tuples(source_action);
+  if (count == 0) {
+    std::fill(sums, sums + m, 0.0);
+    return;
+  }
+  const auto b = static_cast<std::size_t>(source_action);
+  network_errors(networks_.data() + static_cast<std::ptrdiff_t>(target_action) * m, m, state, columns_[b].data(), next_columns_[b].data(),
+                 count, kernel_padded(count), sums, scratch);
 }
 
 std::vector<double> MappedFitness::block_errors(const std::vector<int>& state, int target_action, int source_action) const {
+  check_state(state);
+  if (target_action < 0 || target_action >= space_.target_actions || source_action < 0 || source_action >= space_.source_actions)
+    throw InputError(fmt::format("fitness: action pair ({}, {}) is out of range", target_action, source_action));
+  std::vector<double> sums(static_cast<std::size_t>(space_.target_variables), 0.0);
+  block_errors_into(state, target_action, source_action, sums.data(), thread_scratch());
+  return sums;
+}
+
+std::vector<double> MappedFitness::block_errors_torch(const std::vector<int>& state, int target_action, int source_action) const {
   torch::NoGradGuard no_grad;
   const int m = space_.target_variables;
   std::vector<double> sums(static_cast<std::size_t>(m), 0.0);
@@ -37,7 +118,7 @@ std::vector<double> MappedFitness::block_errors(const std::vector<int>& state, i
   return sums;
 }
 
-const ErrorTable& MappedFitness::table_with(const std::vector<int>& state, int target_action, int source_action) {
+ErrorTable& MappedFitness::table_for(const std::vector<int>& state) {
   const std::string id = IntertaskMapping{state, {}}.state_id();
   auto found = cache_.find(id);
   if (found == cache_.end()) {
@@ -50,11 +131,14 @@ const ErrorTable& MappedFitness::table_with(const std::vector<int>& state, int t
     table.computed.assign(static_cast<std::size_t>(table.v * table.u), 0);
     found = cache_.emplace(id, std::move(table)).first;
   }
-  ErrorTable& table = found->second;
+  return found->second;
+}
+
+const ErrorTable& MappedFitness::table_with(const std::vector<int>& state, int target_action, int source_action) {
+  ErrorTable& table = table_for(state);
   const auto block = static_cast<std::size_t>(target_action * table.u + source_action);
   if (!table.computed[block]) {
-    const auto sums = block_errors(state, target_action, source_action);
-    std::copy(sums.begin(), sums.end(), table.sse.begin() + static_cast<std::ptrdiff_t>(block * static_cast<std::size_t>(table.m)));
+    block_errors_into(state, target_action, source_action, table.sse.data() + block * static_cast<std::size_t>(table.m), thread_scratch());
     table.computed[block] = 1;
     ++misses_;
   }
@@ -75,13 +159,68 @@ double MappedFitness::fitness_uncached(const IntertaskMapping& mapping) const {
   mapping.validate(space_);
   double total = 0;
   const int m = space_.target_variables;
+  thread_local std::vector<double> sums;
+  sums.resize(static_cast<std::size_t>(m));
+  KernelScratch& scratch = thread_scratch();
   for (int a = 0; a < space_.target_actions; ++a) {
     const int b = mapping.action[static_cast<std::size_t>(a)];
     const long n = source_tuples(b);
-    const auto sums = block_errors(mapping.state, a, b);
+    block_errors_into(mapping.state, a, b, sums.data(), scratch);
     for (int j = 0; j < m; ++j) total += 1.0 - (n > 0 ? sums[static_cast<std::size_t>(j)] / static_cast<double>(n) : 1.0);
   }
   return total / (space_.target_actions * m);
+}
+
+std::vector<double> MappedFitness::fitness_batch(const std::vector<IntertaskMapping>& mappings) {
+  if (threads_ <= 1 || mappings.size() < 2) return MappingFitness::fitness_batch(mappings);
+  // The blocks the population needs that no table holds yet, each once, in the order a
+  // sequential pass would first ask for them.
+  struct Job {
+    const std::vector<int>* state;
+    int target_action, source_action;
+    double* sums;
+  };
+  std::vector<Job> jobs;
+  std::vector<std::pair<ErrorTable*, std::size_t>> marks;
+  for (const auto& mapping : mappings) mapping.validate(space_);  // before anything is marked
+  for (const auto& mapping : mappings) {
+    ErrorTable& table = table_for(mapping.state);
+    for (int a = 0; a < space_.target_actions; ++a) {
+      const int b = mapping.action[static_cast<std::size_t>(a)];
+      const auto block = static_cast<std::size_t>(a * table.u + b);
+      if (table.computed[block]) continue;
+      table.computed[block] = 2;  // queued
+      jobs.push_back({&mapping.state, a, b, table.sse.data() + block * static_cast<std::size_t>(table.m)});
+      marks.emplace_back(&table, block);
+    }
+  }
+  if (!jobs.empty()) {
+    // Tables are nodes of an unordered_map: their addresses outlive the rehashing above.
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;
+    std::atomic<bool> failed{false};
+    auto work = [&](KernelScratch& scratch) {
+      try {
+        for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();)
+          block_errors_into(*jobs[i].state, jobs[i].target_action, jobs[i].source_action, jobs[i].sums, scratch);
+      } catch (...) {
+        if (!failed.exchange(true)) failure = std::current_exception();
+      }
+    };
+    const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads_), jobs.size()));
+    if (static_cast<int>(scratch_.size()) < workers) scratch_.resize(static_cast<std::size_t>(workers));
+    std::vector<std::thread> pool;
+    for (int w = 1; w < workers; ++w) pool.emplace_back(work, std::ref(scratch_[static_cast<std::size_t>(w)]));
+    work(scratch_[0]);
+    for (auto& t : pool) t.join();
+    if (failed) {
+      for (const auto& [table, block] : marks) table->computed[block] = 0;
+      std::rethrow_exception(failure);
+    }
+    for (const auto& [table, block] : marks) table->computed[block] = 1;
+    misses_ += static_cast<long>(jobs.size());
+  }
+  return MappingFitness::fitness_batch(mappings);  // every block cached now
 }
 
 std::vector<PairError> MappedFitness::pairs(const IntertaskMapping& mapping) {

@@ -13,8 +13,15 @@
 // computed when first asked for (m networks over one source action's tuples) and cached by
 // the state genes' id: an FE costs at most v blocks, often none, and MASTER's u x v scores per
 // state mapping cost one pass of each network over the source data.
+//
+// A block runs on network_kernel.h (folded first layers, vectorised activations, no torch);
+// block_errors_torch is the LibTorch formulation it replaced, kept as the reference the tests
+// and the bench compare against. fitness_batch spreads a generation's missing blocks over
+// set_threads() threads (default 1); every block is computed by the same code whichever thread
+// runs it, so the results are bit for bit those of one thread.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -22,6 +29,7 @@
 #include <torch/types.h>
 
 #include "data/transition_dataset.h"
+#include "fitness/network_kernel.h"
 #include "models/transition_bank.h"
 #include "search/mapping_fitness.h"
 
@@ -57,7 +65,17 @@ class MappedFitness final : public MappingFitness {
   // Uncached, for benchmarks: the fitness from the v blocks the mapping needs.
   double fitness_uncached(const IntertaskMapping& mapping) const;
   // The sums of squared errors of T(a, j), j = 0..m-1, over source action b's tuples.
+  // Thread-safe (each thread has its own scratch).
   std::vector<double> block_errors(const std::vector<int>& state, int target_action, int source_action) const;
+  // The same with LibTorch's ops (index_select, the bank's predict_action, a double sum): the
+  // reference the kernel agrees with to float rounding.
+  std::vector<double> block_errors_torch(const std::vector<int>& state, int target_action, int source_action) const;
+
+  // The population in order, its missing blocks computed on threads() threads: the same
+  // values, cache contents and blocks_computed() as fitness() one mapping at a time.
+  std::vector<double> fitness_batch(const std::vector<IntertaskMapping>& mappings) override;
+  void set_threads(int threads) { threads_ = threads < 1 ? 1 : threads; }
+  int threads() const { return threads_; }
 
   std::size_t cache_size() const { return cache_.size(); }
   // Blocks computed (cache misses).
@@ -73,6 +91,14 @@ class MappedFitness final : public MappingFitness {
   torch::Tensor states_;                    // [N, n] scaled source states, sorted by action
   torch::Tensor next_states_;               // [N, n] scaled
   std::vector<std::int64_t> block_start_;   // rows of source action b: [start[b], start[b + 1])
+  // The kernel's layout: per source action, its tuples column by column, padded (network_kernel.h).
+  std::vector<std::vector<float>> columns_, next_columns_;
+  std::vector<KernelNetwork> networks_;               // [a * m + j]
+  int threads_ = 1;
+  std::vector<KernelScratch> scratch_;                // fitness_batch's workers'
+  void check_state(const std::vector<int>& state) const;
+  void block_errors_into(const std::vector<int>& state, int target_action, int source_action, double* sums, KernelScratch& scratch) const;
+  ErrorTable& table_for(const std::vector<int>& state);
   const ErrorTable& table_with(const std::vector<int>& state, int target_action, int source_action);
   std::unordered_map<std::string, ErrorTable> cache_;
   long misses_ = 0;

@@ -1,0 +1,254 @@
+// The kernel's code, included once per instruction set by network_kernel.cpp, each time in
+// its own namespace under its own #pragma GCC target, with GAME_KERNEL_ISA saying which (512,
+// 256 or 0: GCC's C++ front end does not set __AVX512F__ and friends for a pragma).
+// Everything here is inlined into the two entry points at the end, errors() and activate().
+
+// Sixteen floats as one value: one AVX-512 register, two AVX2 or four SSE registers, so the
+// accumulators below stay in registers whatever the target (GCC vector extensions).
+typedef float v16 __attribute__((vector_size(64)));
+typedef float v16u __attribute__((vector_size(64), aligned(4), may_alias));
+typedef double v8d __attribute__((vector_size(64)));
+typedef int v16i __attribute__((vector_size(64)));
+
+GAME_KERNEL_INLINE v16 load(const float* p) { return *reinterpret_cast<const v16u*>(p); }
+GAME_KERNEL_INLINE void store(float* p, v16 v) { *reinterpret_cast<v16u*>(p) = v; }
+GAME_KERNEL_INLINE v16 splat(float x) { return v16{} + x; }
+
+// p / q for the tanh's denominators (positive, away from zero and infinity): with AVX-512 or
+// AVX2 a reciprocal estimate refined by one Newton step (about 2^-22 relative, a few float
+// ulp) instead of a division, whose throughput bounds the activation otherwise.
+GAME_KERNEL_INLINE v16 divide(v16 p, v16 q) {
+#if GAME_KERNEL_ISA == 512
+  v16 r = reinterpret_cast<v16>(_mm512_maskz_rcp14_ps(static_cast<__mmask16>(0xFFFF), reinterpret_cast<__m512>(q)));
+  r = r * (2.0f - q * r);
+  return p * r;
+#elif GAME_KERNEL_ISA == 256
+  typedef float v8 __attribute__((vector_size(32)));
+  const v8 q0 = __builtin_shufflevector(q, q, 0, 1, 2, 3, 4, 5, 6, 7), q1 = __builtin_shufflevector(q, q, 8, 9, 10, 11, 12, 13, 14, 15);
+  v8 r0 = reinterpret_cast<v8>(_mm256_rcp_ps(reinterpret_cast<__m256>(q0))), r1 = reinterpret_cast<v8>(_mm256_rcp_ps(reinterpret_cast<__m256>(q1)));
+  r0 = r0 * (2.0f - q0 * r0);
+  r1 = r1 * (2.0f - q1 * r1);
+  return p * __builtin_shufflevector(r0, r1, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+#else
+  return p / q;
+#endif
+}
+
+// Eigen's generic_fast_tanh_float (Eigen/src/Core/MathFunctionsImpl.h): a 13/6 rational
+// approximation, accurate to a few ulp on [-c, c] and +-1 outside; x itself near zero.
+GAME_KERNEL_INLINE v16 fast_tanh(v16 a) {
+  const v16 clamp = splat(7.90531110763549805f);
+  v16 x = a > clamp ? clamp : a;
+  x = x < -clamp ? -clamp : x;
+  const v16 x2 = x * x;
+  v16 p = x2 * -2.76076847742355e-16f + 2.00018790482477e-13f;
+  p = x2 * p + -8.60467152213735e-11f;
+  p = x2 * p + 5.12229709037114e-08f;
+  p = x2 * p + 1.48572235717979e-05f;
+  p = x2 * p + 6.37261928875436e-04f;
+  p = x2 * p + 4.89352455891786e-03f;
+  p = x * p;
+  v16 q = x2 * 1.19825839466702e-06f + 1.18534705686654e-04f;
+  q = x2 * q + 2.26843463243900e-03f;
+  q = x2 * q + 4.89352518554385e-03f;
+  const v16 r = divide(p, q);
+  return x2 < 0.0004f * 0.0004f ? a : r;  // |a| < 0.0004, with one comparison
+}
+
+enum class Act { Logistic, Tanh, Relu };
+
+template <Act A>
+GAME_KERNEL_INLINE v16 activate(v16 x) {
+  if constexpr (A == Act::Tanh) return fast_tanh(x);
+  else if constexpr (A == Act::Logistic) return 0.5f * fast_tanh(0.5f * x) + 0.5f;
+  else return x > 0.0f ? x : splat(0.0f);
+}
+
+// One layer over a tile: out[o][0 .. tile) = activation(b[o] + sum_k w[o][k] in[k][offset ..]),
+// U output units at a time over NV * 16 columns, the accumulators in registers.
+template <int NV, int U, Act A>
+GAME_KERNEL_INLINE void dense(const float* const* in, std::int64_t offset, int n_in, const float* w, const float* b, int n_out, float* out,
+                              std::int64_t tile) {
+  int o = 0;
+  for (; o + U <= n_out; o += U)
+    for (std::int64_t c = 0; c < tile; c += 16 * NV) {
+      v16 acc[U][NV];
+      for (int u = 0; u < U; ++u)
+        for (int v = 0; v < NV; ++v) acc[u][v] = splat(b[o + u]);
+      for (int k = 0; k < n_in; ++k) {
+        const float* x = in[k] + offset + c;
+        v16 xv[NV];
+        for (int v = 0; v < NV; ++v) xv[v] = load(x + 16 * v);
+        for (int u = 0; u < U; ++u) {
+          const float wk = w[static_cast<std::ptrdiff_t>(o + u) * n_in + k];
+          for (int v = 0; v < NV; ++v) acc[u][v] += wk * xv[v];
+        }
+      }
+      for (int u = 0; u < U; ++u)
+        for (int v = 0; v < NV; ++v) store(out + static_cast<std::ptrdiff_t>(o + u) * tile + c + 16 * v, activate<A>(acc[u][v]));
+    }
+  for (; o < n_out; ++o)
+    for (std::int64_t c = 0; c < tile; c += 16 * NV) {
+      v16 acc[NV];
+      for (int v = 0; v < NV; ++v) acc[v] = splat(b[o]);
+      for (int k = 0; k < n_in; ++k) {
+        const float wk = w[static_cast<std::ptrdiff_t>(o) * n_in + k];
+        const float* x = in[k] + offset + c;
+        for (int v = 0; v < NV; ++v) acc[v] += wk * load(x + 16 * v);
+      }
+      for (int v = 0; v < NV; ++v) store(out + static_cast<std::ptrdiff_t>(o) * tile + c + 16 * v, activate<A>(acc[v]));
+    }
+}
+
+template <int NV, int U>
+GAME_KERNEL_INLINE void dense_activated(Activation activation, const float* const* in, std::int64_t offset, int n_in, const float* w,
+                                        const float* b, int n_out, float* out, std::int64_t tile) {
+  switch (activation) {
+    case Activation::Tanh: dense<NV, U, Act::Tanh>(in, offset, n_in, w, b, n_out, out, tile); return;
+    case Activation::Logistic: dense<NV, U, Act::Logistic>(in, offset, n_in, w, b, n_out, out, tile); return;
+    case Activation::Relu: dense<NV, U, Act::Relu>(in, offset, n_in, w, b, n_out, out, tile); return;
+  }
+}
+
+// The one-output last layer and its squared errors against the labels (columns from `valid`
+// on masked), added to two lanes of eight doubles.
+template <int NV>
+GAME_KERNEL_INLINE void output_errors(const float* const* in, int n_in, const float* w, float bias, const float* labels, std::int64_t valid,
+                                      std::int64_t tile, v8d* lanes) {
+  v16i index;
+  for (int i = 0; i < 16; ++i) index[i] = i;
+  for (std::int64_t c = 0; c < tile; c += 16 * NV) {
+    v16 acc[NV];
+    for (int v = 0; v < NV; ++v) acc[v] = splat(bias);
+    for (int k = 0; k < n_in; ++k) {
+      const float wk = w[k];
+      const float* x = in[k] + c;
+      for (int v = 0; v < NV; ++v) acc[v] += wk * load(x + 16 * v);
+    }
+    for (int v = 0; v < NV; ++v) {
+      const v16i limit = v16i{} + static_cast<int>(std::min<std::int64_t>(valid - c - 16 * v, 16));
+      const v16 e = index < limit ? acc[v] - load(labels + c + 16 * v) : splat(0.0f);
+      const v8d lo = __builtin_convertvector(__builtin_shufflevector(e, e, 0, 1, 2, 3, 4, 5, 6, 7), v8d);
+      const v8d hi = __builtin_convertvector(__builtin_shufflevector(e, e, 8, 9, 10, 11, 12, 13, 14, 15), v8d);
+      lanes[0] += lo * lo;
+      lanes[1] += hi * hi;
+    }
+  }
+}
+
+template <int NV, int U>
+GAME_KERNEL_INLINE void errors_body(const KernelNetwork* networks, int m, const std::vector<int>& state, const float* states,
+                                    const float* next_states, std::int64_t n, std::int64_t stride, double* sse, KernelScratch& s) {
+  // The distinct source columns the networks read, ascending.
+  int sources = 0;
+  for (int k = 0; k < m; ++k) sources = std::max(sources, state[static_cast<std::size_t>(k)] + 1);
+  s.inputs.clear();
+  std::vector<int>& used = s.used;
+  used.assign(static_cast<std::size_t>(sources), -1);
+  for (int k = 0; k < m; ++k) used[static_cast<std::size_t>(state[static_cast<std::size_t>(k)])] = 1;
+  for (int src = 0; src < sources; ++src)
+    if (used[static_cast<std::size_t>(src)] > 0) {
+      used[static_cast<std::size_t>(src)] = static_cast<int>(s.inputs.size());
+      s.inputs.push_back(states + static_cast<std::ptrdiff_t>(src) * stride);
+    }
+  const int distinct = static_cast<int>(s.inputs.size());
+  // Folded first layers: unit u of network j reads source column S[c] with the sum of its
+  // weights over the target variables k mapped to it (k ascending).
+  std::size_t folded = 0;
+  int widest = 1;
+  for (int j = 0; j < m; ++j) {
+    const KernelNetwork& net = networks[j];
+    folded += static_cast<std::size_t>(net.widths[1]) * static_cast<std::size_t>(distinct);
+    for (int l = 1; l < net.layers(); ++l) widest = std::max(widest, net.widths[static_cast<std::size_t>(l)]);
+  }
+  s.folded.assign(folded, 0.0f);
+  float* f = s.folded.data();
+  for (int j = 0; j < m; ++j) {
+    const KernelNetwork& net = networks[j];
+    const int h = net.widths[1];
+    for (int u = 0; u < h; ++u)
+      for (int k = 0; k < m; ++k)
+        f[u * distinct + used[static_cast<std::size_t>(state[static_cast<std::size_t>(k)])]] +=
+            net.weights[static_cast<std::size_t>(u) * static_cast<std::size_t>(m) + static_cast<std::size_t>(k)];
+    f += static_cast<std::ptrdiff_t>(h) * distinct;
+  }
+  const std::size_t hidden_size = static_cast<std::size_t>(widest) * static_cast<std::size_t>(kKernelTile);
+  if (s.hidden_a.size() < hidden_size) s.hidden_a.resize(hidden_size);
+  if (s.hidden_b.size() < hidden_size) s.hidden_b.resize(hidden_size);
+  s.rows_a.resize(static_cast<std::size_t>(widest));
+  s.rows_b.resize(static_cast<std::size_t>(widest));
+  for (int u = 0; u < widest; ++u) {
+    s.rows_a[static_cast<std::size_t>(u)] = s.hidden_a.data() + static_cast<std::ptrdiff_t>(u) * kKernelTile;
+    s.rows_b[static_cast<std::size_t>(u)] = s.hidden_b.data() + static_cast<std::ptrdiff_t>(u) * kKernelTile;
+  }
+  v8d lanes[64][2];  // up to 64 networks per call in one pass; more go in rounds
+  for (int first = 0; first < m; first += 64) {
+    const int count = std::min(64, m - first);
+    for (int j = 0; j < count; ++j) lanes[j][0] = lanes[j][1] = v8d{};
+    for (std::int64_t t0 = 0; t0 < stride; t0 += kKernelTile) {
+      const std::int64_t valid = std::min<std::int64_t>(kKernelTile, n - t0);
+      const float* fj = s.folded.data();
+      for (int j = 0; j < first; ++j) fj += static_cast<std::ptrdiff_t>(networks[j].widths[1]) * distinct;
+      for (int jj = 0; jj < count; ++jj) {
+        const int j = first + jj;
+        const KernelNetwork& net = networks[j];
+        dense_activated<NV, U>(net.activation, s.inputs.data(), t0, distinct, fj, net.biases.data(), net.widths[1], s.hidden_a.data(), kKernelTile);
+        fj += static_cast<std::ptrdiff_t>(net.widths[1]) * distinct;
+        bool in_a = true;
+        for (int l = 1; l + 1 < net.layers(); ++l) {
+          dense_activated<NV, U>(net.activation, (in_a ? s.rows_a : s.rows_b).data(), 0, net.widths[static_cast<std::size_t>(l)],
+                             net.weights.data() + net.weight_offset[static_cast<std::size_t>(l)],
+                             net.biases.data() + net.bias_offset[static_cast<std::size_t>(l)], net.widths[static_cast<std::size_t>(l) + 1],
+                             (in_a ? s.hidden_b : s.hidden_a).data(), kKernelTile);
+          in_a = !in_a;
+        }
+        const int last = net.layers() - 1;
+        output_errors<NV>((in_a ? s.rows_a : s.rows_b).data(), net.widths[static_cast<std::size_t>(last)],
+                         net.weights.data() + net.weight_offset[static_cast<std::size_t>(last)],
+                         net.biases[net.bias_offset[static_cast<std::size_t>(last)]],
+                         next_states + static_cast<std::ptrdiff_t>(state[static_cast<std::size_t>(j)]) * stride + t0, valid, kKernelTile,
+                         lanes[jj]);
+      }
+    }
+    for (int jj = 0; jj < count; ++jj) {
+      const v8d both = lanes[jj][0] + lanes[jj][1];
+      double total = 0;
+      for (int i = 0; i < 8; ++i) total += both[i];
+      sse[first + jj] = total;
+    }
+  }
+}
+
+template <Act A>
+GAME_KERNEL_INLINE void activate_all(float* x, std::int64_t n) {
+  const std::int64_t whole = n / 16 * 16;
+  for (std::int64_t c = 0; c < whole; c += 16) store(x + c, activate<A>(load(x + c)));
+  if (whole < n) {
+    float rest[16] = {};
+    std::copy(x + whole, x + n, rest);
+    store(rest, activate<A>(load(rest)));
+    std::copy(rest, rest + (n - whole), x + whole);
+  }
+}
+
+GAME_KERNEL_INLINE void activate_body(Activation activation, float* x, std::int64_t n) {
+  switch (activation) {
+    case Activation::Tanh: activate_all<Act::Tanh>(x, n); return;
+    case Activation::Logistic: activate_all<Act::Logistic>(x, n); return;
+    case Activation::Relu: activate_all<Act::Relu>(x, n); return;
+  }
+}
+
+
+void errors(const KernelNetwork* networks, int m, const std::vector<int>& state, const float* states, const float* next_states,
+            std::int64_t n, std::int64_t stride, double* sse, KernelScratch& s) {
+#if GAME_KERNEL_ISA == 512
+  errors_body<4, 2>(networks, m, state, states, next_states, n, stride, sse, s);
+#elif GAME_KERNEL_ISA == 256
+  errors_body<2, 2>(networks, m, state, states, next_states, n, stride, sse, s);
+#else
+  errors_body<2, 1>(networks, m, state, states, next_states, n, stride, sse, s);
+#endif
+}
+
+void activate(Activation activation, float* x, std::int64_t n) { activate_body(activation, x, n); }
