@@ -13,7 +13,8 @@
 //     (measured here on an L1-resident buffer); FE / roofline says how far the FE is from it;
 //   - the one-sample-at-a-time loop (timed on 1,000 tuples, scaled to the full count).
 // Then a whole GAME run of 240 FEs on MC3D at 20,000 tuples with the cache, on 1 thread and
-// through fitness_batch on --threads threads (the same best and fitness asserted).
+// through fitness_batch on --threads threads; with --keepaway-search N, GAME with the Keepaway
+// settings (population 100, 2000 FEs) on the Keepaway-sized task with N tuples, likewise.
 
 #include <algorithm>
 #include <chrono>
@@ -201,12 +202,14 @@ void bench_case(const char* label, const TaskSpec& source, const TaskSpec& targe
 
 int main(int argc, char** argv) {
   int threads = 1, reps = 20;
+  long keepaway_tuples = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     if (flag == "--threads") threads = std::atoi(argv[i + 1]);
     else if (flag == "--reps") reps = std::atoi(argv[i + 1]);
+    else if (flag == "--keepaway-search") keepaway_tuples = std::atol(argv[i + 1]);
     else {
-      std::fprintf(stderr, "bench_fitness: unknown option %s (--threads, --reps)\n", flag.c_str());
+      std::fprintf(stderr, "bench_fitness: unknown option %s (--threads, --reps, --keepaway-search TUPLES)\n", flag.c_str());
       return 2;
     }
   }
@@ -241,6 +244,27 @@ int main(int argc, char** argv) {
     }
     std::printf("GAME, 240 FEs, MC3D, 20,000 tuples, cached, fitness on %d thread(s): %.1f ms per run (mean of %d)\n", t, total / runs, runs);
     if (threads == 1) break;
+  }
+
+  // With --keepaway-search N: GAME with the Keepaway settings (population 100, 2000 FEs) on the
+  // Keepaway-sized task with N source tuples, one thread against --threads, the same result.
+  if (keepaway_tuples > 0) {
+    const TaskSpec source = synthetic_task("keepaway-3v2", 13, 3), target = synthetic_task("keepaway-4v3", 19, 4);
+    const TransitionBank ka_bank = random_bank(target, 20);
+    const TransitionDataset ka_data = random_source(source, static_cast<std::size_t>(keepaway_tuples), 4);
+    double first_fitness = 0;
+    for (int t : {1, threads}) {
+      MappedFitness fitness(ka_bank, ka_data);
+      fitness.set_threads(t);
+      const auto start = Clock::now();
+      const SearchResult r = GameSearch(GameSettings::keepaway()).run(fitness, 2000, 1);
+      const double ms = ms_since(start);
+      if (t == 1) first_fitness = r.fitness;
+      std::printf("GAME, Keepaway settings, 2000 FEs, Keepaway-sized, %ld tuples, fitness on %d thread(s): %.2f s (%ld blocks computed; best %.12f%s)\n",
+                  keepaway_tuples, t, ms / 1000, fitness.blocks_computed(), r.fitness,
+                  t == 1 ? "" : (r.fitness == first_fitness ? ", the same as one thread" : ", DIFFERS from one thread"));
+      if (threads == 1) break;
+    }
   }
   return 0;
 }
