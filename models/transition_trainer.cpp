@@ -1,10 +1,17 @@
 #include "models/transition_trainer.h"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <map>
+#include <mutex>
+#include <numeric>
+#include <thread>
 
+#include <ATen/Parallel.h>
 #include <torch/torch.h>
 
 #include <fmt/format.h>
@@ -28,6 +35,54 @@ constexpr std::uint64_t kSplitStream = seed_streams::kSplit, kFoldOrderStream = 
 SamplePool pool_of_rows(const ScaledTransitions& t, const RowIndices& rows, std::uint64_t order_seed) {
   const torch::Tensor index = torch::tensor(rows, torch::kInt64);
   return {t.states.index_select(0, index), t.next_states.index_select(0, index), order_seed};
+}
+
+// Runs task(i) for i in 0..count-1 on `workers` threads, largest cost first, each thread with
+// one LibTorch intra-op thread; the caller's thread count is restored afterwards. Every task's
+// result depends only on i, never on the thread or the order, so the outcome is the same as a
+// sequential loop's. Why: the networks are tiny, so LibTorch's ops run on one thread anyway
+// (below its grain size) or pay OpenMP's fork, join and spin for nothing; whole fits side by
+// side use the cores, and nothing spins on a busy machine.
+void for_each_parallel(std::size_t count, int workers, const std::vector<double>& cost, const std::function<void(std::size_t)>& task) {
+  std::vector<std::size_t> order(count);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  if (workers <= 1 || count <= 1) {
+    for (std::size_t i : order) task(i);
+    return;
+  }
+  const int caller_threads = at::get_num_threads();
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto work = [&] {
+    at::set_num_threads(1);
+    for (std::size_t k; !failed && (k = next.fetch_add(1)) < count;) {
+      try {
+        task(order[k]);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failed.exchange(true)) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w) pool.emplace_back(work);
+  for (auto& t : pool) t.join();
+  at::set_num_threads(caller_threads);
+  if (failure) std::rethrow_exception(failure);
+}
+
+// Parameters of one network of an architecture: what a fit's steps cost, roughly.
+double architecture_cost(const Architecture& a) {
+  double cost = 0;
+  int in = a.inputs;
+  for (int h : a.hidden) {
+    cost += static_cast<double>(in + 1) * h;
+    in = h;
+  }
+  return cost + in + 1;
 }
 
 nlohmann::json setting_json(const NetworkSetting& s) {
@@ -82,14 +137,28 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
   // The refit trains every network once more (in a few batches) on the larger pools.
   steps_total += static_cast<long>(static_cast<double>(steps_total) / static_cast<double>(architectures.size()) * 1.25) + 1;
 
-  for (std::size_t arch = 0; arch < architectures.size() && folds > 0; ++arch) {
+  // The architectures' fits side by side (for_each_parallel); each adds to its own settings'
+  // columns of cv. Progress counts the steps of every fit under way.
+  const int workers = std::max(1, at::get_num_threads());
+  std::mutex progress_mutex;
+  std::vector<long> fit_progress(architectures.size(), 0);
+  auto advance = [&](std::size_t slot, long step, const std::string& stage, double cap) {
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    fit_progress[slot] = step;
+    if (progress) {
+      const long done = steps_done + std::accumulate(fit_progress.begin(), fit_progress.end(), 0L);
+      progress(stage, std::min(cap, static_cast<double>(done) / static_cast<double>(steps_total)));
+    }
+  };
+  std::vector<double> arch_cost;
+  for (std::size_t arch = 0; arch < architectures.size(); ++arch)
+    arch_cost.push_back(architecture_cost(architectures[arch]) * static_cast<double>(fit_steps(fold_train, cv_jobs[arch], grid.batch_size)));
+  const auto fit_jobs = options.batched ? fit_batched : fit_separately;
+  for_each_parallel(folds > 0 ? architectures.size() : 0, workers, arch_cost, [&](std::size_t arch) {
     const std::string stage = "cv " + architectures[arch].name();
-    const auto fit_jobs = options.batched ? fit_batched : fit_separately;
     const FitResult fit = fit_jobs(architectures[arch], fold_train, fold_validation, cv_jobs[arch], {grid.batch_size, grid.epochs},
-                                      [&](long step, long) {
-                                        if (progress) progress(stage, static_cast<double>(steps_done + step) / static_cast<double>(steps_total));
-                                      });
-    steps_done += fit.steps;
+                                   [&](long step, long) { advance(arch, step, stage, 1.0); });
+    advance(arch, fit.steps, stage, 1.0);
     for (std::size_t k = 0; k < cv_jobs[arch].size(); ++k) {
       const FitJob& job = cv_jobs[arch][k];
       const int a = job.pool / folds;
@@ -97,7 +166,9 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
                                                       grid.learning_rates.begin());
       for (std::size_t ep = 0; ep < n_ep; ++ep) cv[static_cast<std::size_t>(a * m + job.target)][setting_index(arch, lr, ep)] += fit.checkpoint_mse[k][ep];
     }
-  }
+  });
+  steps_done += std::accumulate(fit_progress.begin(), fit_progress.end(), 0L);
+  std::fill(fit_progress.begin(), fit_progress.end(), 0L);
 
   // Choose per network; refit grouped by architecture on each action's whole training part.
   std::vector<NetworkReport> reports(static_cast<std::size_t>(v * m));
@@ -138,8 +209,15 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
   // the one with the lowest MSE on its training data: a single unlucky start (dead ReLUs in a
   // small net) otherwise spoils a setting that cross-validation found good.
   const int restarts = grid.refit_restarts;
-  std::vector<BankGroup> groups;
-  for (const auto& [arch, outputs] : outputs_by_arch) {
+  // One refit per chosen architecture, side by side like the cross-validation; the groups keep
+  // the architectures' order.
+  std::vector<std::pair<std::size_t, std::vector<int>>> refits(outputs_by_arch.begin(), outputs_by_arch.end());
+  std::vector<BankGroup> groups(refits.size());
+  std::vector<double> refit_cost;
+  for (const auto& [arch, outputs] : refits) refit_cost.push_back(architecture_cost(architectures[arch]) * static_cast<double>(outputs.size()));
+  for_each_parallel(refits.size(), workers, refit_cost, [&](std::size_t slot) {
+    const std::size_t arch = refits[slot].first;
+    const std::vector<int>& outputs = refits[slot].second;
     std::vector<FitJob> jobs;
     for (int out : outputs)
       for (int r = 0; r < restarts; ++r) {
@@ -148,11 +226,8 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
                         derive_seed(options.seed, kRefitInitStream, static_cast<std::uint64_t>(out * restarts + r))});
       }
     const std::string stage = "refit " + architectures[arch].name();
-    const auto fit_jobs = options.batched ? fit_batched : fit_separately;
-    const FitResult fit = fit_jobs(architectures[arch], refit_train, {}, jobs, {grid.batch_size, {}}, [&](long step, long) {
-      if (progress) progress(stage, std::min(0.999, static_cast<double>(steps_done + step) / static_cast<double>(steps_total)));
-    });
-    steps_done += fit.steps;
+    const FitResult fit = fit_jobs(architectures[arch], refit_train, {}, jobs, {grid.batch_size, {}},
+                                   [&](long step, long) { advance(slot, step, stage, 0.999); });
     std::vector<int> pool_of, target_of;
     for (const auto& job : jobs) {
       pool_of.push_back(job.pool);
@@ -174,8 +249,8 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
     }
     const auto test_mse = networks_mse(networks, test, kept_pool, kept_target);
     for (std::size_t i = 0; i < outputs.size(); ++i) reports[static_cast<std::size_t>(outputs[i])].test_mse = test_mse[i];
-    groups.push_back({std::move(networks), outputs});
-  }
+    groups[slot] = {std::move(networks), outputs};
+  });
   if (progress) progress("done", 1.0);
 
   TrainedBank trained{TransitionBank(data.task, std::move(groups)), reports, {}};

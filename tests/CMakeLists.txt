@@ -30,6 +30,7 @@ game_test(mapped_fitness_test unit 120 game_fitness game_data)
 game_test(fitness_kernel_test unit 120 game_fitness)
 game_test(batched_fit_test unit 120 game_models)
 game_test(transition_trainer_test unit 300 game_models)
+game_test(transition_trainer_threads_test unit 300 game_models)
 target_compile_definitions(transition_trainer_test PRIVATE GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # End to end: drives the real `game` binary.
