@@ -132,16 +132,37 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
         for (int j = 0; j < m; ++j)
           for (double lr : grid.learning_rates)
             cv_jobs[arch].push_back({a * folds + f, j, lr, max_epochs, derive_seed(options.seed, kFoldInitStream, job_id++)});
-    steps_total += fit_steps(fold_train, cv_jobs[arch], grid.batch_size);
   }
-  // The refit trains every network once more (in a few batches) on the larger pools.
+  // The units of cross-validation work: one fit per (architecture, action), the action's folds
+  // side by side, so a step's activations stay in cache; one fit per architecture instead when
+  // some pool is smaller than a minibatch (the minibatch size is the smallest pool's, so
+  // splitting would change it).
+  std::int64_t smallest_pool = std::numeric_limits<std::int64_t>::max();
+  for (const auto& pool : fold_train) smallest_pool = std::min(smallest_pool, pool.size());
+  const bool by_action = smallest_pool >= grid.batch_size;
+  struct CvUnit {
+    std::size_t arch;
+    std::vector<FitJob> jobs;
+  };
+  std::vector<CvUnit> units;
+  for (std::size_t arch = 0; arch < architectures.size() && folds > 0; ++arch)
+    for (int a = 0; a < (by_action ? v : 1); ++a) {
+      CvUnit unit{arch, {}};
+      for (const FitJob& job : cv_jobs[arch])
+        if (!by_action || job.pool / folds == a) unit.jobs.push_back(job);
+      steps_total += fit_steps(fold_train, unit.jobs, grid.batch_size);
+      units.push_back(std::move(unit));
+    }
+  // The refit trains every network once more (in a few batches) on the larger pools: about
+  // 1.25 of one architecture's cross-validation, a refit step costing an action's fit's v.
   steps_total += static_cast<long>(static_cast<double>(steps_total) / static_cast<double>(architectures.size()) * 1.25) + 1;
+  const long refit_step_weight = by_action ? v : 1;
 
-  // The architectures' fits side by side (for_each_parallel); each adds to its own settings'
-  // columns of cv. Progress counts the steps of every fit under way.
+  // The units side by side (for_each_parallel); each adds to its own cells of cv. Progress
+  // counts the steps of every fit under way.
   const int workers = std::max(1, at::get_num_threads());
   std::mutex progress_mutex;
-  std::vector<long> fit_progress(architectures.size(), 0);
+  std::vector<long> fit_progress(std::max(units.size(), architectures.size()), 0);
   auto advance = [&](std::size_t slot, long step, const std::string& stage, double cap) {
     std::lock_guard<std::mutex> lock(progress_mutex);
     fit_progress[slot] = step;
@@ -150,17 +171,20 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
       progress(stage, std::min(cap, static_cast<double>(done) / static_cast<double>(steps_total)));
     }
   };
-  std::vector<double> arch_cost;
-  for (std::size_t arch = 0; arch < architectures.size(); ++arch)
-    arch_cost.push_back(architecture_cost(architectures[arch]) * static_cast<double>(fit_steps(fold_train, cv_jobs[arch], grid.batch_size)));
+  std::vector<double> unit_cost;
+  for (const auto& unit : units)
+    unit_cost.push_back(architecture_cost(architectures[unit.arch]) * static_cast<double>(unit.jobs.size()) *
+                        static_cast<double>(fit_steps(fold_train, unit.jobs, grid.batch_size)));
   const auto fit_jobs = options.batched ? fit_batched : fit_separately;
-  for_each_parallel(folds > 0 ? architectures.size() : 0, workers, arch_cost, [&](std::size_t arch) {
+  for_each_parallel(units.size(), workers, unit_cost, [&](std::size_t u) {
+    const CvUnit& unit = units[u];
+    const std::size_t arch = unit.arch;
     const std::string stage = "cv " + architectures[arch].name();
-    const FitResult fit = fit_jobs(architectures[arch], fold_train, fold_validation, cv_jobs[arch], {grid.batch_size, grid.epochs},
-                                   [&](long step, long) { advance(arch, step, stage, 1.0); });
-    advance(arch, fit.steps, stage, 1.0);
-    for (std::size_t k = 0; k < cv_jobs[arch].size(); ++k) {
-      const FitJob& job = cv_jobs[arch][k];
+    const FitResult fit = fit_jobs(architectures[arch], fold_train, fold_validation, unit.jobs, {grid.batch_size, grid.epochs},
+                                   [&](long step, long) { advance(u, step, stage, 1.0); });
+    advance(u, fit.steps, stage, 1.0);
+    for (std::size_t k = 0; k < unit.jobs.size(); ++k) {
+      const FitJob& job = unit.jobs[k];
       const int a = job.pool / folds;
       const std::size_t lr = static_cast<std::size_t>(std::find(grid.learning_rates.begin(), grid.learning_rates.end(), job.learning_rate) -
                                                       grid.learning_rates.begin());
@@ -227,7 +251,7 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
       }
     const std::string stage = "refit " + architectures[arch].name();
     const FitResult fit = fit_jobs(architectures[arch], refit_train, {}, jobs, {grid.batch_size, {}},
-                                   [&](long step, long) { advance(slot, step, stage, 0.999); });
+                                   [&](long step, long) { advance(slot, step * refit_step_weight, stage, 0.999); });
     std::vector<int> pool_of, target_of;
     for (const auto& job : jobs) {
       pool_of.push_back(job.pool);
