@@ -112,11 +112,57 @@ GAME_KERNEL_INLINE void dense_activated(Activation activation, const float* cons
 
 // The one-output last layer and its squared errors against the labels (columns from `valid`
 // on masked), added to two lanes of eight doubles.
+// (prediction - label)^2 of 16 columns from c0 (those from `valid` on masked) into two lanes.
+GAME_KERNEL_INLINE void add_errors(v16 prediction, const float* labels, std::int64_t c0, std::int64_t valid, v8d* lanes) {
+  v16i index;
+  for (int i = 0; i < 16; ++i) index[i] = i;
+  const v16i limit = v16i{} + static_cast<int>(std::min<std::int64_t>(valid - c0, 16));
+  const v16 e = index < limit ? prediction - load(labels + c0) : splat(0.0f);
+  const v8d lo = __builtin_convertvector(__builtin_shufflevector(e, e, 0, 1, 2, 3, 4, 5, 6, 7), v8d);
+  const v8d hi = __builtin_convertvector(__builtin_shufflevector(e, e, 8, 9, 10, 11, 12, 13, 14, 15), v8d);
+  lanes[0] += lo * lo;
+  lanes[1] += hi * hi;
+}
+
+// A network with one hidden layer, fused: each hidden unit is computed, activated and added to
+// the output in registers, so no hidden value goes to memory; the same arithmetic, in the same
+// order, as dense() followed by output_errors() (the same sums, bit for bit).
+template <int NV, Act A>
+GAME_KERNEL_INLINE void single_hidden_errors(const float* const* in, std::int64_t offset, int n_in, const float* w1, const float* b1, int h,
+                                             const float* w2, float b2, const float* labels, std::int64_t valid, std::int64_t tile,
+                                             v8d* lanes) {
+  for (std::int64_t c = 0; c < tile; c += 16 * NV) {
+    v16 out[NV];
+    for (int v = 0; v < NV; ++v) out[v] = splat(b2);
+    for (int u = 0; u < h; ++u) {
+      v16 acc[NV];
+      for (int v = 0; v < NV; ++v) acc[v] = splat(b1[u]);
+      for (int k = 0; k < n_in; ++k) {
+        const float wk = w1[static_cast<std::ptrdiff_t>(u) * n_in + k];
+        const float* x = in[k] + offset + c;
+        for (int v = 0; v < NV; ++v) acc[v] += wk * load(x + 16 * v);
+      }
+      const float wu = w2[u];
+      for (int v = 0; v < NV; ++v) out[v] += wu * activate<A>(acc[v]);
+    }
+    for (int v = 0; v < NV; ++v) add_errors(out[v], labels, c + 16 * v, valid, lanes);
+  }
+}
+
+template <int NV>
+GAME_KERNEL_INLINE void single_hidden_activated(Activation activation, const float* const* in, std::int64_t offset, int n_in, const float* w1,
+                                                const float* b1, int h, const float* w2, float b2, const float* labels, std::int64_t valid,
+                                                std::int64_t tile, v8d* lanes) {
+  switch (activation) {
+    case Activation::Tanh: single_hidden_errors<NV, Act::Tanh>(in, offset, n_in, w1, b1, h, w2, b2, labels, valid, tile, lanes); return;
+    case Activation::Logistic: single_hidden_errors<NV, Act::Logistic>(in, offset, n_in, w1, b1, h, w2, b2, labels, valid, tile, lanes); return;
+    case Activation::Relu: single_hidden_errors<NV, Act::Relu>(in, offset, n_in, w1, b1, h, w2, b2, labels, valid, tile, lanes); return;
+  }
+}
+
 template <int NV>
 GAME_KERNEL_INLINE void output_errors(const float* const* in, int n_in, const float* w, float bias, const float* labels, std::int64_t valid,
                                       std::int64_t tile, v8d* lanes) {
-  v16i index;
-  for (int i = 0; i < 16; ++i) index[i] = i;
   for (std::int64_t c = 0; c < tile; c += 16 * NV) {
     v16 acc[NV];
     for (int v = 0; v < NV; ++v) acc[v] = splat(bias);
@@ -125,14 +171,7 @@ GAME_KERNEL_INLINE void output_errors(const float* const* in, int n_in, const fl
       const float* x = in[k] + c;
       for (int v = 0; v < NV; ++v) acc[v] += wk * load(x + 16 * v);
     }
-    for (int v = 0; v < NV; ++v) {
-      const v16i limit = v16i{} + static_cast<int>(std::min<std::int64_t>(valid - c - 16 * v, 16));
-      const v16 e = index < limit ? acc[v] - load(labels + c + 16 * v) : splat(0.0f);
-      const v8d lo = __builtin_convertvector(__builtin_shufflevector(e, e, 0, 1, 2, 3, 4, 5, 6, 7), v8d);
-      const v8d hi = __builtin_convertvector(__builtin_shufflevector(e, e, 8, 9, 10, 11, 12, 13, 14, 15), v8d);
-      lanes[0] += lo * lo;
-      lanes[1] += hi * hi;
-    }
+    for (int v = 0; v < NV; ++v) add_errors(acc[v], labels, c + 16 * v, valid, lanes);
   }
 }
 
@@ -192,6 +231,16 @@ GAME_KERNEL_INLINE void errors_body(const KernelNetwork* networks, int m, const 
       for (int jj = 0; jj < count; ++jj) {
         const int j = first + jj;
         const KernelNetwork& net = networks[j];
+        const float* labels = next_states + static_cast<std::ptrdiff_t>(state[static_cast<std::size_t>(j)]) * stride + t0;
+        // Fused when the first layer is short (Mountain Car's 2 source columns: 5% faster);
+        // with many columns the paired units of dense() use the FMA ports better (Keepaway).
+        if (net.layers() == 2 && distinct <= 4) {
+          single_hidden_activated<NV>(net.activation, s.inputs.data(), t0, distinct, fj, net.biases.data(), net.widths[1],
+                                      net.weights.data() + net.weight_offset[1], net.biases[net.bias_offset[1]], labels, valid, kKernelTile,
+                                      lanes[jj]);
+          fj += static_cast<std::ptrdiff_t>(net.widths[1]) * distinct;
+          continue;
+        }
         dense_activated<NV, U>(net.activation, s.inputs.data(), t0, distinct, fj, net.biases.data(), net.widths[1], s.hidden_a.data(), kKernelTile);
         fj += static_cast<std::ptrdiff_t>(net.widths[1]) * distinct;
         bool in_a = true;
@@ -206,8 +255,7 @@ GAME_KERNEL_INLINE void errors_body(const KernelNetwork* networks, int m, const 
         output_errors<NV>((in_a ? s.rows_a : s.rows_b).data(), net.widths[static_cast<std::size_t>(last)],
                          net.weights.data() + net.weight_offset[static_cast<std::size_t>(last)],
                          net.biases[net.bias_offset[static_cast<std::size_t>(last)]],
-                         next_states + static_cast<std::ptrdiff_t>(state[static_cast<std::size_t>(j)]) * stride + t0, valid, kKernelTile,
-                         lanes[jj]);
+                         labels, valid, kKernelTile, lanes[jj]);
       }
     }
     for (int jj = 0; jj < count; ++jj) {
