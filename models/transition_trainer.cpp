@@ -1,10 +1,17 @@
 #include "models/transition_trainer.h"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <map>
+#include <mutex>
+#include <numeric>
+#include <thread>
 
+#include <ATen/Parallel.h>
 #include <torch/torch.h>
 
 #include <fmt/format.h>
@@ -28,6 +35,54 @@ constexpr std::uint64_t kSplitStream = seed_streams::kSplit, kFoldOrderStream = 
 SamplePool pool_of_rows(const ScaledTransitions& t, const RowIndices& rows, std::uint64_t order_seed) {
   const torch::Tensor index = torch::tensor(rows, torch::kInt64);
   return {t.states.index_select(0, index), t.next_states.index_select(0, index), order_seed};
+}
+
+// Runs task(i) for i in 0..count-1 on `workers` threads, largest cost first, each thread with
+// one LibTorch intra-op thread; the caller's thread count is restored afterwards. Every task's
+// result depends only on i, never on the thread or the order, so the outcome is the same as a
+// sequential loop's. Why: the networks are tiny, so LibTorch's ops run on one thread anyway
+// (below its grain size) or pay OpenMP's fork, join and spin for nothing; whole fits side by
+// side use the cores, and nothing spins on a busy machine.
+void for_each_parallel(std::size_t count, int workers, const std::vector<double>& cost, const std::function<void(std::size_t)>& task) {
+  std::vector<std::size_t> order(count);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  if (workers <= 1 || count <= 1) {
+    for (std::size_t i : order) task(i);
+    return;
+  }
+  const int caller_threads = at::get_num_threads();
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto work = [&] {
+    at::set_num_threads(1);
+    for (std::size_t k; !failed && (k = next.fetch_add(1)) < count;) {
+      try {
+        task(order[k]);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failed.exchange(true)) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w) pool.emplace_back(work);
+  for (auto& t : pool) t.join();
+  at::set_num_threads(caller_threads);
+  if (failure) std::rethrow_exception(failure);
+}
+
+// Parameters of one network of an architecture: what a fit's steps cost, roughly.
+double architecture_cost(const Architecture& a) {
+  double cost = 0;
+  int in = a.inputs;
+  for (int h : a.hidden) {
+    cost += static_cast<double>(in + 1) * h;
+    in = h;
+  }
+  return cost + in + 1;
 }
 
 nlohmann::json setting_json(const NetworkSetting& s) {
@@ -77,27 +132,67 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
         for (int j = 0; j < m; ++j)
           for (double lr : grid.learning_rates)
             cv_jobs[arch].push_back({a * folds + f, j, lr, max_epochs, derive_seed(options.seed, kFoldInitStream, job_id++)});
-    steps_total += fit_steps(fold_train, cv_jobs[arch], grid.batch_size);
   }
-  // The refit trains every network once more (in a few batches) on the larger pools.
+  // The units of cross-validation work: one fit per (architecture, action), the action's folds
+  // side by side, so a step's activations stay in cache; one fit per architecture instead when
+  // some pool is smaller than a minibatch (the minibatch size is the smallest pool's, so
+  // splitting would change it).
+  std::int64_t smallest_pool = std::numeric_limits<std::int64_t>::max();
+  for (const auto& pool : fold_train) smallest_pool = std::min(smallest_pool, pool.size());
+  const bool by_action = smallest_pool >= grid.batch_size;
+  struct CvUnit {
+    std::size_t arch;
+    std::vector<FitJob> jobs;
+  };
+  std::vector<CvUnit> units;
+  for (std::size_t arch = 0; arch < architectures.size() && folds > 0; ++arch)
+    for (int a = 0; a < (by_action ? v : 1); ++a) {
+      CvUnit unit{arch, {}};
+      for (const FitJob& job : cv_jobs[arch])
+        if (!by_action || job.pool / folds == a) unit.jobs.push_back(job);
+      steps_total += fit_steps(fold_train, unit.jobs, grid.batch_size);
+      units.push_back(std::move(unit));
+    }
+  // The refit trains every network once more (in a few batches) on the larger pools: about
+  // 1.25 of one architecture's cross-validation, a refit step costing an action's fit's v.
   steps_total += static_cast<long>(static_cast<double>(steps_total) / static_cast<double>(architectures.size()) * 1.25) + 1;
+  const long refit_step_weight = by_action ? v : 1;
 
-  for (std::size_t arch = 0; arch < architectures.size() && folds > 0; ++arch) {
+  // The units side by side (for_each_parallel); each adds to its own cells of cv. Progress
+  // counts the steps of every fit under way.
+  const int workers = std::max(1, at::get_num_threads());
+  std::mutex progress_mutex;
+  std::vector<long> fit_progress(std::max(units.size(), architectures.size()), 0);
+  auto advance = [&](std::size_t slot, long step, const std::string& stage, double cap) {
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    fit_progress[slot] = step;
+    if (progress) {
+      const long done = steps_done + std::accumulate(fit_progress.begin(), fit_progress.end(), 0L);
+      progress(stage, std::min(cap, static_cast<double>(done) / static_cast<double>(steps_total)));
+    }
+  };
+  std::vector<double> unit_cost;
+  for (const auto& unit : units)
+    unit_cost.push_back(architecture_cost(architectures[unit.arch]) * static_cast<double>(unit.jobs.size()) *
+                        static_cast<double>(fit_steps(fold_train, unit.jobs, grid.batch_size)));
+  const auto fit_jobs = options.batched ? fit_batched : fit_separately;
+  for_each_parallel(units.size(), workers, unit_cost, [&](std::size_t u) {
+    const CvUnit& unit = units[u];
+    const std::size_t arch = unit.arch;
     const std::string stage = "cv " + architectures[arch].name();
-    const auto fit_jobs = options.batched ? fit_batched : fit_separately;
-    const FitResult fit = fit_jobs(architectures[arch], fold_train, fold_validation, cv_jobs[arch], {grid.batch_size, grid.epochs},
-                                      [&](long step, long) {
-                                        if (progress) progress(stage, static_cast<double>(steps_done + step) / static_cast<double>(steps_total));
-                                      });
-    steps_done += fit.steps;
-    for (std::size_t k = 0; k < cv_jobs[arch].size(); ++k) {
-      const FitJob& job = cv_jobs[arch][k];
+    const FitResult fit = fit_jobs(architectures[arch], fold_train, fold_validation, unit.jobs, {grid.batch_size, grid.epochs},
+                                   [&](long step, long) { advance(u, step, stage, 1.0); });
+    advance(u, fit.steps, stage, 1.0);
+    for (std::size_t k = 0; k < unit.jobs.size(); ++k) {
+      const FitJob& job = unit.jobs[k];
       const int a = job.pool / folds;
       const std::size_t lr = static_cast<std::size_t>(std::find(grid.learning_rates.begin(), grid.learning_rates.end(), job.learning_rate) -
                                                       grid.learning_rates.begin());
       for (std::size_t ep = 0; ep < n_ep; ++ep) cv[static_cast<std::size_t>(a * m + job.target)][setting_index(arch, lr, ep)] += fit.checkpoint_mse[k][ep];
     }
-  }
+  });
+  steps_done += std::accumulate(fit_progress.begin(), fit_progress.end(), 0L);
+  std::fill(fit_progress.begin(), fit_progress.end(), 0L);
 
   // Choose per network; refit grouped by architecture on each action's whole training part.
   std::vector<NetworkReport> reports(static_cast<std::size_t>(v * m));
@@ -138,8 +233,15 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
   // the one with the lowest MSE on its training data: a single unlucky start (dead ReLUs in a
   // small net) otherwise spoils a setting that cross-validation found good.
   const int restarts = grid.refit_restarts;
-  std::vector<BankGroup> groups;
-  for (const auto& [arch, outputs] : outputs_by_arch) {
+  // One refit per chosen architecture, side by side like the cross-validation; the groups keep
+  // the architectures' order.
+  std::vector<std::pair<std::size_t, std::vector<int>>> refits(outputs_by_arch.begin(), outputs_by_arch.end());
+  std::vector<BankGroup> groups(refits.size());
+  std::vector<double> refit_cost;
+  for (const auto& [arch, outputs] : refits) refit_cost.push_back(architecture_cost(architectures[arch]) * static_cast<double>(outputs.size()));
+  for_each_parallel(refits.size(), workers, refit_cost, [&](std::size_t slot) {
+    const std::size_t arch = refits[slot].first;
+    const std::vector<int>& outputs = refits[slot].second;
     std::vector<FitJob> jobs;
     for (int out : outputs)
       for (int r = 0; r < restarts; ++r) {
@@ -148,11 +250,8 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
                         derive_seed(options.seed, kRefitInitStream, static_cast<std::uint64_t>(out * restarts + r))});
       }
     const std::string stage = "refit " + architectures[arch].name();
-    const auto fit_jobs = options.batched ? fit_batched : fit_separately;
-    const FitResult fit = fit_jobs(architectures[arch], refit_train, {}, jobs, {grid.batch_size, {}}, [&](long step, long) {
-      if (progress) progress(stage, std::min(0.999, static_cast<double>(steps_done + step) / static_cast<double>(steps_total)));
-    });
-    steps_done += fit.steps;
+    const FitResult fit = fit_jobs(architectures[arch], refit_train, {}, jobs, {grid.batch_size, {}},
+                                   [&](long step, long) { advance(slot, step * refit_step_weight, stage, 0.999); });
     std::vector<int> pool_of, target_of;
     for (const auto& job : jobs) {
       pool_of.push_back(job.pool);
@@ -174,8 +273,8 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
     }
     const auto test_mse = networks_mse(networks, test, kept_pool, kept_target);
     for (std::size_t i = 0; i < outputs.size(); ++i) reports[static_cast<std::size_t>(outputs[i])].test_mse = test_mse[i];
-    groups.push_back({std::move(networks), outputs});
-  }
+    groups[slot] = {std::move(networks), outputs};
+  });
   if (progress) progress("done", 1.0);
 
   TrainedBank trained{TransitionBank(data.task, std::move(groups)), reports, {}};
