@@ -10,7 +10,7 @@
 #include "data/collect.h"
 #include "data/dataset_file.h"
 #include "envs/registry.h"
-#include "experiments/runner/parallel_jobs.h"
+#include "util/parallel_jobs.h"
 #include "experiments/runner/search_summary.h"
 #include "experiments/runner/transfer_tests.h"
 #include "rl/agent_file.h"

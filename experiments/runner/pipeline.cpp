@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "data/dataset_file.h"
-#include "experiments/runner/parallel_jobs.h"
+#include "util/parallel_jobs.h"
 #include "fitness/search_trials.h"
 #include "search/searcher_factory.h"
 #include "util/errors.h"
@@ -45,14 +45,18 @@ void models_stage(TransferDomain& domain, const fs::path& out, const TransitionD
 }
 
 std::map<std::string, nlohmann::json> search_stage(const std::vector<SearchPlan>& plans, const fs::path& out, std::uint64_t seed,
-                                                   const TransitionBank& bank, const TransitionDataset& source, const ExperimentProgress& report) {
+                                                   const TransitionBank& bank, const TransitionDataset& source, int threads,
+                                                   const ExperimentProgress& report) {
   std::map<std::string, nlohmann::json> searches;
-  report("search", 0, static_cast<long>(plans.size()));
   const std::uint64_t search_seed = derive_seed(seed, seed_streams::kSearch);
   for (const SearchPlan& plan : plans) {
     const auto searcher = make_searcher(plan.searcher, plan.settings);
+    const std::string stage = "search: " + plan.searcher;
+    report(stage, 0, plan.trials);
+    int done = 0;
     searches[plan.searcher] = stage_json(out / "search" / (plan.searcher + ".json"), [&] {
-      return run_search_trials(*searcher, bank, source, plan.trials, plan.fes, search_seed);
+      return run_search_trials(*searcher, bank, source, plan.trials, plan.fes, search_seed,
+                               [&](int, const SearchResult&) { report(stage, ++done, plan.trials); }, threads);
     });
   }
   return searches;
@@ -144,7 +148,7 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
   clock.lap("models");
   const LoadedBank models = load_bank((out / "models.pt").string());
   const std::vector<SearchPlan> plans = domain.searches();
-  auto searches = search_stage(plans, out, domain.seed(), models.bank, source_data, report);
+  auto searches = search_stage(plans, out, domain.seed(), models.bank, source_data, options.threads, report);
   clock.lap("search");
   MappedFitness fitness(models.bank, source_data);
   const ExperimentData data{out, source_data, target_data, models, fitness, plans, std::move(searches)};

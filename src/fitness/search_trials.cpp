@@ -1,20 +1,33 @@
 #include "fitness/search_trials.h"
 
+#include <mutex>
+
 #include "fitness/mapped_fitness.h"
+#include "util/parallel_jobs.h"
 #include "util/random.h"
 #include "util/seed_streams.h"
 
 namespace game {
 
 nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank& target_models, const TransitionDataset& source_data,
-                                 int trials, long fes, std::uint64_t seed, const TrialDone& on_trial) {
+                                 int trials, long fes, std::uint64_t seed, const TrialDone& on_trial, int threads) {
   const TaskSpec& source = source_data.task;
   const TaskSpec& target = target_models.task();
+  auto trial_seed_of = [&](int t) { return derive_seed(seed, seed_streams::kSearchTrial, static_cast<std::uint64_t>(t)); };
+  // Trials side by side (each its own fitness and cache); the results do not depend on the
+  // thread count, only the trials' wall times do.
+  std::vector<SearchResult> results(static_cast<std::size_t>(std::max(trials, 0)));
+  std::mutex done_mutex;
+  run_parallel_jobs(results.size(), threads, [&](std::size_t t) {
+    MappedFitness fitness(target_models, source_data);
+    results[t] = searcher.run(fitness, fes, trial_seed_of(static_cast<int>(t)));
+    std::lock_guard<std::mutex> lock(done_mutex);
+    if (on_trial) on_trial(static_cast<int>(t), results[t]);
+  });
   nlohmann::json records = nlohmann::json::array();
   for (int t = 0; t < trials; ++t) {
-    const std::uint64_t trial_seed = derive_seed(seed, seed_streams::kSearchTrial, static_cast<std::uint64_t>(t));
-    MappedFitness fitness(target_models, source_data);
-    const SearchResult r = searcher.run(fitness, fes, trial_seed);
+    const std::uint64_t trial_seed = trial_seed_of(t);
+    const SearchResult& r = results[static_cast<std::size_t>(t)];
     records.push_back({{"seed", trial_seed},
                        {"state", r.best.state},
                        {"action", r.best.action},
@@ -44,7 +57,6 @@ nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank&
                            {"names", mapping_names_json(cell.elite, source, target)}, {"fitness", cell.fitness}});
       records.back()["archive"] = archive;
     }
-    if (on_trial) on_trial(t, r);
   }
   return {{"algorithm", searcher.name()}, {"settings", searcher.settings_json()}, {"fes", fes}, {"source_task", source.name},
           {"target_task", target.name},   {"seed", seed},                         {"trials", records}};

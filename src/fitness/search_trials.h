@@ -6,7 +6,9 @@
 // quality-diversity searchers add "archive" ([{descriptors, state, action, names, fitness}]); MASTER's trials add "action_scores" (target
 // action x source action, of its best state mapping) and "mean_action_score" (their mean, the
 // score the paper reports). Each trial gets a fresh fitness cache, so trials are timed alike;
-// trial t uses seed derive_seed(seed, seed_streams::kSearchTrial, t).
+// trial t uses seed derive_seed(seed, seed_streams::kSearchTrial, t). With threads > 1 the
+// trials run side by side (on_trial is called as each ends, one at a time, in any order); the
+// file is the same whatever the thread count but for the trials' "seconds".
 
 #include <cstdint>
 #include <functional>
@@ -22,6 +24,6 @@ namespace game {
 using TrialDone = std::function<void(int trial, const SearchResult& result)>;
 
 nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank& target_models, const TransitionDataset& source_data,
-                                 int trials, long fes, std::uint64_t seed, const TrialDone& on_trial = {});
+                                 int trials, long fes, std::uint64_t seed, const TrialDone& on_trial = {}, int threads = 1);
 
 }  // namespace game

@@ -56,6 +56,7 @@ std::string progress_line(const std::string& stage, long done, long total, doubl
     const double rate = (elapsed - transfer_start) / static_cast<double>(done);
     return fmt::format("{}  trial {}/{}  {:.0f}s elapsed, about {:.0f}s left", stage, done, total, elapsed, rate * static_cast<double>(total - done));
   }
+  if (stage.rfind("search", 0) == 0 && total > 0) return fmt::format("{}  trial {}/{}  {:.0f}s elapsed", stage, done, total, elapsed);
   if (stage.rfind("tuning", 0) == 0 && done > 0) return fmt::format("{}  run {}/{}  {:.0f}s elapsed", stage, done, total, elapsed);
   if (stage.rfind("models", 0) == 0 && done > 0) return fmt::format("{}  {:.0f}%  {:.0f}s elapsed", stage, done / 10.0, elapsed);
   return fmt::format("{}  {:.0f}s elapsed", stage, elapsed);

@@ -83,13 +83,15 @@ void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
   Progress progress("evolve " + searcher->name());
   fmt::print("{:>5} {:>20} {:>12} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8}  mapping\n", "trial", "seed", "fitness", "FEs", "FEs to best",
              "comparisons", "cmp to best", "net tuples", "to best", "seconds");
+  int finished = 0;
   nlohmann::json result = run_search_trials(*searcher, p.models.bank, p.source, o.trials, o.fes, global.seed, [&](int t, const SearchResult& r) {
     fmt::print("{:>5} {:>20} {:>12.8f} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8.3f}  {}\n", t + 1,
                derive_seed(global.seed, seed_streams::kSearchTrial, static_cast<std::uint64_t>(t)), r.fitness, r.fes, r.fes_to_best, r.comparisons,
                r.comparisons_to_best, r.network_tuples, r.network_tuples_to_best, r.seconds, describe(r.best, p.source.task, target));
     std::fflush(stdout);
-    progress.update([&] { return fmt::format("trial {}/{}  {:.1f}s", t + 1, o.trials, progress.elapsed_seconds()); });
-  });
+    ++finished;
+    progress.update([&] { return fmt::format("trial {}/{}  {:.1f}s", finished, o.trials, progress.elapsed_seconds()); });
+  }, configure_threads(global.threads));
   progress.finish(fmt::format("{} trials, {:.2f}s", o.trials, progress.elapsed_seconds()));
   result["models"] = o.models;
   result["source"] = o.source;

@@ -1,5 +1,5 @@
 #pragma once
-// Independent jobs of an experiment stage (transfer trials, tuning runs) on a few threads: job i
+// Independent jobs (search trials, transfer trials, tuning runs) on a few threads: job i
 // runs once, on whichever thread is free. The first exception stops the handing out of jobs
 // and is rethrown once the running ones are done. Results do not depend on the thread count
 // because every job writes only its own results from its own seed.

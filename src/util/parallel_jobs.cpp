@@ -1,4 +1,4 @@
-#include "experiments/runner/parallel_jobs.h"
+#include "util/parallel_jobs.h"
 
 #include <algorithm>
 #include <atomic>
