@@ -73,14 +73,42 @@ void expect_kernel_matches_torch(const TransitionBank& bank, const TransitionDat
   }
 }
 
-TEST(FitnessKernel, MatchesTorchOnMixedArchitectures) {
+// Every compiled target this CPU runs (x86-64, AVX2, AVX-512), not only the one picked.
+class EveryTarget : public ::testing::Test {
+ protected:
+  void TearDown() override { set_kernel_target(best_); }
+  template <typename F>
+  void on_every_target(F check) {
+    for (const std::string& target : kernel_targets()) {
+      SCOPED_TRACE(target);
+      ASSERT_TRUE(set_kernel_target(target));
+      EXPECT_EQ(kernel_target(), target);
+      check();
+    }
+  }
+  const std::string best_ = kernel_target();
+};
+
+TEST_F(EveryTarget, MatchesTorchOnMixedArchitectures) {
+  EXPECT_FALSE(set_kernel_target("no-such-target"));
   const TaskSpec source = task("src", 3, 3), target = task("tgt", 5, 4);
+  // 3 source columns: the one-hidden-layer networks take the fused path, the two-layer ones
+  // the layered path.
   const TransitionBank bank = mixed_bank(target, {{5, {6}, Activation::Tanh},
                                                   {5, {4, 3}, Activation::Relu},
                                                   {5, {7}, Activation::Logistic},
                                                   {5, {3, 5}, Activation::Tanh}});
-  // 1, a tile's worth and odd counts; the third source action never occurs.
-  for (std::size_t n : {1u, 2u, 255u, 256u, 257u, 1001u}) expect_kernel_matches_torch(bank, random_data(source, n, n, 2), 3);
+  on_every_target([&] {
+    // 1, a tile's worth and odd counts; the third source action never occurs.
+    for (std::size_t n : {1u, 2u, 255u, 256u, 257u, 1001u}) expect_kernel_matches_torch(bank, random_data(source, n, n, 2), 3);
+  });
+}
+
+// Up to 7 distinct source columns: one-hidden-layer networks on the layered path too.
+TEST_F(EveryTarget, ManySourceColumnsTakeTheLayeredPath) {
+  const TaskSpec source = task("src", 7, 2), target = task("tgt", 8, 2);
+  const TransitionBank bank = mixed_bank(target, {{8, {9}, Activation::Tanh}, {8, {5}, Activation::Relu}});
+  on_every_target([&] { expect_kernel_matches_torch(bank, random_data(source, 700, 5, 2), 4); });
 }
 
 TEST(FitnessKernel, MatchesTorchWithMoreThan64NetworksAction) {
@@ -90,20 +118,22 @@ TEST(FitnessKernel, MatchesTorchWithMoreThan64NetworksAction) {
   expect_kernel_matches_torch(bank, random_data(source, 300, 3, 2), 1);
 }
 
-TEST(FitnessKernel, ActivationsAreCloseToTheLibraryFunctions) {
+TEST_F(EveryTarget, ActivationsAreCloseToTheLibraryFunctions) {
   std::vector<float> x;
   for (int i = -2000; i <= 2000; ++i) x.push_back(static_cast<float>(i) / 100.0f);
   x.push_back(1e-5f);
   x.push_back(-3e-4f);
-  for (Activation act : {Activation::Tanh, Activation::Logistic, Activation::Relu}) {
-    std::vector<float> y = x;
-    kernel_activate(act, y.data(), static_cast<std::int64_t>(y.size()));
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      const double v = x[i];
-      const double exact = act == Activation::Tanh ? std::tanh(v) : act == Activation::Logistic ? 1 / (1 + std::exp(-v)) : std::max(0.0, v);
-      EXPECT_NEAR(y[i], exact, 3e-7) << activation_name(act) << " at " << v;
+  on_every_target([&] {
+    for (Activation act : {Activation::Tanh, Activation::Logistic, Activation::Relu}) {
+      std::vector<float> y = x;
+      kernel_activate(act, y.data(), static_cast<std::int64_t>(y.size()));
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        const double v = x[i];
+        const double exact = act == Activation::Tanh ? std::tanh(v) : act == Activation::Logistic ? 1 / (1 + std::exp(-v)) : std::max(0.0, v);
+        EXPECT_NEAR(y[i], exact, 3e-7) << activation_name(act) << " at " << v;
+      }
     }
-  }
+  });
 }
 
 TEST(FitnessKernel, ThreadedBatchIsBitIdenticalToOneMappingAtATime) {

@@ -1,6 +1,6 @@
 // Offline fitness speed against this machine's own limit, side by side in one run (one thread
 // unless --threads N):
-//   build/bench_fitness [--threads 1] [--reps 20]
+//   build/bench_fitness [--threads 1] [--reps 20] [--kernel x86-64|avx2|avx512] [--keepaway-search TUPLES]
 // Cases: MC3D (20 networks 4-20-1, tanh, and ReLU) at 20,000 and 100,000 source tuples, and a
 // Keepaway-sized task (19 target variables, 4 actions, 76 networks 19-20-1; 13 source
 // variables, 3 actions; 100,000 tuples). Per case:
@@ -208,8 +208,14 @@ int main(int argc, char** argv) {
     if (flag == "--threads") threads = std::atoi(argv[i + 1]);
     else if (flag == "--reps") reps = std::atoi(argv[i + 1]);
     else if (flag == "--keepaway-search") keepaway_tuples = std::atol(argv[i + 1]);
-    else {
-      std::fprintf(stderr, "bench_fitness: unknown option %s (--threads, --reps, --keepaway-search TUPLES)\n", flag.c_str());
+    else if (flag == "--kernel") {
+      if (!set_kernel_target(argv[i + 1])) {
+        std::fprintf(stderr, "bench_fitness: kernel code '%s' does not run here\n", argv[i + 1]);
+        return 2;
+      }
+    } else {
+      std::fprintf(stderr, "bench_fitness: unknown option %s (--threads, --reps, --keepaway-search TUPLES, --kernel x86-64|avx2|avx512)\n",
+                   flag.c_str());
       return 2;
     }
   }

@@ -1,7 +1,9 @@
 #include "fitness/network_kernel.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <string>
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define GAME_KERNEL_X86 1
@@ -45,29 +47,34 @@ using ErrorsFn = void (*)(const KernelNetwork*, int, const std::vector<int>&, co
                           double*, KernelScratch&);
 using ActivateFn = void (*)(Activation, float*, std::int64_t);
 
-struct Dispatch {
-  ErrorsFn errors = generic::errors;
-  ActivateFn activate = generic::activate;
-  const char* name = "x86-64";
-  Dispatch() {
-#ifdef GAME_KERNEL_X86
-    __builtin_cpu_init();
-    if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&
-        __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512cd")) {
-      errors = avx512::errors;
-      activate = avx512::activate;
-      name = "avx512";
-    } else if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
-      errors = avx2::errors;
-      activate = avx2::activate;
-      name = "avx2";
-    }
-#endif
-  }
+struct Target {
+  const char* name;
+  ErrorsFn errors;
+  ActivateFn activate;
+  bool supported;
 };
 
-const Dispatch& dispatch() {
-  static const Dispatch d;
+// The compiled targets, plainest first, and the one in use (the best this CPU runs).
+struct Dispatch {
+  std::vector<Target> targets;
+  std::atomic<std::size_t> chosen{0};
+  Dispatch() {
+    targets.push_back({"x86-64", generic::errors, generic::activate, true});
+#ifdef GAME_KERNEL_X86
+    __builtin_cpu_init();
+    targets.push_back({"avx2", avx2::errors, avx2::activate, __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")});
+    targets.push_back({"avx512", avx512::errors, avx512::activate,
+                       __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512vl") &&
+                           __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512cd")});
+#endif
+    for (std::size_t i = 0; i < targets.size(); ++i)
+      if (targets[i].supported) chosen = i;
+  }
+  const Target& current() const { return targets[chosen.load(std::memory_order_relaxed)]; }
+};
+
+Dispatch& dispatch() {
+  static Dispatch d;
   return d;
 }
 
@@ -75,11 +82,28 @@ const Dispatch& dispatch() {
 
 void network_errors(const KernelNetwork* networks, int m, const std::vector<int>& state, const float* states, const float* next_states,
                     std::int64_t n, std::int64_t stride, double* sse, KernelScratch& scratch) {
-  dispatch().errors(networks, m, state, states, next_states, n, stride, sse, scratch);
+  dispatch().current().errors(networks, m, state, states, next_states, n, stride, sse, scratch);
 }
 
-void kernel_activate(Activation activation, float* x, std::int64_t n) { dispatch().activate(activation, x, n); }
+void kernel_activate(Activation activation, float* x, std::int64_t n) { dispatch().current().activate(activation, x, n); }
 
-const char* kernel_target() { return dispatch().name; }
+const char* kernel_target() { return dispatch().current().name; }
+
+std::vector<std::string> kernel_targets() {
+  std::vector<std::string> out;
+  for (const auto& t : dispatch().targets)
+    if (t.supported) out.push_back(t.name);
+  return out;
+}
+
+bool set_kernel_target(const std::string& name) {
+  Dispatch& d = dispatch();
+  for (std::size_t i = 0; i < d.targets.size(); ++i)
+    if (d.targets[i].supported && name == d.targets[i].name) {
+      d.chosen = i;
+      return true;
+    }
+  return false;
+}
 
 }  // namespace game

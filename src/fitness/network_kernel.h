@@ -17,6 +17,7 @@
 // variable s at column s * stride), every column padded to a multiple of kTile with zeros.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "models/activation.h"
@@ -62,7 +63,11 @@ void network_errors(const KernelNetwork* networks, int m, const std::vector<int>
 // activation rate measures.
 void kernel_activate(Activation activation, float* x, std::int64_t n);
 
-// "avx512", "avx2" or "x86-64": the code network_errors runs on this machine.
+// "avx512", "avx2" or "x86-64": the code network_errors runs (the best this CPU supports).
 const char* kernel_target();
+// The targets this CPU can run, plainest first; for tests and benchmarks, switching to one of
+// them (false if it cannot run here). Not for use while other threads are in the kernel.
+std::vector<std::string> kernel_targets();
+bool set_kernel_target(const std::string& name);
 
 }  // namespace game

@@ -3,32 +3,58 @@
 // 256 or 0: GCC's C++ front end does not set __AVX512F__ and friends for a pragma).
 // Everything here is inlined into the two entry points at the end, errors() and activate().
 
-// Sixteen floats as one value: one AVX-512 register, two AVX2 or four SSE registers, so the
-// accumulators below stay in registers whatever the target (GCC vector extensions).
-typedef float v16 __attribute__((vector_size(64)));
-typedef float v16u __attribute__((vector_size(64), aligned(4), may_alias));
-typedef double v8d __attribute__((vector_size(64)));
-typedef int v16i __attribute__((vector_size(64)));
+// One native vector of kW floats (AVX-512 16, AVX2 8, SSE 4) as a value, with GCC vector
+// extensions: the accumulators below stay in registers, and every operation maps to one
+// instruction of the target (a wider type would be split, and its compares and selects
+// scalarised, on the narrower targets).
+#if GAME_KERNEL_ISA == 512
+constexpr int kW = 16;
+#elif GAME_KERNEL_ISA == 256
+constexpr int kW = 8;
+#else
+constexpr int kW = 4;
+#endif
+typedef float vf __attribute__((vector_size(4 * kW)));
+typedef float vfu __attribute__((vector_size(4 * kW), aligned(4), may_alias));
+typedef double vd __attribute__((vector_size(4 * kW)));  // kW / 2 doubles
+typedef int vi __attribute__((vector_size(4 * kW)));
 
-GAME_KERNEL_INLINE v16 load(const float* p) { return *reinterpret_cast<const v16u*>(p); }
-GAME_KERNEL_INLINE void store(float* p, v16 v) { *reinterpret_cast<v16u*>(p) = v; }
-GAME_KERNEL_INLINE v16 splat(float x) { return v16{} + x; }
+GAME_KERNEL_INLINE vf load(const float* p) { return *reinterpret_cast<const vfu*>(p); }
+GAME_KERNEL_INLINE void store(float* p, vf v) { *reinterpret_cast<vfu*>(p) = v; }
+GAME_KERNEL_INLINE vf splat(float x) { return vf{} + x; }
+
+// The low and high halves of a float vector as doubles.
+GAME_KERNEL_INLINE vd low_half(vf e) {
+#if GAME_KERNEL_ISA == 512
+  return __builtin_convertvector(__builtin_shufflevector(e, e, 0, 1, 2, 3, 4, 5, 6, 7), vd);
+#elif GAME_KERNEL_ISA == 256
+  return __builtin_convertvector(__builtin_shufflevector(e, e, 0, 1, 2, 3), vd);
+#else
+  return __builtin_convertvector(__builtin_shufflevector(e, e, 0, 1), vd);
+#endif
+}
+GAME_KERNEL_INLINE vd high_half(vf e) {
+#if GAME_KERNEL_ISA == 512
+  return __builtin_convertvector(__builtin_shufflevector(e, e, 8, 9, 10, 11, 12, 13, 14, 15), vd);
+#elif GAME_KERNEL_ISA == 256
+  return __builtin_convertvector(__builtin_shufflevector(e, e, 4, 5, 6, 7), vd);
+#else
+  return __builtin_convertvector(__builtin_shufflevector(e, e, 2, 3), vd);
+#endif
+}
 
 // p / q for the tanh's denominators (positive, away from zero and infinity): with AVX-512 or
 // AVX2 a reciprocal estimate refined by one Newton step (about 2^-22 relative, a few float
 // ulp) instead of a division, whose throughput bounds the activation otherwise.
-GAME_KERNEL_INLINE v16 divide(v16 p, v16 q) {
+GAME_KERNEL_INLINE vf divide(vf p, vf q) {
 #if GAME_KERNEL_ISA == 512
-  v16 r = reinterpret_cast<v16>(_mm512_maskz_rcp14_ps(static_cast<__mmask16>(0xFFFF), reinterpret_cast<__m512>(q)));
+  vf r = reinterpret_cast<vf>(_mm512_maskz_rcp14_ps(static_cast<__mmask16>(0xFFFF), reinterpret_cast<__m512>(q)));
   r = r * (2.0f - q * r);
   return p * r;
 #elif GAME_KERNEL_ISA == 256
-  typedef float v8 __attribute__((vector_size(32)));
-  const v8 q0 = __builtin_shufflevector(q, q, 0, 1, 2, 3, 4, 5, 6, 7), q1 = __builtin_shufflevector(q, q, 8, 9, 10, 11, 12, 13, 14, 15);
-  v8 r0 = reinterpret_cast<v8>(_mm256_rcp_ps(reinterpret_cast<__m256>(q0))), r1 = reinterpret_cast<v8>(_mm256_rcp_ps(reinterpret_cast<__m256>(q1)));
-  r0 = r0 * (2.0f - q0 * r0);
-  r1 = r1 * (2.0f - q1 * r1);
-  return p * __builtin_shufflevector(r0, r1, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  vf r = reinterpret_cast<vf>(_mm256_rcp_ps(reinterpret_cast<__m256>(q)));
+  r = r * (2.0f - q * r);
+  return p * r;
 #else
   return p / q;
 #endif
@@ -36,29 +62,29 @@ GAME_KERNEL_INLINE v16 divide(v16 p, v16 q) {
 
 // Eigen's generic_fast_tanh_float (Eigen/src/Core/MathFunctionsImpl.h): a 13/6 rational
 // approximation, accurate to a few ulp on [-c, c] and +-1 outside; x itself near zero.
-GAME_KERNEL_INLINE v16 fast_tanh(v16 a) {
-  const v16 clamp = splat(7.90531110763549805f);
-  v16 x = a > clamp ? clamp : a;
+GAME_KERNEL_INLINE vf fast_tanh(vf a) {
+  const vf clamp = splat(7.90531110763549805f);
+  vf x = a > clamp ? clamp : a;
   x = x < -clamp ? -clamp : x;
-  const v16 x2 = x * x;
-  v16 p = x2 * -2.76076847742355e-16f + 2.00018790482477e-13f;
+  const vf x2 = x * x;
+  vf p = x2 * -2.76076847742355e-16f + 2.00018790482477e-13f;
   p = x2 * p + -8.60467152213735e-11f;
   p = x2 * p + 5.12229709037114e-08f;
   p = x2 * p + 1.48572235717979e-05f;
   p = x2 * p + 6.37261928875436e-04f;
   p = x2 * p + 4.89352455891786e-03f;
   p = x * p;
-  v16 q = x2 * 1.19825839466702e-06f + 1.18534705686654e-04f;
+  vf q = x2 * 1.19825839466702e-06f + 1.18534705686654e-04f;
   q = x2 * q + 2.26843463243900e-03f;
   q = x2 * q + 4.89352518554385e-03f;
-  const v16 r = divide(p, q);
+  const vf r = divide(p, q);
   return x2 < 0.0004f * 0.0004f ? a : r;  // |a| < 0.0004, with one comparison
 }
 
 enum class Act { Logistic, Tanh, Relu };
 
 template <Act A>
-GAME_KERNEL_INLINE v16 activate(v16 x) {
+GAME_KERNEL_INLINE vf activate(vf x) {
   if constexpr (A == Act::Tanh) return fast_tanh(x);
   else if constexpr (A == Act::Logistic) return 0.5f * fast_tanh(0.5f * x) + 0.5f;
   else return x > 0.0f ? x : splat(0.0f);
@@ -71,32 +97,32 @@ GAME_KERNEL_INLINE void dense(const float* const* in, std::int64_t offset, int n
                               std::int64_t tile) {
   int o = 0;
   for (; o + U <= n_out; o += U)
-    for (std::int64_t c = 0; c < tile; c += 16 * NV) {
-      v16 acc[U][NV];
+    for (std::int64_t c = 0; c < tile; c += kW * NV) {
+      vf acc[U][NV];
       for (int u = 0; u < U; ++u)
         for (int v = 0; v < NV; ++v) acc[u][v] = splat(b[o + u]);
       for (int k = 0; k < n_in; ++k) {
         const float* x = in[k] + offset + c;
-        v16 xv[NV];
-        for (int v = 0; v < NV; ++v) xv[v] = load(x + 16 * v);
+        vf xv[NV];
+        for (int v = 0; v < NV; ++v) xv[v] = load(x + kW * v);
         for (int u = 0; u < U; ++u) {
           const float wk = w[static_cast<std::ptrdiff_t>(o + u) * n_in + k];
           for (int v = 0; v < NV; ++v) acc[u][v] += wk * xv[v];
         }
       }
       for (int u = 0; u < U; ++u)
-        for (int v = 0; v < NV; ++v) store(out + static_cast<std::ptrdiff_t>(o + u) * tile + c + 16 * v, activate<A>(acc[u][v]));
+        for (int v = 0; v < NV; ++v) store(out + static_cast<std::ptrdiff_t>(o + u) * tile + c + kW * v, activate<A>(acc[u][v]));
     }
   for (; o < n_out; ++o)
-    for (std::int64_t c = 0; c < tile; c += 16 * NV) {
-      v16 acc[NV];
+    for (std::int64_t c = 0; c < tile; c += kW * NV) {
+      vf acc[NV];
       for (int v = 0; v < NV; ++v) acc[v] = splat(b[o]);
       for (int k = 0; k < n_in; ++k) {
         const float wk = w[static_cast<std::ptrdiff_t>(o) * n_in + k];
         const float* x = in[k] + offset + c;
-        for (int v = 0; v < NV; ++v) acc[v] += wk * load(x + 16 * v);
+        for (int v = 0; v < NV; ++v) acc[v] += wk * load(x + kW * v);
       }
-      for (int v = 0; v < NV; ++v) store(out + static_cast<std::ptrdiff_t>(o) * tile + c + 16 * v, activate<A>(acc[v]));
+      for (int v = 0; v < NV; ++v) store(out + static_cast<std::ptrdiff_t>(o) * tile + c + kW * v, activate<A>(acc[v]));
     }
 }
 
@@ -113,13 +139,12 @@ GAME_KERNEL_INLINE void dense_activated(Activation activation, const float* cons
 // The one-output last layer and its squared errors against the labels (columns from `valid`
 // on masked), added to two lanes of eight doubles.
 // (prediction - label)^2 of 16 columns from c0 (those from `valid` on masked) into two lanes.
-GAME_KERNEL_INLINE void add_errors(v16 prediction, const float* labels, std::int64_t c0, std::int64_t valid, v8d* lanes) {
-  v16i index;
-  for (int i = 0; i < 16; ++i) index[i] = i;
-  const v16i limit = v16i{} + static_cast<int>(std::min<std::int64_t>(valid - c0, 16));
-  const v16 e = index < limit ? prediction - load(labels + c0) : splat(0.0f);
-  const v8d lo = __builtin_convertvector(__builtin_shufflevector(e, e, 0, 1, 2, 3, 4, 5, 6, 7), v8d);
-  const v8d hi = __builtin_convertvector(__builtin_shufflevector(e, e, 8, 9, 10, 11, 12, 13, 14, 15), v8d);
+GAME_KERNEL_INLINE void add_errors(vf prediction, const float* labels, std::int64_t c0, std::int64_t valid, vd* lanes) {
+  vi index;
+  for (int i = 0; i < kW; ++i) index[i] = i;
+  const vi limit = vi{} + static_cast<int>(std::min<std::int64_t>(valid - c0, kW));
+  const vf e = index < limit ? prediction - load(labels + c0) : splat(0.0f);
+  const vd lo = low_half(e), hi = high_half(e);
   lanes[0] += lo * lo;
   lanes[1] += hi * hi;
 }
@@ -130,29 +155,29 @@ GAME_KERNEL_INLINE void add_errors(v16 prediction, const float* labels, std::int
 template <int NV, Act A>
 GAME_KERNEL_INLINE void single_hidden_errors(const float* const* in, std::int64_t offset, int n_in, const float* w1, const float* b1, int h,
                                              const float* w2, float b2, const float* labels, std::int64_t valid, std::int64_t tile,
-                                             v8d* lanes) {
-  for (std::int64_t c = 0; c < tile; c += 16 * NV) {
-    v16 out[NV];
+                                             vd* lanes) {
+  for (std::int64_t c = 0; c < tile; c += kW * NV) {
+    vf out[NV];
     for (int v = 0; v < NV; ++v) out[v] = splat(b2);
     for (int u = 0; u < h; ++u) {
-      v16 acc[NV];
+      vf acc[NV];
       for (int v = 0; v < NV; ++v) acc[v] = splat(b1[u]);
       for (int k = 0; k < n_in; ++k) {
         const float wk = w1[static_cast<std::ptrdiff_t>(u) * n_in + k];
         const float* x = in[k] + offset + c;
-        for (int v = 0; v < NV; ++v) acc[v] += wk * load(x + 16 * v);
+        for (int v = 0; v < NV; ++v) acc[v] += wk * load(x + kW * v);
       }
       const float wu = w2[u];
       for (int v = 0; v < NV; ++v) out[v] += wu * activate<A>(acc[v]);
     }
-    for (int v = 0; v < NV; ++v) add_errors(out[v], labels, c + 16 * v, valid, lanes);
+    for (int v = 0; v < NV; ++v) add_errors(out[v], labels, c + kW * v, valid, lanes);
   }
 }
 
 template <int NV>
 GAME_KERNEL_INLINE void single_hidden_activated(Activation activation, const float* const* in, std::int64_t offset, int n_in, const float* w1,
                                                 const float* b1, int h, const float* w2, float b2, const float* labels, std::int64_t valid,
-                                                std::int64_t tile, v8d* lanes) {
+                                                std::int64_t tile, vd* lanes) {
   switch (activation) {
     case Activation::Tanh: single_hidden_errors<NV, Act::Tanh>(in, offset, n_in, w1, b1, h, w2, b2, labels, valid, tile, lanes); return;
     case Activation::Logistic: single_hidden_errors<NV, Act::Logistic>(in, offset, n_in, w1, b1, h, w2, b2, labels, valid, tile, lanes); return;
@@ -162,16 +187,16 @@ GAME_KERNEL_INLINE void single_hidden_activated(Activation activation, const flo
 
 template <int NV>
 GAME_KERNEL_INLINE void output_errors(const float* const* in, int n_in, const float* w, float bias, const float* labels, std::int64_t valid,
-                                      std::int64_t tile, v8d* lanes) {
-  for (std::int64_t c = 0; c < tile; c += 16 * NV) {
-    v16 acc[NV];
+                                      std::int64_t tile, vd* lanes) {
+  for (std::int64_t c = 0; c < tile; c += kW * NV) {
+    vf acc[NV];
     for (int v = 0; v < NV; ++v) acc[v] = splat(bias);
     for (int k = 0; k < n_in; ++k) {
       const float wk = w[k];
       const float* x = in[k] + c;
-      for (int v = 0; v < NV; ++v) acc[v] += wk * load(x + 16 * v);
+      for (int v = 0; v < NV; ++v) acc[v] += wk * load(x + kW * v);
     }
-    for (int v = 0; v < NV; ++v) add_errors(acc[v], labels, c + 16 * v, valid, lanes);
+    for (int v = 0; v < NV; ++v) add_errors(acc[v], labels, c + kW * v, valid, lanes);
   }
 }
 
@@ -220,10 +245,10 @@ GAME_KERNEL_INLINE void errors_body(const KernelNetwork* networks, int m, const 
     s.rows_a[static_cast<std::size_t>(u)] = s.hidden_a.data() + static_cast<std::ptrdiff_t>(u) * kKernelTile;
     s.rows_b[static_cast<std::size_t>(u)] = s.hidden_b.data() + static_cast<std::ptrdiff_t>(u) * kKernelTile;
   }
-  v8d lanes[64][2];  // up to 64 networks per call in one pass; more go in rounds
+  vd lanes[64][2];  // up to 64 networks per call in one pass; more go in rounds
   for (int first = 0; first < m; first += 64) {
     const int count = std::min(64, m - first);
-    for (int j = 0; j < count; ++j) lanes[j][0] = lanes[j][1] = v8d{};
+    for (int j = 0; j < count; ++j) lanes[j][0] = lanes[j][1] = vd{};
     for (std::int64_t t0 = 0; t0 < stride; t0 += kKernelTile) {
       const std::int64_t valid = std::min<std::int64_t>(kKernelTile, n - t0);
       const float* fj = s.folded.data();
@@ -259,9 +284,9 @@ GAME_KERNEL_INLINE void errors_body(const KernelNetwork* networks, int m, const 
       }
     }
     for (int jj = 0; jj < count; ++jj) {
-      const v8d both = lanes[jj][0] + lanes[jj][1];
+      const vd both = lanes[jj][0] + lanes[jj][1];
       double total = 0;
-      for (int i = 0; i < 8; ++i) total += both[i];
+      for (int i = 0; i < kW / 2; ++i) total += both[i];
       sse[first + jj] = total;
     }
   }
@@ -269,10 +294,10 @@ GAME_KERNEL_INLINE void errors_body(const KernelNetwork* networks, int m, const 
 
 template <Act A>
 GAME_KERNEL_INLINE void activate_all(float* x, std::int64_t n) {
-  const std::int64_t whole = n / 16 * 16;
-  for (std::int64_t c = 0; c < whole; c += 16) store(x + c, activate<A>(load(x + c)));
+  const std::int64_t whole = n / kW * kW;
+  for (std::int64_t c = 0; c < whole; c += kW) store(x + c, activate<A>(load(x + c)));
   if (whole < n) {
-    float rest[16] = {};
+    float rest[kW] = {};
     std::copy(x + whole, x + n, rest);
     store(rest, activate<A>(load(rest)));
     std::copy(rest, rest + (n - whole), x + whole);
@@ -290,12 +315,14 @@ GAME_KERNEL_INLINE void activate_body(Activation activation, float* x, std::int6
 
 void errors(const KernelNetwork* networks, int m, const std::vector<int>& state, const float* states, const float* next_states,
             std::int64_t n, std::int64_t stride, double* sse, KernelScratch& s) {
+  // kW * NV columns a chunk (64, 32, 16), U output units a pass: at most 8 accumulators on
+  // AVX-512 and AVX2, 4 on SSE's 16 registers.
 #if GAME_KERNEL_ISA == 512
   errors_body<4, 2>(networks, m, state, states, next_states, n, stride, sse, s);
 #elif GAME_KERNEL_ISA == 256
-  errors_body<2, 2>(networks, m, state, states, next_states, n, stride, sse, s);
+  errors_body<4, 2>(networks, m, state, states, next_states, n, stride, sse, s);
 #else
-  errors_body<2, 1>(networks, m, state, states, next_states, n, stride, sse, s);
+  errors_body<4, 1>(networks, m, state, states, next_states, n, stride, sse, s);
 #endif
 }
 
