@@ -100,7 +100,7 @@ class BadDatasetFile : public ::testing::Test {
 };
 
 TEST_F(BadDatasetFile, NamesTheFileAndField) {
-  std::string e = error_after([](auto& d) { d.erase("rewards"); });
+  std::string e = error_after([](auto& d) { (void)d.erase("rewards"); });
   EXPECT_NE(e.find("bad.pt: missing field 'rewards'"), std::string::npos) << e;
   e = error_after([](auto& d) { d.insert_or_assign("states", torch::zeros({10, 3})); });
   EXPECT_NE(e.find("'states' has shape [10, 3], expected [10, 2]"), std::string::npos) << e;
@@ -128,7 +128,7 @@ TEST_F(BadDatasetFile, NamesTheFileAndField) {
   EXPECT_NE(e.find("actions[3] = 7 is out of range 0..1"), std::string::npos) << e;
   e = error_after([](auto& d) { d.insert_or_assign("meta", std::string("{\"format\": \"game.transitions\", \"version\": 3}")); });
   EXPECT_NE(e.find("meta.version 3 is not supported (this build reads 1 to 2)"), std::string::npos) << e;
-  e = error_after([](auto& d) { d.erase("durations"); });
+  e = error_after([](auto& d) { (void)d.erase("durations"); });
   EXPECT_NE(e.find("bad.pt: missing field 'durations'"), std::string::npos) << e;
 }
 

@@ -142,7 +142,7 @@ TEST(DatasetFile, VersionOneFilesLoadWithUnitDurations) {
   // Rewrite it as version 1 wrote it: no durations, no transition.
   const std::string bytes = read_file(dir.file("v2.pt"));
   auto dict = torch::pickle_load(std::vector<char>(bytes.begin(), bytes.end())).toGenericDict();
-  dict.erase("durations");
+  (void)dict.erase("durations");
   auto meta = nlohmann::json::parse(dict.at("meta").toStringRef());
   meta["version"] = 1;
   meta.erase("transition");
