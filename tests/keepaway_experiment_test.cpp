@@ -39,12 +39,13 @@ int run(const std::string& args, std::string* output = nullptr) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// Every result file but the figures, the report and the wall times: the searches' seconds, and
-// the models' (models.pt holds its report, seconds included; its networks show in the searches).
+// Every result file but the figures, the report and the wall times: timings.json, the
+// searches' seconds, and the models' (models.pt holds its report, seconds included; its
+// networks show in the searches).
 std::map<std::string, std::string> results_of(const fs::path& out) {
   std::map<std::string, std::string> files;
   for (const auto& [name, stamp] : finished_files(out)) {
-    if (fs::path(name).extension() == ".png" || name == "report.md" || name.rfind("models.", 0) == 0) continue;
+    if (fs::path(name).extension() == ".png" || name == "report.md" || name == "timings.json" || name.rfind("models.", 0) == 0) continue;
     if (name.rfind("search/", 0) == 0) {
       auto search = nlohmann::json::parse(stamp.content);
       for (auto& t : search["trials"]) t.erase("seconds");
@@ -115,9 +116,15 @@ TEST_F(KeepawayExperiment, TinyRunHasEveryStageTableTwoBothFiguresAndAllHypothes
       for (const auto& e : fs::recursive_directory_iterator(cut / "transfer")) n += e.is_regular_file() && e.path().extension() == ".json";
     return n;
   };
-  run_and_kill(command(cut), cut, [&] { return trials_in() >= 1; }, "transfer");
+  run_and_kill(
+      command(cut), cut, [&] { return trials_in() >= 1; }, "transfer");
   ASSERT_EQ(run(command(cut, " --resume")), 0);
-  EXPECT_EQ(results_of(cut), results_of(out));
+  const auto resumed = results_of(cut), whole = results_of(out);
+  ASSERT_EQ(resumed.size(), whole.size());
+  for (const auto& [name, content] : whole) {
+    ASSERT_TRUE(resumed.count(name)) << name;
+    EXPECT_TRUE(resumed.at(name) == content) << name << " differs after the kill and resume";
+  }
 }
 
 TEST_F(KeepawayExperiment, MasterIsRefusedWithItsCountBeforeAnyWork) {
