@@ -1,8 +1,8 @@
 #include "envs/mountain_car.h"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "util/errors.h"
 
@@ -18,8 +18,8 @@ TaskSpec mountain_car_spec(int axes) {
     spec.state_variables.push_back({axis_names[i], MountainCar::kMinPosition, MountainCar::kMaxPosition});
     spec.state_variables.push_back({std::string(axis_names[i]) + "_dot", -MountainCar::kMaxSpeed, MountainCar::kMaxSpeed});
   }
-  spec.actions = axes == 1 ? std::vector<std::string>{"Left", "Neutral", "Right"}
-                           : std::vector<std::string>{"Neutral", "West", "East", "South", "North"};
+  spec.actions =
+      axes == 1 ? std::vector<std::string>{"Left", "Neutral", "Right"} : std::vector<std::string>{"Neutral", "West", "East", "South", "North"};
   return spec;
 }
 
@@ -30,10 +30,8 @@ std::vector<std::vector<int>> mountain_car_forces(int axes) {
 
 }  // namespace
 
-MountainCar::MountainCar(const MountainCarConfig& config)
-    : config_(config), spec_(), forces_(), state_() {
-  if (config.axes != 1 && config.axes != 2)
-    throw InputError(fmt::format("mountain car: axes must be 1 (mc2d) or 2 (mc3d), got {}", config.axes));
+MountainCar::MountainCar(const MountainCarConfig& config) : config_(config), spec_(), forces_(), state_() {
+  if (config.axes != 1 && config.axes != 2) throw InputError(fmt::format("mountain car: axes must be 1 (mc2d) or 2 (mc3d), got {}", config.axes));
   if (config.max_steps < 1) throw InputError(fmt::format("mountain car: max_steps must be >= 1, got {}", config.max_steps));
   spec_ = mountain_car_spec(config.axes);
   forces_ = mountain_car_forces(config.axes);
@@ -56,8 +54,7 @@ std::vector<double> MountainCar::reset_to(const std::vector<double>& state) {
   for (std::size_t j = 0; j < state.size(); ++j) {
     const auto& variable = spec_.state_variables[j];
     if (!(state[j] >= variable.low && state[j] <= variable.high))
-      throw InputError(fmt::format("{}: start {} = {} is outside [{}, {}]", spec_.name, variable.name, state[j], variable.low,
-                                   variable.high));
+      throw InputError(fmt::format("{}: start {} = {} is outside [{}, {}]", spec_.name, variable.name, state[j], variable.low, variable.high));
   }
   state_ = state;
   steps_ = 0;

@@ -20,8 +20,8 @@
 namespace game {
 
 struct MountainCarConfig {
-  int axes = 1;                  // 1 = MC2D, 2 = MC3D
-  int max_steps = 5000;          // episode cap: truncated after this many steps
+  int axes = 1;          // 1 = MC2D, 2 = MC3D
+  int max_steps = 5000;  // episode cap: truncated after this many steps
   // Goal also requires every velocity >= this (gym's goal_velocity); nullopt = position only.
   std::optional<double> goal_velocity = 0.0;
 

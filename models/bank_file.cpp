@@ -71,7 +71,8 @@ void save_bank(const std::string& path, const TransitionBank& bank, const nlohma
   }
   module.define(forward_source(bank));
   const torch::jit::ExtraFilesMap extra{{"meta.json", bank_meta(bank).dump(2)}, {"report.json", report.dump(2)}};
-  write_file_atomically(path, [&](std::ostream& out) { module.save(out, extra); }, /*binary=*/true);
+  write_file_atomically(
+      path, [&](std::ostream& out) { module.save(out, extra); }, /*binary=*/true);
 }
 
 LoadedBank load_bank(const std::string& path) {

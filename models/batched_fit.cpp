@@ -27,7 +27,8 @@ std::int64_t batch_for(const std::vector<SamplePool>& train, const std::vector<F
 // The seeded permutation of one pool, redrawn at each of its epochs.
 class PoolOrder {
  public:
-  PoolOrder(const SamplePool& pool, std::int64_t batch) : pool_(pool), batch_(batch), steps_per_epoch_(std::max<std::int64_t>(1, pool.size() / batch)) {}
+  PoolOrder(const SamplePool& pool, std::int64_t batch)
+      : pool_(pool), batch_(batch), steps_per_epoch_(std::max<std::int64_t>(1, pool.size() / batch)) {}
   std::int64_t steps_per_epoch() const { return steps_per_epoch_; }
   // Writes the pool rows of minibatch `step` into out[0..batch).
   void rows(long step, std::int64_t offset, std::int64_t* out) {
@@ -154,7 +155,8 @@ FitResult fit_batched(const Architecture& architecture, const std::vector<Sample
       orders[static_cast<std::size_t>(s)].rows(step, offsets[static_cast<std::size_t>(s)], rows.data() + s * batch);
     const torch::Tensor row_tensor = torch::from_blob(rows.data(), {pools_used * batch}, torch::kInt64);
     const torch::Tensor pool_inputs = all_inputs.index_select(0, row_tensor).view({pools_used, batch, m});
-    const torch::Tensor y = all_targets.index_select(0, row_tensor).view({pools_used, batch, m}).index_select(0, slot_index).gather(2, target_index).squeeze(2);
+    const torch::Tensor y =
+        all_targets.index_select(0, row_tensor).view({pools_used, batch, m}).index_select(0, slot_index).gather(2, target_index).squeeze(2);
     const torch::Tensor predictions =
         pooled ? result.networks.forward_pooled(pool_inputs) : result.networks.forward(pool_inputs.index_select(0, slot_index));
     const torch::Tensor loss = (predictions - y).pow(2).mean(1).sum();

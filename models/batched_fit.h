@@ -43,9 +43,9 @@ struct FitOptions {
 };
 
 struct FitResult {
-  StackedMlp networks;                            // one row per job, in job order
+  StackedMlp networks;                              // one row per job, in job order
   std::vector<std::vector<double>> checkpoint_mse;  // [job][checkpoint]
-  long steps = 0;                                 // minibatch steps taken (the longest job's)
+  long steps = 0;                                   // minibatch steps taken (the longest job's)
 };
 
 using FitProgress = std::function<void(long step, long steps)>;

@@ -51,9 +51,10 @@ GridSpec grid_from_json(const nlohmann::json& j, const std::string& origin) {
       } else if (key == "refit_restarts") {
         grid.refit_restarts = value.get<int>();
       } else {
-        throw InputError(fmt::format("{}: unknown key '{}' (known: hidden_layers, activations, learning_rates, epochs, batch_size, "
-                                     "max_tuples_per_action, refit_restarts)",
-                                     origin, key));
+        throw InputError(
+            fmt::format("{}: unknown key '{}' (known: hidden_layers, activations, learning_rates, epochs, batch_size, "
+                        "max_tuples_per_action, refit_restarts)",
+                        origin, key));
       }
     } catch (const nlohmann::json::exception&) {
       throw InputError(fmt::format("{}: key '{}' has the wrong type: {}", origin, key, value.dump()));
@@ -80,8 +81,9 @@ GridSpec load_grid(const std::string& path) {
 nlohmann::json grid_to_json(const GridSpec& grid) {
   std::vector<std::string> activations;
   for (auto a : grid.activations) activations.emplace_back(activation_name(a));
-  return {{"hidden_layers", grid.hidden_layers}, {"activations", activations},     {"learning_rates", grid.learning_rates},
-          {"epochs", grid.epochs},               {"batch_size", grid.batch_size}, {"max_tuples_per_action", grid.max_tuples_per_action},
+  return {{"hidden_layers", grid.hidden_layers},   {"activations", activations},
+          {"learning_rates", grid.learning_rates}, {"epochs", grid.epochs},
+          {"batch_size", grid.batch_size},         {"max_tuples_per_action", grid.max_tuples_per_action},
           {"refit_restarts", grid.refit_restarts}};
 }
 

@@ -36,8 +36,7 @@ StackedMlp::StackedMlp(Architecture architecture, std::int64_t count) : architec
   flat_ = torch::zeros({count, columns});
 }
 
-StackedMlp::StackedMlp(Architecture architecture, std::vector<torch::Tensor> weights, std::vector<torch::Tensor> biases,
-                       const std::string& origin)
+StackedMlp::StackedMlp(Architecture architecture, std::vector<torch::Tensor> weights, std::vector<torch::Tensor> biases, const std::string& origin)
     : StackedMlp(std::move(architecture), weights.empty() ? 0 : weights[0].size(0)) {
   if (static_cast<int>(weights.size()) != layers() || biases.size() != weights.size())
     throw IoError(fmt::format("{}: {} has {} layers, expected {}", origin, architecture_.name(), weights.size(), layers()));
@@ -45,11 +44,10 @@ StackedMlp::StackedMlp(Architecture architecture, std::vector<torch::Tensor> wei
   for (int l = 0; l < layers(); ++l) {
     const auto& w = weights[static_cast<std::size_t>(l)];
     const auto& b = biases[static_cast<std::size_t>(l)];
-    if (w.sizes() != weight(l).sizes() || b.sizes() != bias(l).sizes() || w.scalar_type() != torch::kFloat32 ||
-        b.scalar_type() != torch::kFloat32)
-      throw IoError(fmt::format("{}: layer {} of {} has shapes [{}] and [{}], expected float32 [{}] and [{}]", origin, l,
-                                architecture_.name(), fmt::join(w.sizes().vec(), ","), fmt::join(b.sizes().vec(), ","),
-                                fmt::join(weight(l).sizes().vec(), ","), fmt::join(bias(l).sizes().vec(), ",")));
+    if (w.sizes() != weight(l).sizes() || b.sizes() != bias(l).sizes() || w.scalar_type() != torch::kFloat32 || b.scalar_type() != torch::kFloat32)
+      throw IoError(fmt::format("{}: layer {} of {} has shapes [{}] and [{}], expected float32 [{}] and [{}]", origin, l, architecture_.name(),
+                                fmt::join(w.sizes().vec(), ","), fmt::join(b.sizes().vec(), ","), fmt::join(weight(l).sizes().vec(), ","),
+                                fmt::join(bias(l).sizes().vec(), ",")));
     weight(l).copy_(w);
     bias(l).copy_(b);
   }

@@ -15,8 +15,7 @@ TransitionBank::TransitionBank(TaskSpec task, std::vector<BankGroup> groups, con
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     const auto& group = groups_[g];
     if (group.networks.architecture().inputs != m)
-      throw IoError(fmt::format("{}: group {} takes {} inputs, the task has {} state variables", origin, g,
-                                group.networks.architecture().inputs, m));
+      throw IoError(fmt::format("{}: group {} takes {} inputs, the task has {} state variables", origin, g, group.networks.architecture().inputs, m));
     if (static_cast<std::int64_t>(group.outputs.size()) != group.networks.count())
       throw IoError(fmt::format("{}: group {} has {} networks but {} outputs", origin, g, group.networks.count(), group.outputs.size()));
     for (std::size_t k = 0; k < group.outputs.size(); ++k) {
@@ -55,7 +54,8 @@ torch::Tensor TransitionBank::predict_action(int action, const torch::Tensor& st
     const std::int64_t count = std::min(kChunk, n - start);
     const torch::Tensor x = states.narrow(0, start, count);
     torch::Tensor slice = out.narrow(1, start, count);
-    for (const auto& part : action_slices_.at(static_cast<std::size_t>(action))) slice.index_copy_(0, part.variables, part.networks.forward_shared(x));
+    for (const auto& part : action_slices_.at(static_cast<std::size_t>(action)))
+      slice.index_copy_(0, part.variables, part.networks.forward_shared(x));
   }
   return out;
 }

@@ -44,8 +44,8 @@ class TransitionBank {
  private:
   TaskSpec task_;
   std::vector<BankGroup> groups_;
-  std::vector<torch::Tensor> output_index_;          // per group, [K] int64
-  std::vector<std::pair<int, int>> location_;        // output -> (group, row)
+  std::vector<torch::Tensor> output_index_;    // per group, [K] int64
+  std::vector<std::pair<int, int>> location_;  // output -> (group, row)
   // Per action, that action's networks of each group, and the variables they predict.
   struct ActionSlice {
     StackedMlp networks;

@@ -188,7 +188,8 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
       const int a = job.pool / folds;
       const std::size_t lr = static_cast<std::size_t>(std::find(grid.learning_rates.begin(), grid.learning_rates.end(), job.learning_rate) -
                                                       grid.learning_rates.begin());
-      for (std::size_t ep = 0; ep < n_ep; ++ep) cv[static_cast<std::size_t>(a * m + job.target)][setting_index(arch, lr, ep)] += fit.checkpoint_mse[k][ep];
+      for (std::size_t ep = 0; ep < n_ep; ++ep)
+        cv[static_cast<std::size_t>(a * m + job.target)][setting_index(arch, lr, ep)] += fit.checkpoint_mse[k][ep];
     }
   });
   steps_done += std::accumulate(fit_progress.begin(), fit_progress.end(), 0L);
@@ -198,7 +199,8 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
   std::vector<NetworkReport> reports(static_cast<std::size_t>(v * m));
   std::vector<SamplePool> refit_train, test;
   for (int a = 0; a < v; ++a) {
-    refit_train.push_back(pool_of_rows(tensors, split.train[static_cast<std::size_t>(a)], derive_seed(options.seed, kRefitOrderStream, static_cast<std::uint64_t>(a))));
+    refit_train.push_back(
+        pool_of_rows(tensors, split.train[static_cast<std::size_t>(a)], derive_seed(options.seed, kRefitOrderStream, static_cast<std::uint64_t>(a))));
     test.push_back(pool_of_rows(tensors, split.test[static_cast<std::size_t>(a)], 0));
   }
   std::map<std::size_t, std::vector<int>> outputs_by_arch;

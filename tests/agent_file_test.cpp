@@ -8,8 +8,8 @@
 #include "rl/agent_file.h"
 #include "rl/episode_runner.h"
 #include "rl/learning_defaults.h"
-#include "util/atomic_file.h"
 #include "test_support.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
 
 namespace game {

@@ -38,7 +38,7 @@ TEST(BatchedFit, BatchEqualsSeparateRuns) {
     }
   }
   EXPECT_TRUE(std::isnan(together.checkpoint_mse[3][1]));  // job 3 trains 1 epoch only
-  EXPECT_EQ(together.steps, 3 * (600 / 100));  // the longest job: 3 epochs of pool 0
+  EXPECT_EQ(together.steps, 3 * (600 / 100));              // the longest job: 3 epochs of pool 0
 }
 
 TEST(BatchedFit, LearnsAndScoresOnValidation) {
@@ -99,7 +99,9 @@ TEST(BatchedFit, PooledLayoutEqualsSeparateRuns) {
   EXPECT_TRUE(torch::allclose(together.networks.flat(), separately.networks.flat(), 1e-5, 1e-6));
   for (std::size_t k = 0; k < jobs.size(); ++k)
     for (std::size_t c = 0; c < 2; ++c)
-      if (!std::isnan(separately.checkpoint_mse[k][c])) EXPECT_NEAR(together.checkpoint_mse[k][c], separately.checkpoint_mse[k][c], 1e-6);
+      if (!std::isnan(separately.checkpoint_mse[k][c])) {
+        EXPECT_NEAR(together.checkpoint_mse[k][c], separately.checkpoint_mse[k][c], 1e-6);
+      }
 }
 
 TEST(StackedMlp, PooledForwardAgreesWithPerNetwork) {

@@ -65,8 +65,9 @@ void expect_error(const std::string& args, const std::string& needle) {
 }
 
 TEST(RunCli, HelpExitsZeroOnEveryCommand) {
-  for (const char* command : {"--help", "env --help", "env info --help", "env rollout --help", "agent train --help", "agent eval --help",
-                              "data collect --help", "models train --help", "evolve --help", "experiment mountain-car --help", "stats ranksum --help"}) {
+  for (const char* command :
+       {"--help", "env --help", "env info --help", "env rollout --help", "agent train --help", "agent eval --help", "data collect --help",
+        "models train --help", "evolve --help", "experiment mountain-car --help", "stats ranksum --help"}) {
     const Ran r = game(command);
     EXPECT_EQ(r.status, 0) << command;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << command;
@@ -130,7 +131,8 @@ TEST(RunCli, DataModelsAndSearchBadInput) {
   const std::string d3 = dir.file("d3.pt"), d2 = dir.file("d2.pt"), m = dir.file("m.pt"), grid = dir.file("grid.json");
   ASSERT_EQ(game("data collect --env mc3d --episodes 2 --random --max-steps 1000 --seed 1 --out " + d3).status, 0);
   ASSERT_EQ(game("data collect --env mc2d --episodes 3 --train --seed 1 --out " + d2).status, 0);
-  game::write_file_atomically(grid, std::string(R"({"hidden_layers": [[6]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [2], "refit_restarts": 1})"));
+  game::write_file_atomically(
+      grid, std::string(R"({"hidden_layers": [[6]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [2], "refit_restarts": 1})"));
   ASSERT_EQ(game("models train --data " + d3 + " --out " + m + " --grid " + grid + " --folds 0").status, 0);
 
   // Data and models: mismatched task, unknown grid key, missing files, an action without tuples.

@@ -4,10 +4,10 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <algorithm>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -25,7 +25,6 @@ struct CommandRun {
 
 class Cli : public ::testing::Test {
  protected:
-
   CommandRun game(const std::string& args) const {
     const std::string err_path = dir_.file("stderr.txt");
     const std::string command = std::string(GAME_BINARY) + " " + args + " 2>" + err_path;
@@ -263,7 +262,8 @@ TEST_F(CliModels, CollectTrainInspectAndEvaluate) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["task"]["name"], "mc3d");
 
-  game::write_file_atomically(grid, std::string(R"({"hidden_layers": [[6]], "activations": ["tanh", "relu"], "learning_rates": [0.01], "epochs": [2, 4]})"));
+  game::write_file_atomically(
+      grid, std::string(R"({"hidden_layers": [[6]], "activations": ["tanh", "relu"], "learning_rates": [0.01], "epochs": [2, 4]})"));
   r = game("models train --data " + d3 + " --out " + m + " --grid " + grid + " --folds 2 --seed 3");
   ASSERT_EQ(r.status, 0) << r.err;
   summary = nlohmann::json::parse(r.out);
@@ -298,7 +298,8 @@ TEST_F(CliSearch, FitnessAndEvolveOnMountainCar) {
   const std::string source = path("source.pt"), target = path("target.pt"), m = path("m.pt"), grid = path("grid.json");
   ASSERT_EQ(game("data collect --env mc2d --episodes 3 --train --seed 1 --out " + source).status, 0);
   ASSERT_EQ(game("data collect --env mc3d --episodes 2 --random --max-steps 1000 --seed 1 --out " + target).status, 0);
-  game::write_file_atomically(grid, std::string(R"({"hidden_layers": [[6]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [3], "refit_restarts": 1})"));
+  game::write_file_atomically(
+      grid, std::string(R"({"hidden_layers": [[6]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [3], "refit_restarts": 1})"));
   ASSERT_EQ(game("models train --data " + target + " --out " + m + " --grid " + grid + " --folds 0").status, 0);
 
   CommandRun r = game("fitness --models " + m + " --source " + source + " --mapping x,x_dot,x,x_dot\\|Neutral,Left,Right,Left,Right");

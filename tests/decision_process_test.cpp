@@ -105,7 +105,7 @@ TEST(Collect, KeepawayCycleTuplesAreTheControllingKeepersViewAtTheCyclesStartAnd
   process.act(1);  // pass to the nearest teammate
   ASSERT_GE(keepers.size(), 2u);
   EXPECT_EQ(actions[1], 1);
-  EXPECT_EQ(before[1], after[0]);  // the next cycle starts where the last one ended
+  EXPECT_EQ(before[1], after[0]);                     // the next cycle starts where the last one ended
   for (std::size_t i = 2; i < keepers.size(); ++i) {  // a repositioning kick repeats the pass, each cycle from the last
     EXPECT_EQ(keepers[i], keepers[i - 1]);
     EXPECT_EQ(before[i], after[i - 1]);

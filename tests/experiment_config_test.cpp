@@ -38,7 +38,8 @@ TEST(ExperimentConfig, WithoutTheNewKeysEveryAgentKeepsThePapersSettings) {
 }
 
 TEST(ExperimentConfig, TuningKeysTakeTheirDefaultsWhereAbsent) {
-  const auto c = MountainCarExperimentConfig::from_json({{"tuning", {{"seeds", 2}}}, {"transfer_sarsa", {{"alpha", 0.5}, {"lambda", 0.5}}}}, "t.json");
+  const auto c =
+      MountainCarExperimentConfig::from_json({{"tuning", {{"seeds", 2}}}, {"transfer_sarsa", {{"alpha", 0.5}, {"lambda", 0.5}}}}, "t.json");
   ASSERT_TRUE(c.tuning.has_value());
   EXPECT_EQ(c.tuning->alpha, (std::vector<double>{0.1, 0.2, 0.5, 0.75}));
   EXPECT_EQ(c.tuning->lambda, (std::vector<double>{0.5, 0.9, 0.99}));
@@ -69,15 +70,15 @@ TEST(KeepawayExperimentConfig, TheShippedConfigIsTheDefaultsAndTheOthersLoad) {
 }
 
 TEST(ExperimentConfig, RefusesBadValuesNamingFileAndField) {
-  for (const auto& [j, field] : std::vector<std::pair<nlohmann::json, std::string>>{
-           {{{"tuning", {{"alpha", nlohmann::json::array()}}}}, "tuning.alpha"},
-           {{{"tuning", {{"lambda", {0.5, 1.5}}}}}, "lambda"},
-           {{{"tuning", {{"seeds", 0}}}}, "tuning.seeds"},
-           {{{"tuning", {{"episode", 10}}}}, "tuning.episode"},
-           {{{"tuning", 3}}, "tuning"},
-           {{{"transfer_sarsa", {{"alpha", 0}}}}, "alpha"},
-           {{{"transfer_sarsa", {{"gamma", 0.9}}}}, "transfer_sarsa.gamma"},
-           {{{"transfer_sarsa", {{"alpha", "big"}}}}, "transfer_sarsa"}}) {
+  for (const auto& [j, field] :
+       std::vector<std::pair<nlohmann::json, std::string>>{{{{"tuning", {{"alpha", nlohmann::json::array()}}}}, "tuning.alpha"},
+                                                           {{{"tuning", {{"lambda", {0.5, 1.5}}}}}, "lambda"},
+                                                           {{{"tuning", {{"seeds", 0}}}}, "tuning.seeds"},
+                                                           {{{"tuning", {{"episode", 10}}}}, "tuning.episode"},
+                                                           {{{"tuning", 3}}, "tuning"},
+                                                           {{{"transfer_sarsa", {{"alpha", 0}}}}, "alpha"},
+                                                           {{{"transfer_sarsa", {{"gamma", 0.9}}}}, "transfer_sarsa.gamma"},
+                                                           {{{"transfer_sarsa", {{"alpha", "big"}}}}, "transfer_sarsa"}}) {
     const std::string message = refusal(j);
     EXPECT_NE(message.find("my.json"), std::string::npos) << j.dump() << ": " << message;
     EXPECT_NE(message.find(field), std::string::npos) << j.dump() << ": " << message;

@@ -23,9 +23,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "run_and_kill.h"
 #include "stats/rank_sum.h"
 #include "stats/summary.h"
-#include "run_and_kill.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
 
@@ -74,8 +74,8 @@ TEST(Experiment, TinyRunProducesACompleteReport) {
   game::write_file_atomically(tiny_config(), std::string(kTinyConfig));
   const std::string out = tiny_out();
   ASSERT_EQ(run("experiment mountain-car --threads 2 --config " + tiny_config() + " --out " + out), 0);
-  for (const char* file : {"report.md", "figure1.png", "figure3.png", "summary.json", "models.pt", "d_source.pt", "d_target.pt",
-                           "search/game.json", "search/rmhc.json", "search/master.json"})
+  for (const char* file : {"report.md", "figure1.png", "figure3.png", "summary.json", "models.pt", "d_source.pt", "d_target.pt", "search/game.json",
+                           "search/rmhc.json", "search/master.json"})
     EXPECT_TRUE(fs::exists(fs::path(out) / file)) << file;
   const auto summary = json_of(fs::path(out) / "summary.json");
   EXPECT_EQ(summary["hypotheses"].size(), 5u);
@@ -85,7 +85,9 @@ TEST(Experiment, TinyRunProducesACompleteReport) {
     blend |= agent["agent"] == "master-blend" && agent["method"] == "master blend";
     EXPECT_EQ(agent["tuning"].size(), 2u) << agent["agent"];
     EXPECT_TRUE(fs::exists(fs::path(out) / "tuning" / (agent["agent"].get<std::string>() + ".json"))) << agent["agent"];
-    if (agent["agent"] == "no-transfer") EXPECT_EQ(agent["sarsa"]["alpha"], 0.75);  // kept, whatever the grid says
+    if (agent["agent"] == "no-transfer") {
+      EXPECT_EQ(agent["sarsa"]["alpha"], 0.75);  // kept, whatever the grid says
+    }
   }
   EXPECT_TRUE(blend);
   const std::string report = game::read_file(out + "/report.md");
@@ -162,7 +164,8 @@ TEST(Experiment, RefusesTheFolderWithoutResumeAndAnotherConfig) {
 int transfer_trials_in(const fs::path& out) {
   int trials = 0;
   if (fs::exists(out / "transfer"))
-    for (const auto& entry : fs::recursive_directory_iterator(out / "transfer")) trials += entry.is_regular_file() && entry.path().extension() == ".json";
+    for (const auto& entry : fs::recursive_directory_iterator(out / "transfer"))
+      trials += entry.is_regular_file() && entry.path().extension() == ".json";
   return trials;
 }
 
@@ -176,13 +179,16 @@ TEST(Experiment, ResumeAfterKillsInTheModelsSearchAndTransferStagesGivesTheSameR
   const fs::path cut = dir.file("cut");
   std::vector<std::map<std::string, Stamp>> before_kills;
   // Models: the target data is written, the networks are not yet.
-  run_and_kill(tiny_run(cut), cut, [&] { return fs::exists(cut / "d_target.pt"); }, "models");
+  run_and_kill(
+      tiny_run(cut), cut, [&] { return fs::exists(cut / "d_target.pt"); }, "models");
   before_kills.push_back(finished_files(cut));
   // Search: the networks are written, a search is under way.
-  run_and_kill(tiny_run(cut, " --resume"), cut, [&] { return fs::exists(cut / "models.pt"); }, "search");
+  run_and_kill(
+      tiny_run(cut, " --resume"), cut, [&] { return fs::exists(cut / "models.pt"); }, "search");
   before_kills.push_back(finished_files(cut));
   // Transfer: some trials are written.
-  run_and_kill(tiny_run(cut, " --resume"), cut, [&] { return transfer_trials_in(cut) >= 2; }, "transfer");
+  run_and_kill(
+      tiny_run(cut, " --resume"), cut, [&] { return transfer_trials_in(cut) >= 2; }, "transfer");
   before_kills.push_back(finished_files(cut));
   ASSERT_LT(transfer_trials_in(cut), 4 * 5);
 

@@ -94,10 +94,8 @@ TEST_F(EveryTarget, MatchesTorchOnMixedArchitectures) {
   const TaskSpec source = task("src", 3, 3), target = task("tgt", 5, 4);
   // 3 source columns: the one-hidden-layer networks take the fused path, the two-layer ones
   // the layered path.
-  const TransitionBank bank = mixed_bank(target, {{5, {6}, Activation::Tanh},
-                                                  {5, {4, 3}, Activation::Relu},
-                                                  {5, {7}, Activation::Logistic},
-                                                  {5, {3, 5}, Activation::Tanh}});
+  const TransitionBank bank =
+      mixed_bank(target, {{5, {6}, Activation::Tanh}, {5, {4, 3}, Activation::Relu}, {5, {7}, Activation::Logistic}, {5, {3, 5}, Activation::Tanh}});
   on_every_target([&] {
     // 1, a tile's worth and odd counts; the third source action never occurs.
     for (std::size_t n : {1u, 2u, 255u, 256u, 257u, 1001u}) expect_kernel_matches_torch(bank, random_data(source, n, n, 2), 3);

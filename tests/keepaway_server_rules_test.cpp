@@ -11,8 +11,8 @@
 #include "envs/keepaway/skills.h"
 #include "envs/keepaway/state_features.h"
 #include "envs/keepaway/world.h"
-#include "rl/learning_defaults.h"
 #include "envs/registry.h"
+#include "rl/learning_defaults.h"
 #include "test_support.h"
 
 namespace game::keepaway {
@@ -190,7 +190,7 @@ TEST(KeepawaySkills, PassArrivesNearTheEndSpeed) {
   EXPECT_LT(closest, 0.6);
   // Whole cycles of rolling: the ball passes the target a little faster than the end speed.
   EXPECT_GE(crossing_speed, kPassEndSpeed);
-  EXPECT_LE(crossing_speed, kPassEndSpeed / kBallDecay + 1e-4);  // (velocities pass through Box2D's floats)
+  EXPECT_LE(crossing_speed, kPassEndSpeed / kBallDecay + 1e-4);                            // (velocities pass through Box2D's floats)
   EXPECT_NEAR(kick_speed_to_travel(10.0, 1.2), 1.2 * std::pow(1 / kBallDecay, 7), 1e-12);  // 6.9 cycles, rounded
 }
 
@@ -212,8 +212,7 @@ TEST(KeepawaySkills, TheMarkerTakesTheLowestNumberedKeeperWithAnOpenLane) {
 
 TEST(KeepawayLearner, TileWidthsAreTheFrameworks) {
   EXPECT_EQ(framework_tile_widths({3, 2}), (std::vector<double>{2, 2, 3, 2, 3, 2, 3, 3, 3, 4, 4, 10, 10}));
-  EXPECT_EQ(framework_tile_widths({4, 3}),
-            (std::vector<double>{2, 2, 2, 3, 3, 3, 3, 2, 2, 3, 3, 3, 3, 4, 4, 4, 10, 10, 10}));
+  EXPECT_EQ(framework_tile_widths({4, 3}), (std::vector<double>{2, 2, 2, 3, 3, 3, 3, 2, 2, 3, 3, 3, 3, 4, 4, 4, 10, 10, 10}));
   const auto w76 = framework_tile_widths({7, 6});
   ASSERT_EQ(w76.size(), 37u);  // 4 x 7 + 2 x 6 - 3
   EXPECT_EQ(std::vector<double>(w76.begin() + 1, w76.begin() + 7), (std::vector<double>{2, 2, 2, 2, 2, 3}));

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "envs/keepaway/keeper_policy.h"
 #include "envs/keepaway/keepaway_config.h"
+#include "envs/keepaway/keeper_policy.h"
 #include "envs/keepaway/referee.h"
 #include "envs/keepaway/skills.h"
 #include "envs/keepaway/state_features.h"
@@ -40,7 +40,7 @@ TEST(KeepawayConfig, ParsesNamesAndRefusesBadSizes) {
                           "keepaway-3v2-20x25", "keepaway-x", "keepaway-3v2-20"})
     EXPECT_THROW(parse_keepaway_name(bad), InputError) << bad;
   EXPECT_EQ(task_spec("keepaway-4v3").num_state_variables(), 19);  // 4N + 2M - 3
-  EXPECT_THROW(make_environment("keepaway-3v2"), InputError);       // an SMDP, not a step() task
+  EXPECT_THROW(make_environment("keepaway-3v2"), InputError);      // an SMDP, not a step() task
 }
 
 TEST(KeepawayState, VariablesOnConstructedPositions) {
@@ -51,13 +51,19 @@ TEST(KeepawayState, VariablesOnConstructedPositions) {
   EXPECT_EQ(task.cycle(), 0);
   EXPECT_EQ(task.teammates(), (std::vector<int>{2, 1}));
   const std::vector<double> expected = {
-      std::hypot(2.5, 2.5),                                    // dist(K1,C)
-      6.0, 10.0,                                               // dist(K1,K2), dist(K1,K3)
-      3.0, 5.0,                                                // dist(K1,T1), dist(K1,T2)
-      std::hypot(2.5, 3.5), std::hypot(7.5, 2.5),              // dist(K2,C), dist(K3,C)
-      std::hypot(2.5, 5.5), std::hypot(0.5, 1.5),              // dist(T1,C), dist(T2,C)
-      std::hypot(3.0, 2.0), std::hypot(7.0, 4.0),              // min_dist(K2,T), min_dist(K3,T)
-      std::acos(0.8) * 180 / M_PI, std::acos(0.6) * 180 / M_PI  // min_ang(K2,K1,T), min_ang(K3,K1,T)
+      std::hypot(2.5, 2.5),  // dist(K1,C)
+      6.0,
+      10.0,  // dist(K1,K2), dist(K1,K3)
+      3.0,
+      5.0,  // dist(K1,T1), dist(K1,T2)
+      std::hypot(2.5, 3.5),
+      std::hypot(7.5, 2.5),  // dist(K2,C), dist(K3,C)
+      std::hypot(2.5, 5.5),
+      std::hypot(0.5, 1.5),  // dist(T1,C), dist(T2,C)
+      std::hypot(3.0, 2.0),
+      std::hypot(7.0, 4.0),  // min_dist(K2,T), min_dist(K3,T)
+      std::acos(0.8) * 180 / M_PI,
+      std::acos(0.6) * 180 / M_PI  // min_ang(K2,K1,T), min_ang(K3,K1,T)
   };
   ASSERT_EQ(task.state().size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i)

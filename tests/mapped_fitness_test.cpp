@@ -62,7 +62,8 @@ class MappedFitnessTest : public ::testing::Test {
     }
     double total = 0;
     for (int a = 0; a < v; ++a)
-      for (int j = 0; j < m; ++j) total += 1 - (n[static_cast<std::size_t>(a)] ? sse[static_cast<std::size_t>(a * m + j)] / n[static_cast<std::size_t>(a)] : 1.0);
+      for (int j = 0; j < m; ++j)
+        total += 1 - (n[static_cast<std::size_t>(a)] ? sse[static_cast<std::size_t>(a * m + j)] / n[static_cast<std::size_t>(a)] : 1.0);
     return total / (v * m);
   }
 

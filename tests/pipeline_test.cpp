@@ -33,7 +33,8 @@ class FirstGenesSearch final : public Searcher {
   SearchResult run(MappingFitness& fitness, long, std::uint64_t) const override {
     SearchLog log(name(), fitness);
     const MappingSpace space = fitness.space();
-    log.evaluate({std::vector<int>(static_cast<std::size_t>(space.target_variables), 0), std::vector<int>(static_cast<std::size_t>(space.target_actions), 0)});
+    log.evaluate(
+        {std::vector<int>(static_cast<std::size_t>(space.target_variables), 0), std::vector<int>(static_cast<std::size_t>(space.target_actions), 0)});
     return log.finish();
   }
 };
@@ -70,7 +71,9 @@ class ToyDomain final : public TransferDomain {
     return {grid, 0, 0.2, 3, true};
   }
   std::vector<SearchPlan> searches() const override {
-    return {{"game", {{"population", 4}, {"tournament", 2}, {"elite", 1}}, 2, 20}, {"rmhc", nlohmann::json::object(), 2, 20}, {"master", nlohmann::json::object(), 1, 0},
+    return {{"game", {{"population", 4}, {"tournament", 2}, {"elite", 1}}, 2, 20},
+            {"rmhc", nlohmann::json::object(), 2, 20},
+            {"master", nlohmann::json::object(), 1, 0},
             {"first-genes", nlohmann::json::object(), 1, 1}};
   }
   std::vector<TransferAgent> prepare_agents(const ExperimentData& data, const ExperimentOptions&, const ExperimentProgress&) override {

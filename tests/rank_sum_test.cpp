@@ -40,21 +40,21 @@ Sample run(int n, double start, double step) {
 }
 
 const std::vector<Case> kRankSumCases{
-    {{1, 2, 3}, {4, 5, 6}},                                                            // exact, extreme
-    {{1.5, 2.5, 9, 4}, {3, 7, 8, 10, 11}},                                             // exact
-    {{1, 2, 2, 3}, {2, 3, 4, 5}},                                                      // ties: asymptotic
+    {{1, 2, 3}, {4, 5, 6}},                                                                               // exact, extreme
+    {{1.5, 2.5, 9, 4}, {3, 7, 8, 10, 11}},                                                                // exact
+    {{1, 2, 2, 3}, {2, 3, 4, 5}},                                                                         // ties: asymptotic
     {{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, {3.5, 4.5, 5.5, 6.5, 7.5, 8.5, 9.5, 10.5, 11.5, 12.5, 13.5, 14.5}},  // large: asymptotic
-    {{5, 5, 5}, {5, 5, 5}},                                                            // all tied
+    {{5, 5, 5}, {5, 5, 5}},                                                                               // all tied
     {{3.1, 1.2, 8.4, 5.5, 2.2, 7.7, 6.1, 4.4, 9.9}, {1.1, 2.1, 3.3, 0.5, 6.6, 2.9, 4.1}},
     {{120, 340, 95, 410, 88, 230, 150, 175, 260, 300, 99, 143, 512, 77, 201},
      {600, 720, 480, 1000, 1000, 530, 610, 700, 650, 990, 1000, 870, 455, 560, 720}},  // ties at a cap
     // The exact / asymptotic boundary (scipy's "auto": exact when a sample has at most 8 values
     // and nothing ties). Interleaved runs, so the p-values are moderate and the two methods differ.
-    {run(8, 0.25, 1.0), run(12, 0.0, 0.9)},   // 8 vs 12: exact
-    {run(12, 0.0, 0.9), run(8, 0.25, 1.0)},   // 12 vs 8: exact
-    {run(9, 0.25, 1.0), run(9, 0.0, 1.1)},    // 9 vs 9: asymptotic
-    {run(9, 0.25, 1.0), run(12, 0.0, 0.9)},   // 9 vs 12: asymptotic
-    {run(8, 0.25, 1.0), run(8, 0.0, 1.1)},    // 8 vs 8: exact
+    {run(8, 0.25, 1.0), run(12, 0.0, 0.9)},  // 8 vs 12: exact
+    {run(12, 0.0, 0.9), run(8, 0.25, 1.0)},  // 12 vs 8: exact
+    {run(9, 0.25, 1.0), run(9, 0.0, 1.1)},   // 9 vs 9: asymptotic
+    {run(9, 0.25, 1.0), run(12, 0.0, 0.9)},  // 9 vs 12: asymptotic
+    {run(8, 0.25, 1.0), run(8, 0.0, 1.1)},   // 8 vs 8: exact
 };
 const std::vector<std::string> kBoundaryMethods{"exact", "exact", "asymptotic", "asymptotic", "exact"};
 
@@ -108,8 +108,8 @@ json.dump(out, open(sys.argv[2], "w"))
   return cached;
 }
 
-#define REQUIRE_REFERENCES(ref)                                                                          \
-  const auto ref = references();                                                                         \
+#define REQUIRE_REFERENCES(ref)  \
+  const auto ref = references(); \
   if (!ref) GTEST_SKIP() << "/usr/bin/python3 has no scipy/numpy (apt-get install python3-scipy): cannot compare"
 
 std::string show(const Case& c) { return fmt::format("a=[{}] b=[{}]", fmt::join(c.a, ","), fmt::join(c.b, ",")); }

@@ -46,10 +46,7 @@ inline void run_and_kill(const std::string& command, const fs::path& out, const 
   const pid_t child = fork();
   if (child == 0) {
     // exec: the shell becomes the game process, so the child's pid is the one to kill.
-    execl("/bin/sh", "sh", "-c",
-          ("exec " + std::string(GAME_BINARY) + " " + command + " >/dev/null 2>&1")
-              .c_str(),
-          static_cast<char*>(nullptr));
+    execl("/bin/sh", "sh", "-c", ("exec " + std::string(GAME_BINARY) + " " + command + " >/dev/null 2>&1").c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   bool killed = false;
@@ -64,7 +61,8 @@ inline void run_and_kill(const std::string& command, const fs::path& out, const 
     if (waitpid(child, &status, WNOHANG) == child) break;  // ended before the stage was reached
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  if (killed) waitpid(child, &status, 0);
+  if (killed)
+    waitpid(child, &status, 0);
   else if (waitpid(child, &status, WNOHANG) == 0) {  // still running after the whole wait: stop it, and say so
     kill(child, SIGKILL);
     waitpid(child, &status, 0);
@@ -73,6 +71,5 @@ inline void run_and_kill(const std::string& command, const fs::path& out, const 
   ASSERT_TRUE(killed && WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "the kill in the " << stage << " stage missed: the run ended first";
   ASSERT_FALSE(fs::exists(out / "summary.json")) << stage;
 }
-
 
 }  // namespace game::testing

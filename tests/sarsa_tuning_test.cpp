@@ -8,8 +8,8 @@
 #include <mutex>
 #include <set>
 
-#include "transfer/sarsa_tuning.h"
 #include "test_support.h"
+#include "transfer/sarsa_tuning.h"
 #include "util/errors.h"
 
 namespace game {

@@ -11,9 +11,9 @@
 #include <nlohmann/json.hpp>
 
 #include "data/collect.h"
-#include "game/cli.h"
 #include "envs/registry.h"
 #include "fitness/mapped_fitness.h"
+#include "game/cli.h"
 #include "models/transition_trainer.h"
 #include "search/exact_actions_search.h"
 #include "search/game_search.h"
@@ -332,9 +332,11 @@ TEST(SearchersBeyondGame, RunFromGameEvolveWithSettings) {
   game::testing::ScratchDir dir;
   const std::string d3 = dir.file("d3.pt"), d2 = dir.file("d2.pt"), m = dir.file("m.pt"), grid = dir.file("grid.json");
   std::string err;
-  ASSERT_EQ(run_game({"data", "collect", "--env", "mc3d", "--episodes", "2", "--random", "--max-steps", "1000", "--seed", "1", "--out", d3}, &err), 0) << err;
+  ASSERT_EQ(run_game({"data", "collect", "--env", "mc3d", "--episodes", "2", "--random", "--max-steps", "1000", "--seed", "1", "--out", d3}, &err), 0)
+      << err;
   ASSERT_EQ(run_game({"data", "collect", "--env", "mc2d", "--episodes", "2", "--random", "--seed", "1", "--out", d2}, &err), 0) << err;
-  write_file_atomically(grid, std::string(R"({"hidden_layers": [[6]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [2], "refit_restarts": 1})"));
+  write_file_atomically(
+      grid, std::string(R"({"hidden_layers": [[6]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [2], "refit_restarts": 1})"));
   ASSERT_EQ(run_game({"models", "train", "--data", d3, "--out", m, "--grid", grid, "--folds", "0"}, &err), 0) << err;
   const std::vector<std::string> problem{"evolve", "--models", m, "--source", d2, "--trials", "2", "--fes", "40"};
   auto evolve = [&](const std::string& algo, const std::string& settings, const std::string& out) {

@@ -114,7 +114,8 @@ TEST(Master, Counts240FesForMountainCarAndFindsTheOptimum) {
   ASSERT_EQ(r.action_scores.size(), 5u);
   for (int a = 0; a < 5; ++a) {
     ASSERT_EQ(r.action_scores[static_cast<std::size_t>(a)].size(), 3u);
-    for (int b = 0; b < 3; ++b) EXPECT_DOUBLE_EQ(r.action_scores[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)], fitness.action_score(kOptimum.state, a, b));
+    for (int b = 0; b < 3; ++b)
+      EXPECT_DOUBLE_EQ(r.action_scores[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)], fitness.action_score(kOptimum.state, a, b));
   }
 }
 
@@ -254,7 +255,6 @@ TEST(Operators, MutationRateAndTournament) {
   EXPECT_NEAR(wins[1] / 4000.0, 1 - 0.5625, 0.03);
   EXPECT_NEAR(wins[0] / 4000.0, 1.0 / 16, 0.02);  // the worst wins only when drawn twice
 }
-
 
 // Comparator calls std::stable_sort makes on n equal scores (the elitist sort GAME counts).
 long stable_sort_comparisons(std::size_t n) {
@@ -396,7 +396,8 @@ TEST(Game, ChildrenAreFusionsOfTwoDifferentParents) {
     MappingRecorder copies(hash);
     GameSearch({6, 0.0, 0.0, CrossoverKind::Fusion, 2, 1}).run(copies, 11, seed);
     for (std::size_t i = 6; i < 11; ++i)
-      copies_without_crossover += std::any_of(copies.seen.begin(), copies.seen.begin() + 6, [&](const auto& p) { return p.first == copies.seen[i].first; });
+      copies_without_crossover +=
+          std::any_of(copies.seen.begin(), copies.seen.begin() + 6, [&](const auto& p) { return p.first == copies.seen[i].first; });
   }
   EXPECT_EQ(copies_without_crossover, 50);
   // Measured on these 10 seeds: of 50 children, 48 new and 43 not explainable by one cut.
@@ -497,12 +498,13 @@ TEST(Settings, AreValidated) {
 
 TEST(Mapping, ParsesValidatesAndNames) {
   const TaskSpec source{"mc2d", {{"x", -1.2, 0.6}, {"x_dot", -0.07, 0.07}}, {"Left", "Neutral", "Right"}};
-  const TaskSpec target{"mc3d", {{"x", -1.2, 0.6}, {"x_dot", -0.07, 0.07}, {"y", -1.2, 0.6}, {"y_dot", -0.07, 0.07}},
-                        {"Neutral", "West", "East", "South", "North"}};
+  const TaskSpec target{
+      "mc3d", {{"x", -1.2, 0.6}, {"x_dot", -0.07, 0.07}, {"y", -1.2, 0.6}, {"y_dot", -0.07, 0.07}}, {"Neutral", "West", "East", "South", "North"}};
   const IntertaskMapping hand = hand_coded_mountain_car_mapping(source, target);
   EXPECT_EQ(hand.id(), "0,1,0,1|1,0,2,0,2");
   EXPECT_EQ(parse_mapping("0,1,0,1|1,0,2,0,2", source, target), hand);
-  EXPECT_EQ(describe(hand, source, target), "{x->x, x_dot->x_dot, y->x, y_dot->x_dot | Neutral->Neutral, West->Left, East->Right, South->Left, North->Right}");
+  EXPECT_EQ(describe(hand, source, target),
+            "{x->x, x_dot->x_dot, y->x, y_dot->x_dot | Neutral->Neutral, West->Left, East->Right, South->Left, North->Right}");
   auto error = [&](const std::string& text) { return testing::message_of<InputError>([&] { parse_mapping(text, source, target); }); };
   EXPECT_NE(error("0,1,0|1,0,2,0,2").find("3 state genes given, the target task has 4"), std::string::npos);
   EXPECT_NE(error("0,1,0,2|1,0,2,0,2").find("state gene 3 = 2 is out of range 0..1"), std::string::npos);

@@ -23,8 +23,7 @@ class ScratchDir {
  public:
   ScratchDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("game_" + std::string(info ? info->name() : "test") + "_" + std::to_string(::getpid()));
+    path_ = std::filesystem::temp_directory_path() / ("game_" + std::string(info ? info->name() : "test") + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

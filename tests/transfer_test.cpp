@@ -5,10 +5,10 @@
 #include "envs/registry.h"
 #include "rl/episode_runner.h"
 #include "rl/learning_defaults.h"
+#include "test_support.h"
 #include "transfer/blended_q_value_reuse.h"
 #include "transfer/q_value_reuse.h"
 #include "transfer/target_learning.h"
-#include "test_support.h"
 #include "util/errors.h"
 
 namespace game {
@@ -73,8 +73,7 @@ TEST(BlendedQValueReuse, EqualsTheHandComputationOnAConstructedCase) {
   auto source = trained_source(*t.source, 20);
   // MASTER-like scores for the 5 target actions over the 3 source actions, and the hand-coded
   // state genes (x, y -> x; x_dot, y_dot -> x_dot).
-  const std::vector<std::vector<double>> scores{
-      {0.99, 0.98, 0.97}, {0.999, 0.99, 0.9}, {0.9, 0.99, 0.999}, {0.95, 0.95, 0.95}, {0.8, 0.6, 0.99}};
+  const std::vector<std::vector<double>> scores{{0.99, 0.98, 0.97}, {0.999, 0.99, 0.9}, {0.9, 0.99, 0.999}, {0.95, 0.95, 0.95}, {0.8, 0.6, 0.99}};
   const std::vector<int> state{0, 1, 0, 1};
   const BlendedQValueReuse blend(source, t.source->spec(), t.target->spec(), state, inverse_mse_weights(scores));
   for (const std::vector<double>& s : {std::vector<double>{0.1, 0.5, 0.7, 0.4}, std::vector<double>{0.9, 0.2, 0.3, 0.8}}) {

@@ -173,8 +173,8 @@ TEST_F(BankFile, PythonTorchLoadsModelsAndDataset) {
   expected.insert("terminated", torch::from_blob(data_.terminated.data(), {n}, torch::kUInt8).to(torch::kBool));
   const auto bytes = torch::pickle_save(c10::IValue(expected));
   write_file_atomically(dir_.file("expected.pt"), std::string(bytes.begin(), bytes.end()), true);
-  const std::string command = "/usr/bin/python3 " + std::string(GAME_SOURCE_DIR) + "/tests/python/check_interop.py " + dir_.file("m.pt") +
-                              " " + dir_.file("d.pt") + " " + dir_.file("expected.pt");
+  const std::string command = "/usr/bin/python3 " + std::string(GAME_SOURCE_DIR) + "/tests/python/check_interop.py " + dir_.file("m.pt") + " " +
+                              dir_.file("d.pt") + " " + dir_.file("expected.pt");
   EXPECT_EQ(std::system(command.c_str()), 0) << command;
 }
 

@@ -11,8 +11,8 @@ namespace game::keepaway {
 
 void KeepawayConfig::validate() const {
   if (takers < kMinTakers || keepers <= takers || keepers > kMaxKeepers)
-    throw InputError(fmt::format("keepaway: need {} <= takers < keepers <= {}, got {} keepers and {} takers", kMinTakers,
-                                 kMaxKeepers, keepers, takers));
+    throw InputError(
+        fmt::format("keepaway: need {} <= takers < keepers <= {}, got {} keepers and {} takers", kMinTakers, kMaxKeepers, keepers, takers));
   if (!(field_size >= kMinFieldSize && field_size <= kMaxFieldSize))
     throw InputError(fmt::format("keepaway: field size must be in [{}, {}] m, got {}", kMinFieldSize, kMaxFieldSize, field_size));
   if (!(max_episode_seconds > 0)) throw InputError(fmt::format("keepaway: max_episode_seconds must be > 0, got {}", max_episode_seconds));
@@ -30,9 +30,10 @@ KeepawayConfig parse_keepaway_name(const std::string& name) {
   static const std::regex pattern(R"(keepaway-(\d{1,2})v(\d{1,2})(?:-(\d{1,3}(?:\.\d+)?)x(\d{1,3}(?:\.\d+)?))?)");
   std::smatch m;
   if (!std::regex_match(name, m, pattern))
-    throw InputError(fmt::format("unknown environment '{}' (Keepaway tasks are named keepaway-NvM or keepaway-NvM-LxL, e.g. "
-                                 "keepaway-3v2, keepaway-3v2-20x20)",
-                                 name));
+    throw InputError(
+        fmt::format("unknown environment '{}' (Keepaway tasks are named keepaway-NvM or keepaway-NvM-LxL, e.g. "
+                    "keepaway-3v2, keepaway-3v2-20x20)",
+                    name));
   KeepawayConfig config;
   config.keepers = std::stoi(m[1].str());
   config.takers = std::stoi(m[2].str());

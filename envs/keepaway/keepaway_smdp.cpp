@@ -36,9 +36,15 @@ void KeepawaySmdp::reset(std::uint64_t seed) {
   int slot = static_cast<int>(draw.below(static_cast<std::uint64_t>(keepers)));
   for (int i = 0; i < keepers; ++i, slot = (slot + 1) % keepers) {
     switch (slot) {
-      case 0: players.push_back({spread(), spread()}); break;
-      case 1: players.push_back({side - spread(), spread()}); break;
-      case 2: players.push_back({side - spread(), side - spread()}); break;
+      case 0:
+        players.push_back({spread(), spread()});
+        break;
+      case 1:
+        players.push_back({side - spread(), spread()});
+        break;
+      case 2:
+        players.push_back({side - spread(), side - spread()});
+        break;
       default: {
         const Point c = world_.centre();
         players.push_back({c.x + draw.uniform(-kStartCentreSpread, kStartCentreSpread), c.y + draw.uniform(-kStartCentreSpread, kStartCentreSpread)});

@@ -6,10 +6,14 @@ namespace game::keepaway {
 
 const char* episode_end_name(EpisodeEnd end) {
   switch (end) {
-    case EpisodeEnd::None: return "none";
-    case EpisodeEnd::BallOut: return "ball_out";
-    case EpisodeEnd::Taken: return "taken";
-    case EpisodeEnd::TimeLimit: return "time_limit";
+    case EpisodeEnd::None:
+      return "none";
+    case EpisodeEnd::BallOut:
+      return "ball_out";
+    case EpisodeEnd::Taken:
+      return "taken";
+    case EpisodeEnd::TimeLimit:
+      return "time_limit";
   }
   return "?";
 }

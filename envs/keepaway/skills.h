@@ -21,28 +21,28 @@
 namespace game::keepaway {
 
 // Skill parameters, with their units and where the framework sets them.
-inline constexpr double kKeeperHoldRatio = 0.7;      // holdBall(): the ball is kept 0.3 + 0.085 + 0.7 x ratio m away
-inline constexpr double kTakerHoldRatio = 0.3;       // KeepawayPlayer::taker(): holdBall(0.3)
-inline constexpr double kCloseToBodyRatio = 0.16;    // kickBallCloseToBody()'s default: 0.497 m
-inline constexpr double kHoldThreatDistance = 5.0;   // m: holdBall() keeps away from an opponent this near the ball
-inline constexpr double kHoldSideAngle = M_PI / 4;   // holdBall(): 45 degrees off "away from the opponent"
-inline constexpr double kPassEndSpeed = 1.2;         // m/cycle: directPass(PASS_NORMAL), PlayerSettings pass_end_speed
-inline constexpr double kPassPowerMargin = 1.05;     // kickTo(): one kick if it needs at most 105% power ...
-inline constexpr double kPassPowerMarginPressed = 1.30;  // ... or 130% with an opponent within ...
-inline constexpr double kPassPressedDistance = 2.0;  // ... 2 m of the ball; else reposition first
-inline constexpr double kFreezeFraction = 0.85;      // kickTo() / freezeBall(): PlayerSettings when_to_kick
-inline constexpr int kInterceptHorizon = 60;         // cycles of ball trajectory an interceptor looks ahead
-inline constexpr double kInterceptReachMargin = 0.2; // m kept inside the kickable distance when planning
-inline constexpr double kInterceptFieldMargin = 1.0; // m: interception points lie this far inside the field
-inline constexpr int kGetOpenGrid = 5;               // leastCongestedPointForPassInRectangle(): 5 x 5 points ...
-inline constexpr double kGetOpenBorder = 0.15;       // ... inside the field less 15% on each side
-inline constexpr double kGetOpenStopDistance = 1.5;  // m: getOpenForPassFromInRectangle() turns to the ball this close
-inline constexpr double kGetOpenTurnAngle = 7.0 * M_PI / 180;  // moveToPos(point, 7)
-inline constexpr double kLaneConeWidth = 0.3;        // getNrInSetInCone(): half-width per metre (16.7 degrees)
-inline constexpr double kCongestionNearest = 0.1;    // m: a player nearer a point counts as this near
-inline constexpr double kMarkDistance = 4.0;         // m: mark(o, 4.0, MARK_BALL), from the keeper toward the ball
-inline constexpr double kMarkArrived = 2.0;          // m: a marker this close to its point turns instead
-inline constexpr double kMarkTurnAngle = 25.0 * M_PI / 180;  // moveToPos(posMark, 25)
+inline constexpr double kKeeperHoldRatio = 0.7;                 // holdBall(): the ball is kept 0.3 + 0.085 + 0.7 x ratio m away
+inline constexpr double kTakerHoldRatio = 0.3;                  // KeepawayPlayer::taker(): holdBall(0.3)
+inline constexpr double kCloseToBodyRatio = 0.16;               // kickBallCloseToBody()'s default: 0.497 m
+inline constexpr double kHoldThreatDistance = 5.0;              // m: holdBall() keeps away from an opponent this near the ball
+inline constexpr double kHoldSideAngle = M_PI / 4;              // holdBall(): 45 degrees off "away from the opponent"
+inline constexpr double kPassEndSpeed = 1.2;                    // m/cycle: directPass(PASS_NORMAL), PlayerSettings pass_end_speed
+inline constexpr double kPassPowerMargin = 1.05;                // kickTo(): one kick if it needs at most 105% power ...
+inline constexpr double kPassPowerMarginPressed = 1.30;         // ... or 130% with an opponent within ...
+inline constexpr double kPassPressedDistance = 2.0;             // ... 2 m of the ball; else reposition first
+inline constexpr double kFreezeFraction = 0.85;                 // kickTo() / freezeBall(): PlayerSettings when_to_kick
+inline constexpr int kInterceptHorizon = 60;                    // cycles of ball trajectory an interceptor looks ahead
+inline constexpr double kInterceptReachMargin = 0.2;            // m kept inside the kickable distance when planning
+inline constexpr double kInterceptFieldMargin = 1.0;            // m: interception points lie this far inside the field
+inline constexpr int kGetOpenGrid = 5;                          // leastCongestedPointForPassInRectangle(): 5 x 5 points ...
+inline constexpr double kGetOpenBorder = 0.15;                  // ... inside the field less 15% on each side
+inline constexpr double kGetOpenStopDistance = 1.5;             // m: getOpenForPassFromInRectangle() turns to the ball this close
+inline constexpr double kGetOpenTurnAngle = 7.0 * M_PI / 180;   // moveToPos(point, 7)
+inline constexpr double kLaneConeWidth = 0.3;                   // getNrInSetInCone(): half-width per metre (16.7 degrees)
+inline constexpr double kCongestionNearest = 0.1;               // m: a player nearer a point counts as this near
+inline constexpr double kMarkDistance = 4.0;                    // m: mark(o, 4.0, MARK_BALL), from the keeper toward the ball
+inline constexpr double kMarkArrived = 2.0;                     // m: a marker this close to its point turns instead
+inline constexpr double kMarkTurnAngle = 25.0 * M_PI / 180;     // moveToPos(posMark, 25)
 inline constexpr double kMarkFacingOffset = 80.0 * M_PI / 180;  // an arrived marker faces 80 degrees off its keeper
 
 // The turn command that turns `me` by `angle` this cycle (getAngleForTurn): the angle times
@@ -105,8 +105,8 @@ int players_in_cone(const KeepawayWorld& world, const std::vector<int>& players,
 // sum of 1 / distance over every player but the one getting open. In two parts, so that what
 // does not depend on that player is worked out once a cycle.
 struct GetOpenCandidates {
-  std::vector<Point> points;         // lane clear of takers
-  std::vector<double> congestion;    // over every player
+  std::vector<Point> points;       // lane clear of takers
+  std::vector<double> congestion;  // over every player
 };
 GetOpenCandidates get_open_candidates(const KeepawayWorld& world, Point pass_from, const std::vector<int>& takers);
 Point get_open_point(const KeepawayWorld& world, const GetOpenCandidates& candidates, int id);

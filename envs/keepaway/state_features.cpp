@@ -47,17 +47,14 @@ std::vector<int> sorted_by_distance(const KeepawayWorld& world, int holder, int 
   std::vector<int> ids;
   for (int id = first; id < first + count; ++id)
     if (id != holder) ids.push_back(id);
-  std::stable_sort(ids.begin(), ids.end(), [&](int a, int b) {
-    return distance(world.player(a).position, from) < distance(world.player(b).position, from);
-  });
+  std::stable_sort(ids.begin(), ids.end(),
+                   [&](int a, int b) { return distance(world.player(a).position, from) < distance(world.player(b).position, from); });
   return ids;
 }
 
 }  // namespace
 
-std::vector<int> keepers_by_distance(const KeepawayWorld& world, int holder) {
-  return sorted_by_distance(world, holder, 0, world.num_keepers());
-}
+std::vector<int> keepers_by_distance(const KeepawayWorld& world, int holder) { return sorted_by_distance(world, holder, 0, world.num_keepers()); }
 
 std::vector<int> takers_by_distance(const KeepawayWorld& world, int holder) {
   return sorted_by_distance(world, holder, world.num_keepers(), world.num_takers());

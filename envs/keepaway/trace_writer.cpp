@@ -49,8 +49,8 @@ void TraceWriter::decision(const KeepawaySmdp& task, int action) {
 }
 
 void TraceWriter::end_episode(const KeepawaySmdp& task) {
-  fmt::print(out_, "{{\"episode\":{},\"end\":\"{}\",\"cycles\":{},\"seconds\":{:.1f}}}\n", episode_, episode_end_name(task.end()),
-             task.cycle(), task.seconds());
+  fmt::print(out_, "{{\"episode\":{},\"end\":\"{}\",\"cycles\":{},\"seconds\":{:.1f}}}\n", episode_, episode_end_name(task.end()), task.cycle(),
+             task.seconds());
 }
 
 int TracedPolicy::choose(int keeper, const std::vector<double>& state, long cycle) {

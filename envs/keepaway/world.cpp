@@ -182,7 +182,8 @@ void KeepawayWorld::resolve_collisions() {
       const Point mid = 0.5 * (pa + pb);
       // Coincident centres have no line between them: the server draws a direction; we take
       // one from the pair's ids, which keeps a run reproducible without a generator here.
-      const Point unit = d2 > 0 ? (1.0 / std::sqrt(d2)) * apart : Point{std::cos(static_cast<double>(a + 7 * b)), std::sin(static_cast<double>(a + 7 * b))};
+      const Point unit =
+          d2 > 0 ? (1.0 / std::sqrt(d2)) * apart : Point{std::cos(static_cast<double>(a + 7 * b)), std::sin(static_cast<double>(a + 7 * b))};
       const double half = 0.5 * touching + kTouchingSlack;
       push_sum_[a] = push_sum_[a] + (mid + half * unit);
       push_sum_[b] = push_sum_[b] + (mid - half * unit);

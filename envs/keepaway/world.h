@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "envs/keepaway/geometry.h"
-#include "envs/keepaway/server_constants.h"
 #include "envs/keepaway/keepaway_config.h"
+#include "envs/keepaway/server_constants.h"
 #include "util/random.h"
 
 class b2World;
@@ -32,9 +32,9 @@ class b2Body;
 namespace game::keepaway {
 
 struct BodyState {
-  Point position;      // m
-  Point velocity;      // m/cycle, after the last cycle's decay
-  double facing = 0;   // radians (players): the direction a dash accelerates in
+  Point position;     // m
+  Point velocity;     // m/cycle, after the last cycle's decay
+  double facing = 0;  // radians (players): the direction a dash accelerates in
 };
 
 class KeepawayWorld {

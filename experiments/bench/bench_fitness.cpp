@@ -69,7 +69,7 @@ TransitionDataset random_source(const TaskSpec& task, std::size_t n, std::uint64
 }
 
 struct MachineRates {
-  double gemm_flops_per_ms = 0;       // float GEMM, LibTorch, the bench's threads
+  double gemm_flops_per_ms = 0;         // float GEMM, LibTorch, the bench's threads
   double activation_ns[3] = {0, 0, 0};  // the kernel's, per element, by Activation
 };
 
@@ -128,8 +128,10 @@ Work fe_work(const MappedFitness& fitness, const TransitionBank& bank, const Int
         // ReLU is one max per unit, done in registers as the layer is computed: a FLOP, not a
         // pass of the activation kernel (whose rate, a load and a store per element, it would
         // overstate); tanh and logistic cost the measured vectorised rate.
-        if (arch.activation == Activation::Relu) flops += arch.hidden[l];
-        else acts += arch.hidden[l];
+        if (arch.activation == Activation::Relu)
+          flops += arch.hidden[l];
+        else
+          acts += arch.hidden[l];
       }
       w.flops += rows * flops;
       w.activations += rows * acts;
@@ -192,10 +194,11 @@ void bench_case(const char* label, const TaskSpec& source, const TaskSpec& targe
     sink += bank.predict(torch::from_blob(input.data(), {1, m}, torch::kFloat32)).sum().item<float>();
   }
   const double loop_ms = ms_since(start) / static_cast<double>(sampled) * static_cast<double>(tuples);
-  std::printf("%-36s %8.2f ms/FE  (torch path %7.2f ms: %4.1fx)  roofline %6.2f ms = %6.1f MFLOP %5.2f ms + %5.2f M tanh/logistic %5.2f ms  "
-              "FE/roofline %4.2fx  per-sample loop %7.0f ms (%.0fx)  |kernel - torch| %.1e%s\n",
-              label, fe_ms, torch_ms, torch_ms / fe_ms, roofline_ms, work.flops * 1e-6, gemm_ms, work.activations * 1e-6, act_ms,
-              fe_ms / roofline_ms, loop_ms, loop_ms / fe_ms, largest_gap, sink == 12345.0 ? " " : "");
+  std::printf(
+      "%-36s %8.2f ms/FE  (torch path %7.2f ms: %4.1fx)  roofline %6.2f ms = %6.1f MFLOP %5.2f ms + %5.2f M tanh/logistic %5.2f ms  "
+      "FE/roofline %4.2fx  per-sample loop %7.0f ms (%.0fx)  |kernel - torch| %.1e%s\n",
+      label, fe_ms, torch_ms, torch_ms / fe_ms, roofline_ms, work.flops * 1e-6, gemm_ms, work.activations * 1e-6, act_ms, fe_ms / roofline_ms,
+      loop_ms, loop_ms / fe_ms, largest_gap, sink == 12345.0 ? " " : "");
 }
 
 }  // namespace
@@ -205,9 +208,12 @@ int main(int argc, char** argv) {
   long keepaway_tuples = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
-    if (flag == "--threads") threads = std::atoi(argv[i + 1]);
-    else if (flag == "--reps") reps = std::atoi(argv[i + 1]);
-    else if (flag == "--keepaway-search") keepaway_tuples = std::atol(argv[i + 1]);
+    if (flag == "--threads")
+      threads = std::atoi(argv[i + 1]);
+    else if (flag == "--reps")
+      reps = std::atoi(argv[i + 1]);
+    else if (flag == "--keepaway-search")
+      keepaway_tuples = std::atol(argv[i + 1]);
     else if (flag == "--kernel") {
       if (!set_kernel_target(argv[i + 1])) {
         std::fprintf(stderr, "bench_fitness: kernel code '%s' does not run here\n", argv[i + 1]);
@@ -223,9 +229,10 @@ int main(int argc, char** argv) {
   at::set_num_threads(threads);
   std::printf("offline fitness, %d thread(s), %d repetitions, kernel code: %s\n", threads, reps, kernel_target());
   const MachineRates rates = measure_rates();
-  std::printf("this machine: float GEMM %.1f GFLOP/s (LibTorch, 1024^3); kernel activations %.3f ns (logistic), %.3f ns (tanh), "
-              "%.3f ns (relu) per element\n",
-              rates.gemm_flops_per_ms * 1e-6, rates.activation_ns[0], rates.activation_ns[1], rates.activation_ns[2]);
+  std::printf(
+      "this machine: float GEMM %.1f GFLOP/s (LibTorch, 1024^3); kernel activations %.3f ns (logistic), %.3f ns (tanh), "
+      "%.3f ns (relu) per element\n",
+      rates.gemm_flops_per_ms * 1e-6, rates.activation_ns[0], rates.activation_ns[1], rates.activation_ns[2]);
   const TaskSpec mc2d{"mc2d", {{"x", 0, 1}, {"x_dot", 0, 1}}, {"Left", "Neutral", "Right"}};
   const TaskSpec mc3d{"mc3d", {{"x", 0, 1}, {"x_dot", 0, 1}, {"y", 0, 1}, {"y_dot", 0, 1}}, {"Neutral", "West", "East", "South", "North"}};
   bench_case("MC3D, 20,000 tuples", mc2d, mc3d, 20000, reps, rates);
@@ -266,9 +273,10 @@ int main(int argc, char** argv) {
       const SearchResult r = GameSearch(GameSettings::keepaway()).run(fitness, 2000, 1);
       const double ms = ms_since(start);
       if (t == 1) first_fitness = r.fitness;
-      std::printf("GAME, Keepaway settings, 2000 FEs, Keepaway-sized, %ld tuples, fitness on %d thread(s): %.2f s (%ld blocks computed; best %.12f%s)\n",
-                  keepaway_tuples, t, ms / 1000, fitness.blocks_computed(), r.fitness,
-                  t == 1 ? "" : (r.fitness == first_fitness ? ", the same as one thread" : ", DIFFERS from one thread"));
+      std::printf(
+          "GAME, Keepaway settings, 2000 FEs, Keepaway-sized, %ld tuples, fitness on %d thread(s): %.2f s (%ld blocks computed; best %.12f%s)\n",
+          keepaway_tuples, t, ms / 1000, fitness.blocks_computed(), r.fitness,
+          t == 1 ? "" : (r.fitness == first_fitness ? ", the same as one thread" : ", DIFFERS from one thread"));
       if (threads == 1) break;
     }
   }

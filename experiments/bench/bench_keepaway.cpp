@@ -4,8 +4,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "envs/keepaway/keeper_policy.h"
 #include "envs/keepaway/keepaway_config.h"
+#include "envs/keepaway/keeper_policy.h"
 #include "rl/learning_defaults.h"
 #include "rl/sarsa_keepers.h"
 

@@ -25,10 +25,14 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i];
     const int value = std::atoi(argv[i + 1]);
-    if (flag == "--epochs") epochs = value;
-    else if (flag == "--episodes") episodes = value;
-    else if (flag == "--threads") threads = value;
-    else if (flag == "--max-tuples") max_tuples = value;
+    if (flag == "--epochs")
+      epochs = value;
+    else if (flag == "--episodes")
+      episodes = value;
+    else if (flag == "--threads")
+      threads = value;
+    else if (flag == "--max-tuples")
+      max_tuples = value;
     else {
       std::fprintf(stderr, "bench_models: unknown option %s (--epochs, --episodes, --threads, --max-tuples)\n", flag.c_str());
       return 2;
@@ -42,8 +46,8 @@ int main(int argc, char** argv) {
   options.grid.epochs = {epochs};
   options.grid.max_tuples_per_action = max_tuples;
   options.seed = 1;
-  std::printf("MC3D grid search: %zu tuples (at most %ld per action), %zu settings x 5 folds x 20 networks, %d epoch(s), %d thread(s)\n",
-              data.size(), max_tuples, options.grid.settings(), epochs, threads);
+  std::printf("MC3D grid search: %zu tuples (at most %ld per action), %zu settings x 5 folds x 20 networks, %d epoch(s), %d thread(s)\n", data.size(),
+              max_tuples, options.grid.settings(), epochs, threads);
 
   auto timed = [&](bool batched) {
     options.batched = batched;

@@ -35,8 +35,6 @@ void ConfigReader::refuse_unknown() const {
     if (!known_.count(key)) throw InputError(fmt::format("{}: unknown key '{}' (known: {})", origin_, key, fmt::join(known_, ", ")));
 }
 
-void ConfigReader::fail(const std::string& key, const std::string& what) const {
-  throw InputError(fmt::format("{}: '{}' {}", origin_, key, what));
-}
+void ConfigReader::fail(const std::string& key, const std::string& what) const { throw InputError(fmt::format("{}: '{}' {}", origin_, key, what)); }
 
 }  // namespace game

@@ -19,11 +19,11 @@ nlohmann::json paper_game_settings() {
 // MASTER's cost as the paper counts it: every state mapping times every action pair.
 void refuse_master(const KeepawayExperimentConfig& c, const std::string& origin) {
   const MappingSpace space = MappingSpace::between(task_spec(c.source_env), task_spec(c.target_env));
-  throw InputError(fmt::format("{}: searchers: MASTER cannot run on {} -> {}: {} x {} x {}^{} = {:.3g} single action evaluations "
-                               "(the space holds {}^{} x {}^{} mappings); remove 'master'",
-                               origin, c.source_env, c.target_env, space.target_actions, space.source_actions, space.source_variables,
-                               space.target_variables, MasterSearch::count(space), space.source_variables, space.target_variables,
-                               space.source_actions, space.target_actions));
+  throw InputError(
+      fmt::format("{}: searchers: MASTER cannot run on {} -> {}: {} x {} x {}^{} = {:.3g} single action evaluations "
+                  "(the space holds {}^{} x {}^{} mappings); remove 'master'",
+                  origin, c.source_env, c.target_env, space.target_actions, space.source_actions, space.source_variables, space.target_variables,
+                  MasterSearch::count(space), space.source_variables, space.target_variables, space.source_actions, space.target_actions));
 }
 
 // The networks' grid: a sixth of the authors' 4v3 grid (experiments/keepaway_authors_grid.json

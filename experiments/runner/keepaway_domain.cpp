@@ -58,7 +58,8 @@ void KeepawayDomain::make_source(const fs::path& dataset, const fs::path& agent_
   SarsaKeepers keepers(process->spec(), process->num_deciders(), d.tile_coding, d.sarsa, config_.shared_weights,
                        derive_seed(config_.seed, kAgentStream));
   const CollectionPlan plan{0, config_.source_hours, config_.seed, parse_transition_kind(config_.transition), "train"};
-  const std::string stage = fmt::format("source: {} keepers learning for {:g} simulated hours while recorded", config_.source_env, config_.source_hours);
+  const std::string stage =
+      fmt::format("source: {} keepers learning for {:g} simulated hours while recorded", config_.source_env, config_.source_hours);
   progress(stage, 0, 1);
   const TransitionDataset data = collect(*process, keepers, plan, [&](int episode, long tuples) {
     if (episode % 500 == 0) progress(fmt::format("{} (episode {}, {} tuples)", stage, episode, tuples), 0, 1);
@@ -97,7 +98,8 @@ std::vector<TransferAgent> KeepawayDomain::prepare_agents(const ExperimentData& 
   agents_.push_back({"random-weights", kRandomWeights, std::nullopt, {}, 0, settings});
   source_agent_ = std::make_shared<const LoadedAgent>(load_agent((data.out / source_agent_file()).string()));
   if (source_agent_->info.task != source_task)
-    throw IoError(fmt::format("{}: the source agent's task is not the source dataset's ({})", (data.out / source_agent_file()).string(), source_task.name));
+    throw IoError(
+        fmt::format("{}: the source agent's task is not the source dataset's ({})", (data.out / source_agent_file()).string(), source_task.name));
   return agents_;
 }
 
@@ -106,9 +108,11 @@ nlohmann::json KeepawayDomain::run_trial(std::size_t a, std::uint64_t seed) cons
   keepaway::KeepawaySmdp task(keepaway::parse_keepaway_name(config_.target_env));
   const LearningDefaults d = learning_defaults(task.spec());
   SarsaKeepers keepers(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, config_.shared_weights, derive_seed(seed, kAgentStream));
-  if (agent.method == kCmacWeights) transfer_cmac_weights(source_agent_->weight_sets(), *agent.mapping, keepers.mutable_weight_sets(), config_.weight_scale);
+  if (agent.method == kCmacWeights)
+    transfer_cmac_weights(source_agent_->weight_sets(), *agent.mapping, keepers.mutable_weight_sets(), config_.weight_scale);
   if (agent.method == kRandomWeights)
-    sample_source_weights(source_agent_->weight_sets(), keepers.mutable_weight_sets(), derive_seed(seed, seed_streams::kRandomWeights), config_.weight_scale);
+    sample_source_weights(source_agent_->weight_sets(), keepers.mutable_weight_sets(), derive_seed(seed, seed_streams::kRandomWeights),
+                          config_.weight_scale);
   KeeperLearningSpec spec;
   spec.hours = config_.max_hours;
   spec.threshold_seconds = config_.threshold_seconds;

@@ -35,7 +35,8 @@ class KeepawayDomain final : public TransferDomain {
   TransitionDataset make_target(const ExperimentProgress& progress) override;
   TrainerOptions models_options() const override;
   std::vector<SearchPlan> searches() const override;
-  std::vector<TransferAgent> prepare_agents(const ExperimentData& data, const ExperimentOptions& options, const ExperimentProgress& progress) override;
+  std::vector<TransferAgent> prepare_agents(const ExperimentData& data, const ExperimentOptions& options,
+                                            const ExperimentProgress& progress) override;
   int transfer_trials() const override { return config_.transfer_trials; }
   nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const override;
   nlohmann::json summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const override;

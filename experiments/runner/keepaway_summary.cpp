@@ -94,18 +94,19 @@ nlohmann::json transfer_rows(const ExperimentData& data, const std::vector<Trans
       jump.push_back(j["jump_start_seconds"].get<double>());
       final_window.push_back(j["final_window_seconds"].get<double>());
     }
-    nlohmann::json row = {{"agent", agent.name},
-                          {"method", agent.method},
-                          {"mapping", agent.mapping ? nlohmann::json(describe(*agent.mapping, source, target)) : nlohmann::json(nullptr)},
-                          {"genes", agent.mapping ? nlohmann::json(agent.mapping->id()) : nlohmann::json(nullptr)},
-                          {"distinct_source_actions", agent.mapping ? nlohmann::json(distinct_source_actions(*agent.mapping)) : nlohmann::json(nullptr)},
-                          {"offline_fitness", agent.mapping ? nlohmann::json(agent.fitness) : nlohmann::json(nullptr)},
-                          {"found_by", agent.found_by},
-                          {"trials", trials[a].size()},
-                          {"never_reached", never},
-                          {"mean_jump_start_seconds", summarize(jump).mean},
-                          {"mean_final_window_seconds", summarize(final_window).mean},
-                          {"curve", mean_curve(trials[a])}};
+    nlohmann::json row = {
+        {"agent", agent.name},
+        {"method", agent.method},
+        {"mapping", agent.mapping ? nlohmann::json(describe(*agent.mapping, source, target)) : nlohmann::json(nullptr)},
+        {"genes", agent.mapping ? nlohmann::json(agent.mapping->id()) : nlohmann::json(nullptr)},
+        {"distinct_source_actions", agent.mapping ? nlohmann::json(distinct_source_actions(*agent.mapping)) : nlohmann::json(nullptr)},
+        {"offline_fitness", agent.mapping ? nlohmann::json(agent.fitness) : nlohmann::json(nullptr)},
+        {"found_by", agent.found_by},
+        {"trials", trials[a].size()},
+        {"never_reached", never},
+        {"mean_jump_start_seconds", summarize(jump).mean},
+        {"mean_final_window_seconds", summarize(final_window).mean},
+        {"curve", mean_curve(trials[a])}};
     row.update(time_summary(hours, "hours"));
     rows.push_back(row);
   }
@@ -151,8 +152,10 @@ Hypotheses hypotheses(const ExperimentData& data, const nlohmann::json& table, c
   if (game && rmhc) {
     const std::string game_agent = agent_of(agents, "game").name, rmhc_agent = agent_of(agents, "rmhc").name;
     if (game_agent != rmhc_agent)
-      h4 = tests.claim("H4", rmhc_agent, game_agent, "GAME-RMHC's agent takes at least as long as GAME's", "a_faster_significantly", "hours", h4_evidence);
-    else h4_evidence.push_back("GAME-RMHC's agent takes at least as long as GAME's: the same mapping, one agent");
+      h4 = tests.claim("H4", rmhc_agent, game_agent, "GAME-RMHC's agent takes at least as long as GAME's", "a_faster_significantly", "hours",
+                       h4_evidence);
+    else
+      h4_evidence.push_back("GAME-RMHC's agent takes at least as long as GAME's: the same mapping, one agent");
   }
   // H5: does the offline fitness order the mappings as their transfer benefit does?
   std::vector<double> fitness_values, mean_times;
@@ -163,17 +166,28 @@ Hypotheses hypotheses(const ExperimentData& data, const nlohmann::json& table, c
   }
   const double rho = spearman(fitness_values, mean_times);
   nlohmann::json rows = {
-      {{"id", "H1"}, {"claim", "GAME finds a mapping at least as fit (offline) as the hand-coded mapping (MASTER cannot run in Keepaway)"}, {"supported", h1},
+      {{"id", "H1"},
+       {"claim", "GAME finds a mapping at least as fit (offline) as the hand-coded mapping (MASTER cannot run in Keepaway)"},
+       {"supported", h1},
        {"evidence", fmt::format("best fitness: GAME {:.6f}, hand-coded {:.6f}", game ? (*game)["best_fitness"].get<double>() : 0.0, hand)}},
-      {{"id", "H2"}, {"claim", "GAME and GAME-RMHC find their best mapping with fewer FEs than MASTER would need"}, {"supported", h2},
+      {{"id", "H2"},
+       {"claim", "GAME and GAME-RMHC find their best mapping with fewer FEs than MASTER would need"},
+       {"supported", h2},
        {"evidence", fmt::format("mean FEs to best: {}; MASTER: {:.3g} single action evaluations", fmt::join(h2_evidence, ", "), master_count)}},
-      {{"id", "H3"}, {"claim", "every transfer agent reaches the threshold sooner than no transfer (rank-sum p < 0.05)"}, {"supported", h3},
+      {{"id", "H3"},
+       {"claim", "every transfer agent reaches the threshold sooner than no transfer (rank-sum p < 0.05)"},
+       {"supported", h3},
        {"evidence", "see the H3 rows of the tests (the random-weights control is tested but is not a transfer agent)"}},
-      {{"id", "H4"}, {"claim", "GAME's agent takes at most as long as MASTER's, and GAME-RMHC's at least as long as GAME's "
-                               "(no significant difference the other way, rank-sum p < 0.05)"},
-       {"supported", h4}, {"evidence", fmt::format("{}", fmt::join(h4_evidence, "; "))}},
-      {{"id", "H5"}, {"claim", "a higher offline fitness means faster transfer (Spearman rho > 0 between fitness and -time)"},
-       {"supported", rho > 0}, {"evidence", fmt::format("Spearman rho = {:.3f} over {} mappings", rho, fitness_values.size())}}};
+      {{"id", "H4"},
+       {"claim",
+        "GAME's agent takes at most as long as MASTER's, and GAME-RMHC's at least as long as GAME's "
+        "(no significant difference the other way, rank-sum p < 0.05)"},
+       {"supported", h4},
+       {"evidence", fmt::format("{}", fmt::join(h4_evidence, "; "))}},
+      {{"id", "H5"},
+       {"claim", "a higher offline fitness means faster transfer (Spearman rho > 0 between fitness and -time)"},
+       {"supported", rho > 0},
+       {"evidence", fmt::format("Spearman rho = {:.3f} over {} mappings", rho, fitness_values.size())}}};
   return {rows, tests.rows()};
 }
 

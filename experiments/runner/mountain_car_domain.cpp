@@ -10,7 +10,6 @@
 #include "data/collect.h"
 #include "data/dataset_file.h"
 #include "envs/registry.h"
-#include "util/parallel_jobs.h"
 #include "experiments/runner/search_summary.h"
 #include "experiments/runner/transfer_tests.h"
 #include "rl/agent_file.h"
@@ -22,6 +21,7 @@
 #include "transfer/q_value_reuse.h"
 #include "transfer/sarsa_tuning.h"
 #include "util/errors.h"
+#include "util/parallel_jobs.h"
 #include "util/seed_streams.h"
 
 namespace game {
@@ -63,7 +63,9 @@ nlohmann::json tune_agent(const fs::path& file, const nlohmann::json& agent_iden
                           const std::vector<std::uint64_t>& seeds, const TargetLearningSpec& base, const QPrior& prior, int threads,
                           const ExperimentProgress& report) {
   nlohmann::json identity = agent_identity;
-  identity.update({{"seeds", seeds}, {"episodes", grid.episodes}, {"base", sarsa_json(base.sarsa)},
+  identity.update({{"seeds", seeds},
+                   {"episodes", grid.episodes},
+                   {"base", sarsa_json(base.sarsa)},
                    {"grid", {{"alpha", grid.alpha}, {"lambda", grid.lambda}, {"epsilon", grid.epsilon}}}});
   if (fs::exists(file)) {
     try {
@@ -100,8 +102,8 @@ nlohmann::json tune_agent(const fs::path& file, const nlohmann::json& agent_iden
     row.update({{"mean_steps", p.mean}, {"per_seed", p.scores}});
     table.push_back(row);
   }
-  const nlohmann::json j = {{"identity", identity}, {"table", table}, {"best", result.best},
-                            {"best_sarsa", sarsa_json(result.points[result.best].settings)}};
+  const nlohmann::json j = {
+      {"identity", identity}, {"table", table}, {"best", result.best}, {"best_sarsa", sarsa_json(result.points[result.best].settings)}};
   write_json(file, j);
   return j;
 }
@@ -159,7 +161,8 @@ std::vector<TransferAgent> MountainCarDomain::prepare_agents(const ExperimentDat
   learners_.clear();
   for (const TransferAgent& agent : agents) {
     const auto blend = agent.settings["blend"].get<std::vector<std::vector<double>>>();
-    learners_.push_back({blend, agent.mapping ? config_.transfer_sarsa : base_learning_.sarsa, prior_of(agent, blend, source, source_task, target_task)});
+    learners_.push_back(
+        {blend, agent.mapping ? config_.transfer_sarsa : base_learning_.sarsa, prior_of(agent, blend, source, source_task, target_task)});
   }
   if (config_.tuning) tune(data, agents, options, progress);
   for (std::size_t a = 0; a < agents.size(); ++a) agents[a].settings["sarsa"] = sarsa_json(learners_[a].sarsa);

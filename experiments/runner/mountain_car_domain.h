@@ -36,7 +36,8 @@ class MountainCarDomain final : public TransferDomain {
   TransitionDataset make_target(const ExperimentProgress& progress) override;
   TrainerOptions models_options() const override;
   std::vector<SearchPlan> searches() const override;
-  std::vector<TransferAgent> prepare_agents(const ExperimentData& data, const ExperimentOptions& options, const ExperimentProgress& progress) override;
+  std::vector<TransferAgent> prepare_agents(const ExperimentData& data, const ExperimentOptions& options,
+                                            const ExperimentProgress& progress) override;
   int transfer_trials() const override { return config_.transfer_trials; }
   nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const override;
   nlohmann::json summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const override;
@@ -49,7 +50,8 @@ class MountainCarDomain final : public TransferDomain {
     QPrior prior;
     nlohmann::json tuning = nullptr;  // its tuning file, when tuned
   };
-  void tune(const ExperimentData& data, const std::vector<TransferAgent>& agents, const ExperimentOptions& options, const ExperimentProgress& progress);
+  void tune(const ExperimentData& data, const std::vector<TransferAgent>& agents, const ExperimentOptions& options,
+            const ExperimentProgress& progress);
   nlohmann::json transfer_rows(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const;
   nlohmann::json curve_shapes(const std::vector<nlohmann::json>& trials) const;
 

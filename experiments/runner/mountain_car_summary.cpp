@@ -46,11 +46,15 @@ Hypotheses hypotheses(const nlohmann::json& table, double master_score, const st
   std::vector<std::string> h4_evidence;
   h4 &= tests.claim("H4", game_agent, master_agent, "GAME's agent takes at most as long as MASTER's", "a_slower_significantly", "steps", h4_evidence);
   if (rmhc_agent != game_agent)
-    h4 &= tests.claim("H4", rmhc_agent, game_agent, "GAME-RMHC's agent takes at least as long as GAME's", "a_faster_significantly", "steps", h4_evidence);
-  else h4_evidence.push_back("GAME-RMHC's agent takes at least as long as GAME's: the same mapping, one agent");
-  h4 &= tests.claim("H4", rmhc_agent, master_agent, "GAME-RMHC's agent takes at least as long as MASTER's", "a_faster_significantly", "steps", h4_evidence);
+    h4 &= tests.claim("H4", rmhc_agent, game_agent, "GAME-RMHC's agent takes at least as long as GAME's", "a_faster_significantly", "steps",
+                      h4_evidence);
+  else
+    h4_evidence.push_back("GAME-RMHC's agent takes at least as long as GAME's: the same mapping, one agent");
+  h4 &= tests.claim("H4", rmhc_agent, master_agent, "GAME-RMHC's agent takes at least as long as MASTER's", "a_faster_significantly", "steps",
+                    h4_evidence);
   // Beside the paper: each found mapping against the hand-coded one, which the paper found first.
-  for (std::size_t a = 2; a < agents.size(); ++a) tests.test("vs hand-coded", agents[a].name, "hand-coded", "beside the paper: the hand-coded mapping came first");
+  for (std::size_t a = 2; a < agents.size(); ++a)
+    tests.test("vs hand-coded", agents[a].name, "hand-coded", "beside the paper: the hand-coded mapping came first");
   // H5: does the offline fitness order the mappings as their transfer benefit does? (Q-value
   // reuse agents only: the blend's transfer is not its mapping's.)
   std::vector<double> fitness_values, mean_times;
@@ -66,19 +70,30 @@ Hypotheses hypotheses(const nlohmann::json& table, double master_score, const st
   const bool h1 = game_best >= master_score - 1e-12 && game_best >= hand_fitness;
   const bool h2 = game_fes < master_fes && rmhc_fes < master_fes;
   nlohmann::json rows = {
-      {{"id", "H1"}, {"claim", "GAME finds a mapping at least as fit (offline) as MASTER's score and the hand-coded mapping"}, {"supported", h1},
+      {{"id", "H1"},
+       {"claim", "GAME finds a mapping at least as fit (offline) as MASTER's score and the hand-coded mapping"},
+       {"supported", h1},
        {"evidence", fmt::format("best fitness: GAME {:.6f}, MASTER's score (mean of its single action mappings, as the paper reports it) {:.6f}, "
                                 "MASTER's assembled mapping {:.6f}, hand-coded {:.6f}",
                                 game_best, master_score, master_assembled, hand_fitness)}},
-      {{"id", "H2"}, {"claim", "GAME and GAME-RMHC find their best mapping with fewer FEs than MASTER"}, {"supported", h2},
+      {{"id", "H2"},
+       {"claim", "GAME and GAME-RMHC find their best mapping with fewer FEs than MASTER"},
+       {"supported", h2},
        {"evidence", fmt::format("mean FEs to best: GAME {:.1f}, RMHC {:.1f}, MASTER {:.1f}", game_fes, rmhc_fes, master_fes)}},
-      {{"id", "H3"}, {"claim", "every transfer agent reaches the threshold sooner than no transfer (rank-sum p < 0.05)"}, {"supported", h3},
+      {{"id", "H3"},
+       {"claim", "every transfer agent reaches the threshold sooner than no transfer (rank-sum p < 0.05)"},
+       {"supported", h3},
        {"evidence", "see the H3 rows of the tests"}},
-      {{"id", "H4"}, {"claim", "GAME's agent takes at most as long as MASTER's, and GAME-RMHC's at least as long as either "
-                               "(no significant difference the other way, rank-sum p < 0.05)"},
-       {"supported", h4}, {"evidence", fmt::format("{}", fmt::join(h4_evidence, "; "))}},
-      {{"id", "H5"}, {"claim", "a higher offline fitness means faster transfer (Spearman rho > 0 between fitness and -time)"},
-       {"supported", rho > 0}, {"evidence", fmt::format("Spearman rho = {:.3f} over {} Q-value reuse mappings", rho, fitness_values.size())}}};
+      {{"id", "H4"},
+       {"claim",
+        "GAME's agent takes at most as long as MASTER's, and GAME-RMHC's at least as long as either "
+        "(no significant difference the other way, rank-sum p < 0.05)"},
+       {"supported", h4},
+       {"evidence", fmt::format("{}", fmt::join(h4_evidence, "; "))}},
+      {{"id", "H5"},
+       {"claim", "a higher offline fitness means faster transfer (Spearman rho > 0 between fitness and -time)"},
+       {"supported", rho > 0},
+       {"evidence", fmt::format("Spearman rho = {:.3f} over {} Q-value reuse mappings", rho, fitness_values.size())}}};
   return {rows, tests.rows()};
 }
 
@@ -98,13 +113,19 @@ nlohmann::json MountainCarDomain::curve_shapes(const std::vector<nlohmann::json>
     const auto window = static_cast<std::size_t>(config_.threshold_window);
     if (std::min(horizon, length) < window || (!shapes.empty() && shapes.back()["episodes"] == std::min(horizon, length) / window * window)) continue;
     const CurveShape shape = curve_shape(mean_curve, window, horizon);
-    shapes.push_back({{"episodes", shape.episodes}, {"block", shape.block}, {"first", shape.first}, {"last", shape.last},
-                      {"worst", shape.worst}, {"worst_block", shape.worst_block}, {"falls", shape.falls}});
+    shapes.push_back({{"episodes", shape.episodes},
+                      {"block", shape.block},
+                      {"first", shape.first},
+                      {"last", shape.last},
+                      {"worst", shape.worst},
+                      {"worst_block", shape.worst_block},
+                      {"falls", shape.falls}});
   }
   return shapes;
 }
 
-nlohmann::json MountainCarDomain::transfer_rows(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const {
+nlohmann::json MountainCarDomain::transfer_rows(const ExperimentData& data, const std::vector<TransferAgent>& agents,
+                                                const TrialFiles& trials) const {
   const TaskSpec& source_task = data.source.task;
   const TaskSpec& target_task = data.models.bank.task();
   nlohmann::json rows = nlohmann::json::array();
@@ -115,8 +136,10 @@ nlohmann::json MountainCarDomain::transfer_rows(const ExperimentData& data, cons
     int never = 0;
     for (const auto& j : trials[a]) {
       steps.push_back(j["steps_to_threshold"].get<double>());
-      if (j["episodes_to_threshold"].is_null()) ++never;
-      else episodes.push_back(j["episodes_to_threshold"].get<double>());
+      if (j["episodes_to_threshold"].is_null())
+        ++never;
+      else
+        episodes.push_back(j["episodes_to_threshold"].get<double>());
     }
     const SampleSummary e = game::summarize(episodes);
     nlohmann::json row = {{"agent", agent.name},

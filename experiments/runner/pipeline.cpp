@@ -8,12 +8,12 @@
 #include <fmt/format.h>
 
 #include "data/dataset_file.h"
-#include "util/parallel_jobs.h"
 #include "fitness/search_trials.h"
 #include "search/searcher_factory.h"
 #include "util/errors.h"
-#include "util/seed_streams.h"
+#include "util/parallel_jobs.h"
 #include "util/random.h"
+#include "util/seed_streams.h"
 
 namespace game {
 
@@ -55,8 +55,9 @@ std::map<std::string, nlohmann::json> search_stage(const std::vector<SearchPlan>
     report(stage, 0, plan.trials);
     int done = 0;
     searches[plan.searcher] = stage_json(out / "search" / (plan.searcher + ".json"), [&] {
-      return run_search_trials(*searcher, bank, source, plan.trials, plan.fes, search_seed,
-                               [&](int, const SearchResult&) { report(stage, ++done, plan.trials); }, threads);
+      return run_search_trials(
+          *searcher, bank, source, plan.trials, plan.fes, search_seed, [&](int, const SearchResult&) { report(stage, ++done, plan.trials); },
+          threads);
     });
   }
   return searches;

@@ -15,9 +15,7 @@ const nlohmann::json& best_trial(const nlohmann::json& search) {
   return *best;
 }
 
-IntertaskMapping mapping_of(const nlohmann::json& trial) {
-  return {trial["state"].get<std::vector<int>>(), trial["action"].get<std::vector<int>>()};
-}
+IntertaskMapping mapping_of(const nlohmann::json& trial) { return {trial["state"].get<std::vector<int>>(), trial["action"].get<std::vector<int>>()}; }
 
 nlohmann::json search_table(const ExperimentData& data) {
   nlohmann::json table = nlohmann::json::array();

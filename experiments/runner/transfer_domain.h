@@ -35,10 +35,10 @@ namespace game {
 // One target agent of the transfer trials.
 struct TransferAgent {
   std::string name;
-  std::string method;                       // "none", "q-value reuse", "cmac weights", ...
-  std::optional<IntertaskMapping> mapping;  // none: the agent uses no mapping
-  std::vector<std::string> found_by;        // searchers whose best mapping it is
-  double fitness = 0;                       // the mapping's offline fitness
+  std::string method;                                  // "none", "q-value reuse", "cmac weights", ...
+  std::optional<IntertaskMapping> mapping;             // none: the agent uses no mapping
+  std::vector<std::string> found_by;                   // searchers whose best mapping it is
+  double fitness = 0;                                  // the mapping's offline fitness
   nlohmann::json settings = nlohmann::json::object();  // what else identifies its trials
 
   // What a trial file must hold to count as this agent's: name, method, mapping, settings.
@@ -70,8 +70,8 @@ class TransferDomain {
  public:
   virtual ~TransferDomain() = default;
 
-  virtual std::string name() const = 0;             // "mountain-car"
-  virtual nlohmann::json config_json() const = 0;   // identifies the run folder with name()
+  virtual std::string name() const = 0;            // "mountain-car"
+  virtual nlohmann::json config_json() const = 0;  // identifies the run folder with name()
   virtual std::uint64_t seed() const = 0;
 
   virtual std::string source_agent_file() const = 0;  // in OUT

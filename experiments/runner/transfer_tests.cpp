@@ -15,14 +15,22 @@ nlohmann::json time_summary(const std::vector<double>& times, const std::string&
 const nlohmann::json& TransferTests::test(const std::string& hypothesis, const std::string& a, const std::string& b, const std::string& claim) {
   const RankSumResult r = rank_sum_test(times_.at(a), times_.at(b));
   const double median_a = summarize(times_.at(a)).median, median_b = summarize(times_.at(b)).median;
-  rows_.push_back({{"hypothesis", hypothesis}, {"claim", claim}, {"a", a}, {"b", b}, {"u", r.u}, {"p", r.p}, {"method", r.method},
-                   {"median_a", median_a}, {"median_b", median_b}, {"a_faster_significantly", r.p < 0.05 && median_a < median_b},
+  rows_.push_back({{"hypothesis", hypothesis},
+                   {"claim", claim},
+                   {"a", a},
+                   {"b", b},
+                   {"u", r.u},
+                   {"p", r.p},
+                   {"method", r.method},
+                   {"median_a", median_a},
+                   {"median_b", median_b},
+                   {"a_faster_significantly", r.p < 0.05 && median_a < median_b},
                    {"a_slower_significantly", r.p < 0.05 && median_a > median_b}});
   return rows_.back();
 }
 
-bool TransferTests::claim(const std::string& hypothesis, const std::string& a, const std::string& b, const std::string& claim,
-                          const char* refuted_by, const std::string& unit, std::vector<std::string>& evidence) {
+bool TransferTests::claim(const std::string& hypothesis, const std::string& a, const std::string& b, const std::string& claim, const char* refuted_by,
+                          const std::string& unit, std::vector<std::string>& evidence) {
   const nlohmann::json row = test(hypothesis, a, b, claim);
   const bool holds = !row[refuted_by].get<bool>();
   evidence.push_back(fmt::format("{}: {} (median {} {:g} vs {:g}, p = {:.3g})", claim, holds ? "holds" : "refuted", unit,

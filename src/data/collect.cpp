@@ -92,15 +92,17 @@ TransitionDataset collect_random(Environment& env, int episodes, std::uint64_t s
   return collect(process, policy, {episodes, 0.0, seed, TransitionKind::Decision, "random"}, progress);
 }
 
-TransitionDataset collect_with_agent(Environment& env, SarsaLambda& agent, int episodes, std::uint64_t seed,
-                                     const EpisodeProgress& progress) {
+TransitionDataset collect_with_agent(Environment& env, SarsaLambda& agent, int episodes, std::uint64_t seed, const EpisodeProgress& progress) {
   TransitionDataset data;
   data.task = env.spec();
   data.seed = seed;
   data.collection = agent.learning() ? "train" : "agent";
   data.episodes = episodes;
   train_agent(
-      env, agent, episodes, seed, [&](int i, const EpisodeResult&) { if (progress) progress(i, static_cast<long>(data.size())); },
+      env, agent, episodes, seed,
+      [&](int i, const EpisodeResult&) {
+        if (progress) progress(i, static_cast<long>(data.size()));
+      },
       [&](const std::vector<double>& s, int a, double r, const std::vector<double>& s2, bool terminal) { data.add(s, a, r, s2, terminal); });
   return data;
 }

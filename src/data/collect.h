@@ -28,9 +28,9 @@ TransitionKind parse_transition_kind(const std::string& name);
 const char* transition_kind_name(TransitionKind kind);
 
 struct CollectionPlan {
-  long episodes = 0;            // stop after this many episodes (0: no limit)
-  double simulated_hours = 0;   // or once this much simulated time has run (0: no limit)
-  std::uint64_t seed = 0;       // episode i starts from derive_seed(seed, kEpisodeStream, i)
+  long episodes = 0;           // stop after this many episodes (0: no limit)
+  double simulated_hours = 0;  // or once this much simulated time has run (0: no limit)
+  std::uint64_t seed = 0;      // episode i starts from derive_seed(seed, kEpisodeStream, i)
   TransitionKind transition = TransitionKind::Decision;
   std::string collection = "random";  // recorded in the file: "random", "train", "agent"
 };
@@ -56,7 +56,6 @@ TransitionDataset collect_random(Environment& env, int episodes, std::uint64_t s
 
 // Records a Sarsa(lambda) agent's episodes on a step-based task; it learns while recorded if
 // its learning flag is on.
-TransitionDataset collect_with_agent(Environment& env, SarsaLambda& agent, int episodes, std::uint64_t seed,
-                                     const EpisodeProgress& progress = {});
+TransitionDataset collect_with_agent(Environment& env, SarsaLambda& agent, int episodes, std::uint64_t seed, const EpisodeProgress& progress = {});
 
 }  // namespace game

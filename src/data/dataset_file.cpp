@@ -30,8 +30,7 @@ torch::Tensor field(const c10::impl::GenericDict& dict, const std::string& path,
     throw IoError(fmt::format("{}: field '{}' has dtype {}, expected {}", path, key, std::string(c10::toString(t.scalar_type())),
                               std::string(c10::toString(dtype))));
   if (t.sizes().vec() != shape)
-    throw IoError(fmt::format("{}: field '{}' has shape [{}], expected [{}]", path, key, fmt::join(t.sizes().vec(), ", "),
-                              fmt::join(shape, ", ")));
+    throw IoError(fmt::format("{}: field '{}' has shape [{}], expected [{}]", path, key, fmt::join(t.sizes().vec(), ", "), fmt::join(shape, ", ")));
   return t.contiguous();
 }
 

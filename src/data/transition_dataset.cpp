@@ -8,8 +8,8 @@
 
 namespace game {
 
-void TransitionDataset::add(const std::vector<double>& state, int action, double reward, const std::vector<double>& next_state,
-                            bool terminal, std::int64_t duration) {
+void TransitionDataset::add(const std::vector<double>& state, int action, double reward, const std::vector<double>& next_state, bool terminal,
+                            std::int64_t duration) {
   for (double v : state) states.push_back(static_cast<float>(v));
   for (double v : next_state) next_states.push_back(static_cast<float>(v));
   actions.push_back(action);
@@ -41,15 +41,15 @@ void TransitionDataset::validate(const std::string& origin) const {
   for (std::size_t i = 0; i < n; ++i) {
     if (actions[i] < 0 || actions[i] >= task.num_actions())
       throw IoError(fmt::format("{}: actions[{}] = {} is out of range 0..{}", origin, i, actions[i], task.num_actions() - 1));
-    if (durations[i] < 1) throw IoError(fmt::format("{}: durations[{}] = {} (refused: a transition lasts at least one step)", origin, i, durations[i]));
+    if (durations[i] < 1)
+      throw IoError(fmt::format("{}: durations[{}] = {} (refused: a transition lasts at least one step)", origin, i, durations[i]));
     if (!std::isfinite(rewards[i])) throw IoError(fmt::format("{}: rewards[{}] is {} (refused)", origin, i, rewards[i]));
     for (std::size_t j = 0; j < m; ++j) {
       const auto& name = task.state_variables[j].name;
       if (!std::isfinite(states[i * m + j]))
         throw IoError(fmt::format("{}: states[{}] {} is {} (refused: no NaN or infinite values)", origin, i, name, states[i * m + j]));
       if (!std::isfinite(next_states[i * m + j]))
-        throw IoError(
-            fmt::format("{}: next_states[{}] {} is {} (refused: no NaN or infinite values)", origin, i, name, next_states[i * m + j]));
+        throw IoError(fmt::format("{}: next_states[{}] {} is {} (refused: no NaN or infinite values)", origin, i, name, next_states[i * m + j]));
     }
   }
 }

@@ -90,8 +90,8 @@ void MappedFitness::block_errors_into(const std::vector<int>& state, int target_
     return;
   }
   const auto b = static_cast<std::size_t>(source_action);
-  network_errors(networks_.data() + static_cast<std::ptrdiff_t>(target_action) * m, m, state, columns_[b].data(), next_columns_[b].data(),
-                 count, kernel_padded(count), sums, scratch);
+  network_errors(networks_.data() + static_cast<std::ptrdiff_t>(target_action) * m, m, state, columns_[b].data(), next_columns_[b].data(), count,
+                 kernel_padded(count), sums, scratch);
 }
 
 std::vector<double> MappedFitness::block_errors(const std::vector<int>& state, int target_action, int source_action) const {
@@ -110,7 +110,7 @@ std::vector<double> MappedFitness::block_errors_torch(const std::vector<int>& st
   const std::int64_t start = block_start_[static_cast<std::size_t>(source_action)], count = source_tuples(source_action);
   if (count == 0) return sums;
   const torch::Tensor columns = torch::tensor(std::vector<std::int64_t>(state.begin(), state.end()), torch::kInt64);
-  const torch::Tensor inputs = states_.narrow(0, start, count).index_select(1, columns);        // [n_b, m]
+  const torch::Tensor inputs = states_.narrow(0, start, count).index_select(1, columns);           // [n_b, m]
   const torch::Tensor labels = next_states_.narrow(0, start, count).index_select(1, columns).t();  // [m, n_b]
   const torch::Tensor squared = (bank_.predict_action(target_action, inputs) - labels).square_();
   const torch::Tensor total = squared.sum(1, false, torch::kFloat64).contiguous();

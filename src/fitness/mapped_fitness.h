@@ -38,8 +38,8 @@ namespace game {
 // Squared-error sums for one set of state genes, filled block by block.
 struct ErrorTable {
   int v = 0, u = 0, m = 0;
-  std::vector<double> sse;       // [v][u][m]: sum over source tuples of action b of (T(a, j) - y_j)^2
-  std::vector<char> computed;    // [v][u]
+  std::vector<double> sse;     // [v][u][m]: sum over source tuples of action b of (T(a, j) - y_j)^2
+  std::vector<char> computed;  // [v][u]
   double sum(int a, int b, int j) const { return sse[(static_cast<std::size_t>(a) * u + b) * m + j]; }
 };
 
@@ -80,7 +80,9 @@ class MappedFitness final : public MappingFitness {
   std::size_t cache_size() const { return cache_.size(); }
   // Blocks computed (cache misses).
   long blocks_computed() const { return misses_; }
-  long source_tuples(int source_action) const { return block_start_[static_cast<std::size_t>(source_action) + 1] - block_start_[static_cast<std::size_t>(source_action)]; }
+  long source_tuples(int source_action) const {
+    return block_start_[static_cast<std::size_t>(source_action) + 1] - block_start_[static_cast<std::size_t>(source_action)];
+  }
   const TaskSpec& source_task() const { return source_task_; }
   const TaskSpec& target_task() const { return bank_.task(); }
 
@@ -88,14 +90,14 @@ class MappedFitness final : public MappingFitness {
   const TransitionBank& bank_;
   TaskSpec source_task_;
   MappingSpace space_;
-  torch::Tensor states_;                    // [N, n] scaled source states, sorted by action
-  torch::Tensor next_states_;               // [N, n] scaled
-  std::vector<std::int64_t> block_start_;   // rows of source action b: [start[b], start[b + 1])
+  torch::Tensor states_;                   // [N, n] scaled source states, sorted by action
+  torch::Tensor next_states_;              // [N, n] scaled
+  std::vector<std::int64_t> block_start_;  // rows of source action b: [start[b], start[b + 1])
   // The kernel's layout: per source action, its tuples column by column, padded (network_kernel.h).
   std::vector<std::vector<float>> columns_, next_columns_;
-  std::vector<KernelNetwork> networks_;               // [a * m + j]
+  std::vector<KernelNetwork> networks_;  // [a * m + j]
   int threads_ = 1;
-  std::vector<KernelScratch> scratch_;                // fitness_batch's workers'
+  std::vector<KernelScratch> scratch_;  // fitness_batch's workers'
   void check_state(const std::vector<int>& state) const;
   void block_errors_into(const std::vector<int>& state, int target_action, int source_action, double* sums, KernelScratch& scratch) const;
   ErrorTable& table_for(const std::vector<int>& state);

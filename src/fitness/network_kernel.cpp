@@ -43,8 +43,8 @@ namespace avx512 {
 #pragma GCC pop_options
 #endif
 
-using ErrorsFn = void (*)(const KernelNetwork*, int, const std::vector<int>&, const float*, const float*, std::int64_t, std::int64_t,
-                          double*, KernelScratch&);
+using ErrorsFn = void (*)(const KernelNetwork*, int, const std::vector<int>&, const float*, const float*, std::int64_t, std::int64_t, double*,
+                          KernelScratch&);
 using ActivateFn = void (*)(Activation, float*, std::int64_t);
 
 struct Target {

@@ -40,10 +40,10 @@ KernelNetwork kernel_network(const StackedMlp& stack, std::int64_t row);
 
 // Buffers that grow to the largest block a caller asks for; one per thread.
 struct KernelScratch {
-  std::vector<float> folded;            // first-layer weights, folded onto the source columns
+  std::vector<float> folded;  // first-layer weights, folded onto the source columns
   std::vector<float> hidden_a, hidden_b;
   std::vector<const float*> inputs, rows_a, rows_b;
-  std::vector<int> used;                // source column -> its place among the inputs
+  std::vector<int> used;  // source column -> its place among the inputs
 };
 
 // Rows per tile (a multiple of every vector width the kernel uses).
@@ -56,8 +56,8 @@ inline std::int64_t kernel_padded(std::int64_t n) { return (n + kKernelTile - 1)
 // state[j]. `states` and `next_states` hold one source action's tuples, column s at
 // s * stride (stride = kernel_padded(n)). The same inputs give the same sums, bit for bit,
 // whatever the thread.
-void network_errors(const KernelNetwork* networks, int m, const std::vector<int>& state, const float* states,
-                    const float* next_states, std::int64_t n, std::int64_t stride, double* sse, KernelScratch& scratch);
+void network_errors(const KernelNetwork* networks, int m, const std::vector<int>& state, const float* states, const float* next_states,
+                    std::int64_t n, std::int64_t stride, double* sse, KernelScratch& scratch);
 
 // The activation in place over n floats, with the kernel's own code: what the bench's
 // activation rate measures.

@@ -9,8 +9,8 @@
 
 namespace game {
 
-nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank& target_models, const TransitionDataset& source_data,
-                                 int trials, long fes, std::uint64_t seed, const TrialDone& on_trial, int threads) {
+nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank& target_models, const TransitionDataset& source_data, int trials,
+                                 long fes, std::uint64_t seed, const TrialDone& on_trial, int threads) {
   const TaskSpec& source = source_data.task;
   const TaskSpec& target = target_models.task();
   auto trial_seed_of = [&](int t) { return derive_seed(seed, seed_streams::kSearchTrial, static_cast<std::uint64_t>(t)); };
@@ -53,13 +53,21 @@ nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank&
     if (!r.archive.empty()) {
       nlohmann::json archive = nlohmann::json::array();
       for (const ArchiveCell& cell : r.archive)
-        archive.push_back({{"descriptors", cell.descriptors}, {"state", cell.elite.state}, {"action", cell.elite.action},
-                           {"names", mapping_names_json(cell.elite, source, target)}, {"fitness", cell.fitness}});
+        archive.push_back({{"descriptors", cell.descriptors},
+                           {"state", cell.elite.state},
+                           {"action", cell.elite.action},
+                           {"names", mapping_names_json(cell.elite, source, target)},
+                           {"fitness", cell.fitness}});
       records.back()["archive"] = archive;
     }
   }
-  return {{"algorithm", searcher.name()}, {"settings", searcher.settings_json()}, {"fes", fes}, {"source_task", source.name},
-          {"target_task", target.name},   {"seed", seed},                         {"trials", records}};
+  return {{"algorithm", searcher.name()},
+          {"settings", searcher.settings_json()},
+          {"fes", fes},
+          {"source_task", source.name},
+          {"target_task", target.name},
+          {"seed", seed},
+          {"trials", records}};
 }
 
 }  // namespace game

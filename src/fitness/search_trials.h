@@ -23,7 +23,7 @@ namespace game {
 
 using TrialDone = std::function<void(int trial, const SearchResult& result)>;
 
-nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank& target_models, const TransitionDataset& source_data,
-                                 int trials, long fes, std::uint64_t seed, const TrialDone& on_trial = {}, int threads = 1);
+nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank& target_models, const TransitionDataset& source_data, int trials,
+                                 long fes, std::uint64_t seed, const TrialDone& on_trial = {}, int threads = 1);
 
 }  // namespace game

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "envs/keepaway/keepaway_config.h"
-#include "util/errors.h"
 #include "util/comma_list.h"
+#include "util/errors.h"
 
 namespace game {
 
@@ -124,7 +124,8 @@ IntertaskMapping hand_coded_keepaway_mapping(const TaskSpec& source, const TaskS
   IntertaskMapping mapping;
   for (const auto& v : target.state_variables) {
     const int j = index_of_variable(source, clamp_player_indices(v.name, keepers, takers));
-    if (j < 0) throw InputError(fmt::format("hand-coded Keepaway mapping: {} variable {} has no counterpart in {}", target.name, v.name, source.name));
+    if (j < 0)
+      throw InputError(fmt::format("hand-coded Keepaway mapping: {} variable {} has no counterpart in {}", target.name, v.name, source.name));
     mapping.state.push_back(j);
   }
   for (int a = 0; a < target.num_actions(); ++a) mapping.action.push_back(std::min(a, source.num_actions() - 1));

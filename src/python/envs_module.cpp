@@ -9,8 +9,8 @@
 
 #include <fmt/format.h>
 
-#include "envs/keepaway/keeper_policy.h"
 #include "envs/keepaway/keepaway_config.h"
+#include "envs/keepaway/keeper_policy.h"
 #include "envs/registry.h"
 #include "python/errors.h"
 #include "python/task_dict.h"
@@ -24,8 +24,9 @@ namespace game::python {
 
 namespace {
 
-py::array_t<double> to_array(const std::vector<double>& values) { return py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data()); }
-
+py::array_t<double> to_array(const std::vector<double>& values) {
+  return py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
+}
 
 // One step-based environment (Mountain Car).
 class StepEnv {
@@ -42,8 +43,7 @@ class StepEnv {
   // Runs `actions` in turn until they run out or the episode ends; the arrays hold the steps
   // taken. With `autoreset`, an ended episode restarts from the start distribution (seed
   // derive_seed(reset_seed, kEpisodeStream, k) for the k-th restart) and the actions go on.
-  py::tuple step_many(const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& actions, bool autoreset,
-                      std::uint64_t reset_seed) {
+  py::tuple step_many(const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& actions, bool autoreset, std::uint64_t reset_seed) {
     const auto n = static_cast<std::size_t>(actions.size());
     const auto v = static_cast<std::size_t>(env_->num_state_variables());
     py::array_t<double> observations({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(v)});

@@ -31,9 +31,7 @@ namespace {
 // JSON to Python through its text: the dicts are small next to the work that made them.
 py::object to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
-nlohmann::json from_python(const py::object& o) {
-  return nlohmann::json::parse(py::module_::import("json").attr("dumps")(o).cast<std::string>());
-}
+nlohmann::json from_python(const py::object& o) { return nlohmann::json::parse(py::module_::import("json").attr("dumps")(o).cast<std::string>()); }
 
 class Problem {
  public:
@@ -117,7 +115,6 @@ class Problem {
   std::string models_path_, source_path_;
 };
 
-
 }  // namespace
 
 }  // namespace game::python
@@ -127,8 +124,7 @@ PYBIND11_MODULE(_mapping, m) {
   m.doc() = "GAME's mapping tools (fitness, searches) for the gamerl package";
   register_error_translators();
   py::class_<Problem>(m, "Problem")
-      .def(py::init<const std::string&, const std::string&>(), py::arg("models"), py::arg("source"),
-           py::call_guard<py::gil_scoped_release>())
+      .def(py::init<const std::string&, const std::string&>(), py::arg("models"), py::arg("source"), py::call_guard<py::gil_scoped_release>())
       .def_property_readonly("source_task", [](const Problem& p) { return task_dict(p.source_task()); })
       .def_property_readonly("target_task", [](const Problem& p) { return task_dict(p.target_task()); })
       .def("fitness", &Problem::fitness, py::arg("mapping"), py::arg("cached") = true)
@@ -137,6 +133,7 @@ PYBIND11_MODULE(_mapping, m) {
       .def("evolve", &Problem::evolve, py::arg("algorithm"), py::arg("settings") = py::none(), py::arg("fes") = 240, py::arg("trials") = 1,
            py::arg("seed") = 1)
       .def("seconds_per_fitness", &Problem::seconds_per_fitness, py::arg("mapping"), py::arg("repeats") = 10)
-      .def("source_array", [](py::object self, const std::string& which) { return self.cast<Problem&>().source_array(which, self); },
-           py::arg("which"));
+      .def(
+          "source_array", [](py::object self, const std::string& which) { return self.cast<Problem&>().source_array(which, self); },
+          py::arg("which"));
 }

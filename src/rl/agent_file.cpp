@@ -64,8 +64,7 @@ class Reader {
 
  private:
   void need(std::size_t size, const char* what) const {
-    if (bytes_.size() - offset_ < size)
-      throw IoError(fmt::format("{}: truncated agent file (ends inside the {})", path_, what));
+    if (bytes_.size() - offset_ < size) throw IoError(fmt::format("{}: truncated agent file (ends inside the {})", path_, what));
   }
   const std::string& path_;
   const std::string& bytes_;
@@ -102,8 +101,7 @@ void save_agents(const std::string& path, const std::vector<const SarsaLambda*>&
       {"task", task_to_json(info.task)},
       {"tile_coding",
        {{"layout", layout_name(coding.layout)}, {"tilings", coding.tilings}, {"tiles", coding.tiles}, {"table_size", coding.table_size}}},
-      {"sarsa",
-       {{"alpha", s.alpha}, {"lambda", s.lambda}, {"gamma", s.gamma}, {"epsilon", s.epsilon}, {"trace_cutoff", s.trace_cutoff}}},
+      {"sarsa", {{"alpha", s.alpha}, {"lambda", s.lambda}, {"gamma", s.gamma}, {"epsilon", s.epsilon}, {"trace_cutoff", s.trace_cutoff}}},
       {"seed", info.seed},
       {"episodes_trained", info.episodes_trained},
       {"weight_sets", agents.size()}};
@@ -154,8 +152,8 @@ LoadedAgent load_agent(const std::string& path, std::uint64_t seed) {
     settings.epsilon = s.at("epsilon").get<double>();
     settings.trace_cutoff = s.at("trace_cutoff").get<double>();
     if (coding.num_variables() != loaded.info.task.num_state_variables())
-      throw InputError(fmt::format("tile coding covers {} variables but the task has {}", coding.num_variables(),
-                                   loaded.info.task.num_state_variables()));
+      throw InputError(
+          fmt::format("tile coding covers {} variables but the task has {}", coding.num_variables(), loaded.info.task.num_state_variables()));
     sets = header.value("weight_sets", std::size_t{1});
     if (sets < 1 || sets > kMaxWeightSets) throw InputError(fmt::format("weight_sets must be in 1..{}, got {}", kMaxWeightSets, sets));
     std::shared_ptr<const TileCoder> coder(make_tile_coder(coding));
@@ -171,8 +169,7 @@ LoadedAgent load_agent(const std::string& path, std::uint64_t seed) {
   for (std::size_t k = 0; k < sets; ++k) {
     auto& weights = (k == 0 ? *loaded.agent : *loaded.others[k - 1]).mutable_weights();
     const auto count = in.get<std::uint64_t>("weight count");
-    if (count != weights.size())
-      throw IoError(fmt::format("{}: {} weights stored, but its header describes {}", path, count, weights.size()));
+    if (count != weights.size()) throw IoError(fmt::format("{}: {} weights stored, but its header describes {}", path, count, weights.size()));
     const std::string data = in.take(count * sizeof(double), "weights");
     std::memcpy(weights.data(), data.data(), data.size());
   }

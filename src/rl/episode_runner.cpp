@@ -31,8 +31,7 @@ EpisodeResult run_episode(Environment& env, SarsaLambda& agent, std::uint64_t se
 }
 
 std::vector<EpisodeResult> train_agent(Environment& env, SarsaLambda& agent, int episodes, std::uint64_t seed,
-                                       const std::function<void(int, const EpisodeResult&)>& on_episode,
-                                       const TransitionObserver& observe) {
+                                       const std::function<void(int, const EpisodeResult&)>& on_episode, const TransitionObserver& observe) {
   std::vector<EpisodeResult> results;
   results.reserve(static_cast<std::size_t>(episodes));
   for (int i = 0; i < episodes; ++i) {

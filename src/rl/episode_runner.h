@@ -20,8 +20,7 @@ struct EpisodeResult {
 };
 
 using TransitionObserver =
-    std::function<void(const std::vector<double>& state, int action, double reward, const std::vector<double>& next_state,
-                       bool terminated)>;
+    std::function<void(const std::vector<double>& state, int action, double reward, const std::vector<double>& next_state, bool terminated)>;
 
 // One episode from env.reset(seed) (or from `start`, when given). The agent learns if its
 // learning flag is on.
@@ -31,8 +30,7 @@ EpisodeResult run_episode(Environment& env, SarsaLambda& agent, std::uint64_t se
 // `episodes` episodes; episode i starts from derive_seed(seed, kEpisodeStream, i).
 // `on_episode(i, result)` is called after each (for progress lines and curves).
 std::vector<EpisodeResult> train_agent(Environment& env, SarsaLambda& agent, int episodes, std::uint64_t seed,
-                                       const std::function<void(int, const EpisodeResult&)>& on_episode = {},
-                                       const TransitionObserver& observe = {});
+                                       const std::function<void(int, const EpisodeResult&)>& on_episode = {}, const TransitionObserver& observe = {});
 
 inline constexpr std::uint64_t kEpisodeStream = seed_streams::kEpisode;
 inline constexpr std::uint64_t kAgentStream = seed_streams::kAgent;

@@ -23,8 +23,7 @@ void PerVariableTileCoder::active_features(const double* scaled, FeatureIndex* o
     for (int t = 0; t < n; ++t) {
       // variable 0 of tile_coordinate's offset formula gives the 1-D displacement t / n.
       const int tile = tile_coordinate(scaled[j], tiles, n, t, 0);
-      *out++ = static_cast<FeatureIndex>(base + static_cast<std::size_t>(t) * static_cast<std::size_t>(tiles + 1) +
-                                         static_cast<std::size_t>(tile));
+      *out++ = static_cast<FeatureIndex>(base + static_cast<std::size_t>(t) * static_cast<std::size_t>(tiles + 1) + static_cast<std::size_t>(tile));
     }
   }
 }

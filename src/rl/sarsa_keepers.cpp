@@ -7,12 +7,11 @@
 
 namespace game {
 
-SarsaKeepers::SarsaKeepers(const TaskSpec& task, int keepers, const TileCodingSpec& tiles, const SarsaSettings& settings,
-                           bool shared, std::uint64_t seed)
+SarsaKeepers::SarsaKeepers(const TaskSpec& task, int keepers, const TileCodingSpec& tiles, const SarsaSettings& settings, bool shared,
+                           std::uint64_t seed)
     : task_(task), shared_(shared) {
   if (tiles.num_variables() != task.num_state_variables())
-    throw InputError(fmt::format("keepers: tile coding has {} variables, {} has {}", tiles.num_variables(), task.name,
-                                 task.num_state_variables()));
+    throw InputError(fmt::format("keepers: tile coding has {} variables, {} has {}", tiles.num_variables(), task.name, task.num_state_variables()));
   std::shared_ptr<const TileCoder> coder(make_tile_coder(tiles));
   if (!shared) {
     for (int k = 0; k < keepers; ++k)

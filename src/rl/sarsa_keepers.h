@@ -27,8 +27,7 @@ namespace game {
 class SarsaKeepers final : public keepaway::KeeperPolicy {
  public:
   // Fresh learners (weights zero).
-  SarsaKeepers(const TaskSpec& task, int keepers, const TileCodingSpec& tiles, const SarsaSettings& settings, bool shared,
-               std::uint64_t seed);
+  SarsaKeepers(const TaskSpec& task, int keepers, const TileCodingSpec& tiles, const SarsaSettings& settings, bool shared, std::uint64_t seed);
   // Keepers from given agents (loaded or transferred): one agent whose weights all keepers
   // share, or one per keeper. Throws InputError for another count or a mismatched task.
   SarsaKeepers(const TaskSpec& task, int keepers, std::vector<std::unique_ptr<SarsaLambda>> agents, std::uint64_t seed);

@@ -20,8 +20,7 @@ void SarsaSettings::validate() const {
   in_range("trace_cutoff", trace_cutoff, 0, 1);
 }
 
-SarsaLambda::SarsaLambda(std::shared_ptr<const TileCoder> coder, int num_actions, const SarsaSettings& settings,
-                         std::uint64_t seed)
+SarsaLambda::SarsaLambda(std::shared_ptr<const TileCoder> coder, int num_actions, const SarsaSettings& settings, std::uint64_t seed)
     : coder_(std::move(coder)), num_actions_(num_actions), settings_(settings), rng_(seed) {
   if (!coder_) throw InputError("sarsa: no tile coder");
   if (num_actions < 1) throw InputError(fmt::format("sarsa: num_actions must be >= 1, got {}", num_actions));

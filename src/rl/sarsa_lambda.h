@@ -74,9 +74,7 @@ class SarsaLambda {
   std::size_t live_traces() const { return trace_count_; }
 
  private:
-  std::size_t weight_index(int action, FeatureIndex feature) const {
-    return static_cast<std::size_t>(action) * coder_->num_features() + feature;
-  }
+  std::size_t weight_index(int action, FeatureIndex feature) const { return static_cast<std::size_t>(action) * coder_->num_features() + feature; }
   double q_of(const FeatureIndex* features, int action, const double* prior) const;
   int choose_from_features(const FeatureIndex* features, const double* prior);
   // The prior at `scaled_state` into `out`, or nullptr without a prior.

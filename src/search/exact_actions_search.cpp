@@ -180,7 +180,8 @@ void run_rmhc(Solver& solver, SearchLog& log, const MappingSpace& space, long bu
 std::vector<int> solve_action_genes(SearchLog& log, const MappingSpace& space, const std::vector<int>& state,
                                     std::vector<std::vector<double>>* scores_out) {
   std::vector<int> action(static_cast<std::size_t>(space.target_actions), 0);
-  if (scores_out) scores_out->assign(static_cast<std::size_t>(space.target_actions), std::vector<double>(static_cast<std::size_t>(space.source_actions)));
+  if (scores_out)
+    scores_out->assign(static_cast<std::size_t>(space.target_actions), std::vector<double>(static_cast<std::size_t>(space.source_actions)));
   for (int a = 0; a < space.target_actions; ++a) {
     double best = 0;
     for (int b = 0; b < space.source_actions; ++b) {
@@ -223,8 +224,7 @@ nlohmann::json ExactActionsSettings::to_json() const {
 }
 
 ExactActionsSearch::ExactActionsSearch(const ExactActionsSettings& s) : settings_(s) {
-  if (s.search != "game" && s.search != "rmhc")
-    throw InputError(fmt::format("exact-actions: search must be 'game' or 'rmhc', got '{}'", s.search));
+  if (s.search != "game" && s.search != "rmhc") throw InputError(fmt::format("exact-actions: search must be 'game' or 'rmhc', got '{}'", s.search));
   if (s.search == "game") GameSearch check(s.game);  // validates GAME's settings
 }
 

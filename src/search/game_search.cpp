@@ -27,8 +27,10 @@ CrossoverKind parse_crossover(const std::string& name) {
 
 GameSearch::GameSearch(const GameSettings& s) : settings_(s) {
   if (s.population < 2) throw InputError(fmt::format("game: population must be >= 2, got {}", s.population));
-  if (!(s.crossover_rate >= 0 && s.crossover_rate <= 1)) throw InputError(fmt::format("game: crossover rate must be in [0, 1], got {}", s.crossover_rate));
-  if (!(s.mutation_rate >= 0 && s.mutation_rate <= 1)) throw InputError(fmt::format("game: mutation rate must be in [0, 1], got {}", s.mutation_rate));
+  if (!(s.crossover_rate >= 0 && s.crossover_rate <= 1))
+    throw InputError(fmt::format("game: crossover rate must be in [0, 1], got {}", s.crossover_rate));
+  if (!(s.mutation_rate >= 0 && s.mutation_rate <= 1))
+    throw InputError(fmt::format("game: mutation rate must be in [0, 1], got {}", s.mutation_rate));
   if (s.tournament < 1) throw InputError(fmt::format("game: tournament size must be >= 1, got {}", s.tournament));
   if (s.elite < 0 || s.elite >= s.population)
     throw InputError(fmt::format("game: elite must be in 0..population-1 ({}), got {}", s.population - 1, s.elite));
@@ -37,22 +39,29 @@ GameSearch::GameSearch(const GameSettings& s) : settings_(s) {
 GameSettings GameSettings::from_json(const nlohmann::json& j, const std::string& origin, GameSettings base) {
   if (!j.is_object()) throw InputError(fmt::format("{}: 'game' must be an object, got {}", origin, j.dump()));
   for (const auto& [key, v] : j.items()) {
-    if (key == "population") base.population = v.get<int>();
-    else if (key == "crossover_rate") base.crossover_rate = v.get<double>();
-    else if (key == "mutation_rate") base.mutation_rate = v.get<double>();
-    else if (key == "crossover") base.crossover = parse_crossover(v.get<std::string>());
-    else if (key == "tournament") base.tournament = v.get<int>();
-    else if (key == "elite") base.elite = v.get<int>();
+    if (key == "population")
+      base.population = v.get<int>();
+    else if (key == "crossover_rate")
+      base.crossover_rate = v.get<double>();
+    else if (key == "mutation_rate")
+      base.mutation_rate = v.get<double>();
+    else if (key == "crossover")
+      base.crossover = parse_crossover(v.get<std::string>());
+    else if (key == "tournament")
+      base.tournament = v.get<int>();
+    else if (key == "elite")
+      base.elite = v.get<int>();
     else
-      throw InputError(fmt::format("{}: unknown key 'game.{}' (known: population, crossover_rate, mutation_rate, crossover, tournament, elite)",
-                                   origin, key));
+      throw InputError(
+          fmt::format("{}: unknown key 'game.{}' (known: population, crossover_rate, mutation_rate, crossover, tournament, elite)", origin, key));
   }
   return base;
 }
 
 nlohmann::json GameSettings::to_json() const {
-  return {{"population", population}, {"crossover_rate", crossover_rate}, {"mutation_rate", mutation_rate},
-          {"crossover", crossover_name(crossover)}, {"tournament", tournament}, {"elite", elite}};
+  return {{"population", population},       {"crossover_rate", crossover_rate},
+          {"mutation_rate", mutation_rate}, {"crossover", crossover_name(crossover)},
+          {"tournament", tournament},       {"elite", elite}};
 }
 
 nlohmann::json GameSearch::settings_json() const { return settings_.to_json(); }

@@ -16,8 +16,8 @@ IntertaskMapping random_mapping(const MappingSpace& space, Rng& rng) {
   return m;
 }
 
-std::pair<IntertaskMapping, IntertaskMapping> one_point_crossover(const IntertaskMapping& p1, const IntertaskMapping& p2,
-                                                                  Chromosome chromosome, Rng& rng) {
+std::pair<IntertaskMapping, IntertaskMapping> one_point_crossover(const IntertaskMapping& p1, const IntertaskMapping& p2, Chromosome chromosome,
+                                                                  Rng& rng) {
   IntertaskMapping c1 = p1, c2 = p2;
   const std::size_t length = genes(p1, chromosome).size();
   if (length < 2) return {c1, c2};
@@ -29,8 +29,7 @@ std::pair<IntertaskMapping, IntertaskMapping> one_point_crossover(const Intertas
   return {c1, c2};
 }
 
-IntertaskMapping fusion_crossover(const IntertaskMapping& p1, double f1, const IntertaskMapping& p2, double f2, Chromosome chromosome,
-                                  Rng& rng) {
+IntertaskMapping fusion_crossover(const IntertaskMapping& p1, double f1, const IntertaskMapping& p2, double f2, Chromosome chromosome, Rng& rng) {
   IntertaskMapping child = f2 > f1 ? p2 : p1;
   const double take_first = f1 + f2 > 0 ? f1 / (f1 + f2) : 0.5;
   auto& out = genes(child, chromosome);

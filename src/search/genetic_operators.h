@@ -18,14 +18,13 @@ IntertaskMapping random_mapping(const MappingSpace& space, Rng& rng);
 // A cut after position c (1 <= c < length, uniform) in `chromosome`: child 1 takes parent 1's
 // genes before the cut and parent 2's after, child 2 the reverse; the other chromosome is
 // copied from the child's first parent. A one-gene chromosome has no cut: the parents are copied.
-std::pair<IntertaskMapping, IntertaskMapping> one_point_crossover(const IntertaskMapping& p1, const IntertaskMapping& p2,
-                                                                  Chromosome chromosome, Rng& rng);
+std::pair<IntertaskMapping, IntertaskMapping> one_point_crossover(const IntertaskMapping& p1, const IntertaskMapping& p2, Chromosome chromosome,
+                                                                  Rng& rng);
 
 // One child: in `chromosome`, where the parents agree it copies them; where they differ it
 // takes parent 1's gene with probability f1 / (f1 + f2), else parent 2's. The other chromosome
 // is copied from the fitter parent (parent 1 on a tie).
-IntertaskMapping fusion_crossover(const IntertaskMapping& p1, double f1, const IntertaskMapping& p2, double f2, Chromosome chromosome,
-                                  Rng& rng);
+IntertaskMapping fusion_crossover(const IntertaskMapping& p1, double f1, const IntertaskMapping& p2, double f2, Chromosome chromosome, Rng& rng);
 
 // Each gene, with probability `rate`, is redrawn uniformly from its range (it may redraw its
 // old value). Returns whether any gene changed.

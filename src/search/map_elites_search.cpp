@@ -29,15 +29,23 @@ MapElitesSettings MapElitesSettings::from_json(const nlohmann::json& j) {
   MapElitesSettings s;
   for (const auto& [key, v] : j.items()) {
     try {
-      if (key == "initial") s.initial = v.get<int>();
-      else if (key == "tournament") s.tournament = v.get<int>();
-      else if (key == "novel") s.novel = v.get<bool>();
-      else if (key == "batch") s.batch = v.get<int>();
-      else if (key == "crossover_rate") s.crossover_rate = v.get<double>();
-      else if (key == "mutation_rate") s.mutation_rate = v.get<double>();
-      else if (key == "crossover") s.crossover = parse_crossover(v.get<std::string>());
+      if (key == "initial")
+        s.initial = v.get<int>();
+      else if (key == "tournament")
+        s.tournament = v.get<int>();
+      else if (key == "novel")
+        s.novel = v.get<bool>();
+      else if (key == "batch")
+        s.batch = v.get<int>();
+      else if (key == "crossover_rate")
+        s.crossover_rate = v.get<double>();
+      else if (key == "mutation_rate")
+        s.mutation_rate = v.get<double>();
+      else if (key == "crossover")
+        s.crossover = parse_crossover(v.get<std::string>());
       else
-        throw InputError(fmt::format("map-elites settings: unknown key '{}' (known: initial, batch, tournament, crossover_rate, mutation_rate, crossover, novel)", key));
+        throw InputError(fmt::format(
+            "map-elites settings: unknown key '{}' (known: initial, batch, tournament, crossover_rate, mutation_rate, crossover, novel)", key));
     } catch (const nlohmann::json::exception&) {
       throw InputError(fmt::format("map-elites settings: '{}' has the wrong type ({})", key, v.dump()));
     }
@@ -46,9 +54,12 @@ MapElitesSettings MapElitesSettings::from_json(const nlohmann::json& j) {
 }
 
 nlohmann::json MapElitesSettings::to_json() const {
-  return {{"initial", initial},         {"batch", batch},
-          {"tournament", tournament},   {"crossover_rate", crossover_rate},
-          {"mutation_rate", mutation_rate}, {"crossover", crossover_name(crossover)},
+  return {{"initial", initial},
+          {"batch", batch},
+          {"tournament", tournament},
+          {"crossover_rate", crossover_rate},
+          {"mutation_rate", mutation_rate},
+          {"crossover", crossover_name(crossover)},
           {"novel", novel}};
 }
 

@@ -23,10 +23,10 @@ SearchResult MasterSearch::run(MappingFitness& fitness, long, std::uint64_t) con
   const MappingSpace space = fitness.space();
   const double total = count(space);
   if (total > settings_.limit && !settings_.force)
-    throw InputError(fmt::format("master: {}^{} state mappings x {} x {} action pairs = {:.3g} FEs exceeds the limit of {:.3g} "
-                                 "(raise it or force it to go on)",
-                                 space.source_variables, space.target_variables, space.source_actions, space.target_actions, total,
-                                 settings_.limit));
+    throw InputError(
+        fmt::format("master: {}^{} state mappings x {} x {} action pairs = {:.3g} FEs exceeds the limit of {:.3g} "
+                    "(raise it or force it to go on)",
+                    space.source_variables, space.target_variables, space.source_actions, space.target_actions, total, settings_.limit));
   SearchLog log(name(), fitness);
   std::vector<int> state(static_cast<std::size_t>(space.target_variables), 0);
   double best_score = -1;

@@ -6,8 +6,8 @@
 // action, the source action with the best single score; the result keeps the u x v scores of
 // the best state mapping (their mean is MASTER's score as the paper reports it, 0.999946, not
 // the assembled mapping's fitness). Comparisons: one per scored single
-// action mapping. The answer exists only at the end, so FEs to the best are all of them. The count explodes (Keepaway 3v2 -> 4v3: 13^19 x 3 x 4), so it refuses beyond
-// `limit` FEs unless told to go on.
+// action mapping. The answer exists only at the end, so FEs to the best are all of them. The count explodes (Keepaway 3v2 -> 4v3: 13^19 x 3 x 4), so
+// it refuses beyond `limit` FEs unless told to go on.
 
 #include "search/searcher.h"
 

@@ -30,7 +30,7 @@ struct SearchResult {
   long comparisons = 0;
   long fes_to_best = 0;
   long comparisons_to_best = 0;  // comparisons made when the best was found (the paper's count)
-  long network_tuples = 0;        // network-tuple evaluations, all of the search
+  long network_tuples = 0;       // network-tuple evaluations, all of the search
   long network_tuples_to_best = 0;
   double seconds = 0;
   std::vector<double> trace;  // best fitness after FE 1, 2, ...

@@ -25,8 +25,9 @@ double exact_cdf(int n1, int n2, double u) {
     current[0][0] = 1;
     for (int j = 1; j <= n2; ++j)
       for (std::size_t k = 0; k <= static_cast<std::size_t>(i * j); ++k)
-        current[static_cast<std::size_t>(j)][k] = (k >= static_cast<std::size_t>(j) ? previous[static_cast<std::size_t>(j)][k - static_cast<std::size_t>(j)] : 0.0) +
-                                                  current[static_cast<std::size_t>(j) - 1][k];
+        current[static_cast<std::size_t>(j)][k] =
+            (k >= static_cast<std::size_t>(j) ? previous[static_cast<std::size_t>(j)][k - static_cast<std::size_t>(j)] : 0.0) +
+            current[static_cast<std::size_t>(j) - 1][k];
     previous.swap(current);
   }
   const auto& counts = previous[static_cast<std::size_t>(n2)];

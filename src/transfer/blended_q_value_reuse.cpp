@@ -47,8 +47,8 @@ BlendedQValueReuse::BlendedQValueReuse(std::shared_ptr<const SarsaLambda> source
     throw InputError(fmt::format("master blend: {} rows of weights for {} target actions", weights_.size(), target_task.num_actions()));
   for (std::size_t a = 0; a < weights_.size(); ++a)
     if (weights_[a].size() != static_cast<std::size_t>(source_task.num_actions()))
-      throw InputError(fmt::format("master blend: target action {} has {} weights for {} source actions", a, weights_[a].size(),
-                                   source_task.num_actions()));
+      throw InputError(
+          fmt::format("master blend: target action {} has {} weights for {} source actions", a, weights_[a].size(), source_task.num_actions()));
 }
 
 void BlendedQValueReuse::operator()(const double* target_scaled, double* out) const {

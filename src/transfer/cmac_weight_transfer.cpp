@@ -27,8 +27,7 @@ void transfer_cmac_weights(const SarsaLambda& source, const IntertaskMapping& ma
   const PerVariableTileCoder& from = per_variable(source, "source");
   const PerVariableTileCoder& to = per_variable(target, "target");
   if (from.spec().tilings != to.spec().tilings)
-    throw InputError(fmt::format("CMAC weight transfer: source has {} tilings per variable, target {}", from.spec().tilings,
-                                 to.spec().tilings));
+    throw InputError(fmt::format("CMAC weight transfer: source has {} tilings per variable, target {}", from.spec().tilings, to.spec().tilings));
   mapping.validate({to.num_variables(), from.num_variables(), target.num_actions(), source.num_actions()});
 
   const int tilings = to.spec().tilings;
@@ -50,11 +49,10 @@ void transfer_cmac_weights(const SarsaLambda& source, const IntertaskMapping& ma
   }
 }
 
-void transfer_cmac_weights(const std::vector<const SarsaLambda*>& sources, const IntertaskMapping& mapping,
-                           const std::vector<SarsaLambda*>& targets, double scale) {
+void transfer_cmac_weights(const std::vector<const SarsaLambda*>& sources, const IntertaskMapping& mapping, const std::vector<SarsaLambda*>& targets,
+                           double scale) {
   if (sources.empty() || targets.empty()) throw InputError("CMAC weight transfer: no source or no target agent");
-  for (std::size_t k = 0; k < targets.size(); ++k)
-    transfer_cmac_weights(*sources[std::min(k, sources.size() - 1)], mapping, *targets[k], scale);
+  for (std::size_t k = 0; k < targets.size(); ++k) transfer_cmac_weights(*sources[std::min(k, sources.size() - 1)], mapping, *targets[k], scale);
 }
 
 }  // namespace game

@@ -29,7 +29,7 @@ void transfer_cmac_weights(const SarsaLambda& source, const IntertaskMapping& ma
 
 // For teams of keepers: target keeper k starts from source keeper min(k, S - 1) (S source
 // weight sets); a single target set (shared weights) takes the first source set.
-void transfer_cmac_weights(const std::vector<const SarsaLambda*>& sources, const IntertaskMapping& mapping,
-                           const std::vector<SarsaLambda*>& targets, double scale = 1.0);
+void transfer_cmac_weights(const std::vector<const SarsaLambda*>& sources, const IntertaskMapping& mapping, const std::vector<SarsaLambda*>& targets,
+                           double scale = 1.0);
 
 }  // namespace game

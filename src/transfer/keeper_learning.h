@@ -16,15 +16,15 @@
 namespace game {
 
 struct KeeperLearningSpec {
-  double hours = 4.0;                    // simulated hours at most
-  std::optional<long> max_episodes;      // and at most this many episodes
+  double hours = 4.0;                       // simulated hours at most
+  std::optional<long> max_episodes;         // and at most this many episodes
   std::optional<double> threshold_seconds;  // stop once the window's mean episode exceeds this
-  int window = 1000;                     // episodes
+  int window = 1000;                        // episodes
 };
 
 struct KeeperLearningResult {
-  std::vector<double> seconds;    // per episode
-  std::vector<double> sim_hours;  // simulated hours at the end of each episode
+  std::vector<double> seconds;               // per episode
+  std::vector<double> sim_hours;             // simulated hours at the end of each episode
   std::optional<double> hours_to_threshold;  // when the window first exceeded the threshold
   double simulated_hours() const { return sim_hours.empty() ? 0.0 : sim_hours.back(); }
   // Mean episode seconds over episodes [first, last).

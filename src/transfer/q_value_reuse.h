@@ -19,8 +19,7 @@ namespace game {
 class QValueReuse {
  public:
   // Throws InputError if the mapping does not fit the two tasks.
-  QValueReuse(std::shared_ptr<const SarsaLambda> source, const TaskSpec& source_task, const TaskSpec& target_task,
-              IntertaskMapping mapping);
+  QValueReuse(std::shared_ptr<const SarsaLambda> source, const TaskSpec& source_task, const TaskSpec& target_task, IntertaskMapping mapping);
 
   // The reused values for every target action at a scaled target state.
   void operator()(const double* target_scaled, double* out) const;

@@ -49,14 +49,13 @@ std::vector<std::uint64_t> tuning_seeds(std::uint64_t seed, int count, const std
   std::vector<std::uint64_t> seeds;
   for (std::uint64_t i = 0; static_cast<int>(seeds.size()) < count; ++i) {
     const std::uint64_t s = derive_seed(seed, kTuningStream, i);
-    if (std::find(avoid.begin(), avoid.end(), s) == avoid.end() && std::find(seeds.begin(), seeds.end(), s) == seeds.end())
-      seeds.push_back(s);
+    if (std::find(avoid.begin(), avoid.end(), s) == avoid.end() && std::find(seeds.begin(), seeds.end(), s) == seeds.end()) seeds.push_back(s);
   }
   return seeds;
 }
 
-TuningResult tune_sarsa(const SarsaSettings& base, const SarsaGrid& grid, const std::vector<std::uint64_t>& seeds,
-                        const SettingScore& score, const JobRunner& run_jobs) {
+TuningResult tune_sarsa(const SarsaSettings& base, const SarsaGrid& grid, const std::vector<std::uint64_t>& seeds, const SettingScore& score,
+                        const JobRunner& run_jobs) {
   if (seeds.empty()) throw InputError("tuning: no tuning seeds");
   TuningResult result;
   for (const SarsaSettings& s : grid_settings(base, grid)) result.points.push_back({s, std::vector<double>(seeds.size()), 0});
@@ -66,7 +65,8 @@ TuningResult tune_sarsa(const SarsaSettings& base, const SarsaGrid& grid, const 
     point.scores[i % seeds.size()] = score(point.settings, seeds[i % seeds.size()]);
   };
   const std::size_t count = result.points.size() * seeds.size();
-  if (run_jobs) run_jobs(count, job);
+  if (run_jobs)
+    run_jobs(count, job);
   else
     for (std::size_t i = 0; i < count; ++i) job(i);
   for (std::size_t p = 0; p < result.points.size(); ++p) {

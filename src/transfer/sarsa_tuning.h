@@ -51,7 +51,7 @@ using JobRunner = std::function<void(std::size_t count, const std::function<void
 
 // Every (setting, seed) pair is one job, so a caller's runner can spread them over threads;
 // the result does not depend on the order they run in.
-TuningResult tune_sarsa(const SarsaSettings& base, const SarsaGrid& grid, const std::vector<std::uint64_t>& seeds,
-                        const SettingScore& score, const JobRunner& run_jobs = {});
+TuningResult tune_sarsa(const SarsaSettings& base, const SarsaGrid& grid, const std::vector<std::uint64_t>& seeds, const SettingScore& score,
+                        const JobRunner& run_jobs = {});
 
 }  // namespace game

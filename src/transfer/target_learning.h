@@ -25,9 +25,9 @@ struct TargetLearningSpec {
 };
 
 struct TargetLearningResult {
-  std::vector<int> steps;                 // per episode
+  std::vector<int> steps;  // per episode
   std::optional<int> episodes_to_threshold;
-  long steps_to_threshold = 0;            // environment steps until then (all of them if never)
+  long steps_to_threshold = 0;  // environment steps until then (all of them if never)
 };
 
 TargetLearningResult learn_target(Environment& env, const TargetLearningSpec& spec, const QPrior& prior, std::uint64_t seed);

@@ -12,8 +12,7 @@ namespace game {
 // Calls `write` with a stream on a temporary file beside `path`, then renames it to `path`.
 // If `write` throws or the stream fails, the temporary file is removed, `path` is untouched
 // and the exception propagates (a stream failure becomes an IoError naming the file).
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
-                           bool binary = false);
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary = false);
 
 // Same, for content already in memory.
 void write_file_atomically(const std::string& path, const std::string& content, bool binary = false);

@@ -4,8 +4,8 @@
 #include <memory>
 #include <optional>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "envs/keepaway/keepaway_config.h"
@@ -161,9 +161,13 @@ void register_agent_commands(CLI::App& app, const GlobalOptions& global, Command
   auto* transfer = agent->add_subcommand("transfer", "Keepaway: CMAC weight transfer of an agent file through an intertask mapping");
   transfer->add_option("--source", x->source, "Source agent file (e.g. 3v2 keepers from `agent train --out`)")->required();
   transfer->add_option("--target-env", x->target_env, "Target task, e.g. keepaway-4v3")->required();
-  transfer->add_option("--mapping", x->mapping, "'handcoded' (K4 -> K3, T3 -> T2, Pass4 -> Pass3, ...), or 'state genes|action genes' by index or source name")->required();
+  transfer
+      ->add_option("--mapping", x->mapping,
+                   "'handcoded' (K4 -> K3, T3 -> T2, Pass4 -> Pass3, ...), or 'state genes|action genes' by index or source name")
+      ->required();
   transfer->add_option("--out", x->out, "Write the target agent file here")->required();
-  transfer->add_option("--weight-scale", x->weight_scale, "Multiply the transferred weights (see transfer/cmac_weight_transfer.h)")->capture_default_str();
+  transfer->add_option("--weight-scale", x->weight_scale, "Multiply the transferred weights (see transfer/cmac_weight_transfer.h)")
+      ->capture_default_str();
   table.add(transfer, [x, &global] { run_keepaway_transfer(*x, global); });
 
   auto e = std::make_shared<EvalOptions>();

@@ -7,8 +7,8 @@
 #include <exception>
 #include <sstream>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include "util/comma_list.h"
 #include "util/errors.h"
@@ -25,9 +25,7 @@ bool CommandTable::run_parsed() const {
   return false;
 }
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
   std::vector<double> values;
@@ -77,7 +75,8 @@ int run_cli(int argc, const char* const* argv, std::string* error) {
   app.fallthrough();  // global options may follow the subcommand
 
   GlobalOptions global;
-  app.add_option("--threads", global.threads, "LibTorch intra-op threads, and parallel trials of an experiment (0 = all cores)")->capture_default_str();
+  app.add_option("--threads", global.threads, "LibTorch intra-op threads, and parallel trials of an experiment (0 = all cores)")
+      ->capture_default_str();
   auto* seed = app.add_option("--seed", global.seed, "Base seed of everything stochastic in the command (overrides an experiment config's seed)")
                    ->capture_default_str();
 

@@ -15,8 +15,8 @@ class App;
 namespace game::cli {
 
 struct GlobalOptions {
-  int threads = 0;         // 0 = all cores
-  std::uint64_t seed = 0;  // base seed of everything stochastic in the command
+  int threads = 0;          // 0 = all cores
+  std::uint64_t seed = 0;   // base seed of everything stochastic in the command
   bool seed_given = false;  // --seed was on the command line (it then overrides a config's seed)
 };
 

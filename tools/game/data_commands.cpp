@@ -4,21 +4,21 @@
 #include <memory>
 #include <optional>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "data/collect.h"
 #include "data/dataset_file.h"
 #include "envs/keepaway/keepaway_config.h"
 #include "envs/registry.h"
-#include "game/keepaway_commands.h"
-#include "rl/sarsa_keepers.h"
 #include "game/cli.h"
+#include "game/keepaway_commands.h"
 #include "game/progress.h"
 #include "rl/agent_file.h"
 #include "rl/episode_runner.h"
 #include "rl/learning_defaults.h"
+#include "rl/sarsa_keepers.h"
 #include "rl/task_json.h"
 #include "util/errors.h"
 #include "util/random.h"
@@ -52,8 +52,8 @@ nlohmann::json dataset_summary(const TransitionDataset& data) {
   for (auto t : data.terminated) terminal += t;
   long steps = 0;
   for (auto d : data.durations) steps += d;
-  return {{"env", data.task.name},  {"collection", data.collection}, {"transition", data.transition},       {"episodes", data.episodes},
-          {"seed", data.seed},      {"tuples", data.size()},         {"terminal_tuples", terminal},        {"tuples_per_action", per_action},
+  return {{"env", data.task.name}, {"collection", data.collection}, {"transition", data.transition}, {"episodes", data.episodes},
+          {"seed", data.seed},     {"tuples", data.size()},         {"terminal_tuples", terminal},   {"tuples_per_action", per_action},
           {"base_steps", steps}};
 }
 
@@ -64,8 +64,10 @@ TransitionDataset collect_keepaway(const std::string& env, const CollectOptions&
   auto process = make_decision_process(env);
   CollectionPlan plan{o.episodes.value_or(0), o.hours.value_or(0.0), global.seed, parse_transition_kind(o.transition), "random"};
   if (!o.episodes && !o.hours) {
-    if (o.train) plan.simulated_hours = kDefaultKeepawayTrainHours;
-    else plan.episodes = kDefaultEpisodes;
+    if (o.train)
+      plan.simulated_hours = kDefaultKeepawayTrainHours;
+    else
+      plan.episodes = kDefaultEpisodes;
   }
   std::unique_ptr<DecisionPolicy> random;
   DecisionPolicy* policy = nullptr;
@@ -158,9 +160,10 @@ void register_data_commands(CLI::App& app, const GlobalOptions& global, CommandT
   collect->add_option("--env", o->env, "Environment name (implied by --agent): mc2d, mc3d, keepaway-NvM[-LxL]");
   collect->add_option("--episodes", o->episodes, "Episodes to record (default 50; Keepaway --train: --hours 4 instead)");
   collect->add_option("--hours", o->hours, "Keepaway: simulated hours to record (the paper's source keepers: 4)");
-  collect->add_option("--transition", o->transition,
-                      "cycle: one tuple per cycle a keeper acts on the ball (the authors' miner); decision: from a decision to that "
-                      "keeper's next, with its duration (Mountain Car: the same)")
+  collect
+      ->add_option("--transition", o->transition,
+                   "cycle: one tuple per cycle a keeper acts on the ball (the authors' miner); decision: from a decision to that "
+                   "keeper's next, with its duration (Mountain Car: the same)")
       ->capture_default_str();
   collect->add_flag("--independent", o->independent, "Keepaway --train: every keeper its own weights (the paper's design; default shared)");
   collect->add_flag("--random", o->random, "Uniformly random actions (the paper's target exploration)");

@@ -3,22 +3,22 @@
 #include <iostream>
 #include <memory>
 
-#include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "envs/keepaway/keepaway_config.h"
 #include "envs/keepaway/server_constants.h"
 #include "envs/registry.h"
-#include "game/keepaway_commands.h"
 #include "game/cli.h"
+#include "game/keepaway_commands.h"
 #include "rl/task_json.h"
+#include "util/comma_list.h"
 #include "util/errors.h"
 #include "util/random.h"
 #include "util/seed_streams.h"
-#include "util/comma_list.h"
 
 namespace game::cli {
 
@@ -52,8 +52,7 @@ std::vector<int> parse_actions(const std::string& text, const TaskSpec& task) {
     if (index < 0) {
       char* end = nullptr;
       const long value = std::strtol(item.c_str(), &end, 10);
-      if (item.empty() || *end != '\0')
-        throw InputError(fmt::format("--actions: '{}' is neither an action of {} nor an index", item, task.name));
+      if (item.empty() || *end != '\0') throw InputError(fmt::format("--actions: '{}' is neither an action of {} nor an index", item, task.name));
       if (value < 0 || value >= task.num_actions())
         throw InputError(fmt::format("--actions: action {} out of range 0..{} for {}", value, task.num_actions() - 1, task.name));
       index = static_cast<int>(value);
@@ -63,8 +62,8 @@ std::vector<int> parse_actions(const std::string& text, const TaskSpec& task) {
   return actions;
 }
 
-void write_row(std::ostream& out, int step, const std::vector<double>& state, const std::string& action, const std::string& reward,
-               bool terminated, bool truncated) {
+void write_row(std::ostream& out, int step, const std::vector<double>& state, const std::string& action, const std::string& reward, bool terminated,
+               bool truncated) {
   out << step;
   for (double value : state) out << ',' << fmt::format("{:.17g}", value);
   out << ',' << action << ',' << reward << ',' << (terminated ? 1 : 0) << ',' << (truncated ? 1 : 0) << '\n';
@@ -113,11 +112,11 @@ void run_rollout(const RolloutOptions& o, CLI::App& command, const GlobalOptions
   StepResult result;
   for (long t = 0; t < limit; ++t) {
     if (!scripted.empty() && t >= static_cast<long>(scripted.size())) break;
-    const int action = scripted.empty() ? static_cast<int>(policy_rng.below(static_cast<std::uint64_t>(task.num_actions())))
-                                        : scripted[static_cast<std::size_t>(t)];
+    const int action =
+        scripted.empty() ? static_cast<int>(policy_rng.below(static_cast<std::uint64_t>(task.num_actions()))) : scripted[static_cast<std::size_t>(t)];
     env->step_into(action, result);
-    write_row(out, static_cast<int>(t + 1), result.observation, std::to_string(action), fmt::format("{:.17g}", result.reward),
-              result.terminated, result.truncated);
+    write_row(out, static_cast<int>(t + 1), result.observation, std::to_string(action), fmt::format("{:.17g}", result.reward), result.terminated,
+              result.truncated);
     if (result.terminated || result.truncated) break;
   }
   std::cout << out.str() << std::flush;

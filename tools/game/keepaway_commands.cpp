@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <iostream>
 #include <map>
+#include <memory>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -12,8 +12,8 @@
 #include "envs/keepaway/keeper_policy.h"
 #include "envs/keepaway/trace_writer.h"
 #include "game/progress.h"
-#include "rl/agent_file.h"
 #include "mapping/intertask_mapping.h"
+#include "rl/agent_file.h"
 #include "rl/episode_runner.h"
 #include "rl/learning_defaults.h"
 #include "rl/sarsa_keepers.h"
@@ -44,8 +44,8 @@ nlohmann::json seconds_summary(const std::vector<double>& seconds) {
 
 std::unique_ptr<SarsaKeepers> keepers_from(LoadedAgent&& loaded, const std::string& path, const TaskSpec& task, int keepers, std::uint64_t seed) {
   if (loaded.info.task != task)
-    throw InputError(fmt::format("{}: the agent was trained on {}, not {} (its state variables or bounds differ)", path, loaded.info.task.name,
-                                 task.name));
+    throw InputError(
+        fmt::format("{}: the agent was trained on {}, not {} (its state variables or bounds differ)", path, loaded.info.task.name, task.name));
   try {
     return std::make_unique<SarsaKeepers>(task, keepers, loaded.release_weight_sets(), seed);
   } catch (const InputError& e) {
@@ -63,7 +63,8 @@ void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions
                                                             : parse_mapping(o.mapping, loaded.info.task, target.spec());
   const LearningDefaults d = learning_defaults(target.spec());
   const bool shared = loaded.others.empty();
-  SarsaKeepers keepers(target.spec(), target.config().keepers, d.tile_coding, loaded.agent->settings(), shared, derive_seed(global.seed, kAgentStream));
+  SarsaKeepers keepers(target.spec(), target.config().keepers, d.tile_coding, loaded.agent->settings(), shared,
+                       derive_seed(global.seed, kAgentStream));
   transfer_cmac_weights(loaded.weight_sets(), mapping, keepers.mutable_weight_sets(), o.weight_scale);
   save_agents(o.out, keepers.weight_sets(), {target.spec(), global.seed, 0});
   std::cout << nlohmann::json{{"source", o.source},
@@ -88,9 +89,9 @@ void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
   KeepawaySmdp task(parse_keepaway_name(o.env));
   const LearningDefaults d = learning_settings(o, task.spec());
   auto keepers_ptr = o.init.empty() ? std::make_unique<SarsaKeepers>(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, !o.independent,
-                                                                      derive_seed(global.seed, kAgentStream))
-                                     : keepers_from(load_agent(o.init, derive_seed(global.seed, kAgentStream)), o.init, task.spec(), task.config().keepers,
-                                                    derive_seed(global.seed, kAgentStream));
+                                                                     derive_seed(global.seed, kAgentStream))
+                                    : keepers_from(load_agent(o.init, derive_seed(global.seed, kAgentStream)), o.init, task.spec(),
+                                                   task.config().keepers, derive_seed(global.seed, kAgentStream));
   SarsaKeepers& keepers = *keepers_ptr;
 
   Progress progress("agent train " + task.spec().name);
@@ -139,8 +140,8 @@ void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& 
     if (!policy_name.empty() && policy_name != "learned")
       throw InputError(fmt::format("--agent gives the policy; it excludes --policy {}", policy_name));
     policy_name = "learned";
-    auto learned = keepers_from(loaded ? std::move(*loaded) : load_agent(o.agent, derive_seed(global.seed, kAgentStream)), o.agent, task.spec(), task.config().keepers,
-                                derive_seed(global.seed, kAgentStream));
+    auto learned = keepers_from(loaded ? std::move(*loaded) : load_agent(o.agent, derive_seed(global.seed, kAgentStream)), o.agent, task.spec(),
+                                task.config().keepers, derive_seed(global.seed, kAgentStream));
     learned->set_learning(false);
     learned->set_epsilon(o.epsilon);
     policy = std::move(learned);

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "game/cli.h"
-#include "rl/agent_file.h"
 #include "game/train_options.h"
+#include "rl/agent_file.h"
 
 namespace game {
 class SarsaKeepers;
@@ -25,7 +25,7 @@ std::unique_ptr<SarsaKeepers> keepers_from(LoadedAgent&& loaded, const std::stri
 void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global);
 
 struct KeepawayTransferOptions {
-  std::string source;   // agent file of the source keepers
+  std::string source;  // agent file of the source keepers
   std::string target_env;
   std::string mapping;  // "state genes|action genes", by index or source name
   std::string out;

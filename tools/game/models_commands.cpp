@@ -6,8 +6,8 @@
 
 #include <torch/torch.h>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "data/dataset_file.h"
@@ -102,8 +102,8 @@ void run_eval(const EvalOptions& o) {
   const LoadedBank loaded = load_bank(o.models);
   const TransitionDataset data = load_dataset(o.data);
   if (data.task != loaded.bank.task())
-    throw InputError(fmt::format("{}: dataset task '{}' does not match the models' task '{}' in {} (names, bounds and actions must agree)",
-                                 o.data, data.task.name, loaded.bank.task().name, o.models));
+    throw InputError(fmt::format("{}: dataset task '{}' does not match the models' task '{}' in {} (names, bounds and actions must agree)", o.data,
+                                 data.task.name, loaded.bank.task().name, o.models));
   const ScaledTransitions t = scaled_transitions(data);
   const int v = loaded.bank.num_actions(), m = loaded.bank.num_state_variables();
   nlohmann::json networks = nlohmann::json::array();

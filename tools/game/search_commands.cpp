@@ -4,8 +4,8 @@
 #include <iostream>
 #include <memory>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "fitness/mapped_fitness.h"
@@ -59,7 +59,7 @@ std::unique_ptr<Searcher> searcher_from(const EvolveOptions& o) {
   nlohmann::json settings = nlohmann::json::object();
   if (o.algorithm == "game" || o.algorithm == "exact-actions")  // exact-actions' state search is GAME's by default
     settings = {{"population", o.game.population}, {"crossover_rate", o.game.crossover_rate}, {"mutation_rate", o.game.mutation_rate},
-                {"crossover", o.crossover},         {"tournament", o.game.tournament},         {"elite", o.game.elite}};
+                {"crossover", o.crossover},        {"tournament", o.game.tournament},         {"elite", o.game.elite}};
   if (o.algorithm == "master") settings = {{"limit", o.master_limit}, {"force", o.force}};
   if (!o.settings.empty()) {
     nlohmann::json extra;
@@ -84,14 +84,18 @@ void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
   fmt::print("{:>5} {:>20} {:>12} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8}  mapping\n", "trial", "seed", "fitness", "FEs", "FEs to best",
              "comparisons", "cmp to best", "net tuples", "to best", "seconds");
   int finished = 0;
-  nlohmann::json result = run_search_trials(*searcher, p.models.bank, p.source, o.trials, o.fes, global.seed, [&](int t, const SearchResult& r) {
-    fmt::print("{:>5} {:>20} {:>12.8f} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8.3f}  {}\n", t + 1,
-               derive_seed(global.seed, seed_streams::kSearchTrial, static_cast<std::uint64_t>(t)), r.fitness, r.fes, r.fes_to_best, r.comparisons,
-               r.comparisons_to_best, r.network_tuples, r.network_tuples_to_best, r.seconds, describe(r.best, p.source.task, target));
-    std::fflush(stdout);
-    ++finished;
-    progress.update([&] { return fmt::format("trial {}/{}  {:.1f}s", finished, o.trials, progress.elapsed_seconds()); });
-  }, configure_threads(global.threads));
+  nlohmann::json result = run_search_trials(
+      *searcher, p.models.bank, p.source, o.trials, o.fes, global.seed,
+      [&](int t, const SearchResult& r) {
+        fmt::print("{:>5} {:>20} {:>12.8f} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8.3f}  {}\n", t + 1,
+                   derive_seed(global.seed, seed_streams::kSearchTrial, static_cast<std::uint64_t>(t)), r.fitness, r.fes, r.fes_to_best,
+                   r.comparisons, r.comparisons_to_best, r.network_tuples, r.network_tuples_to_best, r.seconds,
+                   describe(r.best, p.source.task, target));
+        std::fflush(stdout);
+        ++finished;
+        progress.update([&] { return fmt::format("trial {}/{}  {:.1f}s", finished, o.trials, progress.elapsed_seconds()); });
+      },
+      configure_threads(global.threads));
   progress.finish(fmt::format("{} trials, {:.2f}s", o.trials, progress.elapsed_seconds()));
   result["models"] = o.models;
   result["source"] = o.source;
@@ -105,20 +109,27 @@ void register_search_commands(CLI::App& app, const GlobalOptions& global, Comman
   auto* fitness = app.add_subcommand("fitness", "Offline fitness of one mapping: JSON with the per-(action, variable) breakdown");
   fitness->add_option("--models", f->models, "Target task's models bundle (game models train)")->required();
   fitness->add_option("--source", f->source, "Source task's dataset (game data collect)")->required();
-  fitness->add_option("--mapping", f->mapping, "\"s0,s1,...|a0,a1,...\": source variable per target variable, source action per target action (indices or names)")
+  fitness
+      ->add_option("--mapping", f->mapping,
+                   "\"s0,s1,...|a0,a1,...\": source variable per target variable, source action per target action (indices or names)")
       ->required();
   table.add(fitness, [f] { run_fitness(*f); });
 
   auto e = std::make_shared<EvolveOptions>();
-  auto* evolve = app.add_subcommand("evolve", "Search mappings with GAME, GAME-RMHC, MASTER, exact action genes or MAP-Elites; prints a table, writes JSON");
-  evolve->add_option("--algo", e->algorithm,
-                     "game | rmhc | master | exact-actions (state genes searched, action genes solved exactly per state mapping) | "
-                     "map-elites (an archive over distinct source actions x distinct source variables)")
+  auto* evolve =
+      app.add_subcommand("evolve", "Search mappings with GAME, GAME-RMHC, MASTER, exact action genes or MAP-Elites; prints a table, writes JSON");
+  evolve
+      ->add_option("--algo", e->algorithm,
+                   "game | rmhc | master | exact-actions (state genes searched, action genes solved exactly per state mapping) | "
+                   "map-elites (an archive over distinct source actions x distinct source variables)")
       ->capture_default_str();
   evolve->add_option("--models", e->models, "Target task's models bundle")->required();
   evolve->add_option("--source", e->source, "Source task's dataset")->required();
-  evolve->add_option("--fes", e->fes, "Fitness-evaluation budget per trial (MASTER always does its full count; exact-actions counts one FE per state mapping "
-                     "solved, whose u x v action scores show in the network-tuple count)")->capture_default_str();
+  evolve
+      ->add_option("--fes", e->fes,
+                   "Fitness-evaluation budget per trial (MASTER always does its full count; exact-actions counts one FE per state mapping "
+                   "solved, whose u x v action scores show in the network-tuple count)")
+      ->capture_default_str();
   evolve->add_option("--trials", e->trials, "Independent trials (seeds derived from --seed)")->capture_default_str();
   evolve->add_option("--pop", e->game.population, "GAME population size")->capture_default_str();
   evolve->add_option("--pc", e->game.crossover_rate, "GAME crossover probability")->capture_default_str();
@@ -133,8 +144,10 @@ void register_search_commands(CLI::App& app, const GlobalOptions& global, Comman
                      "population, crossover_rate, mutation_rate, crossover, tournament, elite, which the GAME flags also set}; map-elites "
                      "{initial, batch, tournament, crossover_rate, mutation_rate, crossover, novel}; game and master take their keys too, and "
                      "game and rmhc {\"exact_actions\": true} run exact-actions with that state search");
-  evolve->add_option("--out", e->out, "Result JSON: {algorithm, settings, trials: [{seed, state, action, names, fitness, fes, comparisons, fes_to_best, network_tuples, "
-                     "network_tuples_to_best, seconds, trace, archive (map-elites)}]}");
+  evolve->add_option(
+      "--out", e->out,
+      "Result JSON: {algorithm, settings, trials: [{seed, state, action, names, fitness, fes, comparisons, fes_to_best, network_tuples, "
+      "network_tuples_to_best, seconds, trace, archive (map-elites)}]}");
   table.add(evolve, [e, &global] { run_evolve(*e, global); });
 }
 
