@@ -75,6 +75,22 @@ def table2_lines(summary):
     return lines
 
 
+def network_lines(out):
+    """Test 1 - MSE of each of the target's networks (action x variable), from models.report.json."""
+    report = json.load(open(os.path.join(out, "models.report.json")))
+    networks = report["networks"]
+    actions = list(dict.fromkeys(n["action"] for n in networks))
+    variables = list(dict.fromkeys(n["variable"] for n in networks))
+    score = {(n["action"], n["variable"]): n["test_one_minus_mse"] for n in networks}
+    values = [n["test_one_minus_mse"] for n in networks]
+    lines = [f"{len(networks)} networks, test 1 - MSE (scaled units) on the held-out {report['test_fraction']:g} of D_target: "
+             f"mean {sum(values) / len(values):.5f}, lowest {min(values):.5f}.", "",
+             "| variable | " + " | ".join(actions) + " |", "|---|" + "---|" * len(actions)]
+    for v in variables:
+        lines.append(f"| {v} | " + " | ".join(f"{score[(a, v)]:.5f}" for a in actions) + " |")
+    return lines
+
+
 def transfer_lines(summary):
     cfg = summary["config"]
     lines = ["| agent | method | mapping fitness | distinct source actions | trials | mean hours | median hours | IQR (hours) "
@@ -104,6 +120,7 @@ def main(out):
              f"of {cfg['search_fes']} FEs; {cfg['transfer_trials']} transfer trials per agent, CMAC weights x {cfg['weight_scale']:g}.",
              "", "## Table II", ""]
     lines += table2_lines(summary)
+    lines += ["", "## The target's transition networks", ""] + network_lines(out)
     lines += ["", "## Time to threshold", ""] + transfer_lines(summary)
     lines += ["", "## Rank-sum tests (two-sided Wilcoxon / Mann-Whitney U, simulated hours)", "",
               "| hypothesis | claim | a | b | U | p | method | median a | median b |", "|---|---|---|---|---|---|---|---|---|"]

@@ -105,7 +105,8 @@ TEST_F(KeepawayExperiment, TinyRunHasEveryStageTableTwoBothFiguresAndAllHypothes
   for (const auto& h : summary["hypotheses"]) ids.insert(h["id"].get<std::string>());
   EXPECT_EQ(ids, (std::set<std::string>{"H1", "H2", "H3", "H4", "H5"}));
   const std::string report = game::read_file((out / "report.md").string());
-  for (const char* part : {"## Table II", "figure2.png", "figure4.png", "**H1**", "**H5**", "cut by **cycle**"})
+  for (const char* part :
+       {"## Table II", "## The target's transition networks", "figure2.png", "figure4.png", "**H1**", "**H5**", "cut by **cycle**"})
     EXPECT_NE(report.find(part), std::string::npos) << part;
 
   // Killed once a transfer trial is written, then resumed: the same files.
