@@ -14,6 +14,7 @@
 #include "envs/registry.h"
 #include "fitness/mapped_fitness.h"
 #include "game/cli.h"
+#include "hash_fitness.h"
 #include "models/transition_trainer.h"
 #include "search/exact_actions_search.h"
 #include "search/game_search.h"
@@ -63,28 +64,7 @@ class ToyFitness final : public MappingFitness {
   IntertaskMapping optimum_;
 };
 
-// Distinct values for distinct mappings (a hash of the genes per score), recording every full
-// mapping evaluated with its fitness.
-class HashFitness final : public MappingFitness {
- public:
-  explicit HashFitness(MappingSpace space) : space_(space) {}
-  MappingSpace space() const override { return space_; }
-  double action_score(const std::vector<int>& state, int a, int b) override {
-    std::uint64_t h = 0x12345678ULL + static_cast<std::uint64_t>(a) * 977 + static_cast<std::uint64_t>(b) * 131;
-    for (int g : state) h = h * 1000003ULL + static_cast<std::uint64_t>(g) + 1;
-    const std::uint64_t mixed = splitmix64(h);
-    return 0.2 + 0.6 * static_cast<double>(mixed >> 11) * 0x1.0p-53;
-  }
-  double fitness(const IntertaskMapping& m) override {
-    const double f = MappingFitness::fitness(m);
-    seen.emplace_back(m, f);
-    return f;
-  }
-  std::vector<std::pair<IntertaskMapping, double>> seen;
-
- private:
-  MappingSpace space_;
-};
+using testing::HashFitness;
 
 ExactActionsSettings exact(const std::string& search) {
   ExactActionsSettings s;

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <set>
 
+#include "hash_fitness.h"
 #include "mapping/intertask_mapping.h"
 #include "search/game_search.h"
 #include "search/genetic_operators.h"
@@ -40,22 +41,7 @@ class ToyFitness final : public MappingFitness {
 const MappingSpace kMountainCar{4, 2, 5, 3};
 const IntertaskMapping kOptimum{{0, 1, 0, 1}, {1, 0, 2, 0, 2}};
 
-// A fitness with (almost surely) distinct values for distinct mappings: every single action
-// score is a hash of (state genes, target action, source action) spread over [0.2, 0.8].
-class HashFitness final : public MappingFitness {
- public:
-  explicit HashFitness(MappingSpace space) : space_(space) {}
-  MappingSpace space() const override { return space_; }
-  double action_score(const std::vector<int>& state, int a, int b) override {
-    std::uint64_t h = 0x12345678ULL + static_cast<std::uint64_t>(a) * 977 + static_cast<std::uint64_t>(b) * 131;
-    for (int g : state) h = h * 1000003ULL + static_cast<std::uint64_t>(g) + 1;
-    const std::uint64_t mixed = splitmix64(h);
-    return 0.2 + 0.6 * static_cast<double>(mixed >> 11) * 0x1.0p-53;
-  }
-
- private:
-  MappingSpace space_;
-};
+using testing::HashFitness;
 
 // Records every full mapping a search evaluates, in order, with its fitness. Fitness() is not
 // virtual, so the recorder rebuilds each mapping from the action scores it asks for (target

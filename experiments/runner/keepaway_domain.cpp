@@ -25,8 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kCmacWeights = "cmac weights";
-constexpr const char* kRandomWeights = "random weights";
+using keepaway_methods::kCmacWeights;
+using keepaway_methods::kRandomWeights;
 constexpr std::size_t kJumpStartEpisodes = 100;
 
 // The windowed mean episode (the last `window` episodes, fewer at the start) at every multiple

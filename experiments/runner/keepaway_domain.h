@@ -23,6 +23,12 @@
 
 namespace game {
 
+// The transfer methods of the Keepaway agents, as TransferAgent::method names them.
+namespace keepaway_methods {
+inline constexpr const char* kCmacWeights = "cmac weights";
+inline constexpr const char* kRandomWeights = "random weights";
+}  // namespace keepaway_methods
+
 class KeepawayDomain final : public TransferDomain {
  public:
   explicit KeepawayDomain(KeepawayExperimentConfig config);

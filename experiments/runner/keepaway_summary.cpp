@@ -113,11 +113,6 @@ nlohmann::json transfer_rows(const ExperimentData& data, const std::vector<Trans
   return rows;
 }
 
-struct Hypotheses {
-  nlohmann::json rows;
-  nlohmann::json tests;
-};
-
 Hypotheses hypotheses(const ExperimentData& data, const nlohmann::json& table, const std::vector<TransferAgent>& agents, const TimesByAgent& times) {
   TransferTests tests(times);
   auto row_of = [&](const std::string& name) -> const nlohmann::json* {
@@ -157,14 +152,6 @@ Hypotheses hypotheses(const ExperimentData& data, const nlohmann::json& table, c
     else
       h4_evidence.push_back("GAME-RMHC's agent takes at least as long as GAME's: the same mapping, one agent");
   }
-  // H5: does the offline fitness order the mappings as their transfer benefit does?
-  std::vector<double> fitness_values, mean_times;
-  for (const auto& agent : agents) {
-    if (!agent.mapping) continue;
-    fitness_values.push_back(agent.fitness);
-    mean_times.push_back(-summarize(times.at(agent.name)).mean);
-  }
-  const double rho = spearman(fitness_values, mean_times);
   nlohmann::json rows = {
       {{"id", "H1"},
        {"claim", "GAME finds a mapping at least as fit (offline) as the hand-coded mapping (MASTER cannot run in Keepaway)"},
@@ -184,10 +171,8 @@ Hypotheses hypotheses(const ExperimentData& data, const nlohmann::json& table, c
         "(no significant difference the other way, rank-sum p < 0.05)"},
        {"supported", h4},
        {"evidence", fmt::format("{}", fmt::join(h4_evidence, "; "))}},
-      {{"id", "H5"},
-       {"claim", "a higher offline fitness means faster transfer (Spearman rho > 0 between fitness and -time)"},
-       {"supported", rho > 0},
-       {"evidence", fmt::format("Spearman rho = {:.3f} over {} mappings", rho, fitness_values.size())}}};
+      // H5: does the offline fitness order the mappings as their transfer benefit does?
+      h5_row(agents, times, keepaway_methods::kCmacWeights, "mappings")};
   return {rows, tests.rows()};
 }
 

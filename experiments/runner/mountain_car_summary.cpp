@@ -27,11 +27,6 @@ TimesByAgent times_to_threshold(const std::vector<TransferAgent>& agents, const 
   return times;
 }
 
-struct Hypotheses {
-  nlohmann::json rows;
-  nlohmann::json tests;
-};
-
 // H3-H5 through the rank-sum tests; H1 and H2 from Table I.
 Hypotheses hypotheses(const nlohmann::json& table, double master_score, const std::vector<TransferAgent>& agents, const TimesByAgent& times) {
   TransferTests tests(times);
@@ -55,15 +50,6 @@ Hypotheses hypotheses(const nlohmann::json& table, double master_score, const st
   // Beside the paper: each found mapping against the hand-coded one, which the paper found first.
   for (std::size_t a = 2; a < agents.size(); ++a)
     tests.test("vs hand-coded", agents[a].name, "hand-coded", "beside the paper: the hand-coded mapping came first");
-  // H5: does the offline fitness order the mappings as their transfer benefit does? (Q-value
-  // reuse agents only: the blend's transfer is not its mapping's.)
-  std::vector<double> fitness_values, mean_times;
-  for (std::size_t a = 1; a < agents.size(); ++a) {
-    if (agents[a].method != "q-value reuse") continue;
-    fitness_values.push_back(agents[a].fitness);
-    mean_times.push_back(-summarize(times.at(agents[a].name)).mean);
-  }
-  const double rho = spearman(fitness_values, mean_times);
   const double game_best = table[0]["best_fitness"], master_assembled = table[2]["best_fitness"];
   const double hand_fitness = agents[1].fitness;
   const double game_fes = table[0]["mean_fes_to_best"], rmhc_fes = table[1]["mean_fes_to_best"], master_fes = table[2]["mean_fes_to_best"];
@@ -90,10 +76,9 @@ Hypotheses hypotheses(const nlohmann::json& table, double master_score, const st
         "(no significant difference the other way, rank-sum p < 0.05)"},
        {"supported", h4},
        {"evidence", fmt::format("{}", fmt::join(h4_evidence, "; "))}},
-      {{"id", "H5"},
-       {"claim", "a higher offline fitness means faster transfer (Spearman rho > 0 between fitness and -time)"},
-       {"supported", rho > 0},
-       {"evidence", fmt::format("Spearman rho = {:.3f} over {} Q-value reuse mappings", rho, fitness_values.size())}}};
+      // H5: does the offline fitness order the mappings as their transfer benefit does? (Q-value
+      // reuse agents only: the blend's transfer is not its mapping's.)
+      h5_row(agents, times, "q-value reuse", "Q-value reuse mappings")};
   return {rows, tests.rows()};
 }
 

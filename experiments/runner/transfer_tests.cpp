@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "experiments/runner/transfer_domain.h"
 #include "stats/rank_sum.h"
 #include "stats/summary.h"
 
@@ -36,6 +37,20 @@ bool TransferTests::claim(const std::string& hypothesis, const std::string& a, c
   evidence.push_back(fmt::format("{}: {} (median {} {:g} vs {:g}, p = {:.3g})", claim, holds ? "holds" : "refuted", unit,
                                  row["median_a"].get<double>(), row["median_b"].get<double>(), row["p"].get<double>()));
   return holds;
+}
+
+nlohmann::json h5_row(const std::vector<TransferAgent>& agents, const TimesByAgent& times, const std::string& method, const std::string& mappings) {
+  std::vector<double> fitness_values, mean_times;
+  for (const TransferAgent& agent : agents) {
+    if (agent.method != method) continue;
+    fitness_values.push_back(agent.fitness);
+    mean_times.push_back(-summarize(times.at(agent.name)).mean);
+  }
+  const double rho = spearman(fitness_values, mean_times);
+  return {{"id", "H5"},
+          {"claim", "a higher offline fitness means faster transfer (Spearman rho > 0 between fitness and -time)"},
+          {"supported", rho > 0},
+          {"evidence", fmt::format("Spearman rho = {:.3f} over {} {}", rho, fitness_values.size(), mappings)}};
 }
 
 }  // namespace game

@@ -11,6 +11,8 @@
 
 namespace game {
 
+struct TransferAgent;
+
 using TimesByAgent = std::map<std::string, std::vector<double>>;
 
 // {"mean_UNIT", "median_UNIT", "q1_UNIT", "q3_UNIT"} of a sample.
@@ -36,5 +38,16 @@ class TransferTests {
   const TimesByAgent& times_;
   nlohmann::json rows_ = nlohmann::json::array();
 };
+
+// A domain's hypotheses and the rank-sum rows behind them, as its summary reports them.
+struct Hypotheses {
+  nlohmann::json rows;
+  nlohmann::json tests;
+};
+
+// H5 in the paper's words: Spearman's rho between the offline fitness of the mappings of the
+// agents whose method is `method` and minus their mean time to threshold ("supported" when
+// rho > 0); `mappings` names them in the evidence.
+nlohmann::json h5_row(const std::vector<TransferAgent>& agents, const TimesByAgent& times, const std::string& method, const std::string& mappings);
 
 }  // namespace game
