@@ -10,6 +10,7 @@
 #include "models/transition_trainer.h"
 #include "search/genetic_operators.h"
 #include "search/master_search.h"
+#include "small_mountain_car_problem.h"
 #include "util/errors.h"
 
 namespace game {
@@ -18,22 +19,10 @@ namespace {
 class MappedFitnessTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    auto target = make_environment("mc3d", {400});
-    auto source = make_environment("mc2d", {400});
-    target_data_ = new TransitionDataset(collect_random(*target, 5, 1));
-    source_data_ = new TransitionDataset(collect_random(*source, 2, 2));
-    GridSpec grid;
-    grid.hidden_layers = {{6}};
-    grid.activations = {Activation::Tanh};
-    grid.learning_rates = {0.01};
-    grid.epochs = {3};
-    grid.refit_restarts = 1;
-    bank_ = new TrainedBank(train_transition_bank(*target_data_, {grid, 0, 0.2, 1}));
-  }
-  static void TearDownTestSuite() {
-    delete bank_;
-    delete source_data_;
-    delete target_data_;
+    const testing::SmallMountainCarProblem& problem = testing::small_mountain_car_problem();
+    target_data_ = &problem.target_data;
+    source_data_ = &problem.source_data;
+    bank_ = &problem.bank;
   }
 
   // sum over (a_t, j) of 1 - MSE, computed tuple by tuple.
@@ -67,14 +56,14 @@ class MappedFitnessTest : public ::testing::Test {
     return total / (v * m);
   }
 
-  static TransitionDataset* target_data_;
-  static TransitionDataset* source_data_;
-  static TrainedBank* bank_;
+  static const TransitionDataset* target_data_;
+  static const TransitionDataset* source_data_;
+  static const TrainedBank* bank_;
 };
 
-TransitionDataset* MappedFitnessTest::target_data_ = nullptr;
-TransitionDataset* MappedFitnessTest::source_data_ = nullptr;
-TrainedBank* MappedFitnessTest::bank_ = nullptr;
+const TransitionDataset* MappedFitnessTest::target_data_ = nullptr;
+const TransitionDataset* MappedFitnessTest::source_data_ = nullptr;
+const TrainedBank* MappedFitnessTest::bank_ = nullptr;
 
 TEST_F(MappedFitnessTest, AgreesWithAPlainLoopOnRandomMappings) {
   MappedFitness fitness(bank_->bank, *source_data_);

@@ -22,6 +22,7 @@
 #include "search/map_elites_search.h"
 #include "search/master_search.h"
 #include "search/searcher_factory.h"
+#include "small_mountain_car_problem.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -131,31 +132,19 @@ TEST(ExactActions, SolvesTiesToTheLowestIndex) {
 class RealFitnessTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    auto target = make_environment("mc3d", {400});
-    auto source = make_environment("mc2d", {400});
-    target_data_ = new TransitionDataset(collect_random(*target, 5, 1));
-    source_data_ = new TransitionDataset(collect_random(*source, 2, 2));
-    GridSpec grid;
-    grid.hidden_layers = {{6}};
-    grid.activations = {Activation::Tanh};
-    grid.learning_rates = {0.01};
-    grid.epochs = {3};
-    grid.refit_restarts = 1;
-    bank_ = new TrainedBank(train_transition_bank(*target_data_, {grid, 0, 0.2, 1}));
+    const testing::SmallMountainCarProblem& problem = testing::small_mountain_car_problem();
+    target_data_ = &problem.target_data;
+    source_data_ = &problem.source_data;
+    bank_ = &problem.bank;
   }
-  static void TearDownTestSuite() {
-    delete bank_;
-    delete source_data_;
-    delete target_data_;
-  }
-  static TransitionDataset* target_data_;
-  static TransitionDataset* source_data_;
-  static TrainedBank* bank_;
+  static const TransitionDataset* target_data_;
+  static const TransitionDataset* source_data_;
+  static const TrainedBank* bank_;
 };
 
-TransitionDataset* RealFitnessTest::target_data_ = nullptr;
-TransitionDataset* RealFitnessTest::source_data_ = nullptr;
-TrainedBank* RealFitnessTest::bank_ = nullptr;
+const TransitionDataset* RealFitnessTest::target_data_ = nullptr;
+const TransitionDataset* RealFitnessTest::source_data_ = nullptr;
+const TrainedBank* RealFitnessTest::bank_ = nullptr;
 
 // Every action gene vector, odometer order; the first of the fittest wins.
 IntertaskMapping brute_force_actions(MappingFitness& fitness, const std::vector<int>& state) {

@@ -103,12 +103,7 @@ void run_game(const GameSettings& s, Solver& solver, SearchLog& log, const Mappi
   }
   auto can_go_on = [&] { return log.fes() < budget_fes && !solver.exhausted(); };
   while (can_go_on()) {
-    std::vector<std::size_t> order(population.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      ++comparisons;
-      return scores[a] > scores[b];
-    });
+    const std::vector<std::size_t> order = rank_by_fitness(scores, comparisons);
     std::vector<IntertaskMapping> next;
     std::vector<double> next_scores;
     for (int e = 0; e < s.elite && e < static_cast<int>(population.size()); ++e) {

@@ -79,12 +79,7 @@ SearchResult GameSearch::run(MappingFitness& fitness, long budget_fes, std::uint
 
   while (log.fes() < budget_fes) {
     // Elitism: a full sort by fitness, counting the comparator's calls.
-    std::vector<std::size_t> order(population.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-      ++comparisons;
-      return scores[a] > scores[b];
-    });
+    const std::vector<std::size_t> order = rank_by_fitness(scores, comparisons);
     // The children of a generation are made first (from the parents' scores) and evaluated as
     // one batch; the FEs they will use count against the budget as they are made.
     std::vector<IntertaskMapping> next;

@@ -1,5 +1,8 @@
 #include "search/genetic_operators.h"
 
+#include <algorithm>
+#include <numeric>
+
 namespace game {
 
 namespace {
@@ -54,6 +57,16 @@ bool uniform_mutation(IntertaskMapping& mapping, double rate, const MappingSpace
       changed |= g != old;
     }
   return changed;
+}
+
+std::vector<std::size_t> rank_by_fitness(const std::vector<double>& scores, long& comparisons) {
+  std::vector<std::size_t> order(scores.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    ++comparisons;
+    return scores[a] > scores[b];
+  });
+  return order;
 }
 
 std::size_t tournament(const std::vector<double>& fitness, int k, Rng& rng, long& comparisons) {

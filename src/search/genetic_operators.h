@@ -30,6 +30,10 @@ IntertaskMapping fusion_crossover(const IntertaskMapping& p1, double f1, const I
 // old value). Returns whether any gene changed.
 bool uniform_mutation(IntertaskMapping& mapping, double rate, const MappingSpace& space, Rng& rng);
 
+// Indices of `scores` from the fittest down (a stable full sort, ties in index order), counting
+// every comparison the sort makes: the ranking GAME's elitism takes its top k from.
+std::vector<std::size_t> rank_by_fitness(const std::vector<double>& scores, long& comparisons);
+
 // Index of the fittest of k individuals drawn uniformly with replacement (k - 1 comparisons).
 std::size_t tournament(const std::vector<double>& fitness, int k, Rng& rng, long& comparisons);
 
