@@ -12,7 +12,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from report_common import mean_curve, plt, save, write_text  # noqa: E402
+from report_common import hypothesis_lines, mean_curve, plt, rank_sum_lines, save, write_text  # noqa: E402
 
 NAMES = {"game": "GAME", "rmhc": "GAME-RMHC", "master": "MASTER", "exact-actions": "exact actions", "map-elites": "MAP-Elites"}
 
@@ -122,14 +122,8 @@ def main(out):
     lines += table2_lines(summary)
     lines += ["", "## The target's transition networks", ""] + network_lines(out)
     lines += ["", "## Time to threshold", ""] + transfer_lines(summary)
-    lines += ["", "## Rank-sum tests (two-sided Wilcoxon / Mann-Whitney U, simulated hours)", "",
-              "| hypothesis | claim | a | b | U | p | method | median a | median b |", "|---|---|---|---|---|---|---|---|---|"]
-    for t in summary["tests"]:
-        lines.append(f"| {t['hypothesis']} | {t['claim']} | {t['a']} | {t['b']} | {t['u']:g} | {t['p']:.3g} | {t['method']} "
-                     f"| {t['median_a']:.2f} | {t['median_b']:.2f} |")
-    lines += ["", "## Hypotheses", ""]
-    for h in summary["hypotheses"]:
-        lines.append(f"- **{h['id']}** ({'supported' if h['supported'] else 'not supported'}): {h['claim']}. {h['evidence']}.")
+    lines += [""] + rank_sum_lines(summary, "## Rank-sum tests (two-sided Wilcoxon / Mann-Whitney U, simulated hours)", ".2f")
+    lines += [""] + hypothesis_lines(summary)
     lines += ["", "![Figure 2](figure2.png)", "", "![Figure 4](figure4.png)", ""]
     write_text(os.path.join(out, "report.md"), lines)
 

@@ -13,7 +13,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from report_common import mean_curve, plt, save, write_text  # noqa: E402
+from report_common import hypothesis_lines, mean_curve, plt, rank_sum_lines, save, write_text  # noqa: E402
 from table1_report import NAMES, table1_lines  # noqa: E402  (one Table I for both drivers)
 
 
@@ -147,15 +147,9 @@ def main(out):
     lines += curve_lines(summary)
     lines += ["", "Time is counted in environment steps until the moving average first reaches the threshold (episodes saturate at "
               f"the window of {cfg['threshold_window']} once transfer makes the first episodes short); a trial that never reaches it "
-              f"within {cfg['max_episodes']} episodes counts with all its steps and is listed as never reached. The tests below use steps.", "",
-              "## Rank-sum tests (two-sided Wilcoxon / Mann-Whitney U)", "",
-              "| hypothesis | claim | a | b | U | p | method | median a | median b |", "|---|---|---|---|---|---|---|---|---|"]
-    for t in summary["tests"]:
-        lines.append(f"| {t['hypothesis']} | {t.get('claim', '')} | {t['a']} | {t['b']} | {t['u']:g} | {t['p']:.3g} | {t['method']} "
-                     f"| {t['median_a']:g} | {t['median_b']:g} |")
-    lines += ["", "## Hypotheses", ""]
-    for h in summary["hypotheses"]:
-        lines.append(f"- **{h['id']}** ({'supported' if h['supported'] else 'not supported'}): {h['claim']}. {h['evidence']}.")
+              f"within {cfg['max_episodes']} episodes counts with all its steps and is listed as never reached. The tests below use steps.", ""]
+    lines += rank_sum_lines(summary, "## Rank-sum tests (two-sided Wilcoxon / Mann-Whitney U)", "g")
+    lines += [""] + hypothesis_lines(summary)
     lines += ["", "![Figure 1](figure1.png)", "", "![Figure 3](figure3.png)", ""]
     write_text(os.path.join(out, "report.md"), lines)
 

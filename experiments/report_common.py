@@ -23,3 +23,20 @@ def write_text(path, lines):
 def mean_curve(curves):
     length = min(len(c) for c in curves)
     return [sum(c[i] for c in curves) / len(curves) for i in range(length)]
+
+
+def rank_sum_lines(summary, title, median_format):
+    """The summary's rank-sum tests as a table under `title`, medians written with `median_format`."""
+    lines = [title, "", "| hypothesis | claim | a | b | U | p | method | median a | median b |", "|---|---|---|---|---|---|---|---|---|"]
+    for t in summary["tests"]:
+        lines.append(f"| {t['hypothesis']} | {t.get('claim', '')} | {t['a']} | {t['b']} | {t['u']:g} | {t['p']:.3g} | {t['method']} "
+                     f"| {t['median_a']:{median_format}} | {t['median_b']:{median_format}} |")
+    return lines
+
+
+def hypothesis_lines(summary):
+    """H1-H5 as the summary decided them, one line each."""
+    lines = ["## Hypotheses", ""]
+    for h in summary["hypotheses"]:
+        lines.append(f"- **{h['id']}** ({'supported' if h['supported'] else 'not supported'}): {h['claim']}. {h['evidence']}.")
+    return lines
