@@ -12,13 +12,8 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from report_common import hypothesis_lines, mean_curve, plt, rank_sum_lines, save, write_text  # noqa: E402
+from report_common import hypothesis_lines, map_elites_lines, mean_curve, plt, rank_sum_lines, save, searcher_name as name, searches_of, write_text  # noqa: E402
 
-NAMES = {"game": "GAME", "rmhc": "GAME-RMHC", "master": "MASTER", "exact-actions": "exact actions", "map-elites": "MAP-Elites"}
-
-
-def name(algo):
-    return NAMES.get(algo, algo)
 
 
 def figure2(out, summary, searches):
@@ -110,7 +105,7 @@ def transfer_lines(summary):
 def main(out):
     summary = json.load(open(os.path.join(out, "summary.json")))
     cfg = summary["config"]
-    searches = {algo: json.load(open(os.path.join(out, "search", f"{algo}.json"))) for algo in cfg["searchers"]}
+    searches = searches_of(out, summary["table2"])
     figure2(out, summary, searches)
     figure4(out, summary)
     lines = [f"# Keepaway: {cfg['source_env']} -> {cfg['target_env']}", "",
@@ -125,6 +120,7 @@ def main(out):
     lines += [""] + rank_sum_lines(summary, "## Rank-sum tests (two-sided Wilcoxon / Mann-Whitney U, simulated hours)", ".2f")
     lines += [""] + hypothesis_lines(summary)
     lines += ["", "![Figure 2](figure2.png)", "", "![Figure 4](figure4.png)", ""]
+    lines += map_elites_lines(out, searches)
     write_text(os.path.join(out, "report.md"), lines)
 
 

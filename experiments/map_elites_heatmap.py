@@ -11,6 +11,7 @@ blank. Needs matplotlib (Debian: python3-matplotlib; run with /usr/bin/python3).
 """
 import argparse
 import json
+import os
 import sys
 
 import matplotlib
@@ -33,17 +34,12 @@ def cells_of(run, trial):
     return cells, len(trials)
 
 
-def main(argv):
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("search_json")
-    parser.add_argument("out_png")
-    parser.add_argument("--trial", type=int, default=None, help="one trial's archive (0-based); default: the best over trials")
-    args = parser.parse_args(argv)
-    with open(args.search_json) as f:
-        run = json.load(f)
-    cells, n_trials = cells_of(run, args.trial)
+def draw_heatmap(run, out_png, trial=None, origin="the search"):
+    """Draws the archive of `run` (one trial's, or the best over trials) into out_png; returns
+    the number of cells filled. Raises ValueError when the run holds no archive."""
+    cells, n_trials = cells_of(run, trial)
     if not cells:
-        sys.exit(f"{args.search_json}: no archive in its trials (is it a map-elites run?)")
+        raise ValueError(f"{origin}: no archive in its trials (is it a map-elites run?)")
     actions = range(1, max(k[0] for k in cells) + 1)
     variables = range(1, max(k[1] for k in cells) + 1)
     grid = [[cells[(a, v)][0] if (a, v) in cells else float("nan") for v in variables] for a in actions]
@@ -53,20 +49,37 @@ def main(argv):
     image = ax.imshow(grid, origin="lower", cmap="viridis", aspect="auto",
                       extent=(0.5, len(variables) + 0.5, 0.5, len(actions) + 0.5))
     for (a, v), (best, count) in cells.items():
-        label = f"{best:.7f}" if args.trial is not None else f"{best:.7f}\n{count}/{n_trials}"
+        label = f"{best:.7f}" if trial is not None else f"{best:.7f}\n{count}/{n_trials}"
         ax.text(v, a, label, ha="center", va="center", fontsize=8 if column > 1 else 6, color="white",
                 path_effects=[patheffects.withStroke(linewidth=2, foreground="black")])
     ax.set_xticks(list(variables))
     ax.set_yticks(list(actions))
     ax.set_xlabel("distinct source variables in the state genes")
     ax.set_ylabel("distinct source actions in the action genes")
-    which = f"trial {args.trial}" if args.trial is not None else f"best over {n_trials} trials"
+    which = f"trial {trial}" if trial is not None else f"best over {n_trials} trials"
     ax.set_title(f"{run.get('algorithm', '?')} archive, {run.get('source_task', '?')} -> {run.get('target_task', '?')}\n"
                  f"{run.get('fes', '?')} FEs, {which}", fontsize=9)
     fig.colorbar(image, ax=ax, label="elite fitness")
     fig.tight_layout()
-    fig.savefig(args.out_png, dpi=120)
-    print(f"wrote {args.out_png}: {len(cells)} cells")
+    fig.savefig(out_png + ".tmp.png", dpi=120)
+    plt.close(fig)
+    os.replace(out_png + ".tmp.png", out_png)
+    return len(cells)
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("search_json")
+    parser.add_argument("out_png")
+    parser.add_argument("--trial", type=int, default=None, help="one trial's archive (0-based); default: the best over trials")
+    args = parser.parse_args(argv)
+    with open(args.search_json) as f:
+        run = json.load(f)
+    try:
+        cells = draw_heatmap(run, args.out_png, args.trial, args.search_json)
+    except ValueError as e:
+        sys.exit(str(e))
+    print(f"wrote {args.out_png}: {cells} cells")
 
 
 if __name__ == "__main__":

@@ -1,10 +1,13 @@
 """What both domains' report scripts share: atomic writes of figures and text, mean curves."""
+import json
 import os
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from table1_report import NAMES  # noqa: E402  (the searchers' names, one list for every report)
 
 
 def save(fig, path):
@@ -23,6 +26,28 @@ def write_text(path, lines):
 def mean_curve(curves):
     length = min(len(c) for c in curves)
     return [sum(c[i] for c in curves) / len(curves) for i in range(length)]
+
+
+def searcher_name(algo):
+    return NAMES.get(algo, algo)
+
+
+def searches_of(out, table):
+    """Every searcher's JSON of a run folder, in the order of the summary's search table (the
+    registry's order; the config's "searchers" object has none)."""
+    return {row["algorithm"]: json.load(open(os.path.join(out, "search", f"{row['algorithm']}.json"))) for row in table}
+
+
+def map_elites_lines(out, searches):
+    """Draws OUT/map_elites.png from the map-elites search (when it ran); returns its report lines."""
+    if "map-elites" not in searches:
+        return []
+    from map_elites_heatmap import draw_heatmap
+    cells = draw_heatmap(searches["map-elites"], os.path.join(out, "map_elites.png"), origin=os.path.join(out, "search", "map-elites.json"))
+    return ["## MAP-Elites archive", "",
+            f"Elite fitness over the two descriptors (distinct source actions in the action genes, distinct source variables in the "
+            f"state genes), best over trials, with the number of trials that filled each cell: {cells} cells filled.", "",
+            "![MAP-Elites archive](map_elites.png)", ""]
 
 
 def rank_sum_lines(summary, title, median_format):

@@ -14,15 +14,16 @@ PAPER = {  # Table I of the paper: mean comparisons and FEs before the best was 
     "rmhc": {"comparisons": 126.6, "fes": 63.3, "fitness": 0.999949},
     "master": {"comparisons": 240, "fes": 240, "fitness": 0.999946},
 }
-NAMES = {"game": "GAME", "rmhc": "GAME-RMHC", "master": "MASTER"}
+NAMES = {"game": "GAME", "rmhc": "GAME-RMHC", "master": "MASTER", "exact-actions": "exact actions", "map-elites": "MAP-Elites"}
 
 
 def table1_lines(runs, hand_fitness):
-    """Table I (Markdown lines) and the mappings found, from the three searches' JSON."""
+    """Table I (Markdown lines) and the mappings found, from the searches' JSON (the paper's
+    three and any others), with the network-tuple evaluations each needed to its best."""
     best = max(t["fitness"] for r in runs.values() for t in r["trials"])
-    lines = ["| algorithm | trials | mean comparisons to best | mean FEs to best | found the best | best mapping's fitness "
-             "| score as the paper reports it | paper: comparisons | paper: FEs | paper: fitness |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| algorithm | trials | mean comparisons to best | mean FEs to best | mean network tuples to best | found the best "
+             "| best mapping's fitness | score as the paper reports it | paper: comparisons | paper: FEs | paper: fitness |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for algo, run in runs.items():
         trials = run["trials"]
         found = sum(1 for t in trials if abs(t["fitness"] - best) < 1e-12)
@@ -30,10 +31,11 @@ def table1_lines(runs, hand_fitness):
         # MASTER's paper figure is the mean of its single action mappings' scores, not its mapping's fitness.
         scores = [t["mean_action_score"] for t in trials if "mean_action_score" in t]
         score = f"{max(scores):.6f}" if scores else f"{best_fitness:.6f}"
-        lines.append(f"| {NAMES[algo]} | {len(trials)} | {mean(t['comparisons_to_best'] for t in trials):.1f} "
-                     f"| {mean(t['fes_to_best'] for t in trials):.1f} | {found}/{len(trials)} "
-                     f"| {best_fitness:.6f} | {score} | {PAPER[algo]['comparisons']} | {PAPER[algo]['fes']} "
-                     f"| {PAPER[algo]['fitness']} |")
+        paper = PAPER.get(algo, {"comparisons": "-", "fes": "-", "fitness": "-"})
+        tuples = f"{mean(t['network_tuples_to_best'] for t in trials):.3g}" if all("network_tuples_to_best" in t for t in trials) else "-"
+        lines.append(f"| {NAMES.get(algo, algo)} | {len(trials)} | {mean(t['comparisons_to_best'] for t in trials):.1f} "
+                     f"| {mean(t['fes_to_best'] for t in trials):.1f} | {tuples} | {found}/{len(trials)} "
+                     f"| {best_fitness:.6f} | {score} | {paper['comparisons']} | {paper['fes']} | {paper['fitness']} |")
     lines += [""]
     master = [t for t in runs.get("master", {}).get("trials", []) if "mean_action_score" in t]
     if master:
@@ -44,11 +46,12 @@ def table1_lines(runs, hand_fitness):
     seen = {}
     for algo, run in runs.items():
         for t in run["trials"]:
-            seen.setdefault(t["description"], [t["fitness"], set()])[1].add(NAMES[algo])
+            seen.setdefault(t["description"], [t["fitness"], set()])[1].add(NAMES.get(algo, algo))
     for description, (fitness, algos) in sorted(seen.items(), key=lambda kv: -kv[1][0]):
         lines.append(f"- `{description}`: fitness {fitness:.6f}, found by {', '.join(sorted(algos))}")
-    lines += ["", "Comparisons and FEs are counted up to the FE at which each trial found its final best, as the paper "
-              "reports them; totals per trial are in the JSON files.", ""]
+    lines += ["", "Comparisons, FEs and network tuples (tuples pushed through a network, what an FE really costs, whatever the "
+              "cache holds) are counted up to the FE at which each trial found its final best, as the paper reports them; totals "
+              "per trial are in the JSON files.", ""]
     return lines
 
 

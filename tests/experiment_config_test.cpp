@@ -59,6 +59,29 @@ TEST(ExperimentConfig, ShippedConfigsLoad) {
   EXPECT_FALSE(fixed.tuning.has_value());
 }
 
+TEST(ExperimentConfig, SearchersRunInTheRegistrysOrderWithOneTrialOfMaster) {
+  // A JSON object has no order, so plans follow the registry: adding a searcher leaves the
+  // others' rows and files where they were.
+  const auto c = MountainCarExperimentConfig::from_json(
+      nlohmann::json::parse(
+          R"({"search_trials": 3, "searchers": {"map-elites": {"fes": 50, "trials": 2}, "master": {}, "rmhc": {}, "game": {"population": 6}}})"),
+      "s.json");
+  const auto plans = search_plans(c.searchers, c.search_trials, c.search_fes);
+  ASSERT_EQ(plans.size(), 4u);
+  EXPECT_EQ(plans[0].searcher, "game");
+  EXPECT_EQ(plans[1].searcher, "rmhc");
+  EXPECT_EQ(plans[2].searcher, "master");
+  EXPECT_EQ(plans[3].searcher, "map-elites");
+  EXPECT_EQ(plans[0].trials, 3);
+  EXPECT_EQ(plans[2].trials, 1);  // deterministic
+  EXPECT_EQ(plans[3].trials, 2);  // the searcher's own budget over the experiment's
+  EXPECT_EQ(plans[3].fes, 50);
+  EXPECT_EQ(plans[0].fes, c.search_fes);
+  EXPECT_FALSE(plans[3].settings.contains("fes"));  // the searcher gets its own keys only
+  EXPECT_EQ(c.to_json()["searchers"]["game"]["population"], 6);
+  EXPECT_EQ(MountainCarExperimentConfig::from_json(c.to_json(), "again").to_json(), c.to_json());
+}
+
 TEST(KeepawayExperimentConfig, TheShippedConfigIsTheDefaultsAndTheOthersLoad) {
   EXPECT_EQ(KeepawayExperimentConfig::from_json(shipped("keepaway.json"), "keepaway.json").to_json(), KeepawayExperimentConfig().to_json());
   const auto one_point = KeepawayExperimentConfig::from_json(shipped("keepaway_one_point.json"), "keepaway_one_point.json");
@@ -70,15 +93,24 @@ TEST(KeepawayExperimentConfig, TheShippedConfigIsTheDefaultsAndTheOthersLoad) {
 }
 
 TEST(ExperimentConfig, RefusesBadValuesNamingFileAndField) {
-  for (const auto& [j, field] :
-       std::vector<std::pair<nlohmann::json, std::string>>{{{{"tuning", {{"alpha", nlohmann::json::array()}}}}, "tuning.alpha"},
-                                                           {{{"tuning", {{"lambda", {0.5, 1.5}}}}}, "lambda"},
-                                                           {{{"tuning", {{"seeds", 0}}}}, "tuning.seeds"},
-                                                           {{{"tuning", {{"episode", 10}}}}, "tuning.episode"},
-                                                           {{{"tuning", 3}}, "tuning"},
-                                                           {{{"transfer_sarsa", {{"alpha", 0}}}}, "alpha"},
-                                                           {{{"transfer_sarsa", {{"gamma", 0.9}}}}, "transfer_sarsa.gamma"},
-                                                           {{{"transfer_sarsa", {{"alpha", "big"}}}}, "transfer_sarsa"}}) {
+  for (const auto& [j, field] : std::vector<std::pair<nlohmann::json, std::string>>{
+           {{{"tuning", {{"alpha", nlohmann::json::array()}}}}, "tuning.alpha"},
+           {{{"tuning", {{"lambda", {0.5, 1.5}}}}}, "lambda"},
+           {{{"tuning", {{"seeds", 0}}}}, "tuning.seeds"},
+           {{{"tuning", {{"episode", 10}}}}, "tuning.episode"},
+           {{{"tuning", 3}}, "tuning"},
+           {{{"transfer_sarsa", {{"alpha", 0}}}}, "alpha"},
+           {{{"transfer_sarsa", {{"gamma", 0.9}}}}, "transfer_sarsa.gamma"},
+           {{{"transfer_sarsa", {{"alpha", "big"}}}}, "transfer_sarsa"},
+           {{{"game", {{"population", 4}}}}, "searchers"},
+           {nlohmann::json::parse(R"({"searchers": {"game": {}}})"), "rmhc"},
+           {nlohmann::json::parse(R"({"searchers": {"game": {"fes": 0}, "rmhc": {}, "master": {}}})"), "fes"},
+           {nlohmann::json::parse(R"({"searchers": {"game": {}, "rmhc": {}, "master": {}, "gaem": {}}})"), "gaem"},
+           {{{"searchers", nlohmann::json::object()}}, "searchers"},
+           {{{"search_trials", 2.5}}, "search_trials"},
+           {{{"transfer_trials", true}}, "transfer_trials"},
+           {{{"seed", -1}}, "seed"},
+           {{{"curve_episodes", 2000}}, "curve_episodes"}}) {
     const std::string message = refusal(j);
     EXPECT_NE(message.find("my.json"), std::string::npos) << j.dump() << ": " << message;
     EXPECT_NE(message.find(field), std::string::npos) << j.dump() << ": " << message;

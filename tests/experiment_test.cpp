@@ -59,7 +59,7 @@ std::map<std::string, std::string> results_of(const fs::path& out) {
   std::map<std::string, std::string> files;
   for (const auto& entry : fs::recursive_directory_iterator(out / "transfer"))
     if (entry.is_regular_file()) files[fs::relative(entry.path(), out).string()] = game::read_file(entry.path().string());
-  for (const char* algorithm : {"game", "rmhc", "master"}) {
+  for (const char* algorithm : {"game", "rmhc", "master", "exact-actions", "map-elites"}) {
     auto search = json_of(out / "search" / (std::string(algorithm) + ".json"));
     for (auto& t : search["trials"]) t.erase("seconds");
     files[std::string("search/") + algorithm] = search.dump();
@@ -74,8 +74,8 @@ TEST(Experiment, TinyRunProducesACompleteReport) {
   game::write_file_atomically(tiny_config(), std::string(kTinyConfig));
   const std::string out = tiny_out();
   ASSERT_EQ(run("experiment mountain-car --threads 2 --config " + tiny_config() + " --out " + out), 0);
-  for (const char* file : {"report.md", "figure1.png", "figure3.png", "summary.json", "models.pt", "d_source.pt", "d_target.pt", "search/game.json",
-                           "search/rmhc.json", "search/master.json"})
+  for (const char* file : {"report.md", "figure1.png", "figure3.png", "map_elites.png", "summary.json", "models.pt", "d_source.pt", "d_target.pt",
+                           "search/game.json", "search/rmhc.json", "search/master.json", "search/exact-actions.json", "search/map-elites.json"})
     EXPECT_TRUE(fs::exists(fs::path(out) / file)) << file;
   const auto summary = json_of(fs::path(out) / "summary.json");
   EXPECT_EQ(summary["hypotheses"].size(), 5u);
@@ -95,26 +95,30 @@ TEST(Experiment, TinyRunProducesACompleteReport) {
                               "## Rank-sum tests", "## Hypotheses", "figure3.png"})
     EXPECT_NE(report.find(section), std::string::npos) << section;
 
-  // Table I recomputed from the three search files: mean comparisons and FEs to the best, the
+  // Table I recomputed from the search files (the paper's three searchers and the two beyond
+  // it, in the registry's order): mean comparisons, FEs and network tuples to the best, the
   // trials that found the overall best, the best fitness; the same numbers in the report.
-  const std::map<std::string, std::string> names{{"game", "GAME"}, {"rmhc", "GAME-RMHC"}, {"master", "MASTER"}};
+  const std::map<std::string, std::string> names{
+      {"game", "GAME"}, {"rmhc", "GAME-RMHC"}, {"master", "MASTER"}, {"exact-actions", "exact actions"}, {"map-elites", "MAP-Elites"}};
+  const std::vector<std::string> algorithms{"game", "rmhc", "master", "exact-actions", "map-elites"};
   std::map<std::string, nlohmann::json> searches;
   double overall = 0;
-  for (const char* algorithm : {"game", "rmhc", "master"}) {
+  for (const std::string& algorithm : algorithms) {
     searches[algorithm] = json_of(fs::path(out) / "search" / (std::string(algorithm) + ".json"));
     for (const auto& t : searches[algorithm]["trials"]) overall = std::max(overall, t["fitness"].get<double>());
   }
-  ASSERT_EQ(summary["table1"].size(), 3u);
+  ASSERT_EQ(summary["table1"].size(), algorithms.size());
   int row_index = 0;
-  for (const char* algorithm : {"game", "rmhc", "master"}) {
+  for (const std::string& algorithm : algorithms) {
     const auto& trials = searches[algorithm]["trials"];
     const std::size_t n = trials.size();  // 2 search trials; MASTER, deterministic, runs once
-    ASSERT_EQ(n, std::string(algorithm) == "master" ? 1u : 2u) << algorithm;
-    double fes = 0, comparisons = 0, best = 0;
+    ASSERT_EQ(n, algorithm == "master" ? 1u : 2u) << algorithm;
+    double fes = 0, comparisons = 0, tuples = 0, best = 0;
     int found = 0;
     for (const auto& t : trials) {
       fes += t["fes_to_best"].get<double>() / static_cast<double>(n);
       comparisons += t["comparisons_to_best"].get<double>() / static_cast<double>(n);
+      tuples += t["network_tuples_to_best"].get<double>() / static_cast<double>(n);
       best = std::max(best, t["fitness"].get<double>());
       found += std::abs(t["fitness"].get<double>() - overall) < 1e-12;
     }
@@ -122,9 +126,11 @@ TEST(Experiment, TinyRunProducesACompleteReport) {
     EXPECT_EQ(row["algorithm"], algorithm);
     EXPECT_DOUBLE_EQ(row["mean_fes_to_best"].get<double>(), fes) << algorithm;
     EXPECT_DOUBLE_EQ(row["mean_comparisons_to_best"].get<double>(), comparisons) << algorithm;
+    EXPECT_DOUBLE_EQ(row["mean_network_tuples_to_best"].get<double>(), tuples) << algorithm;
     EXPECT_DOUBLE_EQ(row["best_fitness"].get<double>(), best) << algorithm;
     EXPECT_EQ(row["found_best"], found) << algorithm;
-    const std::string line = fmt::format("| {} | {} | {:.1f} | {:.1f} | {}/{} | {:.6f} |", names.at(algorithm), n, comparisons, fes, found, n, best);
+    const std::string line =
+        fmt::format("| {} | {} | {:.1f} | {:.1f} | {:.3g} | {}/{} | {:.6f} |", names.at(algorithm), n, comparisons, fes, tuples, found, n, best);
     EXPECT_NE(report.find(line), std::string::npos) << "report lacks the Table I row " << line;
   }
   EXPECT_EQ(summary["table1"][2]["mean_fes_to_best"], 240.0);  // MASTER: always all its FEs

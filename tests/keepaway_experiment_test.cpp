@@ -130,7 +130,7 @@ TEST_F(KeepawayExperiment, TinyRunHasEveryStageTableTwoBothFiguresAndAllHypothes
 
 TEST_F(KeepawayExperiment, MasterIsRefusedWithItsCountBeforeAnyWork) {
   const fs::path config = dir_.file("master.json");
-  game::write_file_atomically(config.string(), std::string(R"({"searchers": {"game": {}, "master": {}}})"));
+  game::write_file_atomically(config.string(), std::string(R"({"searchers": {"game": {}, "rmhc": {}, "master": {}}})"));
   const fs::path out = dir_.file("master");
   std::string output;
   EXPECT_EQ(run("experiment keepaway --config " + config.string() + " --out " + out.string(), &output), 2);

@@ -1,11 +1,17 @@
 #include "experiments/runner/config_reader.h"
 
+#include <algorithm>
+
 #include <fmt/ranges.h>
 
 namespace game {
 
-ConfigReader::ConfigReader(const nlohmann::json& config, std::string origin) : config_(config), origin_(std::move(origin)) {
-  if (!config_.is_object()) throw InputError(fmt::format("{}: the config is a JSON object, got {}", origin_, config_.dump()));
+ConfigReader::ConfigReader(const nlohmann::json& config, std::string origin, std::string prefix)
+    : config_(config), origin_(std::move(origin)), prefix_(std::move(prefix)) {
+  if (!config_.is_object()) {
+    if (prefix_.empty()) throw InputError(fmt::format("{}: the config is a JSON object, got {}", origin_, config_.dump()));
+    throw InputError(fmt::format("{}: '{}' must be a JSON object, got {}", origin_, prefix_.substr(0, prefix_.size() - 1), config_.dump()));
+  }
 }
 
 const nlohmann::json& ConfigReader::raw(const std::string& key) {
@@ -30,11 +36,24 @@ void ConfigReader::read(const std::string& key, std::string& out, const std::set
   out = v.get<std::string>();
 }
 
-void ConfigReader::refuse_unknown() const {
-  for (const auto& [key, value] : config_.items())
-    if (!known_.count(key)) throw InputError(fmt::format("{}: unknown key '{}' (known: {})", origin_, key, fmt::join(known_, ", ")));
+void ConfigReader::read(const std::string& key, std::vector<double>& out, double min, double max) {
+  const nlohmann::json& v = raw(key);
+  if (v.is_null()) return;
+  const auto bad = [&](const nlohmann::json& x) {
+    return !x.is_number() || !std::isfinite(x.get<double>()) || x.get<double>() < min || x.get<double>() > max;
+  };
+  if (!v.is_array() || std::any_of(v.begin(), v.end(), bad))
+    fail(key, fmt::format("must be a list of numbers in [{}, {}], got {}", min, max, v.dump()));
+  out = v.get<std::vector<double>>();
 }
 
-void ConfigReader::fail(const std::string& key, const std::string& what) const { throw InputError(fmt::format("{}: '{}' {}", origin_, key, what)); }
+void ConfigReader::refuse_unknown() const {
+  for (const auto& [key, value] : config_.items())
+    if (!known_.count(key)) throw InputError(fmt::format("{}: unknown key '{}{}' (known: {})", origin_, prefix_, key, fmt::join(known_, ", ")));
+}
+
+void ConfigReader::fail(const std::string& key, const std::string& what) const {
+  throw InputError(fmt::format("{}: '{}{}' {}", origin_, prefix_, key, what));
+}
 
 }  // namespace game

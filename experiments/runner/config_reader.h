@@ -10,6 +10,7 @@
 #include <set>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -20,13 +21,16 @@ namespace game {
 
 class ConfigReader {
  public:
-  ConfigReader(const nlohmann::json& config, std::string origin);
+  // `prefix` names a nested object's keys in messages ("tuning." gives 'tuning.alpha').
+  ConfigReader(const nlohmann::json& config, std::string origin, std::string prefix = "");
 
   // Reads `key` into `out` when present, keeping `out` (the default) when absent.
   template <typename T>
   void read(const std::string& key, T& out, T min = std::numeric_limits<T>::lowest(), T max = std::numeric_limits<T>::max());
   void read(const std::string& key, bool& out);
   void read(const std::string& key, std::string& out, const std::set<std::string>& allowed);
+  // A list of finite numbers, each in [min, max].
+  void read(const std::string& key, std::vector<double>& out, double min, double max);
   // The raw value of `key` (null when absent), marked as known.
   const nlohmann::json& raw(const std::string& key);
 
@@ -38,6 +42,7 @@ class ConfigReader {
  private:
   const nlohmann::json& config_;
   std::string origin_;
+  std::string prefix_;
   std::set<std::string> known_;
 };
 

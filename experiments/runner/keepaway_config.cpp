@@ -5,8 +5,8 @@
 #include "envs/keepaway/keepaway_config.h"
 #include "envs/registry.h"
 #include "experiments/runner/config_reader.h"
+#include "experiments/runner/searcher_config.h"
 #include "search/master_search.h"
-#include "search/searcher_factory.h"
 
 namespace game {
 
@@ -58,11 +58,7 @@ KeepawayExperimentConfig KeepawayExperimentConfig::from_json(const nlohmann::jso
   }
   r.read("search_trials", c.search_trials, 1, 100'000);
   r.read("search_fes", c.search_fes, 1L, 1'000'000'000L);
-  if (const auto& searchers = r.raw("searchers"); !searchers.is_null()) {
-    if (!searchers.is_object() || searchers.empty()) r.fail("searchers", fmt::format("must name at least one searcher, got {}", searchers.dump()));
-    c.searchers.clear();
-    for (const auto& [name, settings] : searchers.items()) c.searchers.emplace_back(name, settings);
-  }
+  read_searchers(r, c.searchers, {"game", "rmhc"});
   r.read("transfer_trials", c.transfer_trials, 1, 100'000);
   r.read("threshold_seconds", c.threshold_seconds, 0.0, 1e6);
   r.read("threshold_window", c.threshold_window, 1, 10'000'000);
@@ -72,20 +68,12 @@ KeepawayExperimentConfig KeepawayExperimentConfig::from_json(const nlohmann::jso
   r.refuse_unknown();
   for (const std::string& env : {c.source_env, c.target_env})
     if (!keepaway::is_keepaway_name(env)) throw InputError(fmt::format("{}: '{}' is not a Keepaway task", origin, env));
-  for (const auto& [name, settings] : c.searchers) {
+  for (const auto& [name, settings] : c.searchers)
     if (name == "master") refuse_master(c, origin);
-    try {
-      make_searcher(name, settings);  // validates the name and settings before any work
-    } catch (const InputError& e) {
-      throw InputError(fmt::format("{}: searchers: {}", origin, e.what()));
-    }
-  }
   return c;
 }
 
 nlohmann::json KeepawayExperimentConfig::to_json() const {
-  nlohmann::json searcher_json = nlohmann::json::object();
-  for (const auto& [name, settings] : searchers) searcher_json[name] = make_searcher(name, settings)->settings_json();
   return {{"seed", seed},
           {"source_env", source_env},
           {"target_env", target_env},
@@ -98,7 +86,7 @@ nlohmann::json KeepawayExperimentConfig::to_json() const {
           {"grid", grid_json},
           {"search_trials", search_trials},
           {"search_fes", search_fes},
-          {"searchers", searcher_json},
+          {"searchers", searchers_json(searchers)},
           {"transfer_trials", transfer_trials},
           {"threshold_seconds", threshold_seconds},
           {"threshold_window", threshold_window},

@@ -25,6 +25,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiments/runner/searcher_config.h"
 #include "models/grid.h"
 
 namespace game {
@@ -43,7 +44,7 @@ struct KeepawayExperimentConfig {
   nlohmann::json grid_json;
   int search_trials = 10;
   long search_fes = 2000;
-  std::vector<std::pair<std::string, nlohmann::json>> searchers;  // in run order
+  SearcherSettings searchers;  // in the registry's order (searcher_config.h)
   int transfer_trials = 30;
   double threshold_seconds = 9.0;
   int threshold_window = 1000;

@@ -81,9 +81,7 @@ TrainerOptions KeepawayDomain::models_options() const {
 }
 
 std::vector<SearchPlan> KeepawayDomain::searches() const {
-  std::vector<SearchPlan> plans;
-  for (const auto& [name, settings] : config_.searchers) plans.push_back({name, settings, config_.search_trials, config_.search_fes});
-  return plans;
+  return search_plans(config_.searchers, config_.search_trials, config_.search_fes);
 }
 
 std::vector<TransferAgent> KeepawayDomain::prepare_agents(const ExperimentData& data, const ExperimentOptions&, const ExperimentProgress&) {

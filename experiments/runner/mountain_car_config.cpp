@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include "envs/registry.h"
+#include "experiments/runner/config_reader.h"
 #include "rl/learning_defaults.h"
+#include "search/game_search.h"
 #include "util/errors.h"
 
 namespace game {
@@ -13,17 +15,11 @@ SarsaSettings mc3d_sarsa_defaults() { return learning_defaults(make_environment(
 namespace {
 
 void read_transfer_sarsa(const nlohmann::json& value, const std::string& origin, SarsaSettings& s) {
-  if (!value.is_object()) throw InputError(fmt::format("{}: transfer_sarsa must be an object, got {}", origin, value.dump()));
-  for (const auto& [k, v] : value.items()) {
-    if (k == "alpha")
-      s.alpha = v.get<double>();
-    else if (k == "lambda")
-      s.lambda = v.get<double>();
-    else if (k == "epsilon")
-      s.epsilon = v.get<double>();
-    else
-      throw InputError(fmt::format("{}: unknown key 'transfer_sarsa.{}' (known: alpha, lambda, epsilon)", origin, k));
-  }
+  ConfigReader r(value, origin, "transfer_sarsa.");
+  r.read("alpha", s.alpha);
+  r.read("lambda", s.lambda);
+  r.read("epsilon", s.epsilon);
+  r.refuse_unknown();
   try {
     s.validate();
   } catch (const InputError& e) {
@@ -32,91 +28,63 @@ void read_transfer_sarsa(const nlohmann::json& value, const std::string& origin,
 }
 
 SarsaGrid read_tuning(const nlohmann::json& value, const std::string& origin) {
-  if (!value.is_object()) throw InputError(fmt::format("{}: tuning must be an object or null, got {}", origin, value.dump()));
   SarsaGrid g;
-  for (const auto& [k, v] : value.items()) {
-    if (k == "alpha")
-      g.alpha = v.get<std::vector<double>>();
-    else if (k == "lambda")
-      g.lambda = v.get<std::vector<double>>();
-    else if (k == "epsilon")
-      g.epsilon = v.get<std::vector<double>>();
-    else if (k == "seeds")
-      g.seeds = v.get<int>();
-    else if (k == "episodes")
-      g.episodes = v.get<int>();
-    else
-      throw InputError(fmt::format("{}: unknown key 'tuning.{}' (known: alpha, lambda, epsilon, seeds, episodes)", origin, k));
-  }
+  ConfigReader r(value, origin, "tuning.");
+  r.read("alpha", g.alpha, 0.0, 1e3);
+  r.read("lambda", g.lambda, 0.0, 1.0);
+  r.read("epsilon", g.epsilon, 0.0, 1.0);
+  r.read("seeds", g.seeds, 1, 10'000);
+  r.read("episodes", g.episodes, 1, 10'000'000);
+  r.refuse_unknown();
   g.validate(origin, mc3d_sarsa_defaults());
   return g;
+}
+
+// The paper's searchers (Table I, H1-H4), then the two beyond it (issue 12).
+SearcherSettings default_searchers() {
+  return {{"game", GameSettings::mountain_car().to_json()},
+          {"rmhc", nlohmann::json::object()},
+          {"master", nlohmann::json::object()},
+          {"exact-actions", nlohmann::json::object()},
+          {"map-elites", nlohmann::json::object()}};
 }
 
 nlohmann::json sarsa_json(const SarsaSettings& s) { return {{"alpha", s.alpha}, {"lambda", s.lambda}, {"epsilon", s.epsilon}}; }
 
 }  // namespace
 
+MountainCarExperimentConfig::MountainCarExperimentConfig() : searchers(default_searchers()) {}
+
 MountainCarExperimentConfig MountainCarExperimentConfig::from_json(const nlohmann::json& j, const std::string& origin) {
-  if (!j.is_object()) throw InputError(fmt::format("{}: the config is a JSON object", origin));
   MountainCarExperimentConfig c;
-  for (const auto& [key, value] : j.items()) {
-    try {
-      if (key == "seed")
-        c.seed = value.get<std::uint64_t>();
-      else if (key == "source_episodes")
-        c.source_episodes = value.get<int>();
-      else if (key == "target_exploration_episodes")
-        c.target_exploration_episodes = value.get<int>();
-      else if (key == "folds")
-        c.folds = value.get<int>();
-      else if (key == "test_fraction")
-        c.test_fraction = value.get<double>();
-      else if (key == "grid") {
-        c.grid = grid_from_json(value, origin + ": grid");
-        c.grid_json = value;
-      } else if (key == "search_trials")
-        c.search_trials = value.get<int>();
-      else if (key == "search_fes")
-        c.search_fes = value.get<long>();
-      else if (key == "game")
-        c.game = GameSettings::from_json(value, origin, c.game);
-      else if (key == "transfer_trials")
-        c.transfer_trials = value.get<int>();
-      else if (key == "threshold_steps")
-        c.threshold_steps = value.get<double>();
-      else if (key == "threshold_window")
-        c.threshold_window = value.get<int>();
-      else if (key == "curve_episodes")
-        c.curve_episodes = value.get<int>();
-      else if (key == "max_episodes")
-        c.max_episodes = value.get<int>();
-      else if (key == "transfer_sarsa")
-        read_transfer_sarsa(value, origin, c.transfer_sarsa);
-      else if (key == "tuning") {
-        if (value.is_null())
-          c.tuning.reset();
-        else
-          c.tuning = read_tuning(value, origin);
-      } else
-        throw InputError(fmt::format("{}: unknown key '{}'", origin, key));
-    } catch (const nlohmann::json::exception&) {
-      throw InputError(fmt::format("{}: key '{}' has the wrong type: {}", origin, key, value.dump()));
-    }
+  ConfigReader r(j, origin);
+  if (j.is_object() && j.contains("game"))
+    r.fail("game", "moved into \"searchers\": {\"game\": {...}, \"rmhc\": {}, \"master\": {}} (experiments/mountain_car.json)");
+  r.read("seed", c.seed);
+  r.read("source_episodes", c.source_episodes, 1, 10'000'000);
+  r.read("target_exploration_episodes", c.target_exploration_episodes, 1, 10'000'000);
+  r.read("folds", c.folds, 0, 100);
+  r.read("test_fraction", c.test_fraction, 0.0, 0.9);
+  if (const auto& grid = r.raw("grid"); !grid.is_null()) {
+    c.grid = grid_from_json(grid, origin + ": grid");
+    c.grid_json = grid;
   }
-  auto positive = [&](const char* key, double v) {
-    if (!(v >= 1)) throw InputError(fmt::format("{}: {} must be >= 1, got {}", origin, key, v));
-  };
-  positive("source_episodes", c.source_episodes);
-  positive("target_exploration_episodes", c.target_exploration_episodes);
-  positive("search_trials", c.search_trials);
-  positive("search_fes", static_cast<double>(c.search_fes));
-  positive("transfer_trials", c.transfer_trials);
-  positive("threshold_window", c.threshold_window);
-  positive("max_episodes", c.max_episodes);
-  if (c.curve_episodes < 0 || c.curve_episodes > c.max_episodes)
-    throw InputError(fmt::format("{}: curve_episodes must be in 0..max_episodes, got {}", origin, c.curve_episodes));
-  GameSearch check(c.game);  // validates the GA settings
-  (void)check;
+  r.read("search_trials", c.search_trials, 1, 100'000);
+  r.read("search_fes", c.search_fes, 1L, 1'000'000'000L);
+  read_searchers(r, c.searchers, {"game", "rmhc", "master"});
+  r.read("transfer_trials", c.transfer_trials, 1, 100'000);
+  r.read("threshold_steps", c.threshold_steps, 1.0, 1e9);
+  r.read("threshold_window", c.threshold_window, 1, 1'000'000);
+  r.read("max_episodes", c.max_episodes, 1, 10'000'000);
+  r.read("curve_episodes", c.curve_episodes, 0, c.max_episodes);
+  if (const auto& sarsa = r.raw("transfer_sarsa"); !sarsa.is_null()) read_transfer_sarsa(sarsa, origin, c.transfer_sarsa);
+  if (const auto& tuning = r.raw("tuning"); j.contains("tuning")) {
+    if (tuning.is_null())
+      c.tuning.reset();
+    else
+      c.tuning = read_tuning(tuning, origin);
+  }
+  r.refuse_unknown();
   return c;
 }
 
@@ -133,7 +101,7 @@ nlohmann::json MountainCarExperimentConfig::to_json() const {
           {"grid", grid_json},
           {"search_trials", search_trials},
           {"search_fes", search_fes},
-          {"game", GameSearch(game).settings_json()},
+          {"searchers", searchers_json(searchers)},
           {"transfer_trials", transfer_trials},
           {"threshold_steps", threshold_steps},
           {"threshold_window", threshold_window},

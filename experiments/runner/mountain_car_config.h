@@ -20,9 +20,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiments/runner/searcher_config.h"
 #include "models/grid.h"
 #include "rl/sarsa_lambda.h"
-#include "search/game_search.h"
 #include "transfer/sarsa_tuning.h"
 
 namespace game {
@@ -31,6 +31,8 @@ namespace game {
 SarsaSettings mc3d_sarsa_defaults();
 
 struct MountainCarExperimentConfig {
+  MountainCarExperimentConfig();
+
   std::uint64_t seed = 1;
   int source_episodes = 100;
   int target_exploration_episodes = 50;
@@ -40,7 +42,7 @@ struct MountainCarExperimentConfig {
   nlohmann::json grid_json = nlohmann::json::object();
   int search_trials = 10;
   long search_fes = 240;
-  GameSettings game;
+  SearcherSettings searchers;  // game, rmhc, master, exact-actions, map-elites (searcher_config.h)
   int transfer_trials = 30;
   double threshold_steps = 1000;
   int threshold_window = 10;

@@ -137,9 +137,7 @@ TrainerOptions MountainCarDomain::models_options() const {
 }
 
 std::vector<SearchPlan> MountainCarDomain::searches() const {
-  return {{"game", config_.game.to_json(), config_.search_trials, config_.search_fes},
-          {"rmhc", nlohmann::json::object(), config_.search_trials, config_.search_fes},
-          {"master", nlohmann::json::object(), 1, config_.search_fes}};
+  return search_plans(config_.searchers, config_.search_trials, config_.search_fes);
 }
 
 std::vector<TransferAgent> MountainCarDomain::prepare_agents(const ExperimentData& data, const ExperimentOptions& options,
@@ -150,7 +148,9 @@ std::vector<TransferAgent> MountainCarDomain::prepare_agents(const ExperimentDat
   const nlohmann::json plain = {{"blend", nlohmann::json::array()}};
   std::vector<TransferAgent> agents{{"no-transfer", "none", std::nullopt, {}, 0, plain},
                                     {"hand-coded", "q-value reuse", hand, {}, data.fitness.fitness(hand), plain}};
-  add_search_agents(agents, 2, data, {"game", "rmhc"}, "q-value reuse", plain);
+  std::vector<std::string> searchers = searcher_list(config_.searchers);
+  searchers.erase(std::find(searchers.begin(), searchers.end(), "master"));  // MASTER's agent is its blend, below
+  add_search_agents(agents, 2, data, searchers, "q-value reuse", plain);
   // MASTER's blend is never merged with another agent: it is another transfer method.
   const nlohmann::json& master_best = best_trial(data.searches.at("master"));
   const auto weights = inverse_mse_weights(master_scores(data.searches.at("master"), data.out / "search" / "master.json"));

@@ -50,9 +50,10 @@ Hypotheses hypotheses(const nlohmann::json& table, double master_score, const st
   // Beside the paper: each found mapping against the hand-coded one, which the paper found first.
   for (std::size_t a = 2; a < agents.size(); ++a)
     tests.test("vs hand-coded", agents[a].name, "hand-coded", "beside the paper: the hand-coded mapping came first");
-  const double game_best = table[0]["best_fitness"], master_assembled = table[2]["best_fitness"];
+  const nlohmann::json &game = table_row(table, "game"), &rmhc = table_row(table, "rmhc"), &master = table_row(table, "master");
+  const double game_best = game["best_fitness"], master_assembled = master["best_fitness"];
   const double hand_fitness = agents[1].fitness;
-  const double game_fes = table[0]["mean_fes_to_best"], rmhc_fes = table[1]["mean_fes_to_best"], master_fes = table[2]["mean_fes_to_best"];
+  const double game_fes = game["mean_fes_to_best"], rmhc_fes = rmhc["mean_fes_to_best"], master_fes = master["mean_fes_to_best"];
   const bool h1 = game_best >= master_score - 1e-12 && game_best >= hand_fitness;
   const bool h2 = game_fes < master_fes && rmhc_fes < master_fes;
   nlohmann::json rows = {
@@ -153,8 +154,9 @@ nlohmann::json MountainCarDomain::summarize(const ExperimentData& data, const st
   // MASTER's score as the paper reports it: the mean of its best state mapping's single action
   // scores, beside the fitness of the mapping it assembles from them.
   const double master_score = best_trial(data.searches.at("master"))["mean_action_score"].get<double>();
-  table[2]["master_score"] = master_score;
-  table[2]["assembled_fitness"] = table[2]["best_fitness"];
+  nlohmann::json& master = table_row(table, "master");
+  master["master_score"] = master_score;
+  master["assembled_fitness"] = master["best_fitness"];
   const Hypotheses h = hypotheses(table, master_score, agents, times_to_threshold(agents, trials));
   return {{"experiment", name()},
           {"config", config_.to_json()},

@@ -22,11 +22,13 @@ nlohmann::json search_table(const ExperimentData& data) {
   double overall_best = 0;
   for (const SearchPlan& plan : data.plans) {
     const auto& trials = data.searches.at(plan.searcher)["trials"];
-    std::vector<double> fes, comparisons;
+    std::vector<double> fes, comparisons, tuples_to_best, tuples;
     double best_fitness = 0;
     for (const auto& t : trials) {
       fes.push_back(t["fes_to_best"].get<double>());
       comparisons.push_back(t["comparisons_to_best"].get<double>());
+      tuples_to_best.push_back(t["network_tuples_to_best"].get<double>());
+      tuples.push_back(t["network_tuples"].get<double>());
       best_fitness = std::max(best_fitness, t["fitness"].get<double>());
     }
     overall_best = std::max(overall_best, best_fitness);
@@ -34,6 +36,8 @@ nlohmann::json search_table(const ExperimentData& data) {
                      {"trials", trials.size()},
                      {"mean_fes_to_best", summarize(fes).mean},
                      {"mean_comparisons_to_best", summarize(comparisons).mean},
+                     {"mean_network_tuples_to_best", summarize(tuples_to_best).mean},
+                     {"mean_network_tuples", summarize(tuples).mean},
                      {"best_fitness", best_fitness}});
   }
   for (auto& row : table) {
@@ -43,6 +47,16 @@ nlohmann::json search_table(const ExperimentData& data) {
     row["found_best"] = found;
   }
   return table;
+}
+
+const nlohmann::json& table_row(const nlohmann::json& table, const std::string& searcher) {
+  for (const auto& row : table)
+    if (row["algorithm"] == searcher) return row;
+  throw ProgrammingError("the search table has no row for searcher '" + searcher + "'");
+}
+
+nlohmann::json& table_row(nlohmann::json& table, const std::string& searcher) {
+  return const_cast<nlohmann::json&>(table_row(static_cast<const nlohmann::json&>(table), searcher));
 }
 
 const TransferAgent& agent_of(const std::vector<TransferAgent>& agents, const std::string& searcher) {

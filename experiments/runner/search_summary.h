@@ -16,9 +16,14 @@ const nlohmann::json& best_trial(const nlohmann::json& search);
 IntertaskMapping mapping_of(const nlohmann::json& trial);
 
 // One row per plan, in plan order: {"algorithm", "trials", "mean_fes_to_best",
-// "mean_comparisons_to_best", "best_fitness", "found_best"}, found_best counting the trials
+// "mean_comparisons_to_best", "mean_network_tuples_to_best", "mean_network_tuples",
+// "best_fitness", "found_best"}, found_best counting the trials
 // that reached the best fitness of any searcher (to 1e-12).
 nlohmann::json search_table(const ExperimentData& data);
+
+// The row of `searcher` in a search_table (a ProgrammingError when it has none).
+nlohmann::json& table_row(nlohmann::json& table, const std::string& searcher);
+const nlohmann::json& table_row(const nlohmann::json& table, const std::string& searcher);
 
 // The agent whose mapping `searcher` found.
 const TransferAgent& agent_of(const std::vector<TransferAgent>& agents, const std::string& searcher);

@@ -25,6 +25,7 @@ class MasterSearch final : public Searcher {
   nlohmann::json settings_json() const override;
   // The budget is ignored: MASTER always does its full count.
   SearchResult run(MappingFitness& fitness, long budget_fes, std::uint64_t seed) const override;
+  bool deterministic() const override { return true; }
 
   // n^m x u x v, as a double (it overflows integers for Keepaway).
   static double count(const MappingSpace& space);

@@ -19,6 +19,8 @@ class Searcher {
   virtual std::string name() const = 0;
   virtual nlohmann::json settings_json() const = 0;
   virtual SearchResult run(MappingFitness& fitness, long budget_fes, std::uint64_t seed) const = 0;
+  // A searcher whose result does not depend on the seed (MASTER) needs one trial.
+  virtual bool deterministic() const { return false; }
 };
 
 }  // namespace game

@@ -1,0 +1,38 @@
+#pragma once
+// The "searchers" key of an experiment config: {"NAME": {settings}, ...}, every name a
+// registered searcher (search/searcher_factory.h). They run, and their rows appear, in the
+// registry's order whatever the file's order (JSON objects have none), so that adding a
+// searcher to a config leaves the others' files and rows where they were.
+//
+// Two keys of a searcher's object are the experiment's, not the searcher's: "fes" and
+// "trials" override search_fes and search_trials for that searcher (e.g. exact-actions at
+// the network-tuple cost of another's budget: {"exact-actions": {"fes": 667}}).
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "experiments/runner/config_reader.h"
+#include "experiments/runner/transfer_domain.h"
+
+namespace game {
+
+using SearcherSettings = std::vector<std::pair<std::string, nlohmann::json>>;
+
+// Reads "searchers" into `out` when present (replacing the defaults). Refuses a non-object, an
+// unknown searcher or bad settings, and a config without every one of `required` (the
+// searchers the domain's hypotheses compare).
+void read_searchers(ConfigReader& reader, SearcherSettings& out, const std::vector<std::string>& required);
+
+// {"NAME": the searcher's full settings}, for the run folder's identity and the summary.
+nlohmann::json searchers_json(const SearcherSettings& searchers);
+
+// One plan per searcher: `trials` trials of `fes` FEs (one trial for a deterministic searcher).
+std::vector<SearchPlan> search_plans(const SearcherSettings& searchers, int trials, long fes);
+
+// The searchers' names, in their order.
+std::vector<std::string> searcher_list(const SearcherSettings& searchers);
+
+}  // namespace game
