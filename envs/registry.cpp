@@ -3,38 +3,45 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "envs/keepaway/keepaway_config.h"
-#include "envs/keepaway/keepaway_decision_process.h"
-#include "envs/keepaway/state_features.h"
-#include "envs/mdp_decision_process.h"
-#include "envs/mountain_car.h"
 #include "util/errors.h"
 
 namespace game {
 
-std::vector<std::string> environment_names() { return {"mc2d", "mc3d", "keepaway-NvM", "keepaway-NvM-LxL"}; }
+namespace {
 
-TaskSpec task_spec(const std::string& name) {
-  if (keepaway::is_keepaway_name(name)) return keepaway::keepaway_task_spec(keepaway::parse_keepaway_name(name));
-  return make_environment(name)->spec();
+const std::vector<std::unique_ptr<TaskFamily>>& families() {
+  static const std::vector<std::unique_ptr<TaskFamily>> all = make_task_families();
+  return all;
 }
 
-std::unique_ptr<Environment> make_environment(const std::string& name, const EnvironmentOptions& options) {
-  if (name == "mc2d" || name == "mc3d") {
-    auto config = name == "mc2d" ? MountainCarConfig::mc2d() : MountainCarConfig::mc3d();
-    config.max_steps = options.max_steps;
-    return std::make_unique<MountainCar>(config);
-  }
-  if (keepaway::is_keepaway_name(name)) {
-    keepaway::parse_keepaway_name(name);  // a malformed name gets its own message
-    throw InputError(fmt::format("{} is a multi-keeper SMDP without the single-agent step interface this command needs", name));
-  }
+}  // namespace
+
+std::vector<std::string> environment_names() {
+  std::vector<std::string> names;
+  for (const auto& family : families())
+    for (const std::string& name : family->help_names()) names.push_back(name);
+  return names;
+}
+
+const TaskFamily& task_family(const std::string& name) {
+  for (const auto& family : families())
+    if (family->has(name)) return *family;
   throw InputError(fmt::format("unknown environment '{}' (known: {})", name, fmt::join(environment_names(), ", ")));
 }
 
+bool is_smdp_task(const std::string& name) { return std::string(task_family(name).kind()) == "smdp"; }
+
+TaskSpec task_spec(const std::string& name) { return task_family(name).spec(name); }
+
+std::unique_ptr<Environment> make_environment(const std::string& name, const EnvironmentOptions& options) {
+  const TaskFamily& family = task_family(name);
+  if (auto env = family.environment(name, options)) return env;
+  family.spec(name);  // a malformed name gets its own message
+  throw InputError(fmt::format("{} is a {} with several deciders, without the single-agent step interface this command needs", name, family.kind()));
+}
+
 std::unique_ptr<DecisionProcess> make_decision_process(const std::string& name, const EnvironmentOptions& options) {
-  if (keepaway::is_keepaway_name(name)) return std::make_unique<keepaway::KeepawayDecisionProcess>(keepaway::parse_keepaway_name(name));
-  return std::make_unique<MdpDecisionProcess>(make_environment(name, options));
+  return task_family(name).decision_process(name, options);
 }
 
 }  // namespace game

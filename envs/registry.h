@@ -1,8 +1,8 @@
 #pragma once
 // Environments by name, as the CLI and config files spell them ("mc2d", "mc3d",
-// "keepaway-3v2", ...). Mountain Car tasks step through the Environment interface; Keepaway
-// tasks are multi-keeper SMDPs (envs/keepaway/keepaway_smdp.h), so make_environment refuses
-// them with a message that says so, and task_spec() describes every task.
+// "keepaway-3v2", ...), through the registered task families (envs/task_family.h). Every task
+// is a decision process; tasks with one decider a step also have the single-agent step
+// interface (make_environment), which the others refuse with a message that says so.
 
 #include <memory>
 #include <string>
@@ -10,18 +10,21 @@
 
 #include "envs/decision_process.h"
 #include "envs/environment.h"
+#include "envs/task_family.h"
 
 namespace game {
 
-struct EnvironmentOptions {
-  int max_steps = 5000;  // episode cap for step-based tasks
-};
+// The family `name` belongs to; throws InputError naming the unknown name and the known ones.
+const TaskFamily& task_family(const std::string& name);
 
-// Throws InputError naming the unknown name and the known ones.
+// Whether `name` is a semi-MDP whose several deciders act in simulated time (the CLI's
+// team commands run it); throws InputError for an unknown name.
+bool is_smdp_task(const std::string& name);
+
+// Throws InputError for an unknown name or a task without the single-agent step interface.
 std::unique_ptr<Environment> make_environment(const std::string& name, const EnvironmentOptions& options = {});
 
-// Any registered task as a decision process (Mountain Car: one decider, a decision a step;
-// Keepaway: the keepers, a decision with the ball). Throws InputError for an unknown name.
+// Any registered task as a decision process. Throws InputError for an unknown name.
 std::unique_ptr<DecisionProcess> make_decision_process(const std::string& name, const EnvironmentOptions& options = {});
 
 // The names for help texts: "mc2d", "mc3d", "keepaway-NvM", "keepaway-NvM-LxL".

@@ -115,12 +115,12 @@ TEST(CmacWeightTransfer, RefusesJointTilesOtherTilingsAndBadMappings) {
 
 TEST(HandCodedKeepawayMapping, ExtraKeepersAndTakersMapToTheLastOnes) {
   const TaskSpec source = task_spec("keepaway-3v2"), target = task_spec("keepaway-4v3");
-  const IntertaskMapping m = hand_coded_keepaway_mapping(source, target);
+  const IntertaskMapping m = hand_coded_mapping(source, target);
   EXPECT_EQ(m.state, (std::vector<int>{0, 1, 2, 2, 3, 4, 4, 5, 6, 6, 7, 8, 8, 9, 10, 10, 11, 12, 12}));
   EXPECT_EQ(m.action, (std::vector<int>{0, 1, 2, 2}));
-  const IntertaskMapping identity = hand_coded_keepaway_mapping(source, source);
+  const IntertaskMapping identity = hand_coded_mapping(source, source);
   for (int j = 0; j < 13; ++j) EXPECT_EQ(identity.state[static_cast<std::size_t>(j)], j);
-  EXPECT_THROW(hand_coded_keepaway_mapping(task_spec("mc2d"), target), InputError);
+  EXPECT_THROW(hand_coded_mapping(task_spec("mc2d"), target), InputError);
 }
 
 // Several tilings and different tile counts: target tile c of tiling t covers scaled values

@@ -74,7 +74,7 @@ TEST_F(MappedFitnessTest, AgreesWithAPlainLoopOnRandomMappings) {
     EXPECT_NEAR(fitness.fitness(mapping), plain_fitness(mapping), 1e-6) << mapping.id();
     EXPECT_NEAR(fitness.fitness_uncached(mapping), fitness.fitness(mapping), 1e-12);
   }
-  const IntertaskMapping hand = hand_coded_mountain_car_mapping(source_data_->task, bank_->bank.task());
+  const IntertaskMapping hand = hand_coded_mapping(source_data_->task, bank_->bank.task());
   EXPECT_NEAR(fitness.fitness(hand), plain_fitness(hand), 1e-6);
 }
 

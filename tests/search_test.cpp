@@ -486,7 +486,7 @@ TEST(Mapping, ParsesValidatesAndNames) {
   const TaskSpec source{"mc2d", {{"x", -1.2, 0.6}, {"x_dot", -0.07, 0.07}}, {"Left", "Neutral", "Right"}};
   const TaskSpec target{
       "mc3d", {{"x", -1.2, 0.6}, {"x_dot", -0.07, 0.07}, {"y", -1.2, 0.6}, {"y_dot", -0.07, 0.07}}, {"Neutral", "West", "East", "South", "North"}};
-  const IntertaskMapping hand = hand_coded_mountain_car_mapping(source, target);
+  const IntertaskMapping hand = hand_coded_mapping(source, target);
   EXPECT_EQ(hand.id(), "0,1,0,1|1,0,2,0,2");
   EXPECT_EQ(parse_mapping("0,1,0,1|1,0,2,0,2", source, target), hand);
   EXPECT_EQ(describe(hand, source, target),
@@ -497,7 +497,7 @@ TEST(Mapping, ParsesValidatesAndNames) {
   EXPECT_NE(error("0,1,0,1|1,0,2,0,3").find("action gene 4 = 3 is out of range 0..2"), std::string::npos);
   EXPECT_NE(error("0,1,0,1").find("must be \"state genes|action genes\""), std::string::npos);
   EXPECT_NE(error("0,1,0,z|1,0,2,0,2").find("'z' is neither"), std::string::npos);
-  EXPECT_THROW(hand_coded_mountain_car_mapping(target, source), InputError);
+  EXPECT_THROW(hand_coded_mapping(target, source), InputError);
 }
 
 }  // namespace

@@ -28,7 +28,7 @@ std::shared_ptr<SarsaLambda> trained_source(Environment& env, int episodes) {
 TEST(QValueReuse, EqualsTheFormulaForTheHandCodedMapping) {
   Tasks t;
   auto source = trained_source(*t.source, 20);
-  const IntertaskMapping hand = hand_coded_mountain_car_mapping(t.source->spec(), t.target->spec());
+  const IntertaskMapping hand = hand_coded_mapping(t.source->spec(), t.target->spec());
   const QValueReuse reuse(source, t.source->spec(), t.target->spec(), hand);
   EXPECT_EQ(reuse.copies(), 2);
   for (const std::vector<double>& s : {std::vector<double>{0.1, 0.5, 0.7, 0.4}, std::vector<double>{0.9, 0.2, 0.3, 0.8}}) {
@@ -122,7 +122,7 @@ TEST(Transfer, HandCodedMappingBeatsNoTransferEarly) {
   Tasks t;
   auto source = trained_source(*t.source, 100);
   const auto reuse = std::make_shared<const QValueReuse>(source, t.source->spec(), t.target->spec(),
-                                                         hand_coded_mountain_car_mapping(t.source->spec(), t.target->spec()));
+                                                         hand_coded_mapping(t.source->spec(), t.target->spec()));
   const auto d = learning_defaults(t.target->spec());
   const TargetLearningSpec spec{d.tile_coding, d.sarsa, 1000, 10, 10, 10};
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {

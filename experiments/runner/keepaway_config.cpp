@@ -6,15 +6,12 @@
 #include "envs/registry.h"
 #include "experiments/runner/config_reader.h"
 #include "experiments/runner/searcher_config.h"
+#include "search/game_search.h"
 #include "search/master_search.h"
 
 namespace game {
 
 namespace {
-
-nlohmann::json paper_game_settings() {
-  return {{"population", 100}, {"crossover_rate", 0.8}, {"mutation_rate", 0.04}, {"crossover", "fusion"}, {"tournament", 10}, {"elite", 5}};
-}
 
 // MASTER's cost as the paper counts it: every state mapping times every action pair.
 void refuse_master(const KeepawayExperimentConfig& c, const std::string& origin) {
@@ -38,7 +35,7 @@ nlohmann::json default_grid() {
 KeepawayExperimentConfig::KeepawayExperimentConfig()
     : grid(grid_from_json(default_grid(), "the Keepaway default grid")),
       grid_json(default_grid()),
-      searchers{{"game", paper_game_settings()}, {"rmhc", nlohmann::json::object()}} {}
+      searchers{{"game", GameSettings::keepaway().to_json()}, {"rmhc", nlohmann::json::object()}} {}
 
 KeepawayExperimentConfig KeepawayExperimentConfig::from_json(const nlohmann::json& j, const std::string& origin) {
   KeepawayExperimentConfig c;

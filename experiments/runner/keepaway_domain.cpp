@@ -87,7 +87,7 @@ std::vector<SearchPlan> KeepawayDomain::searches() const {
 std::vector<TransferAgent> KeepawayDomain::prepare_agents(const ExperimentData& data, const ExperimentOptions&, const ExperimentProgress&) {
   const TaskSpec& source_task = data.source.task;
   const TaskSpec& target_task = data.models.bank.task();
-  const IntertaskMapping hand = hand_coded_keepaway_mapping(source_task, target_task);
+  const IntertaskMapping hand = hand_coded_mapping(source_task, target_task);
   const nlohmann::json settings = {{"weight_scale", config_.weight_scale}, {"shared_weights", config_.shared_weights}};
   agents_ = {{"no-transfer", "none", std::nullopt, {}, 0, settings}, {"hand-coded", kCmacWeights, hand, {}, data.fitness.fitness(hand), settings}};
   std::vector<std::string> searchers;

@@ -144,7 +144,7 @@ std::vector<TransferAgent> MountainCarDomain::prepare_agents(const ExperimentDat
                                                              const ExperimentProgress& progress) {
   const TaskSpec& source_task = data.source.task;
   const TaskSpec& target_task = data.models.bank.task();
-  const IntertaskMapping hand = hand_coded_mountain_car_mapping(source_task, target_task);
+  const IntertaskMapping hand = hand_coded_mapping(source_task, target_task);
   const nlohmann::json plain = {{"blend", nlohmann::json::array()}};
   std::vector<TransferAgent> agents{{"no-transfer", "none", std::nullopt, {}, 0, plain},
                                     {"hand-coded", "q-value reuse", hand, {}, data.fitness.fitness(hand), plain}};

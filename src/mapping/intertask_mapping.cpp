@@ -3,13 +3,12 @@
 #include <sstream>
 
 #include <algorithm>
-#include <regex>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
-#include "envs/keepaway/keepaway_config.h"
+#include "envs/registry.h"
 #include "util/comma_list.h"
 #include "util/errors.h"
 
@@ -84,51 +83,12 @@ IntertaskMapping parse_mapping(const std::string& text, const TaskSpec& source, 
   return mapping;
 }
 
-IntertaskMapping hand_coded_mountain_car_mapping(const TaskSpec& source, const TaskSpec& target) {
-  if (source.name != "mc2d" || target.name != "mc3d")
-    throw InputError(fmt::format("the hand-coded Mountain Car mapping is mc3d -> mc2d, not {} -> {}", target.name, source.name));
-  return parse_mapping("x,x_dot,x,x_dot|Neutral,Left,Right,Left,Right", source, target);
-}
-
-namespace {
-
-// "min_ang(K4,K1,T)" with K4 beyond the source's keepers -> "min_ang(K3,K1,T)".
-std::string clamp_player_indices(const std::string& name, int keepers, int takers) {
-  static const std::regex player(R"(([KT])(\d+))");
-  std::string out;
-  auto begin = std::sregex_iterator(name.begin(), name.end(), player);
-  std::size_t last = 0;
-  for (auto it = begin; it != std::sregex_iterator(); ++it) {
-    const auto& m = *it;
-    out += name.substr(last, static_cast<std::size_t>(m.position()) - last);
-    const int limit = m[1].str() == "K" ? keepers : takers;
-    out += m[1].str() + std::to_string(std::min(std::stoi(m[2].str()), limit));
-    last = static_cast<std::size_t>(m.position() + m.length());
-  }
-  return out + name.substr(last);
-}
-
-int index_of_variable(const TaskSpec& task, const std::string& name) {
-  for (int j = 0; j < task.num_state_variables(); ++j)
-    if (task.state_variables[static_cast<std::size_t>(j)].name == name) return j;
-  return -1;
-}
-
-}  // namespace
-
-IntertaskMapping hand_coded_keepaway_mapping(const TaskSpec& source, const TaskSpec& target) {
-  if (!keepaway::is_keepaway_name(source.name) || !keepaway::is_keepaway_name(target.name))
-    throw InputError(fmt::format("the hand-coded Keepaway mapping is between Keepaway tasks, not {} -> {}", target.name, source.name));
-  const keepaway::KeepawayConfig from = keepaway::parse_keepaway_name(source.name);
-  const int keepers = from.keepers, takers = from.takers;
-  IntertaskMapping mapping;
-  for (const auto& v : target.state_variables) {
-    const int j = index_of_variable(source, clamp_player_indices(v.name, keepers, takers));
-    if (j < 0)
-      throw InputError(fmt::format("hand-coded Keepaway mapping: {} variable {} has no counterpart in {}", target.name, v.name, source.name));
-    mapping.state.push_back(j);
-  }
-  for (int a = 0; a < target.num_actions(); ++a) mapping.action.push_back(std::min(a, source.num_actions() - 1));
+IntertaskMapping hand_coded_mapping(const TaskSpec& source, const TaskSpec& target) {
+  const TaskFamily& family = task_family(target.name);
+  if (&family != &task_family(source.name))
+    throw InputError(fmt::format("no hand-coded mapping from {} to {}: they are tasks of different families", target.name, source.name));
+  const MappingGenes genes = family.hand_coded_mapping(source, target);
+  IntertaskMapping mapping{genes.state, genes.action};
   mapping.validate(MappingSpace::between(source, target));
   return mapping;
 }

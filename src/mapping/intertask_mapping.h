@@ -51,13 +51,9 @@ nlohmann::json mapping_names_json(const IntertaskMapping& mapping, const TaskSpe
 // Right,Left,Right"); validated against the two tasks. Throws InputError naming what is wrong.
 IntertaskMapping parse_mapping(const std::string& text, const TaskSpec& source, const TaskSpec& target);
 
-// The paper's hand-coded Mountain Car mapping, MC3D -> MC2D: x, y -> x; x_dot, y_dot -> x_dot;
-// Neutral -> Neutral; West, South -> Left; East, North -> Right.
-IntertaskMapping hand_coded_mountain_car_mapping(const TaskSpec& source, const TaskSpec& target);
-// The hand-coded Keepaway mapping (Taylor, Stone & Liu 2007) between any NvM tasks: a
-// variable about keeper Ki or taker Tj maps to the same variable about K min(i, N_source)
-// and T min(j, M_source) (4v3 -> 3v2: K4 acts as K3, T3 as T2); Hold -> Hold, Pass i ->
-// Pass min(i, N_source).
-IntertaskMapping hand_coded_keepaway_mapping(const TaskSpec& source, const TaskSpec& target);
+// The hand-coded mapping from `target` to `source`, as their task family states it
+// (envs/task_family.h: Mountain Car's is the paper's, Keepaway's Taylor, Stone & Liu's).
+// Throws InputError for tasks of different families or a pair without one.
+IntertaskMapping hand_coded_mapping(const TaskSpec& source, const TaskSpec& target);
 
 }  // namespace game

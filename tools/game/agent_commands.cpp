@@ -8,7 +8,6 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "envs/keepaway/keepaway_config.h"
 #include "envs/registry.h"
 #include "game/cli.h"
 #include "game/keepaway_commands.h"
@@ -23,8 +22,6 @@
 
 namespace game::cli {
 
-using keepaway::is_keepaway_name;
-
 namespace {
 
 void write_curve(const std::string& path, const std::vector<EpisodeResult>& episodes) {
@@ -36,7 +33,7 @@ void write_curve(const std::string& path, const std::vector<EpisodeResult>& epis
 }
 
 void run_train(const TrainOptions& o, const GlobalOptions& global) {
-  if (is_keepaway_name(o.env)) return run_keepaway_train(o, global);
+  if (is_smdp_task(o.env)) return run_keepaway_train(o, global);
   if (o.hours) throw InputError("--hours counts simulated time, for Keepaway tasks; Mountain Car trains for --episodes");
   if (o.independent) throw InputError("--independent is for Keepaway's several keepers");
   if (!o.init.empty()) throw InputError("--init is for Keepaway; Mountain Car transfer runs in `game experiment mountain-car`");
@@ -98,7 +95,7 @@ struct EvalOptions {
 void run_eval(const EvalOptions& o, const GlobalOptions& global) {
   if (o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", o.episodes));
   LoadedAgent loaded = load_agent(o.agent, derive_seed(global.seed, kAgentStream));
-  if (is_keepaway_name(loaded.info.task.name)) {
+  if (is_smdp_task(loaded.info.task.name)) {
     KeepawayRolloutOptions rollout;
     rollout.env = loaded.info.task.name;
     rollout.agent = o.agent;

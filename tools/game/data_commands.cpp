@@ -10,7 +10,6 @@
 
 #include "data/collect.h"
 #include "data/dataset_file.h"
-#include "envs/keepaway/keepaway_config.h"
 #include "envs/registry.h"
 #include "game/cli.h"
 #include "game/keepaway_commands.h"
@@ -106,7 +105,7 @@ void run_collect(const CollectOptions& o, const GlobalOptions& global) {
     env_name = loaded->info.task.name;
   }
   if (env_name.empty()) throw InputError("--env is required with --random or --train");
-  const bool keepaway = keepaway::is_keepaway_name(env_name);
+  const bool keepaway = is_smdp_task(env_name);
   if (keepaway && o.max_steps != 5000) throw InputError("--max-steps is for Mountain Car; Keepaway episodes end by the referee");
   if (!keepaway && (o.hours || o.independent)) throw InputError("--hours and --independent are for Keepaway");
   parse_transition_kind(o.transition);

@@ -9,8 +9,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "envs/keepaway/keepaway_config.h"
-#include "envs/keepaway/server_constants.h"
 #include "envs/registry.h"
 #include "game/cli.h"
 #include "game/keepaway_commands.h"
@@ -69,26 +67,16 @@ void write_row(std::ostream& out, int step, const std::vector<double>& state, co
   out << ',' << action << ',' << reward << ',' << (terminated ? 1 : 0) << ',' << (truncated ? 1 : 0) << '\n';
 }
 
-// The task as JSON; Keepaway adds how it runs (an SMDP in simulated seconds).
+// The task as JSON, with what its family says of how it runs (an MDP in steps, an SMDP in
+// simulated seconds, ...).
 nlohmann::json task_info_json(const std::string& name) {
   nlohmann::json j = task_to_json(task_spec(name));
-  if (keepaway::is_keepaway_name(name)) {
-    const auto config = keepaway::parse_keepaway_name(name);
-    j["kind"] = "smdp";
-    j["keepers"] = config.keepers;
-    j["takers"] = config.takers;
-    j["field_size_m"] = config.field_size;
-    j["cycle_seconds"] = keepaway::kCycleSeconds;
-    j["decision"] = "when a keeper can kick the ball; reward = cycles until that keeper's next decision";
-    j["episode_length_unit"] = "seconds";
-  } else {
-    j["kind"] = "mdp";
-  }
+  j.update(task_family(name).info(name));
   return j;
 }
 
 void run_rollout(const RolloutOptions& o, CLI::App& command, const GlobalOptions& global) {
-  if (keepaway::is_keepaway_name(o.env)) return run_keepaway(o, command, global);
+  if (is_smdp_task(o.env)) return run_keepaway(o, command, global);
   for (const char* keepaway_only : {"--agent", "--episodes", "--epsilon", "--trace"})
     if (command.count(keepaway_only) > 0) throw InputError(fmt::format("{} is for Keepaway tasks", keepaway_only));
   if (!o.actions.empty() && !o.policy.empty()) throw InputError("--actions and --policy exclude each other");

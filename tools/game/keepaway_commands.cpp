@@ -59,7 +59,7 @@ void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions
     throw InputError(fmt::format("{}: a {} agent; CMAC weight transfer is for Keepaway (Mountain Car transfers by Q-value reuse)", o.source,
                                  loaded.info.task.name));
   KeepawaySmdp target(parse_keepaway_name(o.target_env));
-  const IntertaskMapping mapping = o.mapping == "handcoded" ? hand_coded_keepaway_mapping(loaded.info.task, target.spec())
+  const IntertaskMapping mapping = o.mapping == "handcoded" ? hand_coded_mapping(loaded.info.task, target.spec())
                                                             : parse_mapping(o.mapping, loaded.info.task, target.spec());
   const LearningDefaults d = learning_defaults(target.spec());
   const bool shared = loaded.others.empty();
