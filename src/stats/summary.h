@@ -11,6 +11,9 @@ struct SampleSummary {
   double mean = 0, median = 0, q1 = 0, q3 = 0, min = 0, max = 0;
 };
 
+// The q-quantile of a sorted, non-empty sample (linear interpolation, numpy's default).
+double quantile(const std::vector<double>& sorted, double q);
+
 // An empty sample gives n = 0 and zeros.
 SampleSummary summarize(std::vector<double> values);
 
