@@ -38,10 +38,16 @@ target_link_libraries(game_fitness PUBLIC game_search game_models game_data_torc
 set_source_files_properties(fitness/network_kernel.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-Wno-psabi")
 
 # Statistics: the rank-sum test and summaries. Plain C++.
-add_library(game_stats STATIC stats/rank_sum.cpp stats/summary.cpp stats/curve_shape.cpp)
+add_library(game_stats STATIC stats/rank_sum.cpp stats/summary.cpp stats/curve_shape.cpp stats/bootstrap.cpp)
 target_link_libraries(game_stats PUBLIC game_util fmt::fmt)
 
 # Transfer: Q-value reuse (Mountain Car) and CMAC weight transfer (Keepaway). Plain C++.
 add_library(game_transfer STATIC transfer/q_value_reuse.cpp transfer/blended_q_value_reuse.cpp transfer/target_learning.cpp
-  transfer/cmac_weight_transfer.cpp transfer/keeper_learning.cpp transfer/random_weight_control.cpp transfer/sarsa_tuning.cpp)
+  transfer/cmac_weight_transfer.cpp transfer/keeper_learning.cpp transfer/random_weight_control.cpp transfer/sarsa_tuning.cpp transfer/transferred_values.cpp)
 target_link_libraries(game_transfer PUBLIC game_rl game_mapping fmt::fmt)
+
+# Offline scores of mappings beside the paper's fitness (the H5 study), each a MappingFitness.
+# Only bank_step_model.cpp includes torch.
+add_library(game_objectives STATIC objectives/mapping_objective.cpp objectives/transferred_value_score.cpp objectives/model_rollout_score.cpp
+  objectives/rollout_task.cpp objectives/bank_step_model.cpp objectives/discriminative_fitness.cpp objectives/objective_factory.cpp)
+target_link_libraries(game_objectives PUBLIC game_fitness game_transfer game_data fmt::fmt)
