@@ -11,16 +11,20 @@ namespace game {
 
 nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank& target_models, const TransitionDataset& source_data, int trials,
                                  long fes, std::uint64_t seed, const TrialDone& on_trial, int threads) {
-  const TaskSpec& source = source_data.task;
-  const TaskSpec& target = target_models.task();
+  const FitnessFactory make_fitness = [&] { return std::make_unique<MappedFitness>(target_models, source_data); };
+  return run_search_trials(searcher, make_fitness, source_data.task, target_models.task(), trials, fes, seed, on_trial, threads);
+}
+
+nlohmann::json run_search_trials(const Searcher& searcher, const FitnessFactory& make_fitness, const TaskSpec& source, const TaskSpec& target,
+                                 int trials, long fes, std::uint64_t seed, const TrialDone& on_trial, int threads) {
   auto trial_seed_of = [&](int t) { return derive_seed(seed, seed_streams::kSearchTrial, static_cast<std::uint64_t>(t)); };
   // Trials side by side (each its own fitness and cache); the results do not depend on the
   // thread count, only the trials' wall times do.
   std::vector<SearchResult> results(static_cast<std::size_t>(std::max(trials, 0)));
   std::mutex done_mutex;
   run_parallel_jobs(results.size(), threads, [&](std::size_t t) {
-    MappedFitness fitness(target_models, source_data);
-    results[t] = searcher.run(fitness, fes, trial_seed_of(static_cast<int>(t)));
+    const std::unique_ptr<MappingFitness> fitness = make_fitness();
+    results[t] = searcher.run(*fitness, fes, trial_seed_of(static_cast<int>(t)));
     std::lock_guard<std::mutex> lock(done_mutex);
     if (on_trial) on_trial(static_cast<int>(t), results[t]);
   });

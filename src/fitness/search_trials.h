@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
@@ -22,8 +23,13 @@
 namespace game {
 
 using TrialDone = std::function<void(int trial, const SearchResult& result)>;
+// A fresh objective for one trial (objectives/objective_factory.h): each trial its own cache.
+using FitnessFactory = std::function<std::unique_ptr<MappingFitness>()>;
 
 nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank& target_models, const TransitionDataset& source_data, int trials,
                                  long fes, std::uint64_t seed, const TrialDone& on_trial = {}, int threads = 1);
+// The same on any objective, made fresh per trial by `make_fitness`.
+nlohmann::json run_search_trials(const Searcher& searcher, const FitnessFactory& make_fitness, const TaskSpec& source, const TaskSpec& target,
+                                 int trials, long fes, std::uint64_t seed, const TrialDone& on_trial = {}, int threads = 1);
 
 }  // namespace game

@@ -8,11 +8,14 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "data/dataset_file.h"
 #include "fitness/mapped_fitness.h"
 #include "fitness/mapping_problem.h"
 #include "fitness/search_trials.h"
 #include "game/cli.h"
 #include "game/progress.h"
+#include "objectives/objective_factory.h"
+#include "rl/agent_file.h"
 #include "search/game_search.h"
 #include "search/searcher_factory.h"
 #include "util/atomic_file.h"
@@ -53,7 +56,28 @@ struct EvolveOptions {
   double master_limit = 1e7;
   bool force = false;
   std::string settings;  // JSON object over the flags' settings
+  std::string objective = "fitness";
+  std::string target, agent, method;  // the transferred-value and model-rollout objectives'
+  double weight_scale = 1.0;
+  ObjectiveSettings objective_settings;
 };
+
+// The objective's factory for the trials; `target` and `agent` stay alive as long as it is used.
+FitnessFactory objective_factory(const EvolveOptions& o, const Problem& p, std::unique_ptr<TransitionDataset>& target,
+                                 std::shared_ptr<const TransferredValues>& transfer) {
+  const bool needs_target = o.objective == "transferred-value" || o.objective == "model-rollout";
+  if (needs_target && (o.target.empty() || o.agent.empty()))
+    throw InputError(fmt::format("--objective {} needs --target (D_target) and --agent (the source agent)", o.objective));
+  if (!o.target.empty()) target = std::make_unique<TransitionDataset>(load_dataset(o.target));
+  if (!o.agent.empty()) {
+    auto source = std::make_shared<const LoadedAgent>(load_agent(o.agent));
+    const std::string method = !o.method.empty() ? o.method : p.source.task.name.rfind("keepaway", 0) == 0 ? "cmac weights" : "q-value reuse";
+    transfer = std::make_shared<const TransferredValues>(source, p.models.bank.task(), method, o.weight_scale);
+  }
+  const ObjectiveInputs inputs{p.models.bank, p.source, target.get(), transfer};
+  make_objective(o.objective, inputs, o.objective_settings);  // refuses a bad name or input now, not in a trial
+  return [&o, inputs] { return make_objective(o.objective, inputs, o.objective_settings); };
+}
 
 std::unique_ptr<Searcher> searcher_from(const EvolveOptions& o) {
   nlohmann::json settings = nlohmann::json::object();
@@ -84,8 +108,11 @@ void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
   fmt::print("{:>5} {:>20} {:>12} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8}  mapping\n", "trial", "seed", "fitness", "FEs", "FEs to best",
              "comparisons", "cmp to best", "net tuples", "to best", "seconds");
   int finished = 0;
+  std::unique_ptr<TransitionDataset> target_data;
+  std::shared_ptr<const TransferredValues> transfer;
+  const FitnessFactory make_fitness = objective_factory(o, p, target_data, transfer);
   nlohmann::json result = run_search_trials(
-      *searcher, p.models.bank, p.source, o.trials, o.fes, global.seed,
+      *searcher, make_fitness, p.source.task, target, o.trials, o.fes, global.seed,
       [&](int t, const SearchResult& r) {
         fmt::print("{:>5} {:>20} {:>12.8f} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8.3f}  {}\n", t + 1,
                    derive_seed(global.seed, seed_streams::kSearchTrial, static_cast<std::uint64_t>(t)), r.fitness, r.fes, r.fes_to_best,
@@ -97,6 +124,7 @@ void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
       },
       configure_threads(global.threads));
   progress.finish(fmt::format("{} trials, {:.2f}s", o.trials, progress.elapsed_seconds()));
+  result["objective"] = o.objective;
   result["models"] = o.models;
   result["source"] = o.source;
   if (!o.out.empty()) write_file_atomically(o.out, result.dump(2) + "\n");
@@ -148,6 +176,16 @@ void register_search_commands(CLI::App& app, const GlobalOptions& global, Comman
       "--out", e->out,
       "Result JSON: {algorithm, settings, trials: [{seed, state, action, names, fitness, fes, comparisons, fes_to_best, network_tuples, "
       "network_tuples_to_best, seconds, trace, archive (map-elites)}]}");
+  evolve
+      ->add_option("--objective", e->objective, "What the search maximises: fitness (the paper's), discriminative, transferred-value, model-rollout")
+      ->capture_default_str();
+  evolve->add_option("--target", e->target, "Target task's dataset D_target (transferred-value, model-rollout)");
+  evolve->add_option("--agent", e->agent, "Source agent file (transferred-value, model-rollout)");
+  evolve->add_option("--method", e->method, "Transfer method of the values: q-value reuse | cmac weights (default: by the source task)");
+  evolve->add_option("--weight-scale", e->weight_scale, "CMAC weight transfer's factor")->capture_default_str();
+  evolve->add_option("--value-tuples", e->objective_settings.value_tuples, "transferred-value: D_target rows used")->capture_default_str();
+  evolve->add_option("--rollout-starts", e->objective_settings.rollout_starts, "model-rollout: start states")->capture_default_str();
+  evolve->add_option("--rollout-horizon", e->objective_settings.rollout_horizon, "model-rollout: steps per rollout")->capture_default_str();
   table.add(evolve, [e, &global] { run_evolve(*e, global); });
 }
 
