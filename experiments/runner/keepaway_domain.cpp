@@ -89,18 +89,38 @@ std::vector<SearchPlan> KeepawayDomain::searches() const {
 std::vector<TransferAgent> KeepawayDomain::prepare_agents(const ExperimentData& data, const ExperimentOptions&, const ExperimentProgress&) {
   const TaskSpec& source_task = data.source.task;
   const TaskSpec& target_task = data.models.bank.task();
-  const IntertaskMapping hand = hand_coded_keepaway_mapping(source_task, target_task);
-  const nlohmann::json settings = {{"weight_scale", config_.weight_scale}, {"shared_weights", config_.shared_weights}};
+  const IntertaskMapping hand = hand_coded_mapping(source_task, target_task);
+  const nlohmann::json settings = agent_settings();
   agents_ = {{"no-transfer", "none", std::nullopt, {}, 0, settings}, {"hand-coded", kCmacWeights, hand, {}, data.fitness.fitness(hand), settings}};
   std::vector<std::string> searchers;
   for (const auto& plan : data.plans) searchers.push_back(plan.searcher);
   add_search_agents(agents_, 2, data, searchers, kCmacWeights, settings);
   agents_.push_back({"random-weights", kRandomWeights, std::nullopt, {}, 0, settings});
-  source_agent_ = std::make_shared<const LoadedAgent>(load_agent((data.out / source_agent_file()).string()));
-  if (source_agent_->info.task != source_task)
-    throw IoError(
-        fmt::format("{}: the source agent's task is not the source dataset's ({})", (data.out / source_agent_file()).string(), source_task.name));
+  load_source(data);
   return agents_;
+}
+
+nlohmann::json KeepawayDomain::agent_settings() const { return {{"weight_scale", config_.weight_scale}, {"shared_weights", config_.shared_weights}}; }
+
+void KeepawayDomain::load_source(const ExperimentData& data) {
+  source_agent_ = std::make_shared<const LoadedAgent>(load_agent((data.out / source_agent_file()).string()));
+  if (source_agent_->info.task != data.source.task)
+    throw IoError(fmt::format("{}: the source agent's task is not the source dataset's ({})", (data.out / source_agent_file()).string(),
+                              data.source.task.name));
+}
+
+IntertaskMapping KeepawayDomain::hand_coded_mapping(const TaskSpec& source, const TaskSpec& target) const {
+  return hand_coded_keepaway_mapping(source, target);
+}
+
+std::vector<TransferAgent> KeepawayDomain::prepare_mapping_agents(const ExperimentData& data, std::vector<TransferAgent> candidates) {
+  for (TransferAgent& agent : candidates) {
+    agent.method = kCmacWeights;
+    agent.settings = agent_settings();
+  }
+  agents_ = candidates;
+  load_source(data);
+  return candidates;
 }
 
 nlohmann::json KeepawayDomain::run_trial(std::size_t a, std::uint64_t seed) const {

@@ -46,8 +46,13 @@ class KeepawayDomain final : public TransferDomain {
   int transfer_trials() const override { return config_.transfer_trials; }
   nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const override;
   nlohmann::json summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const override;
+  IntertaskMapping hand_coded_mapping(const TaskSpec& source, const TaskSpec& target) const override;
+  // CMAC weight transfer through each candidate.
+  std::vector<TransferAgent> prepare_mapping_agents(const ExperimentData& data, std::vector<TransferAgent> candidates) override;
 
  private:
+  nlohmann::json agent_settings() const;
+  void load_source(const ExperimentData& data);
   KeepawayExperimentConfig config_;
   std::vector<TransferAgent> agents_;
   std::shared_ptr<const LoadedAgent> source_agent_;

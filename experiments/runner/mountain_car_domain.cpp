@@ -146,7 +146,7 @@ std::vector<TransferAgent> MountainCarDomain::prepare_agents(const ExperimentDat
                                                              const ExperimentProgress& progress) {
   const TaskSpec& source_task = data.source.task;
   const TaskSpec& target_task = data.models.bank.task();
-  const IntertaskMapping hand = hand_coded_mountain_car_mapping(source_task, target_task);
+  const IntertaskMapping hand = hand_coded_mapping(source_task, target_task);
   const nlohmann::json plain = {{"blend", nlohmann::json::array()}};
   std::vector<TransferAgent> agents{{"no-transfer", "none", std::nullopt, {}, 0, plain},
                                     {"hand-coded", "q-value reuse", hand, {}, data.fitness.fitness(hand), plain}};
@@ -156,8 +156,7 @@ std::vector<TransferAgent> MountainCarDomain::prepare_agents(const ExperimentDat
   const auto weights = inverse_mse_weights(master_scores(data.searches.at("master"), data.out / "search" / "master.json"));
   agents.push_back({"master-blend", "master blend", mapping_of(master_best), {"master"}, master_best["fitness"].get<double>(), {{"blend", weights}}});
 
-  LoadedAgent loaded = load_agent((data.out / source_agent_file()).string());
-  const std::shared_ptr<const SarsaLambda> source(std::move(loaded.agent));
+  const std::shared_ptr<const SarsaLambda> source = load_source(data);
   learners_.clear();
   for (const TransferAgent& agent : agents) {
     const auto blend = agent.settings["blend"].get<std::vector<std::vector<double>>>();
@@ -167,6 +166,26 @@ std::vector<TransferAgent> MountainCarDomain::prepare_agents(const ExperimentDat
   if (config_.tuning) tune(data, agents, options, progress);
   for (std::size_t a = 0; a < agents.size(); ++a) agents[a].settings["sarsa"] = sarsa_json(learners_[a].sarsa);
   return agents;
+}
+
+std::shared_ptr<const SarsaLambda> MountainCarDomain::load_source(const ExperimentData& data) const {
+  LoadedAgent loaded = load_agent((data.out / source_agent_file()).string());
+  return std::shared_ptr<const SarsaLambda>(std::move(loaded.agent));
+}
+
+IntertaskMapping MountainCarDomain::hand_coded_mapping(const TaskSpec& source, const TaskSpec& target) const {
+  return hand_coded_mountain_car_mapping(source, target);
+}
+
+std::vector<TransferAgent> MountainCarDomain::prepare_mapping_agents(const ExperimentData& data, std::vector<TransferAgent> candidates) {
+  const std::shared_ptr<const SarsaLambda> source = load_source(data);
+  learners_.clear();
+  for (TransferAgent& agent : candidates) {
+    agent.method = "q-value reuse";
+    agent.settings = {{"blend", nlohmann::json::array()}, {"sarsa", sarsa_json(config_.transfer_sarsa)}};
+    learners_.push_back({{}, config_.transfer_sarsa, prior_of(agent, {}, source, data.source.task, data.models.bank.task())});
+  }
+  return candidates;
 }
 
 // Every agent through the grid on seeds no trial uses; transfer agents take the best setting,

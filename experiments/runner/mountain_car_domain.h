@@ -41,6 +41,9 @@ class MountainCarDomain final : public TransferDomain {
   int transfer_trials() const override { return config_.transfer_trials; }
   nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const override;
   nlohmann::json summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const override;
+  IntertaskMapping hand_coded_mapping(const TaskSpec& source, const TaskSpec& target) const override;
+  // Q-value reuse through each candidate at transfer_sarsa (no tuning: one setting for all).
+  std::vector<TransferAgent> prepare_mapping_agents(const ExperimentData& data, std::vector<TransferAgent> candidates) override;
 
  private:
   // What a trial of each agent needs beside its identity, parallel to the agents.
@@ -50,6 +53,7 @@ class MountainCarDomain final : public TransferDomain {
     QPrior prior;
     nlohmann::json tuning = nullptr;  // its tuning file, when tuned
   };
+  std::shared_ptr<const SarsaLambda> load_source(const ExperimentData& data) const;
   void tune(const ExperimentData& data, const std::vector<TransferAgent>& agents, const ExperimentOptions& options,
             const ExperimentProgress& progress);
   nlohmann::json transfer_rows(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const;

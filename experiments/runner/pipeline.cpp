@@ -25,6 +25,14 @@ nlohmann::json TransferAgent::identity() const {
   return j;
 }
 
+IntertaskMapping TransferDomain::hand_coded_mapping(const TaskSpec&, const TaskSpec&) const {
+  throw ProgrammingError(fmt::format("domain {} has no hand-coded mapping for mapping studies", name()));
+}
+
+std::vector<TransferAgent> TransferDomain::prepare_mapping_agents(const ExperimentData&, std::vector<TransferAgent>) {
+  throw ProgrammingError(fmt::format("domain {} cannot transfer through candidate mappings", name()));
+}
+
 namespace {
 
 // The datasets: each made by the domain unless its file is there.

@@ -90,6 +90,13 @@ class TransferDomain {
   virtual nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const = 0;
 
   virtual nlohmann::json summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const = 0;
+
+  // For studies over many mappings (the H5 study, h5_study.h): the domain's hand-coded mapping,
+  // and in place of prepare_agents' list, one agent per candidate (name, mapping, found_by and
+  // fitness filled in) transferring through it by the domain's own method, ready for
+  // run_trial. A domain without them throws ProgrammingError.
+  virtual IntertaskMapping hand_coded_mapping(const TaskSpec& source, const TaskSpec& target) const;
+  virtual std::vector<TransferAgent> prepare_mapping_agents(const ExperimentData& data, std::vector<TransferAgent> candidates);
 };
 
 }  // namespace game
