@@ -3,8 +3,9 @@ add_library(game_experiments STATIC
   run_folder.cpp pipeline.cpp search_summary.cpp transfer_tests.cpp
   config_reader.cpp
   mountain_car_config.cpp mountain_car_domain.cpp mountain_car_summary.cpp mountain_car_experiment.cpp
-  keepaway_config.cpp keepaway_domain.cpp keepaway_summary.cpp)
+  keepaway_config.cpp keepaway_domain.cpp keepaway_summary.cpp
+  h5_config.cpp h5_candidates.cpp h5_benefits.cpp h5_study.cpp)
 target_include_directories(game_experiments PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(game_experiments PUBLIC game_fitness game_transfer game_stats game_search game_models game_data_torch game_data game_rl)
+target_link_libraries(game_experiments PUBLIC game_objectives game_fitness game_transfer game_stats game_search game_models game_data_torch game_data game_rl)
 find_package(Threads REQUIRED)
 target_link_libraries(game_experiments PUBLIC Threads::Threads)

@@ -31,4 +31,10 @@ inline constexpr std::uint64_t kSearch = 72;             // the experiment's sea
 inline constexpr std::uint64_t kTuning = 80;             // transfer agents' tuning seeds
 inline constexpr std::uint64_t kRandomWeights = 81;      // the random-weights control of a Keepaway trial
 
+// The H5 study (experiments/runner/h5_study.h).
+inline constexpr std::uint64_t kH5Candidates = 90;  // perturbed and random candidates
+inline constexpr std::uint64_t kH5Scores = 91;      // the scores' samples of D_target, the termination fit
+inline constexpr std::uint64_t kH5Bootstrap = 92;   // bootstrap interval i: derive_seed(seed, kH5Bootstrap, i)
+inline constexpr std::uint64_t kH5Search = 93;      // the search on the best-predicting objective
+
 }  // namespace game::seed_streams

@@ -1,4 +1,4 @@
-// `game experiment mountain-car | keepaway`: a domain's whole chain, resumable.
+// `game experiment mountain-car | keepaway`: a domain's whole chain, resumable; `game experiment h5`: the H5 study over one.
 
 #include <iostream>
 #include <memory>
@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "experiments/runner/h5_study.h"
 #include "experiments/runner/keepaway_domain.h"
 #include "experiments/runner/mountain_car_domain.h"
 #include "experiments/runner/pipeline.h"
@@ -36,18 +37,55 @@ nlohmann::json read_config(const std::string& path) {
   }
 }
 
-// The domain of `name`, its config read from o.config and overridden by --trials and --seed.
-std::unique_ptr<TransferDomain> make_domain(const std::string& name, const ExperimentCliOptions& o, const GlobalOptions& global) {
-  if (o.trials < 0) throw InputError(fmt::format("--trials must be >= 1, got {}", o.trials));
-  const nlohmann::json j = read_config(o.config);
-  const std::string origin = o.config.empty() ? "defaults" : o.config;
+// The domain of `name` on config `j` (from `origin`), overridden by `trials` (when > 0) and --seed.
+std::unique_ptr<TransferDomain> domain_of(const std::string& name, const nlohmann::json& j, const std::string& origin, int trials,
+                                          const GlobalOptions& global) {
   auto configured = [&](auto config) {
-    if (o.trials > 0) config.transfer_trials = o.trials;
+    if (trials > 0) config.transfer_trials = trials;
     if (global.seed_given) config.seed = global.seed;
     return config;
   };
   if (name == "mountain-car") return std::make_unique<MountainCarDomain>(configured(MountainCarExperimentConfig::from_json(j, origin)));
   return std::make_unique<KeepawayDomain>(configured(KeepawayExperimentConfig::from_json(j, origin)));
+}
+
+// The domain of `name`, its config read from o.config and overridden by --trials and --seed.
+std::unique_ptr<TransferDomain> make_domain(const std::string& name, const ExperimentCliOptions& o, const GlobalOptions& global) {
+  if (o.trials < 0) throw InputError(fmt::format("--trials must be >= 1, got {}", o.trials));
+  return domain_of(name, read_config(o.config), o.config.empty() ? "defaults" : o.config, o.trials, global);
+}
+
+struct H5CliOptions {
+  ExperimentCliOptions run;
+  std::string domain;
+  std::string from;
+};
+
+// The study: its config from --config, the domain's from --from's experiment.json (when given)
+// patched by the config's "domain" keys, --trials overriding the study's trials.
+std::unique_ptr<H5Study> make_study(const H5CliOptions& o, const GlobalOptions& global) {
+  if (o.run.trials < 0) throw InputError(fmt::format("--trials must be >= 1, got {}", o.run.trials));
+  const std::string origin = o.run.config.empty() ? "defaults" : o.run.config;
+  H5Config config = H5Config::from_json(read_config(o.run.config), origin, o.domain);
+  if (o.run.trials > 0) config.trials = o.run.trials;
+  nlohmann::json domain_config = nlohmann::json::object();
+  std::string domain_origin = origin + ": domain";
+  if (!o.from.empty()) {
+    const std::string marker = o.from + "/experiment.json";
+    nlohmann::json run;
+    try {
+      run = nlohmann::json::parse(read_file(marker));
+    } catch (const std::exception& e) {
+      throw InputError(fmt::format("{}: --from needs a run folder of game experiment {} ({})", marker, o.domain, e.what()));
+    }
+    if (run.value("experiment", "") != o.domain)
+      throw InputError(fmt::format("{}: 'experiment' is {}, not {}", marker, run.value("experiment", nlohmann::json(nullptr)).dump(), o.domain));
+    domain_config = run.at("config");
+    domain_origin = marker + " patched by " + domain_origin;
+  }
+  domain_config.merge_patch(config.domain);
+  auto domain = domain_of(o.domain, domain_config, domain_origin, 0, global);
+  return std::make_unique<H5Study>(std::move(domain), std::move(config), o.from);
 }
 
 std::string progress_line(const std::string& stage, long done, long total, double elapsed, double& transfer_start) {
@@ -62,8 +100,8 @@ std::string progress_line(const std::string& stage, long done, long total, doubl
   return fmt::format("{}  {:.0f}s elapsed", stage, elapsed);
 }
 
-void run_domain(const std::string& name, const std::string& report_script, const ExperimentCliOptions& o, const GlobalOptions& global) {
-  const auto domain = make_domain(name, o, global);
+void run_domain(const std::string& name, const std::string& report_script, const ExperimentCliOptions& o, const GlobalOptions& global,
+                std::unique_ptr<TransferDomain> domain) {
   ExperimentOptions options;
   options.out = o.out;
   options.resume = o.resume;
@@ -90,7 +128,26 @@ void add_domain(CLI::App* experiment, const char* name, const char* about, const
   command->add_flag("--resume", o->resume, "Go on with a run that stopped: finished stages and trials are kept");
   command->add_flag("--force", o->force, "Replace what the output folder holds");
   const std::string domain = name, script = report_script;
-  table.add(command, [o, &global, domain, script] { run_domain(domain, script, *o, global); });
+  table.add(command, [o, &global, domain, script] { run_domain(domain, script, *o, global, make_domain(domain, *o, global)); });
+}
+
+void add_h5(CLI::App* experiment, const GlobalOptions& global, CommandTable& table) {
+  auto o = std::make_shared<H5CliOptions>();
+  auto* command = experiment->add_subcommand(
+      "h5",
+      "The H5 study: many candidate mappings, each transferred in trials and scored offline; Spearman's rho of each score against each benefit");
+  command->add_option("--domain", o->domain, "mountain-car | keepaway")->required()->check(CLI::IsMember({"mountain-car", "keepaway"}));
+  command->add_option("--config", o->run.config, "Study config JSON (see experiments/h5_mountain_car.json; unknown keys are refused)");
+  command->add_option("--from", o->from,
+                      "A finished run folder of the domain's experiment: its datasets, source agent, models and searches are reused");
+  command->add_option("--trials", o->run.trials, "Transfer trials per candidate (overrides the config's trials)");
+  command->add_option("--out", o->run.out, "Output folder (default results/h5-DOMAIN)");
+  command->add_flag("--resume", o->run.resume, "Go on with a run that stopped: finished stages and trials are kept");
+  command->add_flag("--force", o->run.force, "Replace what the output folder holds");
+  table.add(command, [o, &global] {
+    if (o->run.out.empty()) o->run.out = "results/h5-" + o->domain;
+    run_domain("h5 " + o->domain, "h5_report.py", o->run, global, make_study(*o, global));
+  });
 }
 
 }  // namespace
@@ -102,6 +159,7 @@ void register_experiment_commands(CLI::App& app, const GlobalOptions& global, Co
              "experiments/mountain_car.json", "results/mc", "mountain_car_report.py", global, table);
   add_domain(experiment, "keepaway", "3v2 -> 4v3 Keepaway: datasets, 76 networks, GAME / GAME-RMHC, CMAC transfer trials, Table II, Figures 2 and 4",
              "experiments/keepaway.json", "results/keepaway", "keepaway_experiment_report.py", global, table);
+  add_h5(experiment, global, table);
 }
 
 }  // namespace game::cli

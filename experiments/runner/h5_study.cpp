@@ -1,0 +1,249 @@
+#include "experiments/runner/h5_study.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "data/dataset_file.h"
+#include "experiments/runner/h5_candidates.h"
+#include "experiments/runner/search_summary.h"
+#include "experiments/runner/transfer_tests.h"
+#include "fitness/search_trials.h"
+#include "objectives/objective_factory.h"
+#include "rl/agent_file.h"
+#include "search/searcher_factory.h"
+#include "stats/bootstrap.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+#include "util/parallel_jobs.h"
+#include "util/random.h"
+#include "util/seed_streams.h"
+
+namespace game {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kGoalRho = 0.6;  // the goal: rho >= 0.6 against minus the time to threshold
+
+// Copies `name` from the run folder `from` into `out` unless it is there (temporary name, then rename).
+void import_file(const fs::path& from, const fs::path& out, const std::string& name) {
+  const fs::path to = out / name, source = from / name;
+  if (fs::exists(to)) return;
+  if (!fs::exists(source)) throw IoError(fmt::format("{}: missing (--from needs a finished run folder of the domain's experiment)", source.string()));
+  fs::create_directories(to.parent_path());
+  const fs::path temporary = to.string() + ".importing";
+  fs::copy_file(source, temporary, fs::copy_options::overwrite_existing);
+  fs::rename(temporary, to);
+}
+
+double number_or(const nlohmann::json& j, const char* key, double fallback) { return j.contains(key) ? j[key].get<double>() : fallback; }
+
+}  // namespace
+
+H5Study::H5Study(std::unique_ptr<TransferDomain> domain, H5Config config, std::string from)
+    : domain_(std::move(domain)), config_(std::move(config)), from_(std::move(from)) {
+  const nlohmann::json d = domain_->config_json();
+  benefits_ = {domain_->name(), config_.jump_episodes, config_.auc_episodes, number_or(d, "max_hours", 30), number_or(d, "curve_step_hours", 0.25)};
+}
+
+nlohmann::json H5Study::config_json() const {
+  return {{"domain", domain_->config_json()}, {"h5", config_.to_json()}, {"from", from_.empty() ? nlohmann::json(nullptr) : nlohmann::json(from_)}};
+}
+
+void H5Study::make_source(const fs::path& dataset, const fs::path& agent, const ExperimentProgress& progress) {
+  if (from_.empty()) return domain_->make_source(dataset, agent, progress);
+  // Every stage's file before D_source and the source agent, which the pipeline checks: a run
+  // killed while importing imports the rest when it resumes.
+  progress("source, target, models, searches: copied from " + from_, 0, 1);
+  const fs::path out = dataset.parent_path();
+  import_file(from_, out, "d_target.pt");
+  if (fs::exists(fs::path(from_) / "models.report.json")) import_file(from_, out, "models.report.json");
+  import_file(from_, out, "models.pt");
+  for (const SearchPlan& plan : searches()) import_file(from_, out, "search/" + plan.searcher + ".json");
+  import_file(from_, out, agent.filename().string());
+  import_file(from_, out, dataset.filename().string());
+}
+
+TransitionDataset H5Study::make_target(const ExperimentProgress& progress) {
+  if (from_.empty()) return domain_->make_target(progress);
+  return load_dataset((fs::path(from_) / "d_target.pt").string());
+}
+
+std::vector<TransferAgent> H5Study::prepare_agents(const ExperimentData& data, const ExperimentOptions& options, const ExperimentProgress& progress) {
+  const TaskSpec& source_task = data.source.task;
+  const TaskSpec& target_task = data.models.bank.task();
+  const IntertaskMapping hand = domain_->hand_coded_mapping(source_task, target_task);
+  // The domain's transfer method, from an agent it prepares for the hand-coded mapping.
+  const TransferAgent probe = domain_->prepare_mapping_agents(data, {{"hand-coded", "", hand, {}, 0, nlohmann::json::object()}}).front();
+  const StudyObjectives objectives = study_objectives(data, probe, *domain_, config_, options.threads);
+  std::vector<std::pair<std::string, IntertaskMapping>> searched;
+  for (const std::string& objective : config_.search_objectives) {
+    const std::string stage = "search: objective " + objective;
+    progress(stage, 0, config_.search_trials);
+    const nlohmann::json search = stage_json(data.out / "search" / ("objective-" + objective + ".json"), [&] {
+      nlohmann::json settings = nlohmann::json::object();
+      for (const SearchPlan& plan : data.plans)
+        if (plan.searcher == config_.search_searcher) settings = plan.settings;
+      const auto searcher = make_searcher(config_.search_searcher, settings);
+      int done = 0;
+      nlohmann::json j = run_search_trials(
+          *searcher, [&] { return make_objective(objective, objectives.inputs, objectives.settings); }, source_task, target_task,
+          config_.search_trials, config_.search_fes, derive_seed(seed(), seed_streams::kH5Search),
+          [&](int, const SearchResult&) { progress(stage, ++done, config_.search_trials); });
+      j["objective"] = objective;
+      return j;
+    });
+    searched.emplace_back(objective, mapping_of(best_trial(search)));
+  }
+  progress("candidates", 0, 1);
+  const nlohmann::json listed = stage_json(data.out / "candidates.json", [&] {
+    nlohmann::json list = nlohmann::json::array();
+    for (const TransferAgent& c : h5_candidates(data, hand, searched, config_, derive_seed(seed(), seed_streams::kH5Candidates)))
+      list.push_back({{"name", c.name},
+                      {"mapping", c.mapping->id()},
+                      {"state", c.mapping->state},
+                      {"action", c.mapping->action},
+                      {"description", describe(*c.mapping, source_task, target_task)},
+                      {"found_by", c.found_by},
+                      {"fitness", c.fitness}});
+    return list;
+  });
+  std::vector<TransferAgent> candidates;
+  for (const auto& c : listed)
+    candidates.push_back(
+        {c["name"], "", mapping_of(c), c["found_by"].get<std::vector<std::string>>(), c["fitness"].get<double>(), nlohmann::json::object()});
+  std::vector<TransferAgent> agents = domain_->prepare_mapping_agents(data, std::move(candidates));
+  scores_ = stage_json(data.out / "scores.json", [&] { return score_candidates(objectives, agents, progress); });
+  return agents;
+}
+
+StudyObjectives study_objectives(const ExperimentData& data, const TransferAgent& probe, const TransferDomain& domain, const H5Config& config,
+                                 int threads) {
+  auto source = std::make_shared<const LoadedAgent>(load_agent((data.out / domain.source_agent_file()).string()));
+  const double scale = probe.settings.contains("weight_scale") ? probe.settings["weight_scale"].get<double>() : 1.0;
+  auto transfer = std::make_shared<const TransferredValues>(source, data.models.bank.task(), probe.method, scale);
+  ObjectiveSettings settings;
+  settings.value_tuples = static_cast<std::size_t>(config.value_tuples);
+  settings.rollout_starts = static_cast<std::size_t>(config.rollout_starts);
+  settings.rollout_horizon = config.rollout_horizon;
+  settings.seed = derive_seed(domain.seed(), seed_streams::kH5Scores);
+  settings.threads = threads;
+  return {transfer, {data.models.bank, data.source, &data.target, transfer}, settings};
+}
+
+nlohmann::json score_candidates(const StudyObjectives& objectives, const std::vector<TransferAgent>& agents, const ExperimentProgress& progress) {
+  std::vector<IntertaskMapping> mappings;
+  for (const auto& a : agents) mappings.push_back(*a.mapping);
+  nlohmann::json scores = nlohmann::json::object();
+  long done = 0;
+  for (const std::string& name : objective_names()) {
+    progress("scores: " + name, done++, static_cast<long>(objective_names().size()));
+    const auto objective = make_objective(name, objectives.inputs, objectives.settings);
+    const std::vector<double> values = objective->fitness_batch(mappings);
+    for (std::size_t i = 0; i < agents.size(); ++i) scores[agents[i].name][name] = values[i];
+  }
+  return {{"objectives", objective_names()}, {"scores", scores}};
+}
+
+nlohmann::json H5Study::summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const {
+  const auto objectives = scores_["objectives"].get<std::vector<std::string>>();
+  nlohmann::json rows = nlohmann::json::array();
+  std::map<std::string, std::vector<double>> score_columns, benefit_columns;
+  std::ostringstream csv;
+  csv << "candidate,found_by,mapping";
+  for (const auto& o : objectives) csv << "," << o;
+  for (const auto& b : benefit_names()) csv << "," << b;
+  csv << ",reached,trials\n";
+  for (std::size_t a = 0; a < agents.size(); ++a) {
+    const TransferAgent& agent = agents[a];
+    const nlohmann::json measured = benefit_measures(benefits_, trials[a]);
+    const nlohmann::json& scores = scores_["scores"].at(agent.name);
+    std::vector<double> times;
+    for (const auto& t : trials[a]) times.push_back(trial_time(benefits_, t));
+    rows.push_back({{"name", agent.name},
+                    {"mapping", agent.mapping->id()},
+                    {"description", describe(*agent.mapping, data.source.task, data.models.bank.task())},
+                    {"found_by", agent.found_by},
+                    {"scores", scores},
+                    {"benefits", measured},
+                    {"times", times}});
+    std::string by;
+    for (const auto& f : agent.found_by) by += (by.empty() ? "" : "+") + f;
+    csv << agent.name << "," << by << ",\"" << agent.mapping->id() << "\"";
+    for (const auto& o : objectives) {
+      csv << "," << fmt::format("{:.10g}", scores.at(o).get<double>());
+      score_columns[o].push_back(scores.at(o).get<double>());
+    }
+    for (const auto& b : benefit_names()) {
+      csv << "," << fmt::format("{:.10g}", measured[b].get<double>());
+      benefit_columns[b].push_back(measured["oriented"][b].get<double>());
+    }
+    csv << "," << measured["reached"].get<int>() << "," << trials[a].size() << "\n";
+  }
+  write_file_atomically((data.out / "h5.csv").string(), csv.str());
+
+  nlohmann::json correlations = nlohmann::json::array();
+  std::string best;
+  double best_rho = -2;
+  std::uint64_t index = 0;
+  for (const auto& o : objectives)
+    for (const auto& b : benefit_names()) {
+      const CorrelationInterval c =
+          spearman_bootstrap(score_columns[o], benefit_columns[b], config_.bootstrap, derive_seed(seed(), seed_streams::kH5Bootstrap, index++));
+      correlations.push_back({{"objective", o},
+                              {"benefit", b},
+                              {"rho", c.rho},
+                              {"low", c.low},
+                              {"high", c.high},
+                              {"n", score_columns[o].size()},
+                              {"resamples", c.resamples},
+                              {"goal_met", b == "time_to_threshold" && c.rho >= kGoalRho && c.low > 0}});
+      if (b == "time_to_threshold" && c.rho > best_rho) best_rho = c.rho, best = o;
+    }
+  // The searched objectives' mappings against the hand-coded one and the paper fitness's.
+  TimesByAgent times;
+  for (const auto& row : rows) times[row["name"].get<std::string>()] = row["times"].get<std::vector<double>>();
+  auto found = [&](const std::string& origin) -> std::string {
+    for (const TransferAgent& agent : agents)
+      if (std::find(agent.found_by.begin(), agent.found_by.end(), origin) != agent.found_by.end()) return agent.name;
+    return "";
+  };
+  TransferTests tests(times);
+  nlohmann::json searched = nlohmann::json::array();
+  const std::string paper = found("search:fitness").empty() ? found("game") : found("search:fitness");
+  for (const std::string& objective : config_.search_objectives) {
+    const std::string agent = found("search:" + objective);
+    if (agent.empty()) continue;
+    nlohmann::json entry = {{"objective", objective}, {"candidate", agent}, {"best_predicting", objective == best}};
+    if (agent != "hand-coded") entry["vs_hand_coded"] = tests.test("searched " + objective, agent, "hand-coded");
+    if (!paper.empty() && agent != paper) entry["vs_paper_fitness_best"] = tests.test("searched " + objective, agent, paper);
+    searched.push_back(entry);
+  }
+  nlohmann::json hypotheses = nlohmann::json::array();
+  for (const auto& c : correlations)
+    if (c["benefit"] == "time_to_threshold")
+      hypotheses.push_back({{"id", "H5 (" + c["objective"].get<std::string>() + ")"},
+                            {"claim", "a higher score gives a shorter time to threshold: rho(score, -time) >= 0.6, its 95% interval above 0"},
+                            {"supported", c["goal_met"]},
+                            {"evidence", fmt::format("rho {:.3f} [{:.3f}, {:.3f}] over {} candidates", c["rho"].get<double>(), c["low"].get<double>(),
+                                                     c["high"].get<double>(), c["n"].get<std::size_t>())}});
+  return {{"experiment", name()},
+          {"domain", domain_->name()},
+          {"objectives", objectives},
+          {"benefits", benefit_names()},
+          {"benefit_sign", rows.empty() ? nlohmann::json(nullptr) : rows[0]["benefits"]["sign"]},
+          {"trials", config_.trials},
+          {"candidates", rows},
+          {"correlations", correlations},
+          {"best_objective", best},
+          {"best_objective_rho", best_rho},
+          {"paper_fitness_best", paper},
+          {"searched", searched},
+          {"tests", tests.rows()},
+          {"hypotheses", hypotheses}};
+}
+
+}  // namespace game
