@@ -29,6 +29,7 @@ game_test(keeper_learning_test unit 120 game_transfer)
 game_test(mapped_fitness_test unit 120 game_fitness game_data)
 game_test(pipeline_test unit 300 game_experiments)
 game_test(fitness_kernel_test unit 120 game_fitness)
+game_test(objectives_test unit 120 game_objectives game_stats)
 game_test(batched_fit_test unit 120 game_models)
 game_test(transition_trainer_test unit 300 game_models)
 game_test(transition_trainer_threads_test unit 300 game_models)
@@ -64,6 +65,25 @@ foreach(case RefusesTheFolderWithoutResumeAndAnotherConfig ResumeAfterKillsInThe
   set_tests_properties(Experiment.${case} PROPERTIES FIXTURES_REQUIRED tiny_experiment LABELS e2e TIMEOUT 300)
 endforeach()
 
+# The H5 study end to end, from the tiny experiment's run folder; its first test is the
+# fixture of the resume test.
+add_executable(h5_experiment_test h5_experiment_test.cpp)
+target_link_libraries(h5_experiment_test PRIVATE game_util nlohmann_json::nlohmann_json fmt::fmt GTest::gtest GTest::gtest_main)
+target_include_directories(h5_experiment_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(h5_experiment_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>" GAME_FIXTURE_DIR="${CMAKE_CURRENT_BINARY_DIR}/fixtures")
+add_dependencies(h5_experiment_test game)
+add_test(NAME H5Experiment.TinyStudyHasEveryScoreBenefitCorrelationAndFigure
+         COMMAND h5_experiment_test --gtest_filter=H5Experiment.TinyStudyHasEveryScoreBenefitCorrelationAndFigure)
+set_tests_properties(H5Experiment.TinyStudyHasEveryScoreBenefitCorrelationAndFigure PROPERTIES
+                     FIXTURES_REQUIRED tiny_experiment FIXTURES_SETUP tiny_h5 LABELS e2e TIMEOUT 300)
+add_test(NAME H5Experiment.ResumesAfterKillsInTheSearchAndTransferStagesWithIdenticalFiles
+         COMMAND h5_experiment_test --gtest_filter=H5Experiment.ResumesAfterKillsInTheSearchAndTransferStagesWithIdenticalFiles)
+set_tests_properties(H5Experiment.ResumesAfterKillsInTheSearchAndTransferStagesWithIdenticalFiles PROPERTIES
+                     FIXTURES_REQUIRED "tiny_experiment;tiny_h5" LABELS e2e TIMEOUT 300)
+foreach(case RefusesBadConfigsAndFoldersWithOneLine EvolveSearchesAnotherObjective)
+  add_test(NAME H5Experiment.${case} COMMAND h5_experiment_test --gtest_filter=H5Experiment.${case})
+  set_tests_properties(H5Experiment.${case} PROPERTIES FIXTURES_REQUIRED tiny_experiment LABELS e2e TIMEOUT 300)
+endforeach()
 # The Keepaway experiment end to end on a tiny config (its own runs; no fixture).
 add_executable(keepaway_experiment_test keepaway_experiment_test.cpp)
 target_link_libraries(keepaway_experiment_test PRIVATE game_util nlohmann_json::nlohmann_json fmt::fmt GTest::gtest GTest::gtest_main)
