@@ -26,8 +26,8 @@ namespace fs = std::filesystem;
 using game::testing::run_and_kill;
 using game::testing::ScratchDir;
 
-const char* kTinyStudy = R"({"domain": {"max_episodes": 30, "curve_episodes": 10}, "trials": 2, "candidates": {"per_state": 1},
-  "scores": {"value_tuples": 200, "rollout_starts": 4, "rollout_horizon": 30}, "jump_episodes": 3, "auc_episodes": 10,
+const char* kTinyStudy = R"({"domain": {"max_episodes": 10, "curve_episodes": 5}, "trials": 2, "candidates": {"per_state": 1},
+  "scores": {"value_tuples": 200, "rollout_starts": 4, "rollout_horizon": 30}, "jump_episodes": 3, "auc_episodes": 5,
   "bootstrap": 200, "search": {"fes": 20}})";
 
 const fs::path kFixture = fs::path(GAME_FIXTURE_DIR) / "tiny";

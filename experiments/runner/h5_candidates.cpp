@@ -1,6 +1,7 @@
 #include "experiments/runner/h5_candidates.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -38,6 +39,20 @@ class CandidateList {
   std::vector<TransferAgent> agents_;
   std::map<std::string, std::size_t> index_;
 };
+
+// A variable's name as a folder name: "min_dist(K3,T)" -> "min_dist_K3_T".
+std::string folder_name(const std::string& name) {
+  std::string out;
+  for (char c : name) {
+    const bool plain = std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+    if (plain)
+      out += c;
+    else if (!out.empty() && out.back() != '_')
+      out += '_';
+  }
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out;
+}
 
 // Mapping number `index` of a space whose genes take `values` each, most significant gene first.
 std::vector<int> genes_of(long index, int genes, int values) {
@@ -84,8 +99,8 @@ void add_perturbed(CandidateList& list, const ExperimentData& data, const Intert
     if (values < 2) continue;
     chromosome[j] = static_cast<int>((static_cast<std::uint64_t>(chromosome[j]) + 1 + rng.below(static_cast<std::uint64_t>(values - 1))) %
                                      static_cast<std::uint64_t>(values));
-    const std::string& name = state ? target.state_variables[j].name : target.actions[j];
-    list.add(fmt::format("perturb-{}-{}", state ? "state" : "action", name), "perturbed", m);
+    list.add(fmt::format("perturb-{}-{}", state ? "state" : "action", folder_name(state ? target.state_variables[j].name : target.actions[j])),
+             "perturbed", m);
   }
   for (int k = 0; k < config.random; ++k) list.add(fmt::format("random-{:02d}", k), "random", random_mapping(s, rng));
 }

@@ -4,7 +4,7 @@
 // fitness-stratified sample of every state mapping (Mountain Car: the whole space is small) or
 // one-gene perturbations of the hand-coded mapping and random mappings (Keepaway). A mapping
 // found twice is one candidate, its origins listed in found_by; names are folder names
-// ("hand-coded", "best-game", "s07-r1", "perturb-state-K1_dist_center", "random-03").
+// ("hand-coded", "best-game", "s07-r1", "perturb-state-min_dist_K3_T" from min_dist(K3,T), "random-03").
 // Every candidate carries its paper fitness.
 
 #include <cstdint>

@@ -172,7 +172,7 @@ nlohmann::json H5Study::summarize(const ExperimentData& data, const std::vector<
                     {"times", times}});
     std::string by;
     for (const auto& f : agent.found_by) by += (by.empty() ? "" : "+") + f;
-    csv << agent.name << "," << by << ",\"" << agent.mapping->id() << "\"";
+    csv << "\"" << agent.name << "\",\"" << by << "\",\"" << agent.mapping->id() << "\"";
     for (const auto& o : objectives) {
       csv << "," << fmt::format("{:.10g}", scores.at(o).get<double>());
       score_columns[o].push_back(scores.at(o).get<double>());
