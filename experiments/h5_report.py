@@ -61,6 +61,15 @@ def main(out):
     for s in summary["searched"]:
         lines.append(f"| {s['objective']} | {s['candidate']} | {'yes' if s['best_predicting'] else ''} |")
     lines += [""] + rank_sum_lines(summary, "Rank-sum tests on time to threshold (a against b):", ".4g") + [""]
+    if summary.get("rerank"):
+        lines += ["## Online re-ranking (simulated on the trials)", "",
+                  "Each objective's top k looked at through trial 0's first episodes; the best looking kept. Times are means over "
+                  "the other trials; the looks' cost is added.", "",
+                  "| objective | k | offline best | its time | re-ranked | its time | + cost | beats offline |", "|---|---|---|---|---|---|---|---|"]
+        for r in summary["rerank"]:
+            lines.append(f"| {r['objective']} | {r['k']} | {r['offline_best']} | {r['offline_time']:.4g} | {r['reranked']} | {r['reranked_time']:.4g} "
+                         f"| {r['reranked_time_with_cost']:.4g} | {'yes' if r['beats_offline'] else 'no'} |")
+        lines.append("")
     lines += hypothesis_lines(summary) + ["", "## Candidates", "",
                                           "| candidate | found by | mapping | " + " | ".join(summary["objectives"]) + " | " +
                                           " | ".join(summary["benefits"]) + " | reached |",

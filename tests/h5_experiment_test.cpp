@@ -28,7 +28,7 @@ using game::testing::ScratchDir;
 
 const char* kTinyStudy = R"({"domain": {"max_episodes": 10, "curve_episodes": 5}, "trials": 2, "candidates": {"per_state": 1},
   "scores": {"value_tuples": 200, "rollout_starts": 4, "rollout_horizon": 30}, "jump_episodes": 3, "auc_episodes": 5,
-  "bootstrap": 200, "search": {"fes": 20}})";
+  "bootstrap": 200, "search": {"fes": 20}, "rerank": {"k": 2, "episodes": 3}})";
 
 const fs::path kFixture = fs::path(GAME_FIXTURE_DIR) / "tiny";
 const fs::path kStudy = fs::path(GAME_FIXTURE_DIR) / "tiny-h5";
@@ -88,6 +88,11 @@ TEST(H5Experiment, TinyStudyHasEveryScoreBenefitCorrelationAndFigure) {
   }
   EXPECT_EQ(summary["searched"].size(), 4u);
   EXPECT_EQ(summary["hypotheses"].size(), 4u);
+  ASSERT_EQ(summary["rerank"].size(), 4u);  // one per objective
+  for (const auto& r : summary["rerank"]) {
+    EXPECT_EQ(r["looked"].size(), 2u);
+    EXPECT_NEAR(r["reranked_time_with_cost"].get<double>(), r["reranked_time"].get<double>() + r["cost"].get<double>(), 1e-9);
+  }
   for (const char* file : {"h5.csv", "report.md", "scores.json", "candidates.json", "scatter-fitness.png", "scatter-model-rollout.png",
                            "search/objective-transferred-value.json", "d_source.pt", "models.pt", "search/game.json"})
     EXPECT_TRUE(fs::exists(out / file)) << file;

@@ -10,6 +10,8 @@ namespace game {
 
 namespace {
 
+constexpr int kKeepawayJumpEpisodes = 100;  // the episodes behind a Keepaway trial's jump_start_seconds
+
 double mean_of(const std::vector<double>& v) {
   double s = 0;
   for (double x : v) s += x;
@@ -41,6 +43,17 @@ const std::vector<std::string>& benefit_names() {
 
 double trial_time(const BenefitSpec& spec, const nlohmann::json& trial) {
   return spec.domain == "keepaway" ? trial.at("hours").get<double>() : trial.at("steps_to_threshold").get<double>();
+}
+
+EarlyLook early_look(const BenefitSpec& spec, const nlohmann::json& trial, int episodes) {
+  if (spec.domain == "keepaway") {
+    const double seconds = trial.at("jump_start_seconds").get<double>();
+    const double n = std::min<double>(kKeepawayJumpEpisodes, trial.at("episodes").get<double>());
+    return {seconds, n * seconds / 3600.0};
+  }
+  const double mean = mean_steps(trial, episodes);
+  const auto steps = trial.at("steps").get<std::vector<double>>();
+  return {-mean, mean * static_cast<double>(std::min(steps.size(), static_cast<std::size_t>(episodes)))};
 }
 
 nlohmann::json benefit_measures(const BenefitSpec& spec, const std::vector<nlohmann::json>& trials) {

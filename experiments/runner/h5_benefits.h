@@ -30,6 +30,16 @@ struct BenefitSpec {
 // The time to threshold of one trial file, in the domain's unit.
 double trial_time(const BenefitSpec& spec, const nlohmann::json& trial);
 
+// A trial's first `episodes` episodes as online re-ranking sees them: the performance (higher is
+// better: minus the mean steps in Mountain Car; Keepaway: its jump_start_seconds, whatever
+// `episodes` says, as its trials record only the first 100 episodes' mean) and their cost in
+// the time unit (steps; simulated hours).
+struct EarlyLook {
+  double performance = 0;
+  double cost = 0;
+};
+EarlyLook early_look(const BenefitSpec& spec, const nlohmann::json& trial, int episodes);
+
 // {"time_to_threshold", "jump_start", "area_under_curve" (raw means), "reached" (trials that
 // reached the threshold), "oriented": {name: sign * mean}, "sign": {name: +-1}}.
 nlohmann::json benefit_measures(const BenefitSpec& spec, const std::vector<nlohmann::json>& trials);

@@ -53,6 +53,10 @@ H5Config H5Config::from_json(const nlohmann::json& j, const std::string& origin,
   r.read("jump_episodes", c.jump_episodes, 1, 100000);
   r.read("auc_episodes", c.auc_episodes, 1, 100000);
   r.read("bootstrap", c.bootstrap, 1, 1000000);
+  read_section(r, "rerank", [&](ConfigReader& s, const nlohmann::json&) {
+    s.read("k", c.rerank_k, 0, 100000);
+    s.read("episodes", c.rerank_episodes, 1, 100000);
+  });
   read_section(r, "search", [&](ConfigReader& s, const nlohmann::json&) {
     const nlohmann::json& objectives = s.raw("objectives");
     if (!objectives.is_null()) {
@@ -80,6 +84,7 @@ nlohmann::json H5Config::to_json() const {
           {"jump_episodes", jump_episodes},
           {"auc_episodes", auc_episodes},
           {"bootstrap", bootstrap},
+          {"rerank", {{"k", rerank_k}, {"episodes", rerank_episodes}}},
           {"search", {{"objectives", search_objectives}, {"searcher", search_searcher}, {"trials", search_trials}, {"fes", search_fes}}}};
 }
 

@@ -18,6 +18,11 @@
 //   "auc_episodes"    Mountain Car's area under the curve: mean steps over the first 100 episodes
 //                     (Keepaway's: the mean windowed episode over [0, max_hours], the last value
 //                     carried on after a trial stops at the threshold);
+//   "rerank": {"k": 0, "episodes": 10}
+//                     online re-ranking (k > 0): the top k candidates of each objective are looked
+//                     at through the first `episodes` episodes of their trial 0 (h5_benefits.h's
+//                     early_look), the best looking is kept, and its time to threshold over the
+//                     other trials plus the k looks' cost is set beside the objective's top-1;
 //   "bootstrap"       resamples of each bootstrap interval: 2000;
 //   "search": {"objectives": [every objective], "searcher": "game", "trials": 1, "fes": 240 | 2000}
 //                     before the trials, each listed objective is searched (the searcher at the
@@ -47,6 +52,8 @@ struct H5Config {
   int jump_episodes = 10;
   int auc_episodes = 100;
   int bootstrap = 2000;
+  int rerank_k = 0;
+  int rerank_episodes = 10;
   std::vector<std::string> search_objectives;  // default: every objective
   std::string search_searcher = "game";
   int search_trials = 1;

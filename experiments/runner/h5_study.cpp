@@ -1,6 +1,7 @@
 #include "experiments/runner/h5_study.h"
 
 #include <algorithm>
+#include <limits>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -148,6 +149,50 @@ nlohmann::json score_candidates(const StudyObjectives& objectives, const std::ve
   return {{"objectives", objective_names()}, {"scores", scores}};
 }
 
+// Online re-ranking, simulated on the study's own trials: the top k of each objective are
+// looked at through trial 0's first episodes, the best looking is kept, and its mean time over
+// the other trials plus the looks' cost is set beside the objective's top-1 on those trials.
+nlohmann::json H5Study::rerank_rows(const std::vector<TransferAgent>& agents, const TrialFiles& trials,
+                                    const std::vector<std::string>& objectives) const {
+  nlohmann::json rows = nlohmann::json::array();
+  if (config_.rerank_k < 1 || config_.trials < 2) return rows;
+  auto later_time = [&](std::size_t a) {
+    double sum = 0;
+    for (std::size_t t = 1; t < trials[a].size(); ++t) sum += trial_time(benefits_, trials[a][t]);
+    return sum / static_cast<double>(trials[a].size() - 1);
+  };
+  for (const auto& o : objectives) {
+    std::vector<std::size_t> order(agents.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+      return scores_["scores"][agents[x].name][o].get<double>() > scores_["scores"][agents[y].name][o].get<double>();
+    });
+    const std::size_t k = std::min(order.size(), static_cast<std::size_t>(config_.rerank_k));
+    std::size_t chosen = order[0];
+    double best_look = -std::numeric_limits<double>::infinity(), cost = 0;
+    nlohmann::json looked = nlohmann::json::array();
+    for (std::size_t i = 0; i < k; ++i) {
+      const EarlyLook look = early_look(benefits_, trials[order[i]][0], config_.rerank_episodes);
+      cost += look.cost;
+      looked.push_back({{"candidate", agents[order[i]].name}, {"performance", look.performance}, {"cost", look.cost}});
+      if (look.performance > best_look) best_look = look.performance, chosen = order[i];
+    }
+    const double offline = later_time(order[0]), reranked = later_time(chosen);
+    rows.push_back({{"objective", o},
+                    {"k", k},
+                    {"episodes", config_.rerank_episodes},
+                    {"offline_best", agents[order[0]].name},
+                    {"offline_time", offline},
+                    {"reranked", agents[chosen].name},
+                    {"reranked_time", reranked},
+                    {"cost", cost},
+                    {"reranked_time_with_cost", reranked + cost},
+                    {"looked", looked},
+                    {"beats_offline", reranked + cost < offline}});
+  }
+  return rows;
+}
+
 nlohmann::json H5Study::summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const {
   const auto objectives = scores_["objectives"].get<std::vector<std::string>>();
   nlohmann::json rows = nlohmann::json::array();
@@ -222,6 +267,7 @@ nlohmann::json H5Study::summarize(const ExperimentData& data, const std::vector<
     if (!paper.empty() && agent != paper) entry["vs_paper_fitness_best"] = tests.test("searched " + objective, agent, paper);
     searched.push_back(entry);
   }
+  const nlohmann::json rerank = rerank_rows(agents, trials, objectives);
   nlohmann::json hypotheses = nlohmann::json::array();
   for (const auto& c : correlations)
     if (c["benefit"] == "time_to_threshold")
@@ -243,6 +289,7 @@ nlohmann::json H5Study::summarize(const ExperimentData& data, const std::vector<
           {"paper_fitness_best", paper},
           {"searched", searched},
           {"tests", tests.rows()},
+          {"rerank", rerank},
           {"hypotheses", hypotheses}};
 }
 

@@ -11,7 +11,8 @@
 //            (OUT/transfer/CANDIDATE/trial-NNN.json: resumable, one file each);
 //   summary  per candidate its scores and benefits (h5_benefits.h), OUT/h5.csv; per (score,
 //            benefit) Spearman's rho with a bootstrap 95% interval (stats/bootstrap.h); the
-//            score that best predicts time to threshold.
+//            score that best predicts time to threshold; with "rerank", online re-ranking of
+//            each score's top k, simulated on the candidates' trials (h5_config.h).
 // After the summary, h5_search.h may search that score and test its mapping.
 
 #include <memory>
@@ -49,6 +50,8 @@ class H5Study final : public TransferDomain {
   const BenefitSpec& benefit_spec() const { return benefits_; }
 
  private:
+  nlohmann::json rerank_rows(const std::vector<TransferAgent>& agents, const TrialFiles& trials, const std::vector<std::string>& objectives) const;
+
   std::unique_ptr<TransferDomain> domain_;
   H5Config config_;
   std::string from_;

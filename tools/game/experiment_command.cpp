@@ -59,6 +59,7 @@ struct H5CliOptions {
   ExperimentCliOptions run;
   std::string domain;
   std::string from;
+  int rerank = -1, rerank_episodes = -1;  // -1: the config's
 };
 
 // The study: its config from --config, the domain's from --from's experiment.json (when given)
@@ -68,6 +69,12 @@ std::unique_ptr<H5Study> make_study(const H5CliOptions& o, const GlobalOptions& 
   const std::string origin = o.run.config.empty() ? "defaults" : o.run.config;
   H5Config config = H5Config::from_json(read_config(o.run.config), origin, o.domain);
   if (o.run.trials > 0) config.trials = o.run.trials;
+  if (o.rerank < -1) throw InputError(fmt::format("--rerank must be >= 0, got {}", o.rerank));
+  if (o.rerank >= 0) config.rerank_k = o.rerank;
+  if (o.rerank_episodes >= 0) {
+    if (o.rerank_episodes < 1) throw InputError(fmt::format("--rerank-episodes must be >= 1, got {}", o.rerank_episodes));
+    config.rerank_episodes = o.rerank_episodes;
+  }
   nlohmann::json domain_config = nlohmann::json::object();
   std::string domain_origin = origin + ": domain";
   if (!o.from.empty()) {
@@ -142,6 +149,8 @@ void add_h5(CLI::App* experiment, const GlobalOptions& global, CommandTable& tab
                       "A finished run folder of the domain's experiment: its datasets, source agent, models and searches are reused");
   command->add_option("--trials", o->run.trials, "Transfer trials per candidate (overrides the config's trials)");
   command->add_option("--out", o->run.out, "Output folder (default results/h5-DOMAIN)");
+  command->add_option("--rerank", o->rerank, "Online re-ranking: look at each score's top K in the target (overrides the config's rerank.k)");
+  command->add_option("--rerank-episodes", o->rerank_episodes, "Episodes of each look (Mountain Car; overrides rerank.episodes)");
   command->add_flag("--resume", o->run.resume, "Go on with a run that stopped: finished stages and trials are kept");
   command->add_flag("--force", o->run.force, "Replace what the output folder holds");
   table.add(command, [o, &global] {
