@@ -61,10 +61,10 @@ std::vector<double> MountainCar::reset_to(const std::vector<double>& state) {
   return state_;
 }
 
-bool MountainCar::at_goal() const {
-  for (int i = 0; i < config_.axes; ++i) {
-    if (state_[2 * i] < kGoalPosition) return false;
-    if (config_.goal_velocity && state_[2 * i + 1] < *config_.goal_velocity) return false;
+bool MountainCar::is_goal(const MountainCarConfig& config, const double* state) {
+  for (int i = 0; i < config.axes; ++i) {
+    if (state[2 * i] < kGoalPosition) return false;
+    if (config.goal_velocity && state[2 * i + 1] < *config.goal_velocity) return false;
   }
   return true;
 }

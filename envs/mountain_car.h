@@ -53,8 +53,11 @@ class MountainCar final : public Environment {
   int steps() const { return steps_; }
   const MountainCarConfig& config() const { return config_; }
 
+  // Whether `state` (this layout) is at the goal of a task configured so.
+  static bool is_goal(const MountainCarConfig& config, const double* state);
+
  private:
-  bool at_goal() const;
+  bool at_goal() const { return is_goal(config_, state_.data()); }
 
   MountainCarConfig config_;
   TaskSpec spec_;

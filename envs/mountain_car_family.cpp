@@ -74,6 +74,12 @@ class MountainCarFamily final : public TaskFamily {
     return genes;
   }
 
+  // At the goal: every position at kGoalPosition or beyond (and, in mc2d, the velocity >= 0).
+  std::function<bool(const double*)> terminal_test(const TaskSpec& task) const override {
+    const MountainCarConfig config = task.name == "mc2d" ? MountainCarConfig::mc2d() : MountainCarConfig::mc3d();
+    return [config](const double* raw) { return MountainCar::is_goal(config, raw); };
+  }
+
   nlohmann::json info(const std::string&) const override { return {{"kind", kind()}}; }
 };
 

@@ -23,9 +23,14 @@ std::vector<std::string> environment_names() {
   return names;
 }
 
-const TaskFamily& task_family(const std::string& name) {
+const TaskFamily* find_task_family(const std::string& name) {
   for (const auto& family : families())
-    if (family->has(name)) return *family;
+    if (family->has(name)) return family.get();
+  return nullptr;
+}
+
+const TaskFamily& task_family(const std::string& name) {
+  if (const TaskFamily* family = find_task_family(name)) return *family;
   throw InputError(fmt::format("unknown environment '{}' (known: {})", name, fmt::join(environment_names(), ", ")));
 }
 

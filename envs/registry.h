@@ -16,6 +16,8 @@ namespace game {
 
 // The family `name` belongs to; throws InputError naming the unknown name and the known ones.
 const TaskFamily& task_family(const std::string& name);
+// The same, or nullptr for a name no family knows.
+const TaskFamily* find_task_family(const std::string& name);
 
 // Whether `name` is a semi-MDP whose several deciders act in simulated time (the CLI's
 // team commands run it); throws InputError for an unknown name.

@@ -4,4 +4,6 @@ namespace game {
 
 std::unique_ptr<Environment> TaskFamily::environment(const std::string&, const EnvironmentOptions&) const { return nullptr; }
 
+std::function<bool(const double*)> TaskFamily::terminal_test(const TaskSpec&) const { return {}; }
+
 }  // namespace game

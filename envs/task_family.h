@@ -10,6 +10,7 @@
 // the registry's list (task_families.cpp in the build folder): a new family is its own files,
 // a `make_NAME_family()` and one word in that list.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -63,6 +64,9 @@ class TaskFamily {
   // The hand-coded mapping from `target` to `source`, two tasks of this family; throws
   // InputError where the family has none between them.
   virtual MappingGenes hand_coded_mapping(const TaskSpec& source, const TaskSpec& target) const = 0;
+  // The task's terminal states as a test of a raw state, where it declares them in closed form
+  // (Mountain Car's goal); empty where it does not (Keepaway's end is the referee's call).
+  virtual std::function<bool(const double* raw_state)> terminal_test(const TaskSpec& task) const;
   // What `game env info` adds to the spec: "kind" and how the task runs.
   virtual nlohmann::json info(const std::string& name) const = 0;
 };

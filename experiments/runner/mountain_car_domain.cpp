@@ -136,9 +136,7 @@ TrainerOptions MountainCarDomain::models_options() const {
   return {config_.grid, config_.folds, config_.test_fraction, derive_seed(config_.seed, seed_streams::kModels), true};
 }
 
-std::vector<SearchPlan> MountainCarDomain::searches() const {
-  return search_plans(config_.searchers, config_.search_trials, config_.search_fes);
-}
+std::vector<SearchPlan> MountainCarDomain::searches() const { return search_plans(config_.searchers, config_.search_trials, config_.search_fes); }
 
 std::vector<TransferAgent> MountainCarDomain::prepare_agents(const ExperimentData& data, const ExperimentOptions& options,
                                                              const ExperimentProgress& progress) {
@@ -156,8 +154,7 @@ std::vector<TransferAgent> MountainCarDomain::prepare_agents(const ExperimentDat
   const auto weights = inverse_mse_weights(master_scores(data.searches.at("master"), data.out / "search" / "master.json"));
   agents.push_back({"master-blend", "master blend", mapping_of(master_best), {"master"}, master_best["fitness"].get<double>(), {{"blend", weights}}});
 
-  LoadedAgent loaded = load_agent((data.out / source_agent_file()).string());
-  const std::shared_ptr<const SarsaLambda> source(std::move(loaded.agent));
+  const std::shared_ptr<const SarsaLambda> source = load_source(data);
   learners_.clear();
   for (const TransferAgent& agent : agents) {
     const auto blend = agent.settings["blend"].get<std::vector<std::vector<double>>>();
@@ -167,6 +164,22 @@ std::vector<TransferAgent> MountainCarDomain::prepare_agents(const ExperimentDat
   if (config_.tuning) tune(data, agents, options, progress);
   for (std::size_t a = 0; a < agents.size(); ++a) agents[a].settings["sarsa"] = sarsa_json(learners_[a].sarsa);
   return agents;
+}
+
+std::shared_ptr<const SarsaLambda> MountainCarDomain::load_source(const ExperimentData& data) const {
+  LoadedAgent loaded = load_agent((data.out / source_agent_file()).string());
+  return std::shared_ptr<const SarsaLambda>(std::move(loaded.agent));
+}
+
+std::vector<TransferAgent> MountainCarDomain::prepare_mapping_agents(const ExperimentData& data, std::vector<TransferAgent> candidates) {
+  const std::shared_ptr<const SarsaLambda> source = load_source(data);
+  learners_.clear();
+  for (TransferAgent& agent : candidates) {
+    agent.method = "q-value reuse";
+    agent.settings = {{"blend", nlohmann::json::array()}, {"sarsa", sarsa_json(config_.transfer_sarsa)}};
+    learners_.push_back({{}, config_.transfer_sarsa, prior_of(agent, {}, source, data.source.task, data.models.bank.task())});
+  }
+  return candidates;
 }
 
 // Every agent through the grid on seeds no trial uses; transfer agents take the best setting,

@@ -25,6 +25,10 @@ nlohmann::json TransferAgent::identity() const {
   return j;
 }
 
+std::vector<TransferAgent> TransferDomain::prepare_mapping_agents(const ExperimentData&, std::vector<TransferAgent>) {
+  throw ProgrammingError(fmt::format("domain {} cannot transfer through candidate mappings", name()));
+}
+
 namespace {
 
 // The datasets: each made by the domain unless its file is there.

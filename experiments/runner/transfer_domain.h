@@ -90,6 +90,12 @@ class TransferDomain {
   virtual nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const = 0;
 
   virtual nlohmann::json summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const = 0;
+
+  // For studies over many mappings (the H5 study, h5_study.h): in place of prepare_agents'
+  // list, one agent per candidate (name, mapping, found_by and fitness filled in) transferring
+  // through it by the domain's own method, ready for run_trial (the hand-coded mapping is the
+  // task family's, mapping/intertask_mapping.h). A domain without it throws ProgrammingError.
+  virtual std::vector<TransferAgent> prepare_mapping_agents(const ExperimentData& data, std::vector<TransferAgent> candidates);
 };
 
 }  // namespace game
