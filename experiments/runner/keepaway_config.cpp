@@ -35,7 +35,13 @@ nlohmann::json default_grid() {
 KeepawayExperimentConfig::KeepawayExperimentConfig()
     : grid(grid_from_json(default_grid(), "the Keepaway default grid")),
       grid_json(default_grid()),
-      searchers{{"game", GameSettings::keepaway().to_json()}, {"rmhc", nlohmann::json::object()}} {}
+      // GAME at the paper's settings and GAME-RMHC; exact-actions at about GAME-RMHC's
+      // network-tuple cost (667 state mappings, 3 source actions each, against 2000 FEs:
+      // measured 2.69e9 against 2.74e9 tuples), and MAP-Elites at the same FEs.
+      searchers{{"game", GameSettings::keepaway().to_json()},
+                {"rmhc", nlohmann::json::object()},
+                {"exact-actions", {{"search", "rmhc"}, {"fes", 667}}},
+                {"map-elites", nlohmann::json::object()}} {}
 
 KeepawayExperimentConfig KeepawayExperimentConfig::from_json(const nlohmann::json& j, const std::string& origin) {
   KeepawayExperimentConfig c;

@@ -11,8 +11,10 @@
 //              which experiments/keepaway_authors_grid.json runs in full);
 //   search_trials 10, search_fes 2000;
 //   searchers {"game": {population 100, crossover_rate 0.8, fusion, mutation_rate 0.04,
-//              tournament 10, elite 5}, "rmhc": {}} (registered names, search/searcher_factory.h;
-//              MASTER is refused: 4 x 3 x 13^19 single action evaluations);
+//              tournament 10, elite 5}, "rmhc": {}, "exact-actions": {"search": "rmhc",
+//              "fes": 667}, "map-elites": {}} (registered names, search/searcher_factory.h, and
+//              a searcher's own "fes"/"trials", searcher_config.h; MASTER is refused: 4 x 3 x
+//              13^19 single action evaluations);
 //   transfer_trials 30, threshold_seconds 9, threshold_window 1000 (episodes), max_hours 30
 //              (a trial that has not reached the threshold by then is "never reached");
 //   weight_scale 1 (the transferred weights' factor; 1 = the paper's copy);
