@@ -28,6 +28,14 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
+# MPI (Open MPI): experiments' jobs over ranks and island GAME (src/distributed/). On by
+# default where MPI is found; off, every command runs in one process as before.
+find_package(MPI COMPONENTS CXX QUIET)
+option(GAME_WITH_MPI "Spread experiments and island GAME over MPI ranks" ${MPI_CXX_FOUND})
+if(GAME_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
+
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(src)

@@ -4,6 +4,16 @@ find_package(Threads REQUIRED)
 target_link_libraries(game_util PUBLIC Threads::Threads)
 target_include_directories(game_util PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 
+# The ranks a command runs on: one process, or an MPI job's (GAME_WITH_MPI); only
+# mpi_cluster.cpp sees MPI, so nothing else recompiles with it.
+if(GAME_WITH_MPI)
+  add_library(game_distributed STATIC distributed/cluster.cpp distributed/mpi_cluster.cpp)
+  target_link_libraries(game_distributed PRIVATE MPI::MPI_CXX)
+else()
+  add_library(game_distributed STATIC distributed/cluster.cpp distributed/no_mpi_session.cpp)
+endif()
+target_link_libraries(game_distributed PUBLIC game_util fmt::fmt)
+
 # The RL substrate: tile coding, Sarsa(lambda), agent files. Plain C++, never torch.
 add_library(game_rl STATIC
   rl/tile_coder.cpp rl/joint_tile_coder.cpp rl/per_variable_tile_coder.cpp
@@ -24,9 +34,9 @@ target_link_libraries(game_mapping PUBLIC game_envs game_util fmt::fmt nlohmann_
 
 # Mapping searches: GAME, GAME-RMHC, MASTER against the MappingFitness interface. Plain C++.
 add_library(game_search STATIC
-  search/search_log.cpp search/genetic_operators.cpp search/game_search.cpp search/rmhc_search.cpp search/master_search.cpp search/searcher_factory.cpp
+  search/search_log.cpp search/genetic_operators.cpp search/game_population.cpp search/game_search.cpp search/island_game.cpp search/rmhc_search.cpp search/master_search.cpp search/searcher_factory.cpp
   search/exact_actions_search.cpp search/map_elites_search.cpp)
-target_link_libraries(game_search PUBLIC game_mapping game_util fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(game_search PUBLIC game_mapping game_distributed game_util fmt::fmt nlohmann_json::nlohmann_json)
 
 # The offline fitness on tensors: the target's transition networks on mapped source tuples.
 find_package(Threads REQUIRED)

@@ -1,17 +1,15 @@
 #include "experiments/runner/pipeline.h"
 
-#include <atomic>
 #include <chrono>
 #include <cstdlib>
-#include <mutex>
 
 #include <fmt/format.h>
 
 #include "data/dataset_file.h"
+#include "distributed/cluster.h"
 #include "fitness/search_trials.h"
 #include "search/searcher_factory.h"
 #include "util/errors.h"
-#include "util/parallel_jobs.h"
 #include "util/random.h"
 #include "util/seed_streams.h"
 
@@ -44,7 +42,9 @@ void models_stage(TransferDomain& domain, const fs::path& out, const TransitionD
   save_bank(models_file.string(), trained.bank, trained.report);
 }
 
-std::map<std::string, nlohmann::json> search_stage(const std::vector<SearchPlan>& plans, const fs::path& out, std::uint64_t seed,
+// Every plan's trials over the ranks (fitness/search_trials.h); the root writes each file and
+// every rank reads them back afterwards (the ranks beside the root need the best mappings).
+std::map<std::string, nlohmann::json> search_stage(Cluster& ranks, const std::vector<SearchPlan>& plans, const fs::path& out, std::uint64_t seed,
                                                    const TransitionBank& bank, const TransitionDataset& source, int threads,
                                                    const ExperimentProgress& report) {
   std::map<std::string, nlohmann::json> searches;
@@ -52,13 +52,16 @@ std::map<std::string, nlohmann::json> search_stage(const std::vector<SearchPlan>
   for (const SearchPlan& plan : plans) {
     const auto searcher = make_searcher(plan.searcher, plan.settings);
     const std::string stage = "search: " + plan.searcher;
-    report(stage, 0, plan.trials);
-    int done = 0;
-    searches[plan.searcher] = stage_json(out / "search" / (plan.searcher + ".json"), [&] {
-      return run_search_trials(
-          *searcher, bank, source, plan.trials, plan.fes, search_seed, [&](int, const SearchResult&) { report(stage, ++done, plan.trials); },
+    const fs::path file = out / "search" / (plan.searcher + ".json");
+    if (ranks.broadcast(ranks.is_root() && fs::exists(file) ? "done" : "").empty()) {
+      report(stage, 0, plan.trials);
+      int done = 0;
+      nlohmann::json result = run_search_trials(
+          *searcher, bank, source, plan.trials, plan.fes, search_seed, [&](int, const nlohmann::json&) { report(stage, ++done, plan.trials); },
           threads);
-    });
+      on_root(ranks, [&] { write_json(file, result); });
+    }
+    searches[plan.searcher] = read_json(file);
   }
   return searches;
 }
@@ -79,32 +82,41 @@ fs::path trial_file(const fs::path& out, const TransferAgent& agent, int trial) 
   return out / "transfer" / agent.name / fmt::format("trial-{:03d}.json", trial);
 }
 
-// Every (agent, trial) not already on disk, over the threads; then every trial file, read back.
-TrialFiles transfer_stage(const TransferDomain& domain, const std::vector<TransferAgent>& agents, const fs::path& out, int threads,
+// Every (agent, trial) not already on disk, over the threads of every rank (the root writes
+// each trial's file as it comes in); then, on the root, every trial file, read back.
+TrialFiles transfer_stage(Cluster& ranks, const TransferDomain& domain, const std::vector<TransferAgent>& agents, const fs::path& out, int threads,
                           const ExperimentProgress& report) {
   const int trials = domain.transfer_trials();
-  for (const auto& agent : agents) fs::create_directories(out / "transfer" / agent.name);
   const std::size_t jobs = agents.size() * static_cast<std::size_t>(trials);
-  std::atomic<long> finished{0};
-  std::mutex report_mutex;
-  run_parallel_jobs(jobs, threads, [&](std::size_t index) {
-    const std::size_t a = index / static_cast<std::size_t>(trials);
-    const int trial = static_cast<int>(index % static_cast<std::size_t>(trials));
-    const TransferAgent& agent = agents[a];
-    const std::uint64_t seed = domain.trial_seed(trial);
-    const nlohmann::json identity = agent.identity();
-    const fs::path file = trial_file(out, agent, trial);
-    if (!trial_done(file, identity, trial, seed)) {
-      nlohmann::json j = identity;
-      j.update({{"trial", trial}, {"seed", seed}});
-      j.update(domain.run_trial(a, seed));
-      write_json(file, j);
+  auto agent_of = [&](std::size_t index) { return index / static_cast<std::size_t>(trials); };
+  auto trial_of = [&](std::size_t index) { return static_cast<int>(index % static_cast<std::size_t>(trials)); };
+  std::vector<std::size_t> missing;
+  long finished = 0;
+  if (ranks.is_root()) {
+    for (const auto& agent : agents) fs::create_directories(out / "transfer" / agent.name);
+    for (std::size_t index = 0; index < jobs; ++index) {
+      const TransferAgent& agent = agents[agent_of(index)];
+      if (!trial_done(trial_file(out, agent, trial_of(index)), agent.identity(), trial_of(index), domain.trial_seed(trial_of(index))))
+        missing.push_back(index);
     }
-    const long done = ++finished;
-    std::lock_guard<std::mutex> lock(report_mutex);
-    report("transfer: " + agent.name, done, static_cast<long>(jobs));
-  });
+    finished = static_cast<long>(jobs - missing.size());
+  }
+  ranks.run_jobs(
+      missing, threads,
+      [&](std::size_t index) {
+        const std::uint64_t seed = domain.trial_seed(trial_of(index));
+        nlohmann::json j = agents[agent_of(index)].identity();
+        j.update({{"trial", trial_of(index)}, {"seed", seed}});
+        j.update(domain.run_trial(agent_of(index), seed));
+        return j.dump();
+      },
+      [&](std::size_t index, const std::string& result) {
+        const TransferAgent& agent = agents[agent_of(index)];
+        write_json(trial_file(out, agent, trial_of(index)), nlohmann::json::parse(result));
+        report("transfer: " + agent.name, ++finished, static_cast<long>(jobs));
+      });
   TrialFiles files(agents.size());
+  if (!ranks.is_root()) return files;
   for (std::size_t a = 0; a < agents.size(); ++a)
     for (int t = 0; t < trials; ++t) files[a].push_back(read_json(trial_file(out, agents[a], t)));
   return files;
@@ -136,31 +148,41 @@ class StageClock {
 
 nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& options, const ExperimentProgress& progress) {
   const fs::path out(options.out);
-  claim_run_folder(out, {{"experiment", domain.name()}, {"config", domain.config_json()}}, options, {"search", "transfer"});
+  Cluster& ranks = world();  // one process, or an MPI job's ranks: the root owns the run folder
   const ExperimentProgress report = [&](const std::string& stage, long done, long total) {
-    if (progress) progress(stage, done, total);
+    if (progress && ranks.is_root()) progress(stage, done, total);
   };
   StageClock clock;
-  dataset_stages(domain, out, report);
-  clock.lap("datasets");
+  on_root(ranks, [&] {
+    claim_run_folder(out, {{"experiment", domain.name()}, {"config", domain.config_json()}}, options, {"search", "transfer"});
+    dataset_stages(domain, out, report);
+    clock.lap("datasets");
+    models_stage(domain, out, load_dataset((out / "d_target.pt").string()), report);
+    clock.lap("models");
+  });
   const TransitionDataset source_data = load_dataset((out / "d_source.pt").string());
   const TransitionDataset target_data = load_dataset((out / "d_target.pt").string());
-  models_stage(domain, out, target_data, report);
-  clock.lap("models");
   const LoadedBank models = load_bank((out / "models.pt").string());
   const std::vector<SearchPlan> plans = domain.searches();
-  auto searches = search_stage(plans, out, domain.seed(), models.bank, source_data, options.threads, report);
+  auto searches = search_stage(ranks, plans, out, domain.seed(), models.bank, source_data, options.threads, report);
   clock.lap("search");
   MappedFitness fitness(models.bank, source_data);
   const ExperimentData data{out, source_data, target_data, models, fitness, plans, std::move(searches)};
 
-  const std::vector<TransferAgent> agents = domain.prepare_agents(data, options, report);
+  // The root prepares the agents first (a domain may tune them and write its files); the
+  // other ranks then prepare the same agents, reading those files back.
+  std::vector<TransferAgent> agents;
+  on_root(ranks, [&] { agents = domain.prepare_agents(data, options, report); });
+  if (!ranks.is_root()) agents = domain.prepare_agents(data, options, report);
   clock.lap("agents");
-  const TrialFiles trials = transfer_stage(domain, agents, out, options.threads, report);
+  const TrialFiles trials = transfer_stage(ranks, domain, agents, out, options.threads, report);
   clock.lap("transfer");
+  if (!ranks.is_root()) return nullptr;
   const nlohmann::json summary = domain.summarize(data, agents, trials);
   write_json(out / "summary.json", summary);
-  write_json(out / "timings.json", {{"seconds", clock.seconds()}, {"threads", options.threads}});
+  nlohmann::json timings = {{"seconds", clock.seconds()}, {"threads", options.threads}};
+  if (ranks.size() > 1) timings["ranks"] = ranks.size();
+  write_json(out / "timings.json", timings);
   if (!options.report_script.empty()) {
     report("report", 0, 1);
     draw_report(options.report_script, out);

@@ -7,8 +7,11 @@
 // action x source action, of its best state mapping) and "mean_action_score" (their mean, the
 // score the paper reports). Each trial gets a fresh fitness cache, so trials are timed alike;
 // trial t uses seed derive_seed(seed, seed_streams::kSearchTrial, t). With threads > 1 the
-// trials run side by side (on_trial is called as each ends, one at a time, in any order); the
-// file is the same whatever the thread count but for the trials' "seconds".
+// trials run side by side (on_trial is called with the trial's record as each ends, one at a
+// time, in any order); the file is the same whatever the thread count but for the trials'
+// "seconds". Under MPI (distributed/cluster.h) every rank calls it and the trials spread over
+// the ranks' threads: the root gets the whole JSON and sees every on_trial, the other ranks
+// get null.
 
 #include <cstdint>
 #include <functional>
@@ -21,7 +24,7 @@
 
 namespace game {
 
-using TrialDone = std::function<void(int trial, const SearchResult& result)>;
+using TrialDone = std::function<void(int trial, const nlohmann::json& record)>;
 
 nlohmann::json run_search_trials(const Searcher& searcher, const TransitionBank& target_models, const TransitionDataset& source_data, int trials,
                                  long fes, std::uint64_t seed, const TrialDone& on_trial = {}, int threads = 1);

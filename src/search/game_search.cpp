@@ -1,21 +1,12 @@
 #include "search/game_search.h"
 
-#include <algorithm>
-#include <numeric>
-
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "search/genetic_operators.h"
+#include "search/game_population.h"
 #include "util/errors.h"
 
 namespace game {
-
-namespace {
-// Tournaments drawn for a second parent different from the first before giving up (a
-// converged population may hold one mapping only).
-constexpr int kParentRedraws = 10;
-}  // namespace
 
 const char* crossover_name(CrossoverKind kind) { return kind == CrossoverKind::OnePoint ? "one-point" : "fusion"; }
 
@@ -68,66 +59,9 @@ nlohmann::json GameSearch::settings_json() const { return settings_.to_json(); }
 
 SearchResult GameSearch::run(MappingFitness& fitness, long budget_fes, std::uint64_t seed) const {
   if (budget_fes < 1) throw InputError(fmt::format("game: the FE budget must be >= 1, got {}", budget_fes));
-  const MappingSpace space = fitness.space();
-  Rng rng(seed);
   SearchLog log(name(), fitness);
-  long& comparisons = log.comparison_counter();
-
-  std::vector<IntertaskMapping> population;
-  for (int i = 0; i < settings_.population && i < budget_fes; ++i) population.push_back(random_mapping(space, rng));
-  std::vector<double> scores = log.evaluate_batch(population);
-
-  while (log.fes() < budget_fes) {
-    // Elitism: a full sort by fitness, counting the comparator's calls.
-    const std::vector<std::size_t> order = rank_by_fitness(scores, comparisons);
-    // The children of a generation are made first (from the parents' scores) and evaluated as
-    // one batch; the FEs they will use count against the budget as they are made.
-    std::vector<IntertaskMapping> next;
-    std::vector<double> next_scores;
-    for (int e = 0; e < settings_.elite; ++e) {
-      next.push_back(population[order[static_cast<std::size_t>(e)]]);
-      next_scores.push_back(scores[order[static_cast<std::size_t>(e)]]);
-    }
-    std::vector<IntertaskMapping> brood;
-    std::vector<long> made_at;
-    auto budget_left = [&] { return log.fes() + static_cast<long>(brood.size()) < budget_fes; };
-
-    while (static_cast<int>(next.size() + brood.size()) < settings_.population && budget_left()) {
-      const std::size_t first = tournament(scores, settings_.tournament, rng, comparisons);
-      std::size_t second = first;
-      for (int attempt = 0; attempt < kParentRedraws; ++attempt) {
-        second = tournament(scores, settings_.tournament, rng, comparisons);
-        ++comparisons;  // are the parents different mappings?
-        if (population[second] != population[first]) break;
-      }
-      std::vector<IntertaskMapping> children;
-      if (rng.uniform() < settings_.crossover_rate) {
-        ++comparisons;
-        const Chromosome chromosome = rng.uniform() < 0.5 ? Chromosome::State : Chromosome::Action;
-        if (settings_.crossover == CrossoverKind::OnePoint) {
-          auto [c1, c2] = one_point_crossover(population[first], population[second], chromosome, rng);
-          children = {c1, c2};
-        } else {
-          children = {fusion_crossover(population[first], scores[first], population[second], scores[second], chromosome, rng)};
-        }
-      } else {
-        children = {population[first], population[second]};
-      }
-      for (auto& child : children) {
-        if (static_cast<int>(next.size() + brood.size()) >= settings_.population || !budget_left()) break;
-        uniform_mutation(child, settings_.mutation_rate, space, rng);
-        ++comparisons;
-        brood.push_back(std::move(child));
-        made_at.push_back(comparisons);
-      }
-    }
-    const std::vector<double> brood_scores = log.evaluate_batch(brood, made_at);
-    next.insert(next.end(), std::make_move_iterator(brood.begin()), std::make_move_iterator(brood.end()));
-    next_scores.insert(next_scores.end(), brood_scores.begin(), brood_scores.end());
-    population = std::move(next);
-    scores = std::move(next_scores);
-    log.log_generation(*std::max_element(scores.begin(), scores.end()));
-  }
+  GamePopulation population(settings_, log, fitness.space(), budget_fes, seed);
+  while (!population.spent(budget_fes)) population.generation(budget_fes);
   return log.finish();
 }
 

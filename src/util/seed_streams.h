@@ -25,6 +25,7 @@ inline constexpr std::uint64_t kRefitInit = 54;
 
 // Searches and experiments.
 inline constexpr std::uint64_t kSearchTrial = 60;        // search trial t: derive_seed(seed, kSearchTrial, t)
+inline constexpr std::uint64_t kIsland = 61;             // island i of an island-model GAME run (search/island_game.h)
 inline constexpr std::uint64_t kTargetExploration = 70;  // the experiment's D_target
 inline constexpr std::uint64_t kModels = 71;             // the experiment's transition networks
 inline constexpr std::uint64_t kSearch = 72;             // the experiment's searches

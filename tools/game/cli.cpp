@@ -1,15 +1,18 @@
 #include "game/cli.h"
 
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 #include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include "distributed/cluster.h"
 #include "util/comma_list.h"
 #include "util/errors.h"
 
@@ -57,10 +60,16 @@ std::vector<int> parse_int_list(const std::string& text, const std::string& opti
 
 namespace {
 
-int fail(const std::string& line, std::string* error, const char* kind = "error", int status = 2) {
+int fail(const std::string& message, std::string* error, const char* kind = "error", int status = 2) {
+  Cluster& ranks = world();
+  if (!ranks.prints_failure()) return status;  // the root reports it for every rank
+  // Bad input fails every rank alike: the root reports it and ends the job, unless it is fine.
+  if (!ranks.is_root()) std::this_thread::sleep_for(std::chrono::seconds(1));
+  const std::string line = ranks.failure_prefix() + message;
   std::fprintf(stderr, "game: %s: %s\n", kind, line.c_str());
   std::fflush(stderr);
   if (error) *error = fmt::format("game: {}: {}", kind, line);
+  ranks.end_job_after_failure(status);  // an MPI rank failing alone: the others may wait for it
   return status;
 }
 

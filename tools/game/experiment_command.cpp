@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "distributed/cluster.h"
 #include "experiments/runner/keepaway_domain.h"
 #include "experiments/runner/mountain_car_domain.h"
 #include "experiments/runner/pipeline.h"
@@ -75,6 +76,7 @@ void run_domain(const std::string& name, const std::string& report_script, const
   const nlohmann::json summary = run_experiment(*domain, options, [&](const std::string& stage, long done, long total) {
     progress.update([&] { return progress_line(stage, done, total, progress.elapsed_seconds(), transfer_start); });
   });
+  if (!world().is_root()) return;  // an MPI job's other ranks: the root wrote the run folder
   progress.finish(fmt::format("done in {:.0f}s: {}/report.md", progress.elapsed_seconds(), o.out));
   std::cout << nlohmann::json{{"out", o.out}, {"report", o.out + "/report.md"}, {"hypotheses", summary["hypotheses"]}}.dump(2) << std::endl;
 }

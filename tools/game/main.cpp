@@ -1,10 +1,12 @@
 // game: learn explicit intertask mappings for transfer in reinforcement learning.
 // Every failure prints one line "game: error: ..." on stderr and exits with status 2.
 
+#include "distributed/mpi_session.h"
 #include "game/cli.h"
 #include "util/allocator.h"
 
 int main(int argc, char** argv) {
   game::keep_freed_memory();
+  const game::MpiSession mpi(&argc, &argv);  // a rank of mpirun / srun: world() is the MPI job
   return game::cli::run_cli(argc, argv);
 }

@@ -4,6 +4,8 @@
 
 #include <unistd.h>
 
+#include "distributed/cluster.h"
+
 namespace game::cli {
 
 Progress::Progress(std::string label)
@@ -20,6 +22,7 @@ bool Progress::due() {
 }
 
 void Progress::print(const std::string& message, bool final) {
+  if (!world().is_root()) return;  // one progress line for an MPI job, the root's
   if (terminal_)
     std::fprintf(stderr, "\r\033[K[%s] %s%s", label_.c_str(), message.c_str(), final ? "\n" : "");
   else

@@ -8,12 +8,14 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "distributed/cluster.h"
 #include "fitness/mapped_fitness.h"
 #include "fitness/mapping_problem.h"
 #include "fitness/search_trials.h"
 #include "game/cli.h"
 #include "game/progress.h"
 #include "search/game_search.h"
+#include "search/island_game.h"
 #include "search/searcher_factory.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -52,7 +54,8 @@ struct EvolveOptions {
   std::string crossover = "fusion";
   double master_limit = 1e7;
   bool force = false;
-  std::string settings;  // JSON object over the flags' settings
+  std::string settings;          // JSON object over the flags' settings
+  IslandSettings islands{0, 5};  // islands 0: one population per trial
 };
 
 std::unique_ptr<Searcher> searcher_from(const EvolveOptions& o) {
@@ -74,28 +77,77 @@ std::unique_ptr<Searcher> searcher_from(const EvolveOptions& o) {
   return make_searcher(o.algorithm, settings);
 }
 
+// `evolve --islands N`: each trial one island-model GAME (search/island_game.h), its islands
+// over the MPI job's ranks when there are several; the root prints and writes.
+void run_island_evolve(const EvolveOptions& o, const GlobalOptions& global) {
+  if (o.algorithm != "game") throw InputError(fmt::format("--islands runs GAME only, got --algo {}", o.algorithm));
+  const nlohmann::json settings = searcher_from(o)->settings_json();
+  const GameSettings game = GameSettings::from_json(settings, "--settings", GameSettings{});
+  Problem p = load_mapping_problem(o.models, o.source);
+  const TaskSpec& target = p.models.bank.task();
+  configure_threads(global.threads);
+  Cluster& ranks = world();
+  Progress progress(fmt::format("evolve game, {} islands", o.islands.islands));
+  nlohmann::json trials = nlohmann::json::array();
+  for (int t = 0; t < o.trials; ++t) {
+    const std::uint64_t seed = derive_seed(global.seed, seed_streams::kSearchTrial, static_cast<std::uint64_t>(t));
+    nlohmann::json trial = run_island_game(
+        game, o.islands, [&] { return std::make_unique<MappedFitness>(p.models.bank, p.source); }, o.fes, seed, ranks);
+    if (!ranks.is_root()) continue;
+    const IntertaskMapping best{trial["state"].get<std::vector<int>>(), trial["action"].get<std::vector<int>>()};
+    trial["seed"] = seed;
+    trial["names"] = mapping_names_json(best, p.source.task, target);
+    trial["description"] = describe(best, p.source.task, target);
+    long accepted = 0;
+    for (const auto& m : trial["migrations"]) accepted += m["accepted"].get<bool>() ? 1 : 0;
+    fmt::print("trial {:>3}  seed {:>20}  fitness {:.8f}  FEs {:>6}  best on island {}  migrations {} ({} accepted)  {}\n", t + 1, seed,
+               trial["fitness"].get<double>(), trial["fes"].get<long>(), trial["best_island"].get<int>(), trial["migrations"].size(), accepted,
+               trial["description"].get<std::string>());
+    std::fflush(stdout);
+    progress.update([&] { return fmt::format("trial {}/{}  {:.1f}s", t + 1, o.trials, progress.elapsed_seconds()); });
+    trials.push_back(std::move(trial));
+  }
+  if (!ranks.is_root()) return;
+  progress.finish(fmt::format("{} trials, {:.2f}s", o.trials, progress.elapsed_seconds()));
+  const nlohmann::json result = {{"algorithm", "game-islands"},
+                                 {"settings", settings},
+                                 {"islands", o.islands.to_json()},
+                                 {"fes", o.fes},
+                                 {"source_task", p.source.task.name},
+                                 {"target_task", target.name},
+                                 {"seed", global.seed},
+                                 {"ranks", ranks.size()},
+                                 {"models", o.models},
+                                 {"source", o.source},
+                                 {"trials", trials}};
+  if (!o.out.empty()) write_file_atomically(o.out, result.dump(2) + "\n");
+}
+
 void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
   if (o.trials < 1) throw InputError(fmt::format("--trials must be >= 1, got {}", o.trials));
   if (o.fes < 1) throw InputError(fmt::format("--fes must be >= 1, got {}", o.fes));
+  if (o.islands.islands > 0) return run_island_evolve(o, global);
   const auto searcher = searcher_from(o);
   Problem p = load_mapping_problem(o.models, o.source);
-  const TaskSpec& target = p.models.bank.task();
   Progress progress("evolve " + searcher->name());
-  fmt::print("{:>5} {:>20} {:>12} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8}  mapping\n", "trial", "seed", "fitness", "FEs", "FEs to best",
-             "comparisons", "cmp to best", "net tuples", "to best", "seconds");
+  const bool root = world().is_root();  // under MPI the trials spread over the ranks; the root prints and writes
+  if (root)
+    fmt::print("{:>5} {:>20} {:>12} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8}  mapping\n", "trial", "seed", "fitness", "FEs", "FEs to best",
+               "comparisons", "cmp to best", "net tuples", "to best", "seconds");
   int finished = 0;
   nlohmann::json result = run_search_trials(
       *searcher, p.models.bank, p.source, o.trials, o.fes, global.seed,
-      [&](int t, const SearchResult& r) {
-        fmt::print("{:>5} {:>20} {:>12.8f} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8.3f}  {}\n", t + 1,
-                   derive_seed(global.seed, seed_streams::kSearchTrial, static_cast<std::uint64_t>(t)), r.fitness, r.fes, r.fes_to_best,
-                   r.comparisons, r.comparisons_to_best, r.network_tuples, r.network_tuples_to_best, r.seconds,
-                   describe(r.best, p.source.task, target));
+      [&](int t, const nlohmann::json& r) {
+        fmt::print("{:>5} {:>20} {:>12.8f} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8.3f}  {}\n", t + 1, r["seed"].get<std::uint64_t>(),
+                   r["fitness"].get<double>(), r["fes"].get<long>(), r["fes_to_best"].get<long>(), r["comparisons"].get<long>(),
+                   r["comparisons_to_best"].get<long>(), r["network_tuples"].get<long>(), r["network_tuples_to_best"].get<long>(),
+                   r["seconds"].get<double>(), r["description"].get<std::string>());
         std::fflush(stdout);
         ++finished;
         progress.update([&] { return fmt::format("trial {}/{}  {:.1f}s", finished, o.trials, progress.elapsed_seconds()); });
       },
       configure_threads(global.threads));
+  if (!root) return;
   progress.finish(fmt::format("{} trials, {:.2f}s", o.trials, progress.elapsed_seconds()));
   result["models"] = o.models;
   result["source"] = o.source;
@@ -148,6 +200,13 @@ void register_search_commands(CLI::App& app, const GlobalOptions& global, Comman
       "--out", e->out,
       "Result JSON: {algorithm, settings, trials: [{seed, state, action, names, fitness, fes, comparisons, fes_to_best, network_tuples, "
       "network_tuples_to_best, seconds, trace, archive (map-elites)}]}");
+  evolve
+      ->add_option("--islands", e->islands.islands,
+                   "GAME as an island model: this many populations of --pop in a ring, --fes counted over all of them (under mpirun, "
+                   "island i runs on rank i mod K; the result does not depend on K); JSON: every island's trace and the migrations")
+      ->check(CLI::PositiveNumber);
+  evolve->add_option("--migration-interval", e->islands.interval, "Island model: generations between migrations of each island's best")
+      ->capture_default_str();
   table.add(evolve, [e, &global] { run_evolve(*e, global); });
 }
 
