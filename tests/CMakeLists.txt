@@ -20,6 +20,7 @@ game_test(learning_test unit 300 game_rl)
 game_test(dataset_test unit 120 game_data_torch)
 game_test(decision_process_test unit 120 game_data_torch)
 game_test(search_test unit 120 game_search)
+game_test(island_game_test unit 120 game_search)
 game_test(rank_sum_test unit 120 game_stats nlohmann_json::nlohmann_json)
 game_test(curve_shape_test unit 120 game_stats)
 game_test(transfer_test unit 300 game_transfer)
@@ -63,6 +64,15 @@ foreach(case RefusesTheFolderWithoutResumeAndAnotherConfig ResumeAfterKillsInThe
   add_test(NAME Experiment.${case} COMMAND experiment_test --gtest_filter=Experiment.${case})
   set_tests_properties(Experiment.${case} PROPERTIES FIXTURES_REQUIRED tiny_experiment LABELS e2e TIMEOUT 300)
 endforeach()
+# The same experiment over 2 MPI ranks (label mpi as well; absent without GAME_WITH_MPI).
+if(GAME_WITH_MPI)
+  target_compile_definitions(experiment_test PRIVATE GAME_MPIRUN="${MPIEXEC_EXECUTABLE}")
+  foreach(case MpiTwoRanksGiveTheSameFilesAndResumeOneProcessRuns MpiFailingRankStopsTheRunWithOneErrorAndItsTrialsResume
+               MpiIslandGameIsTheSameOnTwoRanksMigratesAndKeepsTheTotalBudget)
+    add_test(NAME Experiment.${case} COMMAND experiment_test --gtest_filter=Experiment.${case})
+    set_tests_properties(Experiment.${case} PROPERTIES FIXTURES_REQUIRED tiny_experiment LABELS "e2e;mpi" TIMEOUT 300 RUN_SERIAL TRUE)
+  endforeach()
+endif()
 
 # The Keepaway experiment end to end on a tiny config (its own runs; no fixture).
 add_executable(keepaway_experiment_test keepaway_experiment_test.cpp)

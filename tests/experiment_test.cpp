@@ -218,4 +218,103 @@ TEST(Experiment, ForceReplacesAnotherRunAndOneThreadGivesTheSameResults) {
   EXPECT_EQ(results_of(out), results_of(tiny_out()));
 }
 
+// Over MPI (GAME_WITH_MPI): ranks x threads, the same files as one process; a failing rank;
+// the island model. Each needs mpirun and is skipped without it.
+#ifdef GAME_MPIRUN
+std::string mpirun(int ranks) { return fmt::format("{} --allow-run-as-root --oversubscribe -np {} {}", GAME_MPIRUN, ranks, GAME_BINARY); }
+#endif
+
+// The command's exit status, with its stderr in *err.
+int run_capturing(const std::string& command, const fs::path& err_file, std::string* err) {
+  const int status = std::system((command + " >/dev/null 2>" + err_file.string()).c_str());
+  *err = game::read_file(err_file.string());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(Experiment, MpiTwoRanksGiveTheSameFilesAndResumeOneProcessRuns) {
+#ifndef GAME_MPIRUN
+  GTEST_SKIP() << "built without MPI (GAME_WITH_MPI=OFF)";
+#else
+  ASSERT_TRUE(fs::exists(fs::path(tiny_out()) / "summary.json")) << "needs the fixture Experiment.TinyRunProducesACompleteReport";
+  ScratchDir dir;
+  const fs::path out = dir.file("mpi");
+  std::string err;
+  ASSERT_EQ(
+      run_capturing(mpirun(2) + " experiment mountain-car --threads 1 --config " + tiny_config() + " --out " + out.string(), dir.file("err"), &err),
+      0)
+      << err;
+  EXPECT_EQ(results_of(out), results_of(tiny_out()));
+  // A one-process run cut short (its trials and one search removed) goes on over 2 ranks.
+  const fs::path cut = dir.file("cut");
+  fs::copy(tiny_out(), cut, fs::copy_options::recursive);
+  fs::remove(cut / "search" / "rmhc.json");
+  fs::remove(cut / "summary.json");
+  for (const auto& agent : fs::directory_iterator(cut / "transfer")) fs::remove(agent.path() / "trial-001.json");
+  ASSERT_EQ(run_capturing(mpirun(2) + " experiment mountain-car --threads 1 --resume --config " + tiny_config() + " --out " + cut.string(),
+                          dir.file("err"), &err),
+            0)
+      << err;
+  EXPECT_EQ(results_of(cut), results_of(tiny_out()));
+#endif
+}
+
+TEST(Experiment, MpiFailingRankStopsTheRunWithOneErrorAndItsTrialsResume) {
+#ifndef GAME_MPIRUN
+  GTEST_SKIP() << "built without MPI (GAME_WITH_MPI=OFF)";
+#else
+  ASSERT_TRUE(fs::exists(fs::path(tiny_out()) / "summary.json")) << "needs the fixture Experiment.TinyRunProducesACompleteReport";
+  ScratchDir dir;
+  const fs::path out = dir.file("failing");
+  std::string err;
+  // Rank 1 throws in its second job (a search or a transfer trial: the root hands them out as
+  // the ranks ask), when a search file or some transfer trials are on disk.
+  const std::string command =
+      "GAME_TEST_RANK_FAILS_AFTER=1 " + mpirun(2) + " experiment mountain-car --threads 1 --config " + tiny_config() + " --out " + out.string();
+  EXPECT_NE(run_capturing(command, dir.file("err"), &err), 0);
+  std::size_t errors = 0;
+  for (std::size_t at = err.find("game: error:"); at != std::string::npos; at = err.find("game: error:", at + 1)) ++errors;
+  EXPECT_EQ(errors, 1u) << err;
+  EXPECT_NE(err.find("game: error: rank 1: failing as GAME_TEST_RANK_FAILS_AFTER=1 asks"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  std::size_t finished = 0;
+  for (const char* stage : {"search", "transfer"})
+    for (const auto& entry : fs::recursive_directory_iterator(out / stage)) finished += entry.is_regular_file() ? 1 : 0;
+  EXPECT_GT(finished, 0u);  // what finished is on disk ...
+  ASSERT_EQ(run("experiment mountain-car --threads 2 --resume --config " + tiny_config() + " --out " + out.string()), 0);
+  EXPECT_EQ(results_of(out), results_of(tiny_out()));  // ... and the run goes on from them in one process
+#endif
+}
+
+TEST(Experiment, MpiIslandGameIsTheSameOnTwoRanksMigratesAndKeepsTheTotalBudget) {
+#ifndef GAME_MPIRUN
+  GTEST_SKIP() << "built without MPI (GAME_WITH_MPI=OFF)";
+#else
+  ASSERT_TRUE(fs::exists(fs::path(tiny_out()) / "models.pt")) << "needs the fixture Experiment.TinyRunProducesACompleteReport";
+  ScratchDir dir;
+  const std::string args = fmt::format(
+      " evolve --models {0}/models.pt --source {0}/d_source.pt --islands 2 --pop 6 --fes 101 --trials 2 --migration-interval 2 --threads 1 --out ",
+      tiny_out());
+  std::string err;
+  ASSERT_EQ(run_capturing(std::string(GAME_BINARY) + args + dir.file("one.json"), dir.file("err"), &err), 0) << err;
+  ASSERT_EQ(run_capturing(mpirun(2) + args + dir.file("two.json"), dir.file("err"), &err), 0) << err;
+  auto without_times = [](nlohmann::json j) {
+    j.erase("ranks");
+    for (auto& trial : j["trials"])
+      for (auto& island : trial["islands"]) island.erase("seconds"), island.erase("rank");
+    return j;
+  };
+  const nlohmann::json one = json_of(dir.file("one.json")), two = json_of(dir.file("two.json"));
+  EXPECT_EQ(two["ranks"], 2);
+  EXPECT_EQ(two["trials"][0]["islands"][1]["rank"], 1);
+  EXPECT_EQ(without_times(one), without_times(two));
+  for (const auto& trial : two["trials"]) {
+    long fes = 0;
+    for (const auto& island : trial["islands"]) fes += island["fes"].get<long>();
+    EXPECT_EQ(fes, 101);
+    EXPECT_EQ(trial["fes"], 101);
+    EXPECT_FALSE(trial["migrations"].empty());
+  }
+#endif
+}
+
 }  // namespace
