@@ -18,6 +18,7 @@
 
 #include "data/dataset_tensors.h"
 #include "data/split.h"
+#include "distributed/cluster.h"
 #include "models/batched_fit.h"
 #include "rl/task_json.h"
 #include "util/errors.h"
@@ -43,10 +44,15 @@ SamplePool pool_of_rows(const ScaledTransitions& t, const RowIndices& rows, std:
 // sequential loop's. Why: the networks are tiny, so LibTorch's ops run on one thread anyway
 // (below its grain size) or pay OpenMP's fork, join and spin for nothing; whole fits side by
 // side use the cores, and nothing spins on a busy machine.
-void for_each_parallel(std::size_t count, int workers, const std::vector<double>& cost, const std::function<void(std::size_t)>& task) {
-  std::vector<std::size_t> order(count);
+std::vector<std::size_t> largest_first(const std::vector<double>& cost) {
+  std::vector<std::size_t> order(cost.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  return order;
+}
+
+void for_each_parallel(std::size_t count, int workers, const std::vector<double>& cost, const std::function<void(std::size_t)>& task) {
+  const std::vector<std::size_t> order = largest_first(cost);
   if (workers <= 1 || count <= 1) {
     for (std::size_t i : order) task(i);
     return;
@@ -176,22 +182,40 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
     unit_cost.push_back(architecture_cost(architectures[unit.arch]) * static_cast<double>(unit.jobs.size()) *
                         static_cast<double>(fit_steps(fold_train, unit.jobs, grid.batch_size)));
   const auto fit_jobs = options.batched ? fit_batched : fit_separately;
-  for_each_parallel(units.size(), workers, unit_cost, [&](std::size_t u) {
+  auto fit_unit = [&](std::size_t u) {
     const CvUnit& unit = units[u];
-    const std::size_t arch = unit.arch;
-    const std::string stage = "cv " + architectures[arch].name();
-    const FitResult fit = fit_jobs(architectures[arch], fold_train, fold_validation, unit.jobs, {grid.batch_size, grid.epochs},
-                                   [&](long step, long) { advance(u, step, stage, 1.0); });
+    const std::string stage = "cv " + architectures[unit.arch].name();
+    FitResult fit = fit_jobs(architectures[unit.arch], fold_train, fold_validation, unit.jobs, {grid.batch_size, grid.epochs},
+                             [&](long step, long) { advance(u, step, stage, 1.0); });
     advance(u, fit.steps, stage, 1.0);
+    return std::move(fit.checkpoint_mse);
+  };
+  // A unit's validation MSEs [job][epoch checkpoint] into its own cells of cv, in job order.
+  auto add_unit = [&](std::size_t u, const std::vector<std::vector<double>>& checkpoint_mse) {
+    const CvUnit& unit = units[u];
     for (std::size_t k = 0; k < unit.jobs.size(); ++k) {
       const FitJob& job = unit.jobs[k];
       const int a = job.pool / folds;
       const std::size_t lr = static_cast<std::size_t>(std::find(grid.learning_rates.begin(), grid.learning_rates.end(), job.learning_rate) -
                                                       grid.learning_rates.begin());
       for (std::size_t ep = 0; ep < n_ep; ++ep)
-        cv[static_cast<std::size_t>(a * m + job.target)][setting_index(arch, lr, ep)] += fit.checkpoint_mse[k][ep];
+        cv[static_cast<std::size_t>(a * m + job.target)][setting_index(unit.arch, lr, ep)] += checkpoint_mse[k][ep];
     }
-  });
+  };
+  Cluster& ranks = world();
+  if (ranks.size() == 1) {
+    for_each_parallel(units.size(), workers, unit_cost, [&](std::size_t u) { add_unit(u, fit_unit(u)); });
+  } else {
+    // Over the MPI job's ranks, largest first, one LibTorch thread a fit as above; the MSEs
+    // travel as JSON (exact for doubles) and add up in the same order, so cv is the same.
+    const int caller_threads = at::get_num_threads();
+    at::set_num_threads(1);
+    ranks.run_jobs(
+        largest_first(unit_cost), workers, [&](std::size_t u) { return nlohmann::json(fit_unit(u)).dump(); },
+        [&](std::size_t u, const std::string& mse) { add_unit(u, nlohmann::json::parse(mse).get<std::vector<std::vector<double>>>()); });
+    at::set_num_threads(caller_threads);
+    if (!ranks.is_root()) return {};  // the refit is the root's
+  }
   steps_done += std::accumulate(fit_progress.begin(), fit_progress.end(), 0L);
   std::fill(fit_progress.begin(), fit_progress.end(), 0L);
 

@@ -266,20 +266,19 @@ TEST(Experiment, MpiFailingRankStopsTheRunWithOneErrorAndItsTrialsResume) {
   ScratchDir dir;
   const fs::path out = dir.file("failing");
   std::string err;
-  // Rank 1 throws in its second job (a search or a transfer trial: the root hands them out as
-  // the ranks ask), when a search file or some transfer trials are on disk.
+  // Rank 1 throws in its third transfer trial: the 5th job pool, after the models' and the
+  // three searches' (every rank gets its first jobs before the root's own start).
   const std::string command =
-      "GAME_TEST_RANK_FAILS_AFTER=1 " + mpirun(2) + " experiment mountain-car --threads 1 --config " + tiny_config() + " --out " + out.string();
+      "GAME_TEST_RANK_FAILS=5:2 " + mpirun(2) + " experiment mountain-car --threads 1 --config " + tiny_config() + " --out " + out.string();
   EXPECT_NE(run_capturing(command, dir.file("err"), &err), 0);
   std::size_t errors = 0;
   for (std::size_t at = err.find("game: error:"); at != std::string::npos; at = err.find("game: error:", at + 1)) ++errors;
   EXPECT_EQ(errors, 1u) << err;
-  EXPECT_NE(err.find("game: error: rank 1: failing as GAME_TEST_RANK_FAILS_AFTER=1 asks"), std::string::npos) << err;
+  EXPECT_NE(err.find("game: error: rank 1: failing as GAME_TEST_RANK_FAILS=5:2 asks"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
   std::size_t finished = 0;
-  for (const char* stage : {"search", "transfer"})
-    for (const auto& entry : fs::recursive_directory_iterator(out / stage)) finished += entry.is_regular_file() ? 1 : 0;
-  EXPECT_GT(finished, 0u);  // what finished is on disk ...
+  for (const auto& entry : fs::recursive_directory_iterator(out / "transfer")) finished += entry.is_regular_file() ? 1 : 0;
+  EXPECT_GE(finished, 2u);  // rank 1's first two trials at least are on disk ...
   ASSERT_EQ(run("experiment mountain-car --threads 2 --resume --config " + tiny_config() + " --out " + out.string()), 0);
   EXPECT_EQ(results_of(out), results_of(tiny_out()));  // ... and the run goes on from them in one process
 #endif

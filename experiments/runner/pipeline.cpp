@@ -32,14 +32,18 @@ void dataset_stages(TransferDomain& domain, const fs::path& out, const Experimen
   if (!fs::exists(target_file)) save_dataset(target_file.string(), domain.make_target(report));
 }
 
-void models_stage(TransferDomain& domain, const fs::path& out, const TransitionDataset& target_data, const ExperimentProgress& report) {
+// Every rank takes part in the grid search (its cross-validation spreads over the ranks); the
+// root writes the bundle.
+void models_stage(Cluster& ranks, TransferDomain& domain, const fs::path& out, const ExperimentProgress& report) {
   const fs::path models_file = out / "models.pt";
-  if (fs::exists(models_file)) return;
-  const TrainedBank trained = train_transition_bank(target_data, domain.models_options(), [&](const std::string& stage, double done) {
-    report("models: " + stage, static_cast<long>(1000 * done), 1000);
+  if (ranks.broadcast(ranks.is_root() && !fs::exists(models_file) ? "train" : "").empty()) return;
+  const TrainedBank trained =
+      train_transition_bank(load_dataset((out / "d_target.pt").string()), domain.models_options(),
+                            [&](const std::string& stage, double done) { report("models: " + stage, static_cast<long>(1000 * done), 1000); });
+  on_root(ranks, [&] {
+    write_json(out / "models.report.json", trained.report);
+    save_bank(models_file.string(), trained.bank, trained.report);
   });
-  write_json(out / "models.report.json", trained.report);
-  save_bank(models_file.string(), trained.bank, trained.report);
 }
 
 // Every plan's trials over the ranks (fitness/search_trials.h); the root writes each file and
@@ -156,10 +160,10 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
   on_root(ranks, [&] {
     claim_run_folder(out, {{"experiment", domain.name()}, {"config", domain.config_json()}}, options, {"search", "transfer"});
     dataset_stages(domain, out, report);
-    clock.lap("datasets");
-    models_stage(domain, out, load_dataset((out / "d_target.pt").string()), report);
-    clock.lap("models");
   });
+  clock.lap("datasets");
+  models_stage(ranks, domain, out, report);
+  clock.lap("models");
   const TransitionDataset source_data = load_dataset((out / "d_source.pt").string());
   const TransitionDataset target_data = load_dataset((out / "d_target.pt").string());
   const LoadedBank models = load_bank((out / "models.pt").string());

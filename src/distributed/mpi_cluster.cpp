@@ -1,8 +1,9 @@
 // The MPI job's ranks (GAME_WITH_MPI): MpiSession and the cluster it installs.
 //
-// run_jobs is a job pool in the root: each other rank says how many threads it works with,
-// then every finished job's result goes to the root, which answers it (and the first hello,
-// once per thread) with the next index or "stop". Every MPI call is made by the thread that
+// run_jobs is a job pool in the root: each other rank says how many threads it works with
+// (the root waits for every rank's hello and answers it, once per thread, before its own
+// threads start), then every finished job's result goes to the root, which answers it with
+// the next index or "stop". Every MPI call is made by the thread that
 // called run_jobs (MPI_THREAD_FUNNELED); the other threads only run jobs. Waiting ranks
 // poll with short sleeps instead of MPI's busy wait, so a rank that waits (for the root's
 // models stage, say) leaves its core to the ranks that work.
@@ -13,6 +14,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <deque>
@@ -156,6 +158,27 @@ class MpiCluster final : public Cluster {
       std::lock_guard<std::mutex> lock(done_mutex);
       done(index, result);
     };
+    int hellos = 0;
+    long open_slots = 0;
+    auto assign = [&](int to) {
+      const std::uint64_t index = next();
+      send(encode_u64(index), to, kTagAssign);
+      if (index == kStop) --open_slots;
+    };
+    auto hello = [&](const Message& message) {
+      ++hellos;
+      const auto slots = static_cast<long>(decode_u64(message.bytes));
+      open_slots += slots;
+      for (long s = 0; s < slots; ++s) assign(message.from);
+    };
+    // Every rank's first jobs before the root's own, so that a rank that comes late still gets
+    // its share (and the tests of a failing rank their failure).
+    Message message;
+    while (hellos < size_ - 1)
+      if (poll(MPI_ANY_SOURCE, kTagHello, message))
+        hello(message);
+      else
+        std::this_thread::sleep_for(kPoll);
     std::atomic<int> running{threads};
     std::vector<std::thread> pool;
     for (int t = 0; t < threads; ++t)
@@ -169,25 +192,12 @@ class MpiCluster final : public Cluster {
         }
         --running;
       });
-    int hellos = 0;
-    long open_slots = 0;
-    auto assign = [&](int to) {
-      const std::uint64_t index = next();
-      send(encode_u64(index), to, kTagAssign);
-      if (index == kStop) --open_slots;
-    };
-    Message message;
-    while (hellos < size_ - 1 || open_slots > 0 || running > 0) {
+    while (open_slots > 0 || running > 0) {
       if (!poll(MPI_ANY_SOURCE, MPI_ANY_TAG, message)) {
         std::this_thread::sleep_for(kPoll);
         continue;
       }
-      if (message.tag == kTagHello) {
-        ++hellos;
-        const auto slots = static_cast<long>(decode_u64(message.bytes));
-        open_slots += slots;
-        for (long s = 0; s < slots; ++s) assign(message.from);
-      } else if (message.tag == kTagResult) {
+      if (message.tag == kTagResult) {
         const std::uint64_t index = decode_u64(message.bytes);
         const bool ok = message.bytes[sizeof index] == 1;
         std::string body = message.bytes.substr(sizeof index + 1);
@@ -208,8 +218,10 @@ class MpiCluster final : public Cluster {
 
   // Any other rank: `threads` run what the root hands out; this thread carries the messages.
   void work(int threads, const DistributedJob& given_job) {
+    const long pool_number = ++pools_;
+    std::atomic<long> started{0};
     const DistributedJob job = [&](std::size_t index) {
-      fail_when_told();
+      fail_when_told(pool_number, started++);
       return given_job(index);
     };
     std::mutex mutex;
@@ -266,17 +278,18 @@ class MpiCluster final : public Cluster {
     for (auto& t : pool) t.join();
   }
 
-  // For the tests of a failing rank: with GAME_TEST_RANK_FAILS_AFTER=N in its environment, a
-  // rank other than the root throws in its job N + 1 (counted over every stage).
-  static void fail_when_told() {
-    static const char* after = std::getenv("GAME_TEST_RANK_FAILS_AFTER");
-    static std::atomic<long> jobs{0};
-    if (after && jobs++ >= std::atol(after))
-      throw std::runtime_error(fmt::format("failing as GAME_TEST_RANK_FAILS_AFTER={} asks (a test of a failing rank)", after));
+  // For the tests of a failing rank: with GAME_TEST_RANK_FAILS=P:N in its environment, a rank
+  // other than the root throws in its job N + 1 of the P-th run_jobs of the command.
+  static void fail_when_told(long pool, long job) {
+    static const char* told = std::getenv("GAME_TEST_RANK_FAILS");
+    long p = 0, n = 0;
+    if (told && std::sscanf(told, "%ld:%ld", &p, &n) == 2 && pool == p && job >= n)
+      throw std::runtime_error(fmt::format("failing as GAME_TEST_RANK_FAILS={} asks (a test of a failing rank)", told));
   }
 
   int rank_ = 0;
   int size_ = 1;
+  long pools_ = 0;  // run_jobs calls so far (on the ranks other than the root)
 };
 
 }  // namespace

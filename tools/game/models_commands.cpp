@@ -12,6 +12,7 @@
 
 #include "data/dataset_file.h"
 #include "data/dataset_tensors.h"
+#include "distributed/cluster.h"
 #include "game/cli.h"
 #include "game/progress.h"
 #include "models/bank_file.h"
@@ -60,6 +61,7 @@ void run_train(const TrainOptions& o, const GlobalOptions& global) {
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", o.data, e.what()));
   }
+  if (!world().is_root()) return;  // under MPI the root refits and writes
   progress.finish(fmt::format("{} networks trained, {:.1f}s", trained.networks.size(), progress.elapsed_seconds()));
   trained.report["data"] = o.data;
   save_bank(o.out, trained.bank, trained.report);
