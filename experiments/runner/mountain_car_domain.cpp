@@ -1,14 +1,14 @@
 #include "experiments/runner/mountain_car_domain.h"
 
 #include <algorithm>
-#include <atomic>
-#include <mutex>
+#include <numeric>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include "data/collect.h"
 #include "data/dataset_file.h"
+#include "distributed/cluster.h"
 #include "envs/registry.h"
 #include "experiments/runner/search_summary.h"
 #include "experiments/runner/transfer_tests.h"
@@ -21,7 +21,6 @@
 #include "transfer/q_value_reuse.h"
 #include "transfer/sarsa_tuning.h"
 #include "util/errors.h"
-#include "util/parallel_jobs.h"
 #include "util/seed_streams.h"
 
 namespace game {
@@ -67,35 +66,51 @@ nlohmann::json tune_agent(const fs::path& file, const nlohmann::json& agent_iden
                    {"episodes", grid.episodes},
                    {"base", sarsa_json(base.sarsa)},
                    {"grid", {{"alpha", grid.alpha}, {"lambda", grid.lambda}, {"epsilon", grid.epsilon}}}});
-  if (fs::exists(file)) {
+  // Every rank takes part: the root's file when it holds this grid, else the grid's runs over
+  // every rank's threads; the root writes the file and every rank gets the same table.
+  Cluster& ranks = world();
+  nlohmann::json known;
+  if (ranks.is_root() && fs::exists(file)) {
     try {
       const nlohmann::json j = read_json(file);
-      if (j.at("identity") == identity) return j;
+      if (j.at("identity") == identity) known = j;
     } catch (const std::exception&) {
     }
   }
+  const std::string shared = ranks.broadcast(known.is_null() ? "" : known.dump());
+  if (!shared.empty()) return nlohmann::json::parse(shared);
   // Each (setting, seed): `episodes` episodes of learning, no stop at the threshold.
-  const long jobs = static_cast<long>(grid_settings(base.sarsa, grid).size() * seeds.size());
-  std::atomic<long> done{0};
-  std::mutex report_mutex;
-  const SettingScore score = [&](const SarsaSettings& settings, std::uint64_t seed) {
-    auto env = make_environment(kTarget);
-    TargetLearningSpec spec = base;
-    spec.sarsa = settings;
-    spec.min_episodes = spec.max_episodes = grid.episodes;
-    const TargetLearningResult r = learn_target(*env, spec, prior, seed);
-    double total = 0;
-    for (int steps : r.steps) total += steps;
-    const long finished = ++done;
-    if (report) {
-      std::lock_guard<std::mutex> lock(report_mutex);
-      report("tuning: " + agent_name, finished, jobs);
-    }
-    return total / static_cast<double>(r.steps.size());
+  const std::vector<SarsaSettings> settings = grid_settings(base.sarsa, grid);
+  std::vector<std::size_t> runs(settings.size() * seeds.size());
+  std::iota(runs.begin(), runs.end(), std::size_t{0});
+  std::vector<double> scores(runs.size());
+  long done = 0;
+  ranks.run_jobs(
+      runs, threads,
+      [&](std::size_t run) {
+        auto env = make_environment(kTarget);
+        TargetLearningSpec spec = base;
+        spec.sarsa = settings[run / seeds.size()];
+        spec.min_episodes = spec.max_episodes = grid.episodes;
+        const TargetLearningResult r = learn_target(*env, spec, prior, seeds[run % seeds.size()]);
+        double total = 0;
+        for (int steps : r.steps) total += steps;
+        return nlohmann::json(total / static_cast<double>(r.steps.size())).dump();
+      },
+      [&](std::size_t run, const std::string& score) {
+        scores[run] = nlohmann::json::parse(score).get<double>();
+        if (report) report("tuning: " + agent_name, ++done, static_cast<long>(runs.size()));
+      });
+  scores = nlohmann::json::parse(ranks.broadcast(nlohmann::json(scores).dump())).get<std::vector<double>>();
+  // The grid's scores, looked up by setting and seed (tune_sarsa asks for each once).
+  const SettingScore score = [&](const SarsaSettings& s, std::uint64_t seed) {
+    for (std::size_t k = 0; k < settings.size(); ++k)
+      if (sarsa_json(settings[k]) == sarsa_json(s))
+        for (std::size_t i = 0; i < seeds.size(); ++i)
+          if (seeds[i] == seed) return scores[k * seeds.size() + i];
+    throw ProgrammingError("tune_agent: tune_sarsa asked for a setting or seed outside its grid");
   };
-  const TuningResult result = tune_sarsa(base.sarsa, grid, seeds, score, [&](std::size_t count, const std::function<void(std::size_t)>& job) {
-    run_parallel_jobs(count, threads, job);
-  });
+  const TuningResult result = tune_sarsa(base.sarsa, grid, seeds, score);
   nlohmann::json table = nlohmann::json::array();
   for (const GridPoint& p : result.points) {
     nlohmann::json row = sarsa_json(p.settings);
@@ -104,7 +119,7 @@ nlohmann::json tune_agent(const fs::path& file, const nlohmann::json& agent_iden
   }
   const nlohmann::json j = {
       {"identity", identity}, {"table", table}, {"best", result.best}, {"best_sarsa", sarsa_json(result.points[result.best].settings)}};
-  write_json(file, j);
+  if (ranks.is_root()) write_json(file, j);
   return j;
 }
 
@@ -176,7 +191,7 @@ void MountainCarDomain::tune(const ExperimentData& data, const std::vector<Trans
   std::vector<std::uint64_t> trial_seeds;
   for (int t = 0; t < config_.transfer_trials; ++t) trial_seeds.push_back(trial_seed(t));
   const std::vector<std::uint64_t> seeds = tuning_seeds(config_.seed, config_.tuning->seeds, trial_seeds);
-  fs::create_directories(data.out / "tuning");
+  if (world().is_root()) fs::create_directories(data.out / "tuning");
   for (std::size_t a = 0; a < agents.size(); ++a) {
     Learner& learner = learners_[a];
     progress("tuning: " + agents[a].name, 0, 1);

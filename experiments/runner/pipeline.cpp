@@ -173,11 +173,9 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
   MappedFitness fitness(models.bank, source_data);
   const ExperimentData data{out, source_data, target_data, models, fitness, plans, std::move(searches)};
 
-  // The root prepares the agents first (a domain may tune them and write its files); the
-  // other ranks then prepare the same agents, reading those files back.
-  std::vector<TransferAgent> agents;
-  on_root(ranks, [&] { agents = domain.prepare_agents(data, options, report); });
-  if (!ranks.is_root()) agents = domain.prepare_agents(data, options, report);
+  // Every rank prepares the agents (a domain that tunes them spreads its runs over the ranks,
+  // the root writing its files).
+  const std::vector<TransferAgent> agents = domain.prepare_agents(data, options, report);
   clock.lap("agents");
   const TrialFiles trials = transfer_stage(ranks, domain, agents, out, options.threads, report);
   clock.lap("transfer");

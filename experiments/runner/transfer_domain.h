@@ -80,6 +80,8 @@ class TransferDomain {
   virtual TrainerOptions models_options() const = 0;
   virtual std::vector<SearchPlan> searches() const = 0;
 
+  // Called on every rank of an MPI job (distributed/cluster.h), which must all end with the
+  // same agents: work spread over the ranks is collective, files are the root's to write.
   virtual std::vector<TransferAgent> prepare_agents(const ExperimentData& data, const ExperimentOptions& options,
                                                     const ExperimentProgress& progress) = 0;
   virtual int transfer_trials() const = 0;
