@@ -266,15 +266,15 @@ TEST(Experiment, MpiFailingRankStopsTheRunWithOneErrorAndItsTrialsResume) {
   ScratchDir dir;
   const fs::path out = dir.file("failing");
   std::string err;
-  // Rank 1 throws in its third transfer trial: the 9th job pool, after the models', the three
-  // searches' and the four agents' tuning (every rank gets its first jobs before the root's).
+  // Rank 1 throws in its third transfer trial (every rank gets its first jobs of a stage before
+  // the root's own threads start, so rank 1 gets more than two of the 16).
   const std::string command =
-      "GAME_TEST_RANK_FAILS=9:2 " + mpirun(2) + " experiment mountain-car --threads 1 --config " + tiny_config() + " --out " + out.string();
+      "GAME_TEST_RANK_FAILS=transfer:2 " + mpirun(2) + " experiment mountain-car --threads 1 --config " + tiny_config() + " --out " + out.string();
   EXPECT_NE(run_capturing(command, dir.file("err"), &err), 0);
   std::size_t errors = 0;
   for (std::size_t at = err.find("game: error:"); at != std::string::npos; at = err.find("game: error:", at + 1)) ++errors;
   EXPECT_EQ(errors, 1u) << err;
-  EXPECT_NE(err.find("game: error: rank 1: failing as GAME_TEST_RANK_FAILS=9:2 asks"), std::string::npos) << err;
+  EXPECT_NE(err.find("game: error: rank 1: failing as GAME_TEST_RANK_FAILS=transfer:2 asks"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
   std::size_t finished = 0;
   for (const auto& entry : fs::recursive_directory_iterator(out / "transfer")) finished += entry.is_regular_file() ? 1 : 0;

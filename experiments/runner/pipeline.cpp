@@ -108,6 +108,7 @@ TrialFiles transfer_stage(Cluster& ranks, const TransferDomain& domain, const st
   ranks.run_jobs(
       missing, threads,
       [&](std::size_t index) {
+        fail_here_for_tests(ranks, "transfer");
         const std::uint64_t seed = domain.trial_seed(trial_of(index));
         nlohmann::json j = agents[agent_of(index)].identity();
         j.update({{"trial", trial_of(index)}, {"seed", seed}});

@@ -1,5 +1,6 @@
 #include "distributed/cluster.h"
 
+#include <atomic>
 #include <cstdlib>
 #include <exception>
 #include <mutex>
@@ -46,6 +47,17 @@ void on_root(Cluster& ranks, const std::function<void()>& work) {
   if (!failure.empty()) ranks.note_shared_failure();
   if (local) std::rethrow_exception(local);
   if (!failure.empty()) throw StoppedByRoot(failure);
+}
+
+void fail_here_for_tests(const Cluster& ranks, const std::string& stage) {
+  static const char* told = std::getenv("GAME_TEST_RANK_FAILS");
+  static std::atomic<long> calls{0};
+  if (!told || ranks.is_root()) return;
+  const std::string spec = told;
+  const auto colon = spec.find(':');
+  if (colon == std::string::npos || spec.substr(0, colon) != stage) return;
+  if (calls++ >= std::atol(spec.c_str() + colon + 1))
+    throw std::runtime_error(fmt::format("failing as GAME_TEST_RANK_FAILS={} asks (a test of a failing rank)", spec));
 }
 
 void LocalCluster::run_jobs(const std::vector<std::size_t>& indices, int threads, const DistributedJob& job, const JobDone& done) {

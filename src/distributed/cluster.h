@@ -68,6 +68,10 @@ void set_world(Cluster* live);
 // run_jobs does (the root rethrows it, the others throw StoppedByRoot with its message).
 void on_root(Cluster& ranks, const std::function<void()>& work);
 
+// For the tests of a failing rank: with GAME_TEST_RANK_FAILS=STAGE:N in the environment, a
+// rank other than the root throws in its call N + 1 of fail_here_for_tests(STAGE).
+void fail_here_for_tests(const Cluster& ranks, const std::string& stage);
+
 // One process: run_jobs is run_parallel_jobs over the indices.
 class LocalCluster final : public Cluster {
  public:

@@ -14,8 +14,6 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <deque>
 #include <exception>
@@ -217,13 +215,7 @@ class MpiCluster final : public Cluster {
   }
 
   // Any other rank: `threads` run what the root hands out; this thread carries the messages.
-  void work(int threads, const DistributedJob& given_job) {
-    const long pool_number = ++pools_;
-    std::atomic<long> started{0};
-    const DistributedJob job = [&](std::size_t index) {
-      fail_when_told(pool_number, started++);
-      return given_job(index);
-    };
+  void work(int threads, const DistributedJob& job) {
     std::mutex mutex;
     std::condition_variable wake;
     std::deque<std::uint64_t> inbox;
@@ -278,18 +270,8 @@ class MpiCluster final : public Cluster {
     for (auto& t : pool) t.join();
   }
 
-  // For the tests of a failing rank: with GAME_TEST_RANK_FAILS=P:N in its environment, a rank
-  // other than the root throws in its job N + 1 of the P-th run_jobs of the command.
-  static void fail_when_told(long pool, long job) {
-    static const char* told = std::getenv("GAME_TEST_RANK_FAILS");
-    long p = 0, n = 0;
-    if (told && std::sscanf(told, "%ld:%ld", &p, &n) == 2 && pool == p && job >= n)
-      throw std::runtime_error(fmt::format("failing as GAME_TEST_RANK_FAILS={} asks (a test of a failing rank)", told));
-  }
-
   int rank_ = 0;
   int size_ = 1;
-  long pools_ = 0;  // run_jobs calls so far (on the ranks other than the root)
 };
 
 }  // namespace
