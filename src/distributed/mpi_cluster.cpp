@@ -169,8 +169,8 @@ class MpiCluster final : public Cluster {
       open_slots += slots;
       for (long s = 0; s < slots; ++s) assign(message.from);
     };
-    // Every rank's first jobs before the root's own, so that a rank that comes late still gets
-    // its share (and the tests of a failing rank their failure).
+    // Every rank's first jobs before the root's own, so that a rank that comes late (it was
+    // still loading the run folder's files) still gets its share.
     Message message;
     while (hellos < size_ - 1)
       if (poll(MPI_ANY_SOURCE, kTagHello, message))
