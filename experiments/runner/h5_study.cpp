@@ -93,7 +93,7 @@ std::vector<TransferAgent> H5Study::prepare_agents(const ExperimentData& data, c
       nlohmann::json j = run_search_trials(
           *searcher, [&] { return make_objective(objective, objectives.inputs, objectives.settings); }, source_task, target_task,
           config_.search_trials, config_.search_fes, derive_seed(seed(), seed_streams::kH5Search),
-          [&](int, const SearchResult&) { progress(stage, ++done, config_.search_trials); });
+          [&](int, const nlohmann::json&) { progress(stage, ++done, config_.search_trials); });
       j["objective"] = objective;
       return j;
     });
