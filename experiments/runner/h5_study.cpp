@@ -193,10 +193,25 @@ nlohmann::json H5Study::rerank_rows(const std::vector<TransferAgent>& agents, co
   return rows;
 }
 
-nlohmann::json H5Study::summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const {
-  const auto objectives = scores_["objectives"].get<std::vector<std::string>>();
+namespace {
+
+// The candidate whose mapping `origin` found ("" when none did).
+std::string agent_found_by(const std::vector<TransferAgent>& agents, const std::string& origin) {
+  for (const TransferAgent& agent : agents)
+    if (std::find(agent.found_by.begin(), agent.found_by.end(), origin) != agent.found_by.end()) return agent.name;
+  return "";
+}
+
+}  // namespace
+
+struct H5Study::CandidateTable {
   nlohmann::json rows = nlohmann::json::array();
-  std::map<std::string, std::vector<double>> score_columns, benefit_columns;
+  std::map<std::string, std::vector<double>> scores, benefits;  // by objective; by benefit, oriented
+};
+
+H5Study::CandidateTable H5Study::candidate_table(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials,
+                                                 const std::vector<std::string>& objectives) const {
+  CandidateTable table;
   std::ostringstream csv;
   csv << "candidate,found_by,mapping";
   for (const auto& o : objectives) csv << "," << o;
@@ -208,65 +223,78 @@ nlohmann::json H5Study::summarize(const ExperimentData& data, const std::vector<
     const nlohmann::json& scores = scores_["scores"].at(agent.name);
     std::vector<double> times;
     for (const auto& t : trials[a]) times.push_back(trial_time(benefits_, t));
-    rows.push_back({{"name", agent.name},
-                    {"mapping", agent.mapping->id()},
-                    {"description", describe(*agent.mapping, data.source.task, data.models.bank.task())},
-                    {"found_by", agent.found_by},
-                    {"scores", scores},
-                    {"benefits", measured},
-                    {"times", times}});
+    table.rows.push_back({{"name", agent.name},
+                          {"mapping", agent.mapping->id()},
+                          {"description", describe(*agent.mapping, data.source.task, data.models.bank.task())},
+                          {"found_by", agent.found_by},
+                          {"scores", scores},
+                          {"benefits", measured},
+                          {"times", times}});
     std::string by;
     for (const auto& f : agent.found_by) by += (by.empty() ? "" : "+") + f;
     csv << "\"" << agent.name << "\",\"" << by << "\",\"" << agent.mapping->id() << "\"";
     for (const auto& o : objectives) {
       csv << "," << fmt::format("{:.10g}", scores.at(o).get<double>());
-      score_columns[o].push_back(scores.at(o).get<double>());
+      table.scores[o].push_back(scores.at(o).get<double>());
     }
     for (const auto& b : benefit_names()) {
       csv << "," << fmt::format("{:.10g}", measured[b].get<double>());
-      benefit_columns[b].push_back(measured["oriented"][b].get<double>());
+      table.benefits[b].push_back(measured["oriented"][b].get<double>());
     }
     csv << "," << measured["reached"].get<int>() << "," << trials[a].size() << "\n";
   }
   write_file_atomically((data.out / "h5.csv").string(), csv.str());
+  return table;
+}
 
+nlohmann::json H5Study::correlation_rows(const CandidateTable& table, const std::vector<std::string>& objectives) const {
   nlohmann::json correlations = nlohmann::json::array();
-  std::string best;
-  double best_rho = -2;
   std::uint64_t index = 0;
   for (const auto& o : objectives)
     for (const auto& b : benefit_names()) {
       const CorrelationInterval c =
-          spearman_bootstrap(score_columns[o], benefit_columns[b], config_.bootstrap, derive_seed(seed(), seed_streams::kH5Bootstrap, index++));
+          spearman_bootstrap(table.scores.at(o), table.benefits.at(b), config_.bootstrap, derive_seed(seed(), seed_streams::kH5Bootstrap, index++));
       correlations.push_back({{"objective", o},
                               {"benefit", b},
                               {"rho", c.rho},
                               {"low", c.low},
                               {"high", c.high},
-                              {"n", score_columns[o].size()},
+                              {"n", table.scores.at(o).size()},
                               {"resamples", c.resamples},
                               {"goal_met", b == "time_to_threshold" && c.rho >= kGoalRho && c.low > 0}});
-      if (b == "time_to_threshold" && c.rho > best_rho) best_rho = c.rho, best = o;
     }
-  // The searched objectives' mappings against the hand-coded one and the paper fitness's.
-  TimesByAgent times;
-  for (const auto& row : rows) times[row["name"].get<std::string>()] = row["times"].get<std::vector<double>>();
-  auto found = [&](const std::string& origin) -> std::string {
-    for (const TransferAgent& agent : agents)
-      if (std::find(agent.found_by.begin(), agent.found_by.end(), origin) != agent.found_by.end()) return agent.name;
-    return "";
-  };
-  TransferTests tests(times);
+  return correlations;
+}
+
+nlohmann::json H5Study::searched_rows(const std::vector<TransferAgent>& agents, const std::string& best, const std::string& paper,
+                                      TransferTests& tests) const {
   nlohmann::json searched = nlohmann::json::array();
-  const std::string paper = found("search:fitness").empty() ? found("game") : found("search:fitness");
   for (const std::string& objective : config_.search_objectives) {
-    const std::string agent = found("search:" + objective);
+    const std::string agent = agent_found_by(agents, "search:" + objective);
     if (agent.empty()) continue;
     nlohmann::json entry = {{"objective", objective}, {"candidate", agent}, {"best_predicting", objective == best}};
     if (agent != "hand-coded") entry["vs_hand_coded"] = tests.test("searched " + objective, agent, "hand-coded");
     if (!paper.empty() && agent != paper) entry["vs_paper_fitness_best"] = tests.test("searched " + objective, agent, paper);
     searched.push_back(entry);
   }
+  return searched;
+}
+
+nlohmann::json H5Study::summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const {
+  const auto objectives = scores_["objectives"].get<std::vector<std::string>>();
+  const CandidateTable table = candidate_table(data, agents, trials, objectives);
+  const nlohmann::json correlations = correlation_rows(table, objectives);
+  std::string best;
+  double best_rho = -2;
+  for (const auto& c : correlations)
+    if (c["benefit"] == "time_to_threshold" && c["rho"].get<double>() > best_rho) best_rho = c["rho"], best = c["objective"];
+  // The searched objectives' mappings against the hand-coded one and the paper fitness's.
+  TimesByAgent times;
+  for (const auto& row : table.rows) times[row["name"].get<std::string>()] = row["times"].get<std::vector<double>>();
+  TransferTests tests(times);
+  const std::string paper =
+      agent_found_by(agents, "search:fitness").empty() ? agent_found_by(agents, "game") : agent_found_by(agents, "search:fitness");
+  const nlohmann::json searched = searched_rows(agents, best, paper, tests);
   const nlohmann::json rerank = rerank_rows(agents, trials, objectives);
   nlohmann::json hypotheses = nlohmann::json::array();
   for (const auto& c : correlations)
@@ -280,9 +308,9 @@ nlohmann::json H5Study::summarize(const ExperimentData& data, const std::vector<
           {"domain", domain_->name()},
           {"objectives", objectives},
           {"benefits", benefit_names()},
-          {"benefit_sign", rows.empty() ? nlohmann::json(nullptr) : rows[0]["benefits"]["sign"]},
+          {"benefit_sign", table.rows.empty() ? nlohmann::json(nullptr) : table.rows[0]["benefits"]["sign"]},
           {"trials", config_.trials},
-          {"candidates", rows},
+          {"candidates", table.rows},
           {"correlations", correlations},
           {"best_objective", best},
           {"best_objective_rho", best_rho},

@@ -24,6 +24,10 @@
 #include "objectives/objective_factory.h"
 
 namespace game {
+class TransferTests;
+}
+
+namespace game {
 
 class H5Study final : public TransferDomain {
  public:
@@ -50,6 +54,14 @@ class H5Study final : public TransferDomain {
   const BenefitSpec& benefit_spec() const { return benefits_; }
 
  private:
+  // The summary's parts: one row per candidate (scores, benefits, times) written to OUT/h5.csv
+  // too; each score's Spearman against each benefit; the searched objectives' mappings tested.
+  struct CandidateTable;
+  CandidateTable candidate_table(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials,
+                                 const std::vector<std::string>& objectives) const;
+  nlohmann::json correlation_rows(const CandidateTable& table, const std::vector<std::string>& objectives) const;
+  nlohmann::json searched_rows(const std::vector<TransferAgent>& agents, const std::string& best, const std::string& paper,
+                               TransferTests& tests) const;
   nlohmann::json rerank_rows(const std::vector<TransferAgent>& agents, const TrialFiles& trials, const std::vector<std::string>& objectives) const;
 
   std::unique_ptr<TransferDomain> domain_;
