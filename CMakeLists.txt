@@ -36,7 +36,7 @@ if(GAME_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter)
 
 add_subdirectory(src)
 add_subdirectory(envs)

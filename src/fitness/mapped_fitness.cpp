@@ -44,11 +44,11 @@ KernelNetwork kernel_network(const StackedMlp& stack, std::int64_t row) {
 MappedFitness::MappedFitness(const TransitionBank& target_models, const TransitionDataset& source_data)
     : bank_(target_models), source_task_(source_data.task), space_(MappingSpace::between(source_data.task, target_models.task())) {
   if (source_data.size() == 0) throw InputError(fmt::format("fitness: the source dataset ({}) has no tuples", source_task_.name));
-  const ScaledTransitions t = scaled_transitions(source_data);
+  const ScaledTransitions scaled = scaled_transitions(source_data);
   // Sort by source action so each action's tuples are one contiguous block.
-  const torch::Tensor order = std::get<1>(t.actions.sort(/*stable=*/true, 0, false));
-  states_ = t.states.index_select(0, order).contiguous();
-  next_states_ = t.next_states.index_select(0, order).contiguous();
+  const torch::Tensor order = std::get<1>(scaled.actions.sort(/*stable=*/true, 0, false));
+  states_ = scaled.states.index_select(0, order).contiguous();
+  next_states_ = scaled.next_states.index_select(0, order).contiguous();
   const auto counts = source_data.action_counts();
   block_start_.push_back(0);
   for (long c : counts) block_start_.push_back(block_start_.back() + c);

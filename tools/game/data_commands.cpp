@@ -177,9 +177,9 @@ void register_data_commands(CLI::App& app, const GlobalOptions& global, CommandT
   auto* info = data->add_subcommand("info", "Print a dataset's metadata and counts as JSON");
   info->add_option("file", *path, "Dataset file")->required();
   table.add(info, [path] {
-    const TransitionDataset data = load_dataset(*path);
-    nlohmann::json summary = dataset_summary(data);
-    summary["task"] = task_to_json(data.task);
+    const TransitionDataset dataset = load_dataset(*path);
+    nlohmann::json summary = dataset_summary(dataset);
+    summary["task"] = task_to_json(dataset.task);
     std::cout << summary.dump(2) << std::endl;
   });
 }
