@@ -94,6 +94,12 @@ foreach(case RefusesBadConfigsAndFoldersWithOneLine EvolveSearchesAnotherObjecti
   add_test(NAME H5Experiment.${case} COMMAND h5_experiment_test --gtest_filter=H5Experiment.${case})
   set_tests_properties(H5Experiment.${case} PROPERTIES FIXTURES_REQUIRED tiny_experiment LABELS e2e TIMEOUT 300)
 endforeach()
+if(GAME_WITH_MPI)
+  target_compile_definitions(h5_experiment_test PRIVATE GAME_MPIRUN="${MPIEXEC_EXECUTABLE}")
+  add_test(NAME H5Experiment.MpiTwoRanksGiveTheOneProcessFiles COMMAND h5_experiment_test --gtest_filter=H5Experiment.MpiTwoRanksGiveTheOneProcessFiles)
+  set_tests_properties(H5Experiment.MpiTwoRanksGiveTheOneProcessFiles PROPERTIES
+                       FIXTURES_REQUIRED "tiny_experiment;tiny_h5" LABELS "e2e;mpi" TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
 # The Keepaway experiment end to end on a tiny config (its own runs; no fixture).
 add_executable(keepaway_experiment_test keepaway_experiment_test.cpp)
 target_link_libraries(keepaway_experiment_test PRIVATE game_util nlohmann_json::nlohmann_json fmt::fmt GTest::gtest GTest::gtest_main)

@@ -120,6 +120,25 @@ TEST(H5Experiment, ResumesAfterKillsInTheSearchAndTransferStagesWithIdenticalFil
   EXPECT_EQ(results_of(cut), results_of(whole));
 }
 
+// Over 2 MPI ranks (GAME_WITH_MPI) the study leaves the files one process does.
+TEST(H5Experiment, MpiTwoRanksGiveTheOneProcessFiles) {
+#ifndef GAME_MPIRUN
+  GTEST_SKIP() << "built without MPI (GAME_WITH_MPI=OFF)";
+#else
+  const fs::path whole = kStudy / "out";
+  ASSERT_TRUE(fs::exists(whole / "summary.json")) << "needs H5Experiment.TinyStudyHasEveryScoreBenefitCorrelationAndFigure";
+  ScratchDir dir;
+  const fs::path out = dir.path() / "ranks";
+  const std::string mpirun = std::string(GAME_MPIRUN) + " --allow-run-as-root --oversubscribe -np 2 " + GAME_BINARY + " ";
+  const std::string command = study(out);
+  ASSERT_EQ(std::system((mpirun + command.substr(0, command.find(" --threads 2")) + " --threads 1" +
+                         command.substr(command.find(" --threads 2") + 12) + " >/dev/null 2>&1")
+                            .c_str()),
+            0);
+  EXPECT_EQ(results_of(out), results_of(whole));
+#endif
+}
+
 TEST(H5Experiment, RefusesBadConfigsAndFoldersWithOneLine) {
   ASSERT_TRUE(fs::exists(fs::path(from_run()) / "summary.json")) << "needs the fixture Experiment.TinyRunProducesACompleteReport";
   ScratchDir dir;

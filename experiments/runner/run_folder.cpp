@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "distributed/cluster.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 
@@ -41,10 +42,12 @@ void claim_run_folder(const fs::path& out, const nlohmann::json& identity, const
 }
 
 nlohmann::json stage_json(const fs::path& file, const std::function<nlohmann::json()>& make) {
-  if (fs::exists(file)) return read_json(file);
-  nlohmann::json result = make();
-  write_json(file, result);
-  return result;
+  Cluster& ranks = world();
+  if (ranks.broadcast(ranks.is_root() && fs::exists(file) ? "done" : "").empty()) {
+    const nlohmann::json result = make();
+    on_root(ranks, [&] { write_json(file, result); });
+  }
+  return read_json(file);
 }
 
 }  // namespace game

@@ -31,7 +31,9 @@ void write_json(const std::filesystem::path& path, const nlohmann::json& j);
 void claim_run_folder(const std::filesystem::path& out, const nlohmann::json& identity, const ExperimentOptions& options,
                       const std::vector<std::string>& subfolders);
 
-// A stage's JSON file: read back when it exists, otherwise made and written.
+// A stage's JSON file: read back when it exists, otherwise made (by every rank: `make` may
+// hand out work over the ranks, distributed/cluster.h) and written by the root, then read
+// back by every rank.
 nlohmann::json stage_json(const std::filesystem::path& file, const std::function<nlohmann::json()>& make);
 
 }  // namespace game
