@@ -6,6 +6,7 @@
 #include "envs/registry.h"
 #include "experiments/runner/config_reader.h"
 #include "experiments/runner/searcher_config.h"
+#include "experiments/runner/shared_config_keys.h"
 #include "search/game_search.h"
 #include "search/master_search.h"
 
@@ -53,15 +54,7 @@ KeepawayExperimentConfig KeepawayExperimentConfig::from_json(const nlohmann::jso
   r.read("transition", c.transition, {"cycle", "decision"});
   r.read("shared_weights", c.shared_weights);
   r.read("target_episodes", c.target_episodes, 1, 10'000'000);
-  r.read("folds", c.folds, 0, 100);
-  r.read("test_fraction", c.test_fraction, 0.0, 0.9);
-  if (const auto& grid = r.raw("grid"); !grid.is_null()) {
-    c.grid = grid_from_json(grid, origin + ": grid");
-    c.grid_json = grid;
-  }
-  r.read("search_trials", c.search_trials, 1, 100'000);
-  r.read("search_fes", c.search_fes, 1L, 1'000'000'000L);
-  read_searchers(r, c.searchers, {"game", "rmhc"});
+  read_shared_keys(r, c, {"game", "rmhc"});
   r.read("transfer_trials", c.transfer_trials, 1, 100'000);
   r.read("threshold_seconds", c.threshold_seconds, 0.0, 1e6);
   r.read("threshold_window", c.threshold_window, 1, 10'000'000);

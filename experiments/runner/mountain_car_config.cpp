@@ -4,6 +4,7 @@
 
 #include "envs/registry.h"
 #include "experiments/runner/config_reader.h"
+#include "experiments/runner/shared_config_keys.h"
 #include "rl/learning_defaults.h"
 #include "search/game_search.h"
 #include "util/errors.h"
@@ -63,15 +64,7 @@ MountainCarExperimentConfig MountainCarExperimentConfig::from_json(const nlohman
   r.read("seed", c.seed);
   r.read("source_episodes", c.source_episodes, 1, 10'000'000);
   r.read("target_exploration_episodes", c.target_exploration_episodes, 1, 10'000'000);
-  r.read("folds", c.folds, 0, 100);
-  r.read("test_fraction", c.test_fraction, 0.0, 0.9);
-  if (const auto& grid = r.raw("grid"); !grid.is_null()) {
-    c.grid = grid_from_json(grid, origin + ": grid");
-    c.grid_json = grid;
-  }
-  r.read("search_trials", c.search_trials, 1, 100'000);
-  r.read("search_fes", c.search_fes, 1L, 1'000'000'000L);
-  read_searchers(r, c.searchers, {"game", "rmhc", "master"});
+  read_shared_keys(r, c, {"game", "rmhc", "master"});
   r.read("transfer_trials", c.transfer_trials, 1, 100'000);
   r.read("threshold_steps", c.threshold_steps, 1.0, 1e9);
   r.read("threshold_window", c.threshold_window, 1, 1'000'000);
