@@ -6,13 +6,17 @@ target_include_directories(game_util PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOUR
 
 # The ranks a command runs on: one process, or an MPI job's (GAME_WITH_MPI); only
 # mpi_cluster.cpp sees MPI, so nothing else recompiles with it.
+# game_cluster is the one-process world alone, for the torch-free `game` front, which hands
+# MPI jobs to the full binary.
+add_library(game_cluster STATIC distributed/cluster.cpp)
+target_link_libraries(game_cluster PUBLIC game_util fmt::fmt)
 if(GAME_WITH_MPI)
-  add_library(game_distributed STATIC distributed/cluster.cpp distributed/mpi_cluster.cpp)
+  add_library(game_distributed STATIC distributed/mpi_cluster.cpp)
   target_link_libraries(game_distributed PRIVATE MPI::MPI_CXX)
 else()
-  add_library(game_distributed STATIC distributed/cluster.cpp distributed/no_mpi_session.cpp)
+  add_library(game_distributed STATIC distributed/no_mpi_session.cpp)
 endif()
-target_link_libraries(game_distributed PUBLIC game_util fmt::fmt)
+target_link_libraries(game_distributed PUBLIC game_cluster)
 
 # The RL substrate: tile coding, Sarsa(lambda), agent files. Plain C++, never torch.
 add_library(game_rl STATIC

@@ -38,7 +38,7 @@ target_compile_definitions(transition_trainer_test PRIVATE GAME_SOURCE_DIR="${PR
 
 # End to end: drives the real `game` binary.
 game_test(cli_test e2e 600 game_util nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>" GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(cli_test PRIVATE GAME_BINARY="$<TARGET_FILE:game>" GAME_FULL_BINARY="$<TARGET_FILE:game-torch>" GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_test game)
 
 game_test(experiment_config_test unit 120 game_experiments)

@@ -25,9 +25,11 @@ struct CommandRun {
 
 class Cli : public ::testing::Test {
  protected:
-  CommandRun game(const std::string& args) const {
+  CommandRun game(const std::string& args) const { return game_at(GAME_BINARY, args); }
+  // `program args`, its stdout, stderr and exit status.
+  CommandRun game_at(const std::string& program, const std::string& args) const {
     const std::string err_path = dir_.file("stderr.txt");
-    const std::string command = std::string(GAME_BINARY) + " " + args + " 2>" + err_path;
+    const std::string command = program + " " + args + " 2>" + err_path;
     CommandRun run;
     FILE* pipe = ::popen(command.c_str(), "r");
     char buffer[4096];
@@ -142,6 +144,37 @@ TEST_F(Cli, TheBinaryExitsTwoWithOneLineOnBadInputAndZeroOnHelp) {
   const CommandRun r = game("--help");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("Usage"), std::string::npos);
+}
+
+// The front (tools/game/front.h): env, agent and stats run without LibTorch; the rest, and the
+// help that lists every command, come from game-torch beside it, unchanged.
+TEST_F(Cli, TheFrontRunsTorchFreeCommandsWithoutLibTorchAndHandsTheRestToTheFullBinary) {
+  const CommandRun help = game("--help");
+  for (const char* command : {"env", "agent", "data", "models", "fitness", "evolve", "experiment", "stats"})
+    EXPECT_NE(help.out.find(std::string("\n  ") + command + " "), std::string::npos) << command << " missing from\n" << help.out;
+
+  const std::string full = GAME_FULL_BINARY;
+  const CommandRun front_info = game("--threads 1 env info --env keepaway-4v3");
+  const CommandRun full_info = game_at(full, "--threads 1 env info --env keepaway-4v3");
+  EXPECT_EQ(front_info.status, 0);
+  EXPECT_EQ(front_info.out, full_info.out);
+  EXPECT_EQ(game("models info " + path("none.pt")).err, game_at(full, "models info " + path("none.pt")).err);
+  expect_error("--threads 100000 env info --env mc2d", "--threads must be at most 1024, got 100000");
+  expect_error("--threads 100000 models info " + path("none.pt"), "--threads must be at most 1024, got 100000");
+
+  // What the front links: no LibTorch (that is the start-up it saves).
+  const CommandRun libraries = game_at("ldd", GAME_BINARY);
+  EXPECT_EQ(libraries.status, 0);
+  EXPECT_EQ(libraries.out.find("libtorch"), std::string::npos) << libraries.out;
+
+  // A front without its full binary says which file it could not run.
+  const std::string lone = path("lone-game");
+  std::filesystem::copy_file(GAME_BINARY, lone);
+  std::filesystem::permissions(lone, std::filesystem::perms::owner_exec, std::filesystem::perm_options::add);
+  const CommandRun orphan = game_at(lone, "models --help");
+  EXPECT_EQ(orphan.status, 2);
+  EXPECT_NE(orphan.err.find("cannot run " + path("game-torch")), std::string::npos) << orphan.err;
+  EXPECT_EQ(game_at(lone, "env info --env mc2d").status, 0);
 }
 
 class CliKeepaway : public Cli {};

@@ -1,10 +1,19 @@
-# The `game` command line. Only the commands that handle tensors (models) include torch; the
-# rest stay quick to rebuild.
-add_library(game_cli STATIC cli.cpp progress.cpp env_commands.cpp agent_commands.cpp train_options.cpp keepaway_commands.cpp data_commands.cpp models_commands.cpp search_commands.cpp experiment_command.cpp stats_commands.cpp threads.cpp)
-target_link_libraries(game_cli PUBLIC game_experiments game_stats game_fitness game_search game_mapping game_models game_data_torch game_data game_rl game_envs CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt ${TORCH_LIBRARIES})
-target_include_directories(game_cli PUBLIC ${PROJECT_SOURCE_DIR}/tools)
+# The `game` command line, in two binaries (front.h says why):
+# - game: the front, torch-free; runs env, agent and stats, and execs game-torch for the rest.
+# - game-torch: every command. Only the commands that handle tensors include torch.
+add_library(game_cli_core STATIC cli.cpp progress.cpp env_commands.cpp agent_commands.cpp train_options.cpp keepaway_commands.cpp stats_commands.cpp
+  thread_count.cpp)
+target_link_libraries(game_cli_core PUBLIC game_stats game_transfer game_mapping game_rl game_envs game_cluster CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_include_directories(game_cli_core PUBLIC ${PROJECT_SOURCE_DIR}/tools)
 
-add_executable(game main.cpp)
-target_link_libraries(game PRIVATE game_cli)
-set_target_properties(game PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_library(game_cli STATIC full_cli.cpp data_commands.cpp models_commands.cpp search_commands.cpp experiment_command.cpp threads.cpp)
+target_link_libraries(game_cli PUBLIC game_cli_core game_experiments game_fitness game_search game_models game_data_torch game_data game_distributed ${TORCH_LIBRARIES})
 target_compile_definitions(game_cli PRIVATE GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(game-torch main.cpp)
+target_link_libraries(game-torch PRIVATE game_cli)
+
+add_executable(game front_main.cpp front.cpp)
+target_link_libraries(game PRIVATE game_cli_core)
+add_dependencies(game game-torch)  # the front execs it: building (or testing) game builds both
+set_target_properties(game game-torch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

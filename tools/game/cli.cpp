@@ -28,8 +28,6 @@ bool CommandTable::run_parsed() const {
   return false;
 }
 
-namespace {}  // namespace
-
 std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
   std::vector<double> values;
   for (const auto& item : split_comma_list(text)) {
@@ -77,7 +75,8 @@ constexpr int kInternalErrorStatus = 70;  // EX_SOFTWARE
 
 }  // namespace
 
-int run_cli(int argc, const char* const* argv, std::string* error) {
+int run_command_line(int argc, const char* const* argv, const std::vector<CommandRegistrar>& registrars, int (*set_threads)(int),
+                     std::string* error) {
   CLI::App app{"GAME: evolve intertask mappings for transfer in reinforcement learning (Mountain Car 2D -> 3D)", "game"};
   app.set_help_all_flag("--help-all", "Show the help of every subcommand");
   app.require_subcommand(1);
@@ -90,13 +89,7 @@ int run_cli(int argc, const char* const* argv, std::string* error) {
                    ->capture_default_str();
 
   CommandTable table;
-  register_env_commands(app, global, table);
-  register_agent_commands(app, global, table);
-  register_data_commands(app, global, table);
-  register_models_commands(app, global, table);
-  register_search_commands(app, global, table);
-  register_experiment_commands(app, global, table);
-  register_stats_commands(app, table);
+  for (const CommandRegistrar add_commands : registrars) add_commands(app, global, table);
 
   try {
     app.parse(argc, argv);
@@ -106,7 +99,7 @@ int run_cli(int argc, const char* const* argv, std::string* error) {
   }
   global.seed_given = seed->count() > 0;
   try {
-    configure_threads(global.threads);
+    set_threads(global.threads);
     table.run_parsed();
   } catch (const ProgrammingError& e) {
     return fail(std::string(e.what()) + " (a bug in game; please report it)", error, "internal error", kInternalErrorStatus);
@@ -114,12 +107,6 @@ int run_cli(int argc, const char* const* argv, std::string* error) {
     return fail(e.what(), error);
   }
   return 0;
-}
-
-int run_cli(const std::vector<std::string>& args, std::string* error) {
-  std::vector<const char*> argv{"game"};
-  for (const auto& a : args) argv.push_back(a.c_str());
-  return run_cli(static_cast<int>(argv.size()), argv.data(), error);
 }
 
 }  // namespace game::cli

@@ -31,17 +31,26 @@ class CommandTable {
   std::vector<std::pair<CLI::App*, std::function<void()>>> commands_;
 };
 
+// A group of subcommands: adds them (with what they run) to the application.
+using CommandRegistrar = void (*)(CLI::App& app, const GlobalOptions& global, CommandTable& table);
+
 void register_env_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table);
 void register_agent_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table);
 void register_data_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table);
 void register_models_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table);
 void register_search_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table);
 void register_experiment_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table);
-void register_stats_commands(CLI::App& app, CommandTable& table);
+void register_stats_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table);
 
 // "1,2.5,-3" -> numbers; throws InputError naming `option` and the bad item.
 std::vector<double> parse_number_list(const std::string& text, const std::string& option);
 std::vector<int> parse_int_list(const std::string& text, const std::string& option);
+
+// Parses argv with the subcommands of `registrars`, sets the threads with `set_threads` (it
+// returns the count in force) and runs the parsed command: the part of run_cli() that does not
+// depend on which commands a binary holds.
+int run_command_line(int argc, const char* const* argv, const std::vector<CommandRegistrar>& registrars, int (*set_threads)(int),
+                     std::string* error);
 
 // The whole `game` command line: parses argv (argv[0] is the program name), runs the parsed
 // command and returns the exit status: 0, or 2 after printing one line "game: error: ..." on
@@ -51,7 +60,11 @@ int run_cli(int argc, const char* const* argv, std::string* error = nullptr);
 // The same with the arguments after the program name.
 int run_cli(const std::vector<std::string>& args, std::string* error = nullptr);
 
-// Sets LibTorch's intra-op threads (0 = all cores); returns the count in force.
+// --threads as a count: 0 = all cores; refuses a negative count or one past kMaxThreads.
+int resolve_threads(int requested);
+constexpr int kMaxThreads = 1024;
+
+// Sets LibTorch's intra-op threads to resolve_threads(requested); returns the count in force.
 int configure_threads(int requested);
 
 }  // namespace game::cli

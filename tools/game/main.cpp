@@ -1,4 +1,5 @@
-// game: learn explicit intertask mappings for transfer in reinforcement learning.
+// game-torch: every `game` command, LibTorch linked. The `game` front (front.h) runs the
+// torch-free commands itself and hands every other one to this binary.
 // Every failure prints one line "game: error: ..." on stderr and exits with status 2.
 
 #include "distributed/mpi_session.h"

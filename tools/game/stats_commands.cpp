@@ -11,7 +11,7 @@
 
 namespace game::cli {
 
-void register_stats_commands(CLI::App& app, CommandTable& table) {
+void register_stats_commands(CLI::App& app, const GlobalOptions&, CommandTable& table) {
   auto* stats = app.add_subcommand("stats", "Statistics on results");
   stats->require_subcommand(1);
   auto a = std::make_shared<std::string>(), b = std::make_shared<std::string>();

@@ -1,16 +1,11 @@
-#include <thread>
-
 #include <ATen/Parallel.h>
-#include <fmt/format.h>
 
 #include "game/cli.h"
-#include "util/errors.h"
 
 namespace game::cli {
 
 int configure_threads(int requested) {
-  if (requested < 0) throw InputError(fmt::format("--threads must be >= 0 (0 = all cores), got {}", requested));
-  const int threads = requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = resolve_threads(requested);
   at::set_num_threads(threads);
   return threads;
 }
