@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "util/errors.h"
+#include "util/scratch_buffer.h"
 
 namespace game {
 
@@ -70,17 +71,25 @@ const double* SarsaLambda::prior_at(const double* scaled_state, std::vector<doub
   return out.data();
 }
 
+// Stack room for the scratch of q_values: more active features than Keepaway 4v3's 19 x 32
+// tilings, more actions than any task's, so no call allocates (larger ones fall back to the heap).
+constexpr std::size_t kStackFeatures = 1024, kStackActions = 16;
+
 double SarsaLambda::q_value(const double* scaled_state, int action) const {
-  std::vector<double> values(static_cast<std::size_t>(num_actions_));
+  ScratchBuffer<double, kStackActions> values(static_cast<std::size_t>(num_actions_));
   q_values(scaled_state, values.data());
-  return values[static_cast<std::size_t>(action)];
+  return values.data()[action];
 }
 
 void SarsaLambda::q_values(const double* scaled_state, double* out) const {
-  std::vector<FeatureIndex> features(static_cast<std::size_t>(coder_->num_active()));
+  ScratchBuffer<FeatureIndex, kStackFeatures> features(static_cast<std::size_t>(coder_->num_active()));
   coder_->active_features(scaled_state, features.data());
-  std::vector<double> prior(static_cast<std::size_t>(num_actions_));
-  const double* p = prior_at(scaled_state, prior);
+  const double* p = nullptr;
+  ScratchBuffer<double, kStackActions> prior(static_cast<std::size_t>(num_actions_));
+  if (prior_) {
+    prior_(scaled_state, prior.data());
+    p = prior.data();
+  }
   for (int a = 0; a < num_actions_; ++a) out[a] = q_of(features.data(), a, p);
 }
 
