@@ -12,13 +12,13 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from report_common import hypothesis_lines, map_elites_lines, mean_curve, plt, rank_sum_lines, save, searcher_name as name, searches_of, write_text  # noqa: E402
+from report_common import hypothesis_lines, on_paper_fitness, map_elites_lines, mean_curve, plt, rank_sum_lines, save, searcher_name as name, searches_of, write_text  # noqa: E402
 
 
 
 def figure2(out, summary, searches):
     fig, ax = plt.subplots(figsize=(7, 4))
-    for algo, search in searches.items():
+    for algo, search in on_paper_fitness(searches).items():  # another objective's traces are in its own units
         traces = [t["trace"] for t in search["trials"]]
         mean = mean_curve(traces)
         length = len(mean)

@@ -14,7 +14,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from report_common import hypothesis_lines, map_elites_lines, mean_curve, plt, rank_sum_lines, save, searches_of, write_text  # noqa: E402
-from table1_report import NAMES, table1_lines  # noqa: E402  (one Table I for both drivers)
+from table1_report import display_name, on_paper_fitness, table1_lines  # noqa: E402  (one Table I for both drivers)
 
 
 def moving_average(values, window=10):
@@ -93,9 +93,9 @@ def main(out):
     searches = searches_of(out, summary["table1"])
 
     fig, ax = plt.subplots(figsize=(7, 4))
-    for algo in (a for a in searches if a != "master"):  # MASTER's one exhaustive pass has no curve to compare
+    for algo in (a for a in on_paper_fitness(searches) if a != "master"):  # MASTER's one exhaustive pass has no curve to compare
         ax.plot(range(1, 1 + len(mean_curve([t["trace"] for t in searches[algo]["trials"]]))),
-                mean_curve([t["trace"] for t in searches[algo]["trials"]]), label=NAMES.get(algo, algo))
+                mean_curve([t["trace"] for t in searches[algo]["trials"]]), label=display_name(algo))
     ax.axhline(summary["hand_coded_fitness"], color="gray", linestyle="--", label="hand-coded")
     ax.set(xlabel="fitness evaluations", ylabel="best fitness (mean over trials)", title="Figure 1: best fitness vs FEs")
     ax.legend()
@@ -128,7 +128,7 @@ def main(out):
     lines += ["## Mappings transferred", ""]
     for row in summary["transfer"]:
         if row["mapping"]:
-            found = f", found by {', '.join(NAMES.get(a, a) for a in row['found_by'])}" if row["found_by"] else ""
+            found = f", found by {', '.join(display_name(a) for a in row['found_by'])}" if row["found_by"] else ""
             lines.append(f"- **{row['agent']}** ({row['method']}): `{row['mapping']}`, offline fitness {row['offline_fitness']:.6f}{found}")
             if row["blend_weights"]:
                 lines.append("  - blend weights (1/MSE of each single action mapping, normalised per target action; "

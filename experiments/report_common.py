@@ -7,7 +7,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from table1_report import NAMES  # noqa: E402  (the searchers' names, one list for every report)
+from table1_report import display_name, on_paper_fitness  # noqa: E402  (the searchers' names, one list for every report)
 
 
 def save(fig, path):
@@ -29,7 +29,7 @@ def mean_curve(curves):
 
 
 def searcher_name(algo):
-    return NAMES.get(algo, algo)
+    return display_name(algo)
 
 
 def searches_of(out, table):

@@ -17,23 +17,39 @@ PAPER = {  # Table I of the paper: mean comparisons and FEs before the best was 
 NAMES = {"game": "GAME", "rmhc": "GAME-RMHC", "master": "MASTER", "exact-actions": "exact actions", "map-elites": "MAP-Elites"}
 
 
+def display_name(algo):
+    """'rmhc' -> 'GAME-RMHC'; 'rmhc@discriminative' (a searcher on another objective) -> 'GAME-RMHC on discriminative'."""
+    searcher, _, objective = algo.partition("@")
+    return NAMES.get(searcher, searcher) + (f" on {objective}" if objective else "")
+
+
+def paper_fitness(trial):
+    """A trial's fitness as the paper defines it (a search on another objective records it beside its score)."""
+    return trial.get("paper_fitness", trial["fitness"])
+
+
+def on_paper_fitness(runs):
+    """The runs that maximised the paper's fitness (their traces and bests are in its units)."""
+    return {a: r for a, r in runs.items() if r.get("objective", "fitness") == "fitness"}
+
+
 def table1_lines(runs, hand_fitness):
     """Table I (Markdown lines) and the mappings found, from the searches' JSON (the paper's
     three and any others), with the network-tuple evaluations each needed to its best."""
-    best = max(t["fitness"] for r in runs.values() for t in r["trials"])
+    best = max(paper_fitness(t) for r in (on_paper_fitness(runs) or runs).values() for t in r["trials"])
     lines = ["| algorithm | trials | mean comparisons to best | mean FEs to best | mean network tuples to best | found the best "
              "| best mapping's fitness | score as the paper reports it | paper: comparisons | paper: FEs | paper: fitness |",
              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for algo, run in runs.items():
         trials = run["trials"]
-        found = sum(1 for t in trials if abs(t["fitness"] - best) < 1e-12)
-        best_fitness = max(t["fitness"] for t in trials)
+        found = sum(1 for t in trials if abs(paper_fitness(t) - best) < 1e-12)
+        best_fitness = paper_fitness(max(trials, key=lambda t: t["fitness"]))  # the best by the run's own objective
         # MASTER's paper figure is the mean of its single action mappings' scores, not its mapping's fitness.
         scores = [t["mean_action_score"] for t in trials if "mean_action_score" in t]
         score = f"{max(scores):.6f}" if scores else f"{best_fitness:.6f}"
         paper = PAPER.get(algo, {"comparisons": "-", "fes": "-", "fitness": "-"})
         tuples = f"{mean(t['network_tuples_to_best'] for t in trials):.3g}" if all("network_tuples_to_best" in t for t in trials) else "-"
-        lines.append(f"| {NAMES.get(algo, algo)} | {len(trials)} | {mean(t['comparisons_to_best'] for t in trials):.1f} "
+        lines.append(f"| {display_name(algo)} | {len(trials)} | {mean(t['comparisons_to_best'] for t in trials):.1f} "
                      f"| {mean(t['fes_to_best'] for t in trials):.1f} | {tuples} | {found}/{len(trials)} "
                      f"| {best_fitness:.6f} | {score} | {paper['comparisons']} | {paper['fes']} | {paper['fitness']} |")
     lines += [""]
@@ -46,7 +62,7 @@ def table1_lines(runs, hand_fitness):
     seen = {}
     for algo, run in runs.items():
         for t in run["trials"]:
-            seen.setdefault(t["description"], [t["fitness"], set()])[1].add(NAMES.get(algo, algo))
+            seen.setdefault(t["description"], [paper_fitness(t), set()])[1].add(display_name(algo))
     for description, (fitness, algos) in sorted(seen.items(), key=lambda kv: -kv[1][0]):
         lines.append(f"- `{description}`: fitness {fitness:.6f}, found by {', '.join(sorted(algos))}")
     lines += ["", "Comparisons, FEs and network tuples (tuples pushed through a network, what an FE really costs, whatever the "
@@ -70,7 +86,7 @@ def main(out, seconds=None):
             traces = [t["trace"] for t in runs[algo]["trials"]]
             length = min(len(t) for t in traces)
             curve = [mean(t[i] for t in traces) for i in range(length)]
-            ax.plot(range(1, length + 1), curve, label=NAMES[algo])
+            ax.plot(range(1, length + 1), curve, label=display_name(algo))
         ax.axhline(hand["fitness"], color="gray", linestyle="--", label="hand-coded")
         ax.set_xlabel("fitness evaluations")
         ax.set_ylabel("best fitness (mean over trials)")

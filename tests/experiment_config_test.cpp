@@ -57,6 +57,16 @@ TEST(ExperimentConfig, ShippedConfigsLoad) {
   EXPECT_TRUE(tuned.tuning.has_value());
   const auto fixed = MountainCarExperimentConfig::from_json(shipped("mountain_car_fixed.json"), "mountain_car_fixed.json");
   EXPECT_FALSE(fixed.tuning.has_value());
+  const auto objectives = MountainCarExperimentConfig::from_json(shipped("mountain_car_objectives.json"), "mountain_car_objectives.json");
+  const auto mc_plans = search_plans(objectives.searchers, objectives.search_trials, objectives.search_fes);
+  ASSERT_EQ(mc_plans.size(), 7u);
+  EXPECT_EQ(mc_plans[3].name, "rmhc@transferred-value");  // beside rmhc, in the registry's order
+  EXPECT_EQ(mc_plans[3].objective, "transferred-value");
+  const auto keepaway = KeepawayExperimentConfig::from_json(shipped("keepaway_objectives.json"), "keepaway_objectives.json");
+  const auto ka_plans = search_plans(keepaway.searchers, keepaway.search_trials, keepaway.search_fes);
+  ASSERT_EQ(ka_plans.size(), 6u);
+  EXPECT_EQ(ka_plans[2].name, "rmhc@discriminative");
+  EXPECT_EQ(ka_plans[2].fes, 400);
 }
 
 TEST(ExperimentConfig, SearchersRunInTheRegistrysOrderWithOneTrialOfMaster) {
@@ -80,6 +90,34 @@ TEST(ExperimentConfig, SearchersRunInTheRegistrysOrderWithOneTrialOfMaster) {
   EXPECT_FALSE(plans[3].settings.contains("fes"));  // the searcher gets its own keys only
   EXPECT_EQ(c.to_json()["searchers"]["game"]["population"], 6);
   EXPECT_EQ(MountainCarExperimentConfig::from_json(c.to_json(), "again").to_json(), c.to_json());
+}
+
+TEST(ExperimentConfig, ASearcherOnAnotherObjectiveIsAPlanOfItsOwnAfterThePapersFitness) {
+  const auto c = MountainCarExperimentConfig::from_json(
+      nlohmann::json::parse(R"({"searchers": {"rmhc@model-rollout": {}, "rmhc@discriminative": {"fes": 30}, "master": {}, "rmhc": {}, "game": {}}})"),
+      "o.json");
+  const auto plans = search_plans(c.searchers, c.search_trials, c.search_fes);
+  ASSERT_EQ(plans.size(), 5u);
+  EXPECT_EQ(plans[1].name, "rmhc");
+  EXPECT_EQ(plans[1].objective, "fitness");
+  EXPECT_EQ(plans[2].name, "rmhc@discriminative");  // the objective factory's order
+  EXPECT_EQ(plans[2].searcher, "rmhc");
+  EXPECT_EQ(plans[2].objective, "discriminative");
+  EXPECT_EQ(plans[2].fes, 30);
+  EXPECT_EQ(plans[3].name, "rmhc@model-rollout");
+  EXPECT_EQ(plans[4].name, "master");
+  EXPECT_EQ(MountainCarExperimentConfig::from_json(c.to_json(), "again").to_json(), c.to_json());
+
+  for (const auto& [key, needle] : std::vector<std::pair<std::string, std::string>>{
+           {"rmhc@fitnes", "unknown objective 'fitnes' after '@' (known: discriminative, transferred-value, model-rollout)"},
+           {"rmhc@fitness", "name the searcher 'rmhc'"},
+           {"rhmc@discriminative", "rhmc"}}) {
+    nlohmann::json j = nlohmann::json::parse(R"({"searchers": {"game": {}, "rmhc": {}, "master": {}}})");
+    j["searchers"][key] = nlohmann::json::object();
+    const std::string message = refusal(j);
+    EXPECT_NE(message.find("my.json"), std::string::npos) << key << ": " << message;
+    EXPECT_NE(message.find(needle), std::string::npos) << key << ": " << message;
+  }
 }
 
 TEST(KeepawayExperimentConfig, TheShippedConfigIsTheDefaultsAndTheOthersLoad) {

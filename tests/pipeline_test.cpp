@@ -14,6 +14,8 @@
 #include "experiments/runner/pipeline.h"
 #include "experiments/runner/search_summary.h"
 #include "experiments/runner/transfer_tests.h"
+#include "fitness/mapped_fitness.h"
+#include "models/bank_file.h"
 #include "search/searcher_factory.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
@@ -44,7 +46,7 @@ const bool kRegistered = [] {
   return true;
 }();
 
-class ToyDomain final : public TransferDomain {
+class ToyDomain : public TransferDomain {
  public:
   explicit ToyDomain(int trials = 3) : trials_(trials) {}
 
@@ -71,15 +73,16 @@ class ToyDomain final : public TransferDomain {
     return {grid, 0, 0.2, 3, true};
   }
   std::vector<SearchPlan> searches() const override {
-    return {{"game", {{"population", 4}, {"tournament", 2}, {"elite", 1}}, 2, 20},
-            {"rmhc", nlohmann::json::object(), 2, 20},
-            {"master", nlohmann::json::object(), 1, 0},
-            {"first-genes", nlohmann::json::object(), 1, 1}};
+    return {{"game", "game", "fitness", {{"population", 4}, {"tournament", 2}, {"elite", 1}}, 2, 20},
+            {"rmhc", "rmhc", "fitness", nlohmann::json::object(), 2, 20},
+            {"master", "master", "fitness", nlohmann::json::object(), 1, 0},
+            {"first-genes", "first-genes", "fitness", nlohmann::json::object(), 1, 1},
+            {"rmhc@discriminative", "rmhc", "discriminative", nlohmann::json::object(), 2, 20}};
   }
   std::vector<TransferAgent> prepare_agents(const ExperimentData& data, const ExperimentOptions&, const ExperimentProgress&) override {
     const IntertaskMapping identity{{0, 1}, {0, 1}};
     agents_ = {{"none", "none", std::nullopt, {}, 0, {}}, {"identity", "toy", identity, {}, data.fitness.fitness(identity), {}}};
-    add_search_agents(agents_, 2, data, {"game", "rmhc", "master", "first-genes"}, "toy", {});
+    add_search_agents(agents_, 2, data, {"game", "rmhc", "master", "first-genes", "rmhc@discriminative"}, "toy", {});
     return agents_;
   }
   int transfer_trials() const override { return trials_; }
@@ -108,6 +111,31 @@ class ToyDomain final : public TransferDomain {
   std::vector<TransferAgent> agents_;
 };
 
+// A searcher on the transferred values, in a domain with no transfer method to judge.
+class ToyDomainOnTransferredValues : public ToyDomain {
+ public:
+  std::vector<SearchPlan> searches() const override {
+    auto plans = ToyDomain::searches();
+    plans.push_back({"rmhc@transferred-value", "rmhc", "transferred-value", nlohmann::json::object(), 1, 5});
+    return plans;
+  }
+};
+
+TEST(Pipeline, AnObjectiveTheDomainCannotScoreIsRefusedBeforeAnyWork) {
+  testing::ScratchDir dir;
+  ExperimentOptions options;
+  options.out = dir.file("toy");
+  ToyDomainOnTransferredValues toy;
+  try {
+    run_experiment(toy, options);
+    ADD_FAILURE() << "expected a refusal";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no transfer method"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(toy.made_, 0);
+  EXPECT_FALSE(fs::exists(options.out));
+}
+
 TEST(Pipeline, RunsEveryStageOfAToyDomainAndResumesWithoutRedoingAny) {
   testing::ScratchDir dir;
   ExperimentOptions options;
@@ -124,7 +152,7 @@ TEST(Pipeline, RunsEveryStageOfAToyDomainAndResumesWithoutRedoingAny) {
   EXPECT_EQ(toy.trials_run_, agents * 3);
   // Table rows in plan order, each counting its trials.
   ASSERT_TRUE(kRegistered);
-  ASSERT_EQ(summary["table"].size(), 4u);
+  ASSERT_EQ(summary["table"].size(), 5u);
   EXPECT_EQ(summary["table"][0]["algorithm"], "game");
   EXPECT_EQ(summary["table"][0]["trials"], 2);
   EXPECT_EQ(summary["table"][2]["trials"], 1);
@@ -133,6 +161,20 @@ TEST(Pipeline, RunsEveryStageOfAToyDomainAndResumesWithoutRedoingAny) {
   const auto first = nlohmann::json::parse(read_file((fs::path(options.out) / "search" / "first-genes.json").string()));
   EXPECT_EQ(first["trials"][0]["fes"], 1);
   EXPECT_EQ(first["trials"][0]["state"], (std::vector<int>{0, 0}));
+  // The plan on another objective: its best by that score, reported by the paper's fitness.
+  const auto& on_discriminative = summary["table"][4];
+  EXPECT_EQ(on_discriminative["algorithm"], "rmhc@discriminative");
+  EXPECT_EQ(on_discriminative["objective"], "discriminative");
+  const auto discriminative = nlohmann::json::parse(read_file((fs::path(options.out) / "search" / "rmhc@discriminative.json").string()));
+  EXPECT_EQ(discriminative["objective"], "discriminative");
+  const TransitionDataset source = load_dataset((fs::path(options.out) / "d_source.pt").string());
+  const LoadedBank bank = load_bank((fs::path(options.out) / "models.pt").string());
+  MappedFitness paper(bank.bank, source);
+  const auto& best = best_trial(discriminative);
+  EXPECT_EQ(on_discriminative["best_score"], best["fitness"]);
+  EXPECT_DOUBLE_EQ(on_discriminative["best_fitness"].get<double>(), paper.fitness(mapping_of(best)));
+  for (const auto& t : discriminative["trials"]) EXPECT_DOUBLE_EQ(t["paper_fitness"].get<double>(), paper.fitness(mapping_of(t)));
+  EXPECT_NE(on_discriminative["best_score"], on_discriminative["best_fitness"]);
   bool has_first_agent = false;
   for (const auto& agent : summary["agents"]) has_first_agent |= agent["mapping"] == "0,0|0,0";
   EXPECT_TRUE(has_first_agent);

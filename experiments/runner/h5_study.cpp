@@ -63,7 +63,7 @@ void H5Study::make_source(const fs::path& dataset, const fs::path& agent, const 
   import_file(from_, out, "d_target.pt");
   if (fs::exists(fs::path(from_) / "models.report.json")) import_file(from_, out, "models.report.json");
   import_file(from_, out, "models.pt");
-  for (const SearchPlan& plan : searches()) import_file(from_, out, "search/" + plan.searcher + ".json");
+  for (const SearchPlan& plan : searches()) import_file(from_, out, "search/" + plan.name + ".json");
   import_file(from_, out, agent.filename().string());
   import_file(from_, out, dataset.filename().string());
 }
@@ -87,7 +87,7 @@ std::vector<TransferAgent> H5Study::prepare_agents(const ExperimentData& data, c
     const nlohmann::json search = stage_json(data.out / "search" / ("objective-" + objective + ".json"), [&] {
       nlohmann::json settings = nlohmann::json::object();
       for (const SearchPlan& plan : data.plans)
-        if (plan.searcher == config_.search_searcher) settings = plan.settings;
+        if (plan.name == config_.search_searcher) settings = plan.settings;  // its run on the paper's fitness
       const auto searcher = make_searcher(config_.search_searcher, settings);
       int done = 0;
       nlohmann::json j = run_search_trials(

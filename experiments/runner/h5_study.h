@@ -38,6 +38,7 @@ class H5Study final : public TransferDomain {
   nlohmann::json config_json() const override;
   std::uint64_t seed() const override { return domain_->seed(); }
   std::string source_agent_file() const override { return domain_->source_agent_file(); }
+  ValueTransfer value_transfer() const override { return domain_->value_transfer(); }
   void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) override;
   TransitionDataset make_target(const ExperimentProgress& progress) override;
   TrainerOptions models_options() const override { return domain_->models_options(); }

@@ -89,7 +89,7 @@ std::vector<TransferAgent> KeepawayDomain::prepare_agents(const ExperimentData& 
   const nlohmann::json settings = agent_settings();
   agents_ = {{"no-transfer", "none", std::nullopt, {}, 0, settings}, {"hand-coded", kCmacWeights, hand, {}, data.fitness.fitness(hand), settings}};
   std::vector<std::string> searchers;
-  for (const auto& plan : data.plans) searchers.push_back(plan.searcher);
+  for (const auto& plan : data.plans) searchers.push_back(plan.name);
   add_search_agents(agents_, 2, data, searchers, kCmacWeights, settings);
   agents_.push_back({"random-weights", kRandomWeights, std::nullopt, {}, 0, settings});
   load_source(data);

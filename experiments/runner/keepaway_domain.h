@@ -37,6 +37,7 @@ class KeepawayDomain final : public TransferDomain {
   nlohmann::json config_json() const override { return config_.to_json(); }
   std::uint64_t seed() const override { return config_.seed; }
   std::string source_agent_file() const override { return "source.agent"; }
+  ValueTransfer value_transfer() const override { return {keepaway_methods::kCmacWeights, config_.weight_scale}; }
   void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) override;
   TransitionDataset make_target(const ExperimentProgress& progress) override;
   TrainerOptions models_options() const override;

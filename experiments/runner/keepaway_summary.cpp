@@ -10,6 +10,7 @@
 #include <fmt/ranges.h>
 
 #include "experiments/runner/keepaway_domain.h"
+#include "experiments/runner/search_objectives.h"
 #include "experiments/runner/search_summary.h"
 #include "experiments/runner/transfer_tests.h"
 #include "search/master_search.h"
@@ -40,7 +41,7 @@ nlohmann::json table2(const ExperimentData& data) {
     const nlohmann::json& search = data.searches.at(name);
     std::vector<double> best, tuples;
     for (const auto& t : search["trials"]) {
-      best.push_back(t["fitness"].get<double>());
+      best.push_back(paper_fitness(t));  // each trial's best by its objective, as the paper's fitness
       tuples.push_back(t.value("network_tuples_to_best", 0.0));
     }
     const nlohmann::json& top = best_trial(search);

@@ -7,6 +7,7 @@
 
 #include "data/dataset_file.h"
 #include "distributed/cluster.h"
+#include "experiments/runner/search_objectives.h"
 #include "fitness/search_trials.h"
 #include "search/searcher_factory.h"
 #include "util/errors.h"
@@ -25,6 +26,10 @@ nlohmann::json TransferAgent::identity() const {
 
 std::vector<TransferAgent> TransferDomain::prepare_mapping_agents(const ExperimentData&, std::vector<TransferAgent>) {
   throw ProgrammingError(fmt::format("domain {} cannot transfer through candidate mappings", name()));
+}
+
+ValueTransfer TransferDomain::value_transfer() const {
+  throw InputError(fmt::format("domain {} has no transfer method that offline objectives can judge", name()));
 }
 
 namespace {
@@ -50,26 +55,32 @@ void models_stage(Cluster& ranks, TransferDomain& domain, const fs::path& out, c
   });
 }
 
-// Every plan's trials over the ranks (fitness/search_trials.h); the root writes each file and
-// every rank reads them back afterwards (the ranks beside the root need the best mappings).
-std::map<std::string, nlohmann::json> search_stage(Cluster& ranks, const std::vector<SearchPlan>& plans, const fs::path& out, std::uint64_t seed,
-                                                   const TransitionBank& bank, const TransitionDataset& source, int threads,
-                                                   const ExperimentProgress& report) {
+// Every plan's trials over the ranks (fitness/search_trials.h) on its objective
+// (search_objectives.h); the root writes each file and every rank reads them back afterwards
+// (the ranks beside the root need the best mappings).
+std::map<std::string, nlohmann::json> search_stage(Cluster& ranks, const std::vector<SearchPlan>& plans, const TransferDomain& domain,
+                                                   const SearchInputs& inputs, const ExperimentProgress& report) {
   std::map<std::string, nlohmann::json> searches;
-  const std::uint64_t search_seed = derive_seed(seed, seed_streams::kSearch);
+  const std::uint64_t search_seed = derive_seed(domain.seed(), seed_streams::kSearch);
   for (const SearchPlan& plan : plans) {
     const auto searcher = make_searcher(plan.searcher, plan.settings);
-    const std::string stage = "search: " + plan.searcher;
-    const fs::path file = out / "search" / (plan.searcher + ".json");
+    const std::string stage = "search: " + plan.name;
+    const fs::path file = inputs.out / "search" / (plan.name + ".json");
     if (ranks.broadcast(ranks.is_root() && fs::exists(file) ? "done" : "").empty()) {
       report(stage, 0, plan.trials);
       int done = 0;
-      nlohmann::json result = run_search_trials(
-          *searcher, bank, source, plan.trials, plan.fes, search_seed, [&](int, const nlohmann::json&) { report(stage, ++done, plan.trials); },
-          threads);
-      on_root(ranks, [&] { write_json(file, result); });
+      const TrialDone on_trial = [&](int, const nlohmann::json&) { report(stage, ++done, plan.trials); };
+      nlohmann::json result =
+          plan.objective == "fitness"
+              ? run_search_trials(*searcher, inputs.models, inputs.source, plan.trials, plan.fes, search_seed, on_trial, inputs.threads)
+              : run_search_trials(*searcher, plan_objective(plan, domain, inputs), inputs.source.task, inputs.models.task(), plan.trials, plan.fes,
+                                  search_seed, on_trial, inputs.threads);
+      on_root(ranks, [&] {
+        record_objective(result, plan, inputs);
+        write_json(file, result);
+      });
     }
-    searches[plan.searcher] = read_json(file);
+    searches[plan.name] = read_json(file);
   }
   return searches;
 }
@@ -161,6 +172,7 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
   const ExperimentProgress report = [&](const std::string& stage, long done, long total) {
     if (progress && ranks.is_root()) progress(stage, done, total);
   };
+  check_plan_objectives(domain.searches(), domain);
   StageClock clock;
   on_root(ranks, [&] {
     claim_run_folder(out, {{"experiment", domain.name()}, {"config", domain.config_json()}}, options, {"search", "transfer"});
@@ -173,7 +185,7 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
   const TransitionDataset target_data = load_dataset((out / "d_target.pt").string());
   const LoadedBank models = load_bank((out / "models.pt").string());
   const std::vector<SearchPlan> plans = domain.searches();
-  auto searches = search_stage(ranks, plans, out, domain.seed(), models.bank, source_data, options.threads, report);
+  auto searches = search_stage(ranks, plans, domain, {models.bank, source_data, target_data, out, options.threads}, report);
   clock.lap("search");
   MappedFitness fitness(models.bank, source_data);
   const ExperimentData data{out, source_data, target_data, models, fitness, plans, std::move(searches)};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "experiments/runner/search_objectives.h"
 #include "stats/summary.h"
 #include "util/errors.h"
 
@@ -21,18 +22,20 @@ nlohmann::json search_table(const ExperimentData& data) {
   nlohmann::json table = nlohmann::json::array();
   double overall_best = 0;
   for (const SearchPlan& plan : data.plans) {
-    const auto& trials = data.searches.at(plan.searcher)["trials"];
+    const auto& trials = data.searches.at(plan.name)["trials"];
     std::vector<double> fes, comparisons, tuples_to_best, tuples;
-    double best_fitness = 0;
     for (const auto& t : trials) {
       fes.push_back(t["fes_to_best"].get<double>());
       comparisons.push_back(t["comparisons_to_best"].get<double>());
       tuples_to_best.push_back(t["network_tuples_to_best"].get<double>());
       tuples.push_back(t["network_tuples"].get<double>());
-      best_fitness = std::max(best_fitness, t["fitness"].get<double>());
     }
-    overall_best = std::max(overall_best, best_fitness);
-    table.push_back({{"algorithm", plan.searcher},
+    const nlohmann::json& best = best_trial(data.searches.at(plan.name));  // by the plan's own objective
+    const double best_fitness = paper_fitness(best);
+    if (plan.objective == "fitness") overall_best = std::max(overall_best, best_fitness);
+    table.push_back({{"algorithm", plan.name},
+                     {"objective", plan.objective},
+                     {"best_score", best["fitness"]},
                      {"trials", trials.size()},
                      {"mean_fes_to_best", summarize(fes).mean},
                      {"mean_comparisons_to_best", summarize(comparisons).mean},
@@ -43,7 +46,7 @@ nlohmann::json search_table(const ExperimentData& data) {
   for (auto& row : table) {
     int found = 0;
     for (const auto& t : data.searches.at(row["algorithm"].get<std::string>())["trials"])
-      found += std::abs(t["fitness"].get<double>() - overall_best) < 1e-12;
+      found += std::abs(paper_fitness(t) - overall_best) < 1e-12;
     row["found_best"] = found;
   }
   return table;
@@ -75,7 +78,7 @@ void add_search_agents(std::vector<TransferAgent>& agents, std::size_t first, co
     auto same = std::find_if(agents.begin() + static_cast<std::ptrdiff_t>(first), agents.end(),
                              [&](const TransferAgent& a) { return a.mapping && *a.mapping == mapping && a.method == method; });
     if (same == agents.end()) {
-      agents.push_back({searcher, method, mapping, {searcher}, best["fitness"].get<double>(), settings});
+      agents.push_back({searcher, method, mapping, {searcher}, paper_fitness(best), settings});
     } else {
       same->found_by.push_back(searcher);
       same->name += "+" + searcher;

@@ -15,10 +15,11 @@ namespace game {
 const nlohmann::json& best_trial(const nlohmann::json& search);
 IntertaskMapping mapping_of(const nlohmann::json& trial);
 
-// One row per plan, in plan order: {"algorithm", "trials", "mean_fes_to_best",
+// One row per plan, in plan order: {"algorithm" (the plan's name), "objective", "best_score"
+// (the best trial's, on the plan's objective), "trials", "mean_fes_to_best",
 // "mean_comparisons_to_best", "mean_network_tuples_to_best", "mean_network_tuples",
-// "best_fitness", "found_best"}, found_best counting the trials
-// that reached the best fitness of any searcher (to 1e-12).
+// "best_fitness" (the paper's fitness of that best trial), "found_best"}, found_best counting
+// the trials whose mapping reached the best paper fitness of the searchers on it (to 1e-12).
 nlohmann::json search_table(const ExperimentData& data);
 
 // The row of `searcher` in a search_table (a ProgrammingError when it has none).

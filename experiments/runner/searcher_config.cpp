@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "objectives/objective_factory.h"
 #include "search/searcher_factory.h"
 
 namespace game {
@@ -32,6 +33,35 @@ void check_budget(const nlohmann::json& settings, const std::string& name, const
   }
 }
 
+// "rmhc@discriminative" -> ("rmhc", "discriminative"); "rmhc" -> ("rmhc", "fitness").
+std::pair<std::string, std::string> searcher_and_objective(const std::string& key) {
+  const std::size_t at = key.find('@');
+  if (at == std::string::npos) return {key, "fitness"};
+  return {key.substr(0, at), key.substr(at + 1)};
+}
+
+void check_objective(const std::string& key, const ConfigReader& reader) {
+  const auto [searcher, objective] = searcher_and_objective(key);
+  const auto& known = objective_names();
+  if (std::find(known.begin() + 1, known.end(), objective) != known.end()) return;  // known[0] is the paper's fitness
+  if (objective == known.front())
+    reader.fail("searchers", fmt::format("'{}': the paper's fitness is the default objective; name the searcher '{}'", key, searcher));
+  reader.fail("searchers", fmt::format("'{}': unknown objective '{}' after '@' (known: {})", key, objective,
+                                       fmt::join(known.begin() + 1, known.end(), ", ")));
+}
+
+// The plans' order: the registry's searchers, each with the paper's fitness first, then its
+// other objectives in the objective factory's order.
+std::vector<std::string> ordered_keys(const nlohmann::json& searchers) {
+  std::vector<std::string> keys;
+  for (const std::string& searcher : searcher_names())
+    for (const std::string& objective : objective_names()) {
+      const std::string key = objective == "fitness" ? searcher : searcher + "@" + objective;
+      if (searchers.contains(key)) keys.push_back(key);
+    }
+  return keys;
+}
+
 }  // namespace
 
 void read_searchers(ConfigReader& reader, SearcherSettings& out, const std::vector<std::string>& required) {
@@ -39,11 +69,11 @@ void read_searchers(ConfigReader& reader, SearcherSettings& out, const std::vect
   if (searchers.is_null()) return;
   if (!searchers.is_object() || searchers.empty())
     reader.fail("searchers", fmt::format("must name at least one searcher, e.g. {{\"game\": {{}}}}, got {}", searchers.dump()));
-  const std::vector<std::string> names = searcher_names();
   for (const auto& [name, settings] : searchers.items()) {
+    if (name.find('@') != std::string::npos) check_objective(name, reader);
     check_budget(settings, name, reader);
     try {
-      make_searcher(name, searcher_settings(settings));  // validates the name and settings before any work
+      make_searcher(searcher_and_objective(name).first, searcher_settings(settings));  // validates the name and settings before any work
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: searchers: {}", reader.origin(), e.what()));
     }
@@ -53,14 +83,13 @@ void read_searchers(ConfigReader& reader, SearcherSettings& out, const std::vect
       reader.fail("searchers",
                   fmt::format("must include '{}' (the hypotheses compare {}), got {}", name, fmt::join(required, ", "), searchers.dump()));
   out.clear();
-  for (const std::string& name : names)
-    if (searchers.contains(name)) out.emplace_back(name, searchers.at(name));
+  for (const std::string& key : ordered_keys(searchers)) out.emplace_back(key, searchers.at(key));
 }
 
 nlohmann::json searchers_json(const SearcherSettings& searchers) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [name, settings] : searchers) {
-    j[name] = make_searcher(name, searcher_settings(settings))->settings_json();
+    j[name] = make_searcher(searcher_and_objective(name).first, searcher_settings(settings))->settings_json();
     for (const char* key : kBudgetKeys)
       if (settings.contains(key)) j[name][key] = settings.at(key);
   }
@@ -70,9 +99,10 @@ nlohmann::json searchers_json(const SearcherSettings& searchers) {
 std::vector<SearchPlan> search_plans(const SearcherSettings& searchers, int trials, long fes) {
   std::vector<SearchPlan> plans;
   for (const auto& [name, settings] : searchers) {
+    const auto [searcher, objective] = searcher_and_objective(name);
     const nlohmann::json own = searcher_settings(settings);
-    const int searcher_trials = make_searcher(name, own)->deterministic() ? 1 : settings.value("trials", trials);
-    plans.push_back({name, own, searcher_trials, settings.value("fes", fes)});
+    const int searcher_trials = make_searcher(searcher, own)->deterministic() ? 1 : settings.value("trials", trials);
+    plans.push_back({name, searcher, objective, own, searcher_trials, settings.value("fes", fes)});
   }
   return plans;
 }

@@ -46,10 +46,18 @@ struct TransferAgent {
 };
 
 struct SearchPlan {
-  std::string searcher;  // a registered name (search/searcher_factory.h)
+  std::string name;                 // the config's key, its row, file (OUT/search/NAME.json) and agent: "rmhc", "rmhc@discriminative"
+  std::string searcher;             // a registered name (search/searcher_factory.h)
+  std::string objective = "fitness";  // what it maximises (objectives/objective_factory.h); "fitness" is the paper's
   nlohmann::json settings = nlohmann::json::object();
   int trials = 1;
   long fes = 0;
+};
+
+// The domain's transfer method as offline objectives judge it (transfer/transferred_values.h).
+struct ValueTransfer {
+  std::string method;  // "q-value reuse", "cmac weights"
+  double scale = 1.0;  // the transferred weights' factor
 };
 
 // What the stages made, for the domain's later steps.
@@ -98,6 +106,9 @@ class TransferDomain {
   // through it by the domain's own method, ready for run_trial (the hand-coded mapping is the
   // task family's, mapping/intertask_mapping.h). A domain without it throws ProgrammingError.
   virtual std::vector<TransferAgent> prepare_mapping_agents(const ExperimentData& data, std::vector<TransferAgent> candidates);
+  // How the source agent's values reach the target, for searchers whose objective judges the
+  // transferred values (transferred-value, model-rollout). A domain without one throws InputError.
+  virtual ValueTransfer value_transfer() const;
 };
 
 }  // namespace game

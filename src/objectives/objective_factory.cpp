@@ -19,6 +19,8 @@ const std::vector<std::string>& objective_names() {
   return names;
 }
 
+bool objective_needs_transfer(const std::string& name) { return name == "transferred-value" || name == "model-rollout"; }
+
 std::unique_ptr<MappingFitness> make_objective(const std::string& name, const ObjectiveInputs& in, const ObjectiveSettings& settings) {
   if (name == "fitness") {
     auto f = std::make_unique<MappedFitness>(in.models, in.source);

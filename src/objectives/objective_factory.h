@@ -37,7 +37,9 @@ struct ObjectiveInputs {
   std::shared_ptr<const TransferredValues> transfer;  // the source agent through the domain's method
 };
 
-const std::vector<std::string>& objective_names();
+const std::vector<std::string>& objective_names();  // "fitness" first
+// Whether the objective judges the transferred values (ObjectiveInputs::target and transfer).
+bool objective_needs_transfer(const std::string& name);
 // Throws InputError for an unknown name (listing the names) or a missing input.
 std::unique_ptr<MappingFitness> make_objective(const std::string& name, const ObjectiveInputs& inputs, const ObjectiveSettings& settings);
 

@@ -29,6 +29,7 @@ inline constexpr std::uint64_t kIsland = 61;             // island i of an islan
 inline constexpr std::uint64_t kTargetExploration = 70;  // the experiment's D_target
 inline constexpr std::uint64_t kModels = 71;             // the experiment's transition networks
 inline constexpr std::uint64_t kSearch = 72;             // the experiment's searches
+inline constexpr std::uint64_t kSearchObjective = 73;    // a search's objective other than the fitness (its samples of D_target)
 inline constexpr std::uint64_t kTuning = 80;             // transfer agents' tuning seeds
 inline constexpr std::uint64_t kRandomWeights = 81;      // the random-weights control of a Keepaway trial
 

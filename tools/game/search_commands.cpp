@@ -69,7 +69,7 @@ struct EvolveOptions {
 // The objective's factory for the trials; `target` and `agent` stay alive as long as it is used.
 FitnessFactory objective_factory(const EvolveOptions& o, const Problem& p, std::unique_ptr<TransitionDataset>& target,
                                  std::shared_ptr<const TransferredValues>& transfer) {
-  const bool needs_target = o.objective == "transferred-value" || o.objective == "model-rollout";
+  const bool needs_target = objective_needs_transfer(o.objective);
   if (needs_target && (o.target.empty() || o.agent.empty()))
     throw InputError(fmt::format("--objective {} needs --target (D_target) and --agent (the source agent)", o.objective));
   if (!o.target.empty()) target = std::make_unique<TransitionDataset>(load_dataset(o.target));
