@@ -95,6 +95,14 @@ nlohmann::json setting_json(const NetworkSetting& s) {
   return {{"hidden", s.hidden}, {"activation", activation_name(s.activation)}, {"learning_rate", s.learning_rate}, {"epochs", s.epochs}};
 }
 
+// The refit of a network diverged (its training MSE is not finite at every restart): stop
+// before any NaN weights reach a bundle.
+[[noreturn]] void throw_diverged(const TaskSpec& task, int action, int variable, const NetworkSetting& chosen) {
+  throw InputError(fmt::format("network ({}, {}): the refit diverged (MSE not finite) at its chosen setting {}; lower the learning rates",
+                               task.actions[static_cast<std::size_t>(action)], task.state_variables[static_cast<std::size_t>(variable)].name,
+                               setting_json(chosen).dump()));
+}
+
 }  // namespace
 
 TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOptions& options, const TrainerProgress& progress) {
@@ -231,9 +239,16 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
   nlohmann::json cv_table = nlohmann::json::array();
   for (int out = 0; out < v * m; ++out) {
     const auto& scores = cv[static_cast<std::size_t>(out)];
-    std::size_t best = 0;
-    for (std::size_t s = 1; s < scores.size(); ++s)
-      if (scores[s] < scores[best]) best = s;
+    // A setting whose training diverged (its CV MSE not finite) is never chosen; one that
+    // diverged everywhere stops the grid naming the network.
+    std::size_t best = scores.size();
+    for (std::size_t s = 0; s < scores.size(); ++s)
+      if (std::isfinite(scores[s]) && (best == scores.size() || scores[s] < scores[best])) best = s;
+    if (best == scores.size() && folds > 0)
+      throw InputError(fmt::format("network ({}, {}): training diverged (MSE not finite) at every grid setting; lower the learning rates",
+                                   data.task.actions[static_cast<std::size_t>(out / m)],
+                                   data.task.state_variables[static_cast<std::size_t>(out % m)].name));
+    if (best == scores.size()) best = 0;  // no CV: the grid's one setting
     const std::size_t arch = best / (n_lr * n_ep), lr = (best / n_ep) % n_lr, ep = best % n_ep;
     NetworkReport& r = reports[static_cast<std::size_t>(out)];
     r.action = out / m;
@@ -288,7 +303,8 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
     for (std::size_t i = 0; i < outputs.size(); ++i) {
       std::size_t best = i * static_cast<std::size_t>(restarts);
       for (std::size_t k = best + 1; k < (i + 1) * static_cast<std::size_t>(restarts); ++k)
-        if (train_mse[k] < train_mse[best]) best = k;
+        if (std::isfinite(train_mse[k]) && !(train_mse[best] <= train_mse[k])) best = k;  // a finite MSE beats a diverged one
+      if (!std::isfinite(train_mse[best])) throw_diverged(data.task, outputs[i] / m, outputs[i] % m, reports[static_cast<std::size_t>(outputs[i])].chosen);
       kept.push_back(static_cast<std::int64_t>(best));
     }
     StackedMlp networks = fit.networks.select(torch::tensor(kept, torch::kInt64));

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 
 #include <torch/serialize.h>
 #include <torch/torch.h>
@@ -100,6 +101,21 @@ TEST(TransitionTrainer, SameSeedSameBank) {
   ASSERT_EQ(a.bank.groups().size(), b.bank.groups().size());
   for (std::size_t g = 0; g < a.bank.groups().size(); ++g)
     EXPECT_TRUE(torch::equal(a.bank.groups()[g].networks.flat(), b.bank.groups()[g].networks.flat()));
+}
+
+// Training that diverges (here: an infinite target, which the dataset readers refuse but an
+// in-memory dataset can hold, so every setting's loss is not finite)
+// stops naming the network instead of choosing a setting or writing NaN weights.
+TEST(TransitionTrainer, ADivergedNetworkStopsTheGridNamingIt) {
+  TransitionDataset data = testing::linear_dataset(600, 2);
+  for (std::size_t i = 0; i < data.size(); ++i)
+    if (data.actions[i] == 1) data.next_states[i * 2 + 1] = std::numeric_limits<float>::infinity();  // q' of Push
+  try {
+    train_transition_bank(data, {small_grid(), 2, 0.2, 1});
+    ADD_FAILURE() << "expected the grid to stop";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("network (Push, q): training diverged"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TransitionTrainer, RefusesActionsWithoutTuplesAndBadOptions) {
