@@ -121,3 +121,6 @@ if(GAME_BUILD_PYTHON)
                          ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR};GAME_BINARY=$<TARGET_FILE:game>;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()
+
+# Fuzz targets of the readers (tests/fuzz/): replayed on their corpora here, fuzzed by tools/fuzz.
+add_subdirectory(fuzz)
