@@ -78,7 +78,7 @@ void save_bank(const std::string& path, const TransitionBank& bank, const nlohma
 LoadedBank load_bank(const std::string& path) {
   torch::jit::ExtraFilesMap extra{{"meta.json", ""}, {"report.json", ""}};
   torch::jit::Module module;
-  if (!std::ifstream(path)) throw IoError(fmt::format("{}: cannot open for reading (missing file?)", path));
+  check_input_file(path);
   try {
     module = torch::jit::load(path, c10::nullopt, extra);
   } catch (const std::exception&) {

@@ -2,6 +2,11 @@
 // Writing files so that a crash or an error never leaves a half-written result behind: the
 // content goes to a temporary name in the same folder and is renamed over the target only
 // once it is complete and flushed (rename is atomic within one filesystem).
+//
+// An output is a regular file or a new path. A device, FIFO, socket or folder named as an
+// output is refused (a rename would replace it with a regular file). A symlink is written
+// through: the temporary goes beside the link's target and is renamed onto the target, so the
+// link stays and points at the new content.
 
 #include <functional>
 #include <iosfwd>
@@ -17,7 +22,21 @@ void write_file_atomically(const std::string& path, const std::function<void(std
 // Same, for content already in memory.
 void write_file_atomically(const std::string& path, const std::string& content, bool binary = false);
 
-// Reads a whole file; throws IoError naming the file if it cannot be opened or read.
+// Throws IoError naming `path` and what it is when write_file_atomically would refuse it (an
+// existing output that is not a regular file, through symlinks): for commands that know their
+// outputs up front, to refuse them before the work rather than after it.
+void check_output_file(const std::string& path);
+
+// Whether a file name is one of write_file_atomically's temporaries ("NAME.tmp.PID.HEX"),
+// left behind only by a process killed while writing.
+bool is_temporary_file_name(const std::string& name);
+
+// Throws IoError naming `path` when it is a folder or cannot be opened for reading: for
+// loaders that open files themselves, so that a folder is not reported as a corrupt file.
+void check_input_file(const std::string& path);
+
+// Reads a whole file; throws IoError naming the file if check_input_file refuses it or the
+// read fails.
 std::string read_file(const std::string& path);
 
 }  // namespace game
