@@ -10,6 +10,7 @@
 
 #include "envs/registry.h"
 #include "game/cli.h"
+#include "game/file_options.h"
 #include "game/keepaway_commands.h"
 #include "game/progress.h"
 #include "game/train_options.h"
@@ -33,6 +34,7 @@ void write_curve(const std::string& path, const std::vector<EpisodeResult>& epis
 }
 
 void run_train(const TrainOptions& o, const GlobalOptions& global) {
+  check_file_options({{"--init", o.init}}, {{"--out", o.out}, {"--curve", o.curve}});
   if (is_smdp_task(o.env)) return run_keepaway_train(o, global);
   if (o.hours) throw InputError("--hours counts simulated time, for Keepaway tasks; Mountain Car trains for --episodes");
   if (o.independent) throw InputError("--independent is for Keepaway's several keepers");

@@ -12,6 +12,7 @@
 #include "data/dataset_file.h"
 #include "envs/registry.h"
 #include "game/cli.h"
+#include "game/file_options.h"
 #include "game/keepaway_commands.h"
 #include "game/progress.h"
 #include "rl/agent_file.h"
@@ -96,6 +97,7 @@ void run_collect(const CollectOptions& o, const GlobalOptions& global) {
   if (o.episodes && *o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", *o.episodes));
   if (o.hours && !(*o.hours > 0)) throw InputError(fmt::format("--hours must be > 0, got {}", *o.hours));
   if (!o.save_agent.empty() && !o.train) throw InputError("--save-agent needs --train");
+  check_file_options({{"--agent", o.agent}}, {{"--out", o.out}, {"--save-agent", o.save_agent}});
   std::string env_name = o.env;
   std::optional<LoadedAgent> loaded;
   if (!o.agent.empty()) {

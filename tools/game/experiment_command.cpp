@@ -16,6 +16,7 @@
 #include "game/progress.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/file_identity.h"
 
 namespace game::cli {
 
@@ -78,6 +79,7 @@ std::unique_ptr<H5Study> make_study(const H5CliOptions& o, const GlobalOptions& 
   }
   nlohmann::json domain_config = nlohmann::json::object();
   std::string domain_origin = origin + ": domain";
+  refuse_clashing_files({{"--from", o.from}}, {{"--out", o.run.out}});  // --force would empty the run it reads
   if (!o.from.empty()) {
     const std::string marker = o.from + "/experiment.json";
     nlohmann::json run;

@@ -11,6 +11,7 @@
 
 #include "envs/keepaway/keeper_policy.h"
 #include "envs/keepaway/trace_writer.h"
+#include "game/file_options.h"
 #include "game/progress.h"
 #include "mapping/intertask_mapping.h"
 #include "rl/agent_file.h"
@@ -54,6 +55,7 @@ std::unique_ptr<SarsaKeepers> keepers_from(LoadedAgent&& loaded, const std::stri
 }
 
 void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions& global) {
+  check_file_options({{"--source", o.source}}, {{"--out", o.out}});
   LoadedAgent loaded = load_agent(o.source, derive_seed(global.seed, kAgentStream));
   if (!is_keepaway_name(loaded.info.task.name))
     throw InputError(fmt::format("{}: a {} agent; CMAC weight transfer is for Keepaway (Mountain Car transfers by Q-value reuse)", o.source,
@@ -133,6 +135,7 @@ void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
 
 void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& global, LoadedAgent* loaded) {
   if (o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", o.episodes));
+  check_file_options({{"--agent", o.agent}}, {{"--trace", o.trace}});
   KeepawaySmdp task(parse_keepaway_name(o.env));
   std::unique_ptr<KeeperPolicy> policy;
   std::string policy_name = o.policy;

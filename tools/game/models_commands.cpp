@@ -1,6 +1,7 @@
 // `game models train`, `game models info`, `game models eval`: the transition networks.
 
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -14,6 +15,7 @@
 #include "data/dataset_tensors.h"
 #include "distributed/cluster.h"
 #include "game/cli.h"
+#include "game/file_options.h"
 #include "game/progress.h"
 #include "models/bank_file.h"
 #include "models/transition_trainer.h"
@@ -42,6 +44,7 @@ std::string report_path(const std::string& model_path) {
 }
 
 void run_train(const TrainOptions& o, const GlobalOptions& global) {
+  check_file_options({{"--data", o.data}, {"--grid", o.grid}}, {{"--out", o.out}, {"the report (--out's .report.json)", report_path(o.out)}});
   TrainerOptions options;
   if (!o.grid.empty()) options.grid = load_grid(o.grid);
   options.folds = o.folds;
@@ -64,8 +67,15 @@ void run_train(const TrainOptions& o, const GlobalOptions& global) {
   if (!world().is_root()) return;  // under MPI the root refits and writes
   progress.finish(fmt::format("{} networks trained, {:.1f}s", trained.networks.size(), progress.elapsed_seconds()));
   trained.report["data"] = o.data;
-  save_bank(o.out, trained.bank, trained.report);
+  // The report first: when the bundle then fails to be written, the report is taken back, so a
+  // failed training leaves neither (each file is written atomically on its own).
   write_file_atomically(report_path(o.out), trained.report.dump(2) + "\n");
+  try {
+    save_bank(o.out, trained.bank, trained.report);
+  } catch (...) {
+    std::remove(report_path(o.out).c_str());
+    throw;
+  }
 
   nlohmann::json summary = {{"models", o.out}, {"report", report_path(o.out)}, {"seconds", trained.report["seconds"]}};
   double worst = 1.0, mean = 0.0;

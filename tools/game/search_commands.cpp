@@ -15,6 +15,7 @@
 #include "fitness/mapping_problem.h"
 #include "fitness/search_trials.h"
 #include "game/cli.h"
+#include "game/file_options.h"
 #include "game/progress.h"
 #include "objectives/objective_factory.h"
 #include "rl/agent_file.h"
@@ -151,6 +152,7 @@ void run_island_evolve(const EvolveOptions& o, const GlobalOptions& global) {
 void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
   if (o.trials < 1) throw InputError(fmt::format("--trials must be >= 1, got {}", o.trials));
   if (o.fes < 1) throw InputError(fmt::format("--fes must be >= 1, got {}", o.fes));
+  check_file_options({{"--models", o.models}, {"--source", o.source}, {"--target", o.target}, {"--agent", o.agent}}, {{"--out", o.out}});
   if (o.islands.islands > 0) return run_island_evolve(o, global);
   const auto searcher = searcher_from(o);
   Problem p = load_mapping_problem(o.models, o.source);
