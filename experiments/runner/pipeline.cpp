@@ -2,11 +2,13 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "data/dataset_file.h"
 #include "distributed/cluster.h"
+#include "experiments/runner/run_lock.h"
 #include "fitness/search_trials.h"
 #include "search/searcher_factory.h"
 #include "util/errors.h"
@@ -162,7 +164,9 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
     if (progress && ranks.is_root()) progress(stage, done, total);
   };
   StageClock clock;
+  std::optional<RunFolderLock> lock;  // held by the root until the run ends or fails
   on_root(ranks, [&] {
+    lock.emplace(out);
     claim_run_folder(out, {{"experiment", domain.name()}, {"config", domain.config_json()}}, options, {"search", "transfer"});
     dataset_stages(domain, out, report);
   });

@@ -1,6 +1,10 @@
 #include "experiments/runner/run_folder.h"
 
+#include <cstdio>
+
 #include <fmt/format.h>
+
+#include "experiments/runner/run_lock.h"
 
 #include "distributed/cluster.h"
 #include "util/atomic_file.h"
@@ -20,20 +24,50 @@ nlohmann::json read_json(const fs::path& path) {
 
 void write_json(const fs::path& path, const nlohmann::json& j) { write_file_atomically(path.string(), j.dump(2) + "\n"); }
 
+namespace {
+
+bool is_lock(const fs::path& entry) { return entry.filename() == RunFolderLock::kFileName; }
+
+// Whether the folder holds anything besides our lock.
+bool holds_anything(const fs::path& out) {
+  if (!fs::exists(out)) return false;
+  for (const auto& entry : fs::directory_iterator(out))
+    if (!is_lock(entry.path())) return true;
+  return false;
+}
+
+// A run killed while writing leaves write_file_atomically's temporaries; a resume removes them
+// (no other run writes here: the caller holds the lock) and says how many.
+void remove_temporaries(const fs::path& out) {
+  std::vector<fs::path> temporaries;
+  for (const auto& entry : fs::recursive_directory_iterator(out))
+    if (entry.is_regular_file() && is_temporary_file_name(entry.path().filename().string())) temporaries.push_back(entry.path());
+  for (const auto& file : temporaries) fs::remove(file);
+  if (!temporaries.empty()) {
+    std::fprintf(stderr, "game: note: %s: removed %zu temporary file(s) left by an interrupted run\n", out.string().c_str(), temporaries.size());
+    std::fflush(stderr);
+  }
+}
+
+}  // namespace
+
 void claim_run_folder(const fs::path& out, const nlohmann::json& identity, const ExperimentOptions& options,
                       const std::vector<std::string>& subfolders) {
   const fs::path marker = out / "experiment.json";
   if (fs::exists(marker)) {
     const bool same = read_json(marker) == identity;
     if (options.force) {
-      for (const auto& entry : fs::directory_iterator(out)) fs::remove_all(entry.path());
+      for (const auto& entry : fs::directory_iterator(out))
+        if (!is_lock(entry.path())) fs::remove_all(entry.path());
     } else if (!same) {
       throw InputError(fmt::format("{}: holds the results of another experiment or config (see {}); use another --out, or --force to replace them",
                                    out.string(), marker.string()));
     } else if (!options.resume) {
       throw InputError(fmt::format("{}: holds results of this experiment already; --resume to go on, --force to start over", out.string()));
+    } else {
+      remove_temporaries(out);
     }
-  } else if (fs::exists(out) && !fs::is_empty(out) && !options.force) {
+  } else if (holds_anything(out) && !options.force) {
     throw InputError(fmt::format("{}: is not empty and holds no experiment.json; use another --out, or --force", out.string()));
   }
   for (const auto& folder : subfolders) fs::create_directories(out / folder);

@@ -27,7 +27,9 @@ nlohmann::json read_json(const std::filesystem::path& path);
 void write_json(const std::filesystem::path& path, const nlohmann::json& j);
 
 // The folder is new (created with `subfolders`), or holds this experiment and config and
-// --resume is given; --force empties it first. Anything else is refused with InputError.
+// --resume is given (the temporaries of an interrupted write are then removed); --force
+// empties it first. Anything else is refused with InputError. The caller holds the folder's
+// RunFolderLock (run_lock.h), which is left in place.
 void claim_run_folder(const std::filesystem::path& out, const nlohmann::json& identity, const ExperimentOptions& options,
                       const std::vector<std::string>& subfolders);
 

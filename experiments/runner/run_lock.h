@@ -1,0 +1,31 @@
+#pragma once
+// One run at a time in a run folder. Two runs in one folder (a fresh run and a --resume, or a
+// --force that empties the folder under a running experiment) would both do the whole work
+// and overwrite each other's files, so the first takes FOLDER/run.lock and the second refuses.
+//
+// The lock file is created atomically (O_CREAT | O_EXCL) and holds the owner's pid and host;
+// it is removed when the lock is destroyed, at a normal end or while an error unwinds. A run
+// killed outright leaves it behind: a lock whose pid no longer runs on this host is stale and
+// is taken over, with a note on stderr. A lock from another host cannot be checked and is
+// refused like a live one.
+
+#include <filesystem>
+
+namespace game {
+
+class RunFolderLock {
+ public:
+  static constexpr const char* kFileName = "run.lock";
+
+  // Creates `folder` when missing and takes its lock; throws InputError naming the owner's pid
+  // (and host) when a live run holds it.
+  explicit RunFolderLock(const std::filesystem::path& folder);
+  ~RunFolderLock();
+  RunFolderLock(const RunFolderLock&) = delete;
+  RunFolderLock& operator=(const RunFolderLock&) = delete;
+
+ private:
+  std::filesystem::path file_;
+};
+
+}  // namespace game
