@@ -48,6 +48,10 @@ target_compile_definitions(experiment_config_test PRIVATE GAME_SOURCE_DIR="${PRO
 # (and LibTorch's start-up) per case.
 game_test(cli_args_test unit 120 game_cli)
 
+# Reliability under hostile input and faults (issue 15): output files, file clashes, run-folder
+# locks, leftovers of interrupted runs, flag ranges; commands in-process through run_cli().
+game_test(reliability_test unit 120 game_cli)
+
 # The searchers beyond GAME (exact action genes, MAP-Elites), with `game evolve` in-process.
 game_test(search_beyond_game_test unit 120 game_cli)
 

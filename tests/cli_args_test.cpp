@@ -9,60 +9,16 @@
 #include <string>
 #include <vector>
 
-#include "game/cli.h"
+#include "cli_in_process.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
 
 namespace {
 
+using game::testing::expect_error;
+using game::testing::game;
+using game::testing::Ran;
 using game::testing::ScratchDir;
-
-struct Ran {
-  int status = -1;
-  std::string out, err, error;
-};
-
-// Splits like a shell for the simple cases used here: spaces, and '...' quoting.
-std::vector<std::string> words(const std::string& line) {
-  std::vector<std::string> out;
-  std::string word;
-  bool quoted = false, any = false;
-  for (char c : line) {
-    if (c == '\'') {
-      quoted = !quoted;
-      any = true;
-    } else if (c == ' ' && !quoted) {
-      if (any) out.push_back(word);
-      word.clear();
-      any = false;
-    } else {
-      word += c;
-      any = true;
-    }
-  }
-  if (any) out.push_back(word);
-  return out;
-}
-
-Ran game(const std::string& args) {
-  Ran r;
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  r.status = game::cli::run_cli(words(args), &r.error);
-  r.err = ::testing::internal::GetCapturedStderr();
-  r.out = ::testing::internal::GetCapturedStdout();
-  return r;
-}
-
-// A failure: status 2 and exactly one line on stderr, "game: error: ..." mentioning `needle`.
-void expect_error(const std::string& args, const std::string& needle) {
-  const Ran r = game(args);
-  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
-  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << "\n" << r.err;
-  EXPECT_EQ(r.err.rfind("game: error: ", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find(needle), std::string::npos) << args << "\nstderr: " << r.err;
-  EXPECT_EQ(r.err, r.error + "\n");
-}
 
 TEST(RunCli, HelpExitsZeroOnEveryCommand) {
   for (const char* command :

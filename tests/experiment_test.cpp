@@ -197,9 +197,11 @@ TEST(Experiment, ResumeAfterKillsInTheModelsSearchAndTransferStagesGivesTheSameR
       tiny_run(cut, " --resume"), cut, [&] { return transfer_trials_in(cut) >= 2; }, "transfer");
   before_kills.push_back(finished_files(cut));
   ASSERT_LT(transfer_trials_in(cut), 4 * 5);
+  EXPECT_TRUE(fs::exists(cut / game::RunFolderLock::kFileName));  // the killed run's lock, stale: each resume took it over
 
   ASSERT_EQ(run("experiment mountain-car --threads 2 --config " + tiny_config() + " --out " + cut.string() + " --resume"), 0);
   EXPECT_EQ(results_of(cut), results_of(tiny_out()));
+  EXPECT_FALSE(fs::exists(cut / game::RunFolderLock::kFileName));  // released at the end
   // What was finished before each kill is kept as it was: not rewritten, not recomputed.
   const auto after = finished_files(cut);
   for (std::size_t k = 0; k < before_kills.size(); ++k)

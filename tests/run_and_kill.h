@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "experiments/runner/run_lock.h"
 #include "util/atomic_file.h"
 
 namespace game::testing {
@@ -33,8 +34,9 @@ inline std::map<std::string, Stamp> finished_files(const fs::path& out) {
   for (const auto& entry : fs::recursive_directory_iterator(out)) {
     const std::string name = fs::relative(entry.path(), out).string();
     // Temporary files are unfinished; experiment.json, the folder's claim, is rewritten by
-    // every run with the same content.
-    if (!entry.is_regular_file() || name.find(".tmp.") != std::string::npos || name == "experiment.json") continue;
+    // every run with the same content; the lock is the killed run's, taken over by the next.
+    if (!entry.is_regular_file() || name.find(".tmp.") != std::string::npos || name == "experiment.json" || name == RunFolderLock::kFileName)
+      continue;
     files[name] = {game::read_file(entry.path().string()), fs::last_write_time(entry.path())};
   }
   return files;

@@ -1,0 +1,252 @@
+// Reliability under hostile input (issue 15): outputs that are not regular files, outputs that
+// are inputs, two runs in one run folder, leftovers of an interrupted run, and flags out of
+// range. The library pieces directly, the commands in-process through run_cli().
+
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "cli_in_process.h"
+#include "experiments/runner/run_folder.h"
+#include "experiments/runner/run_lock.h"
+#include "test_support.h"
+#include "util/atomic_file.h"
+#include "util/errors.h"
+#include "util/file_identity.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using game::IoError;
+using game::InputError;
+using game::testing::expect_error;
+using game::testing::message_of;
+using game::testing::ScratchDir;
+
+std::string host() {
+  char name[256] = {};
+  ::gethostname(name, sizeof(name) - 1);
+  return name;
+}
+
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+// ---- Class 1: an output must be a regular file or a new path; symlinks are written through.
+
+TEST(OutputFiles, AFifoOrAFolderIsRefusedWithWhatItIsAndLeftAsItWas) {
+  ScratchDir dir;
+  const std::string fifo = dir.file("fifo"), folder = dir.file("folder");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_directory(folder);
+  const std::string fifo_message = message_of<IoError>([&] { game::write_file_atomically(fifo, std::string("x")); });
+  EXPECT_NE(fifo_message.find(fifo + ": is a FIFO"), std::string::npos) << fifo_message;
+  EXPECT_NE(message_of<IoError>([&] { game::write_file_atomically(folder, std::string("x")); }).find(folder + ": is a folder"), std::string::npos);
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_TRUE(fs::is_directory(folder));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 2);  // no temporary left
+  // A device is refused by the check alone (no write is tried on one here).
+  EXPECT_NE(message_of<IoError>([] { game::check_output_file("/dev/null"); }).find("/dev/null: is a character device"), std::string::npos);
+}
+
+TEST(OutputFiles, ASymlinkIsWrittenThroughToItsTarget) {
+  ScratchDir dir;
+  const std::string target = dir.file("target.txt"), link = dir.file("link.txt"), dangling = dir.file("dangling.txt");
+  write_text(target, "old");
+  fs::create_symlink("target.txt", link);
+  game::write_file_atomically(link, std::string("new"));
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(game::read_file(target), "new");
+  // A link to a file not there yet: the file is made, the link kept.
+  fs::create_symlink("made.txt", dangling);
+  game::write_file_atomically(dangling, std::string("made"));
+  EXPECT_TRUE(fs::is_symlink(dangling));
+  EXPECT_EQ(game::read_file(dir.file("made.txt")), "made");
+  // A link to a folder is refused, naming both.
+  fs::create_directory(dir.file("sub"));
+  fs::create_symlink("sub", dir.file("to_sub"));
+  const std::string message = message_of<IoError>([&] { game::write_file_atomically(dir.file("to_sub"), std::string("x")); });
+  EXPECT_NE(message.find("is a folder (through the symlink to"), std::string::npos) << message;
+}
+
+TEST(OutputFiles, AFolderGivenAsAnInputIsCalledAFolder) {
+  ScratchDir dir;
+  EXPECT_EQ(message_of<IoError>([&] { game::read_file(dir.path().string()); }), dir.path().string() + ": is a folder, not a file");
+  expect_error("agent eval --agent " + dir.path().string(), "is a folder, not a file");
+  expect_error("models info " + dir.path().string(), "is a folder, not a file");
+}
+
+TEST(OutputFiles, CommandsRefuseAFifoOutputBeforeTheirWork) {
+  ScratchDir dir;
+  const std::string fifo = dir.file("fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  expect_error("agent train --env mc2d --episodes 1 --out " + fifo, "--out: " + fifo + ": is a FIFO");
+  expect_error("agent train --env mc2d --episodes 1 --curve " + fifo, "--curve: " + fifo + ": is a FIFO");
+  expect_error("data collect --env mc2d --random --episodes 1 --out " + fifo, "--out: " + fifo + ": is a FIFO");
+  EXPECT_TRUE(fs::is_fifo(fifo));
+}
+
+TEST(OutputFiles, TemporaryNamesAreRecognised) {
+  EXPECT_TRUE(game::is_temporary_file_name("summary.json.tmp.1234.9f0a"));
+  EXPECT_FALSE(game::is_temporary_file_name("summary.json"));
+  EXPECT_FALSE(game::is_temporary_file_name("notes.tmp.txt"));
+}
+
+// ---- Class 4: an output that is an input, or two outputs that are one file.
+
+TEST(FileIdentity, SpellingsLinksAndNewPathsOfOneFileAreTheSameFile) {
+  ScratchDir dir;
+  const std::string a = dir.file("a.pt");
+  write_text(a, "data");
+  fs::create_directory(dir.file("sub"));
+  EXPECT_TRUE(game::same_file(a, dir.file("sub/../a.pt")));
+  fs::create_hard_link(a, dir.file("hard.pt"));
+  EXPECT_TRUE(game::same_file(a, dir.file("hard.pt")));
+  fs::create_symlink("a.pt", dir.file("soft.pt"));
+  EXPECT_TRUE(game::same_file(a, dir.file("soft.pt")));
+  EXPECT_TRUE(game::same_file(dir.file("new.pt"), dir.file("sub/../new.pt")));
+  EXPECT_FALSE(game::same_file(a, dir.file("new.pt")));
+  EXPECT_FALSE(game::same_file(dir.file("new.pt"), dir.file("other.pt")));
+}
+
+TEST(FileIdentity, ClashesNameBothOptionsAndThePath) {
+  const std::string message =
+      message_of<InputError>([] { game::refuse_clashing_files({{"--data", "x.pt"}, {"--grid", ""}}, {{"--out", "./x.pt"}, {"--curve", ""}}); });
+  EXPECT_EQ(message, "--out and --data name the same file (./x.pt): the output would overwrite the input; give --out another path");
+  EXPECT_NE(message_of<InputError>([] { game::refuse_clashing_files({}, {{"--out", "f"}, {"--curve", "f"}}); }).find("--out and --curve"),
+            std::string::npos);
+  EXPECT_NO_THROW(game::refuse_clashing_files({{"--source", "d.pt"}, {"--target", "d.pt"}}, {{"--out", "r.json"}}));  // inputs may share
+}
+
+TEST(FileIdentity, CommandsRefuseAnOutputThatIsAnInputBeforeTheirWork) {
+  ScratchDir dir;
+  const std::string x = dir.file("x.pt");
+  write_text(x, "precious");
+  fs::create_hard_link(x, dir.file("same.pt"));
+  expect_error("models train --data " + x + " --out " + x, "--out and --data name the same file");
+  expect_error("models train --data " + x + " --out " + dir.file("same.pt"), "--out and --data name the same file");
+  expect_error("data collect --agent " + x + " --out " + x, "--out and --agent name the same file");
+  expect_error("agent train --env mc2d --episodes 1 --out " + dir.file("f") + " --curve " + dir.file("f"), "--out and --curve name the same file");
+  expect_error("agent train --env keepaway-3v2 --init " + x + " --out " + x, "--out and --init name the same file");
+  expect_error("agent transfer --source " + x + " --target-env keepaway-4v3 --mapping handcoded --out " + x, "--out and --source");
+  expect_error("env rollout --env keepaway-3v2 --agent " + x + " --trace " + x, "--trace and --agent");
+  expect_error("evolve --models " + dir.file("m.pt") + " --source " + x + " --out " + x, "--out and --source");
+  expect_error("data collect --env mc2d --train --episodes 1 --out " + dir.file("d") + " --save-agent " + dir.file("d"), "--out and --save-agent");
+  expect_error("experiment h5 --domain mountain-car --from " + dir.file("run") + " --out " + dir.file("run"), "--out and --from");
+  EXPECT_EQ(game::read_file(x), "precious");
+}
+
+TEST(FileIdentity, AFailedModelsTrainLeavesNoBundle) {
+  ScratchDir dir;
+  // The report beside the bundle cannot be written (a folder is in its place): refused before
+  // the training, so no bundle is left without its report.
+  fs::create_directory(dir.file("m.report.json"));
+  expect_error("models train --data " + dir.file("d.pt") + " --out " + dir.file("m.pt"), "the report (--out's .report.json)");
+  EXPECT_FALSE(fs::exists(dir.file("m.pt")));
+}
+
+// ---- Class 7: one run at a time in a run folder.
+
+// A child process that lives until killed, as another run holding the lock.
+class LiveChild {
+ public:
+  LiveChild() : pid_(::fork()) {
+    if (pid_ == 0) {
+      ::pause();
+      ::_exit(0);
+    }
+  }
+  ~LiveChild() {
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, nullptr, 0);
+  }
+  pid_t pid() const { return pid_; }
+
+ private:
+  pid_t pid_;
+};
+
+// The pid of a process that has ended (and been reaped).
+pid_t ended_pid() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  ::waitpid(pid, nullptr, 0);
+  return pid;
+}
+
+TEST(RunLock, ALiveOwnerIsRefusedByPidAndAStaleLockIsTakenOver) {
+  ScratchDir dir;
+  const fs::path folder = dir.path() / "run", lock_file = folder / game::RunFolderLock::kFileName;
+  {
+    const game::RunFolderLock lock(folder);
+    EXPECT_EQ(game::read_file(lock_file.string()), std::to_string(::getpid()) + " " + host() + "\n");
+    const std::string message = message_of<InputError>([&] { game::RunFolderLock second(folder); });
+    EXPECT_NE(message.find("(pid " + std::to_string(::getpid()) + ")"), std::string::npos) << message;
+  }
+  EXPECT_FALSE(fs::exists(lock_file));  // released
+
+  const LiveChild child;
+  write_text(lock_file.string(), std::to_string(child.pid()) + " " + host() + "\n");
+  EXPECT_NE(message_of<InputError>([&] { game::RunFolderLock lock(folder); }).find("(pid " + std::to_string(child.pid()) + ")"), std::string::npos);
+  write_text(lock_file.string(), "1 another-host\n");
+  EXPECT_NE(message_of<InputError>([&] { game::RunFolderLock lock(folder); }).find("pid 1 on host another-host"), std::string::npos);
+
+  const pid_t gone = ended_pid();
+  write_text(lock_file.string(), std::to_string(gone) + " " + host() + "\n");
+  ::testing::internal::CaptureStderr();
+  {
+    const game::RunFolderLock lock(folder);
+    EXPECT_EQ(game::read_file(lock_file.string()), std::to_string(::getpid()) + " " + host() + "\n");
+  }
+  const std::string note = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(note.find("taking over the lock of pid " + std::to_string(gone)), std::string::npos) << note;
+  EXPECT_FALSE(fs::exists(lock_file));
+}
+
+TEST(RunLock, ExperimentBesideALiveRunRefusesFreshResumeAndForce) {
+  ScratchDir dir;
+  const std::string out = dir.file("run");
+  fs::create_directory(out);
+  const LiveChild child;
+  const std::string lock_file = out + "/" + game::RunFolderLock::kFileName;
+  write_text(lock_file, std::to_string(child.pid()) + " " + host() + "\n");
+  for (const char* mode : {"", " --resume", " --force"})
+    expect_error(std::string("experiment mountain-car --out ") + out + mode, "another game run holds it (pid " + std::to_string(child.pid()) + ")");
+  EXPECT_TRUE(fs::exists(lock_file));  // the live run's lock stays
+  expect_error("experiment mountain-car --out " + lock_file, "is a file, not a folder");
+}
+
+// ---- Class 6: a resume removes the temporaries of an interrupted run, and says how many.
+
+TEST(RunFolder, AResumeRemovesLeftoverTemporariesAndCountsThem) {
+  ScratchDir dir;
+  const fs::path out = dir.path() / "run";
+  const nlohmann::json identity = {{"experiment", "test"}, {"config", {{"seed", 1}}}};
+  game::ExperimentOptions options;
+  const game::RunFolderLock lock(out);
+  game::claim_run_folder(out, identity, options, {"search", "transfer"});
+  write_text((out / "summary.json.tmp.123.abc").string(), "{");
+  write_text((out / "transfer" / "trial-000.json.tmp.9.ff").string(), "{");
+  write_text((out / "transfer" / "trial-001.json").string(), "{}");
+  options.resume = true;
+  ::testing::internal::CaptureStderr();
+  game::claim_run_folder(out, identity, options, {"search", "transfer"});
+  const std::string note = ::testing::internal::GetCapturedStderr();
+  EXPECT_NE(note.find("removed 2 temporary file(s)"), std::string::npos) << note;
+  EXPECT_FALSE(fs::exists(out / "summary.json.tmp.123.abc"));
+  EXPECT_FALSE(fs::exists(out / "transfer" / "trial-000.json.tmp.9.ff"));
+  EXPECT_TRUE(fs::exists(out / "transfer" / "trial-001.json"));
+  EXPECT_TRUE(fs::exists(out / game::RunFolderLock::kFileName));  // --force and claims leave the lock
+  options.force = true;
+  game::claim_run_folder(out, identity, options, {"search", "transfer"});
+  EXPECT_TRUE(fs::exists(out / game::RunFolderLock::kFileName));
+  EXPECT_FALSE(fs::exists(out / "transfer" / "trial-001.json"));
+}
+
+}  // namespace
