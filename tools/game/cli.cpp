@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -58,6 +59,16 @@ std::vector<int> parse_int_list(const std::string& text, const std::string& opti
   return values;
 }
 
+std::uint64_t parse_unsigned(const std::string& text, const std::string& option) {
+  // Decimal digits only: strtoull alone takes "-5" as 2^64 - 5, and " 7" or "0x10" too.
+  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  errno = 0;
+  const unsigned long long value = digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
+  if (!digits || errno == ERANGE)
+    throw InputError(fmt::format("{} must be an integer in [0, {}], got '{}'", option, std::numeric_limits<std::uint64_t>::max(), text));
+  return value;
+}
+
 namespace {
 
 int fail(const std::string& message, std::string* error, const char* kind = "error", int status = 2) {
@@ -86,7 +97,8 @@ int run_cli(int argc, const char* const* argv, std::string* error) {
   GlobalOptions global;
   app.add_option("--threads", global.threads, "LibTorch intra-op threads, and parallel trials of an experiment (0 = all cores)")
       ->capture_default_str();
-  auto* seed = app.add_option("--seed", global.seed, "Base seed of everything stochastic in the command (overrides an experiment config's seed)")
+  std::string seed_text = "0";  // parsed by parse_unsigned: CLI11 wraps a negative seed into a uint64
+  auto* seed = app.add_option("--seed", seed_text, "Base seed of everything stochastic in the command (overrides an experiment config's seed)")
                    ->capture_default_str();
 
   CommandTable table;
@@ -106,6 +118,7 @@ int run_cli(int argc, const char* const* argv, std::string* error) {
   }
   global.seed_given = seed->count() > 0;
   try {
+    global.seed = parse_unsigned(seed_text, "--seed");
     configure_threads(global.threads);
     table.run_parsed();
   } catch (const ProgrammingError& e) {

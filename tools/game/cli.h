@@ -42,6 +42,9 @@ void register_stats_commands(CLI::App& app, CommandTable& table);
 // "1,2.5,-3" -> numbers; throws InputError naming `option` and the bad item.
 std::vector<double> parse_number_list(const std::string& text, const std::string& option);
 std::vector<int> parse_int_list(const std::string& text, const std::string& option);
+// A decimal integer in [0, 2^64 - 1], nothing else (no sign, space or hex); throws InputError
+// naming `option` and the text.
+std::uint64_t parse_unsigned(const std::string& text, const std::string& option);
 
 // The whole `game` command line: parses argv (argv[0] is the program name), runs the parsed
 // command and returns the exit status: 0, or 2 after printing one line "game: error: ..." on
@@ -51,7 +54,10 @@ int run_cli(int argc, const char* const* argv, std::string* error = nullptr);
 // The same with the arguments after the program name.
 int run_cli(const std::vector<std::string>& args, std::string* error = nullptr);
 
-// Sets LibTorch's intra-op threads (0 = all cores); returns the count in force.
+// Sets LibTorch's intra-op threads (0 = all cores); returns the count in force. Refuses a
+// negative count and one over kMaxThreads.
 int configure_threads(int requested);
+// More threads than any machine this runs on has cores: a typo (100000 hung in thread start-up).
+constexpr int kMaxThreads = 1024;
 
 }  // namespace game::cli

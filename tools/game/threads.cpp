@@ -9,7 +9,8 @@
 namespace game::cli {
 
 int configure_threads(int requested) {
-  if (requested < 0) throw InputError(fmt::format("--threads must be >= 0 (0 = all cores), got {}", requested));
+  if (requested < 0 || requested > kMaxThreads)
+    throw InputError(fmt::format("--threads must be in [0, {}] (0 = all cores), got {}", kMaxThreads, requested));
   const int threads = requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   at::set_num_threads(threads);
   return threads;
