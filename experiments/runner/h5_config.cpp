@@ -46,8 +46,8 @@ H5Config H5Config::from_json(const nlohmann::json& j, const std::string& origin,
     s.read("perturbations", c.perturbations, 0, 100000);
   });
   read_section(r, "scores", [&](ConfigReader& s, const nlohmann::json&) {
-    s.read("value_tuples", c.value_tuples, 1L, 100000000L);
-    s.read("rollout_starts", c.rollout_starts, 1L, 1000000L);
+    s.read("value_tuples", c.value_tuples, 1L, kMaxValueTuples);
+    s.read("rollout_starts", c.rollout_starts, 1L, kMaxRolloutStarts);
     s.read("rollout_horizon", c.rollout_horizon, 1, 1000000);
   });
   r.read("jump_episodes", c.jump_episodes, 1, 100000);

@@ -22,6 +22,10 @@
 
 namespace game {
 
+// The largest counts a config or flag may ask for (the H5 study's config and `game evolve`).
+constexpr long kMaxValueTuples = 100'000'000;
+constexpr long kMaxRolloutStarts = 1'000'000;
+
 struct ObjectiveSettings {
   std::size_t value_tuples = 5000;  // transferred-value: D_target rows used
   std::size_t rollout_starts = 50;  // model-rollout: start states

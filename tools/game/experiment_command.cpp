@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
@@ -24,7 +25,7 @@ namespace {
 
 struct ExperimentCliOptions {
   std::string config;
-  int trials = 0;
+  std::optional<int> trials;  // --trials: replaces the config's trial count (absent: the config's)
   std::string out;
   bool resume = false;
   bool force = false;
@@ -39,11 +40,17 @@ nlohmann::json read_config(const std::string& path) {
   }
 }
 
-// The domain of `name` on config `j` (from `origin`), overridden by `trials` (when > 0) and --seed.
-std::unique_ptr<TransferDomain> domain_of(const std::string& name, const nlohmann::json& j, const std::string& origin, int trials,
-                                          const GlobalOptions& global) {
+// --trials put into the config `j` as `key`, so the config's reader checks it in the key's own
+// range (--trials 0 is refused there, not taken as "the config's"); `origin` then says so.
+void put_trials(nlohmann::json& j, const char* key, const std::optional<int>& trials, std::string& origin) {
+  if (!trials || !j.is_object()) return;  // not an object: the config's reader refuses it
+  j[key] = *trials;
+  origin += " with --trials";
+}
+
+// The domain of `name` on config `j` (from `origin`), overridden by --seed.
+std::unique_ptr<TransferDomain> domain_of(const std::string& name, const nlohmann::json& j, const std::string& origin, const GlobalOptions& global) {
   auto configured = [&](auto config) {
-    if (trials > 0) config.transfer_trials = trials;
     if (global.seed_given) config.seed = global.seed;
     return config;
   };
@@ -53,32 +60,37 @@ std::unique_ptr<TransferDomain> domain_of(const std::string& name, const nlohman
 
 // The domain of `name`, its config read from o.config and overridden by --trials and --seed.
 std::unique_ptr<TransferDomain> make_domain(const std::string& name, const ExperimentCliOptions& o, const GlobalOptions& global) {
-  if (o.trials < 0) throw InputError(fmt::format("--trials must be >= 1, got {}", o.trials));
-  return domain_of(name, read_config(o.config), o.config.empty() ? "defaults" : o.config, o.trials, global);
+  nlohmann::json j = read_config(o.config);
+  std::string origin = o.config.empty() ? "defaults" : o.config;
+  put_trials(j, "transfer_trials", o.trials, origin);
+  return domain_of(name, j, origin, global);
 }
 
 struct H5CliOptions {
   ExperimentCliOptions run;
   std::string domain;
   std::string from;
-  int rerank = -1, rerank_episodes = -1;  // -1: the config's
+  std::optional<int> rerank, rerank_episodes;  // absent: the config's
 };
 
 // The study: its config from --config, the domain's from --from's experiment.json (when given)
 // patched by the config's "domain" keys, --trials overriding the study's trials.
 std::unique_ptr<H5Study> make_study(const H5CliOptions& o, const GlobalOptions& global) {
-  if (o.run.trials < 0) throw InputError(fmt::format("--trials must be >= 1, got {}", o.run.trials));
-  const std::string origin = o.run.config.empty() ? "defaults" : o.run.config;
-  H5Config config = H5Config::from_json(read_config(o.run.config), origin, o.domain);
-  if (o.run.trials > 0) config.trials = o.run.trials;
-  if (o.rerank < -1) throw InputError(fmt::format("--rerank must be >= 0, got {}", o.rerank));
-  if (o.rerank >= 0) config.rerank_k = o.rerank;
-  if (o.rerank_episodes >= 0) {
-    if (o.rerank_episodes < 1) throw InputError(fmt::format("--rerank-episodes must be >= 1, got {}", o.rerank_episodes));
-    config.rerank_episodes = o.rerank_episodes;
+  nlohmann::json j = read_config(o.run.config);
+  const std::string config_origin = o.run.config.empty() ? "defaults" : o.run.config;
+  std::string origin = config_origin;
+  put_trials(j, "trials", o.run.trials, origin);
+  H5Config config = H5Config::from_json(j, origin, o.domain);
+  if (o.rerank) {
+    if (*o.rerank < 0) throw InputError(fmt::format("--rerank must be >= 0, got {}", *o.rerank));
+    config.rerank_k = *o.rerank;
+  }
+  if (o.rerank_episodes) {
+    if (*o.rerank_episodes < 1) throw InputError(fmt::format("--rerank-episodes must be >= 1, got {}", *o.rerank_episodes));
+    config.rerank_episodes = *o.rerank_episodes;
   }
   nlohmann::json domain_config = nlohmann::json::object();
-  std::string domain_origin = origin + ": domain";
+  std::string domain_origin = config_origin + ": domain";
   refuse_clashing_files({{"--from", o.from}}, {{"--out", o.run.out}});  // --force would empty the run it reads
   if (!o.from.empty()) {
     const std::string marker = o.from + "/experiment.json";
@@ -94,7 +106,7 @@ std::unique_ptr<H5Study> make_study(const H5CliOptions& o, const GlobalOptions& 
     domain_origin = marker + " patched by " + domain_origin;
   }
   domain_config.merge_patch(config.domain);
-  auto domain = domain_of(o.domain, domain_config, domain_origin, 0, global);
+  auto domain = domain_of(o.domain, domain_config, domain_origin, global);
   return std::make_unique<H5Study>(std::move(domain), std::move(config), o.from);
 }
 

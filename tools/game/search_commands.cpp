@@ -238,8 +238,13 @@ void register_search_commands(CLI::App& app, const GlobalOptions& global, Comman
   evolve->add_option("--agent", e->agent, "Source agent file (transferred-value, model-rollout)");
   evolve->add_option("--method", e->method, "Transfer method of the values: q-value reuse | cmac weights (default: by the source task)");
   evolve->add_option("--weight-scale", e->weight_scale, "CMAC weight transfer's factor")->capture_default_str();
-  evolve->add_option("--value-tuples", e->objective_settings.value_tuples, "transferred-value: D_target rows used")->capture_default_str();
-  evolve->add_option("--rollout-starts", e->objective_settings.rollout_starts, "model-rollout: start states")->capture_default_str();
+  // Checked as text before the conversion, which would wrap -5 into a huge std::size_t.
+  evolve->add_option("--value-tuples", e->objective_settings.value_tuples, "transferred-value: D_target rows used")
+      ->capture_default_str()
+      ->check(CLI::Range(1L, kMaxValueTuples));
+  evolve->add_option("--rollout-starts", e->objective_settings.rollout_starts, "model-rollout: start states")
+      ->capture_default_str()
+      ->check(CLI::Range(1L, kMaxRolloutStarts));
   evolve->add_option("--rollout-horizon", e->objective_settings.rollout_horizon, "model-rollout: steps per rollout")->capture_default_str();
   evolve
       ->add_option("--islands", e->islands.islands,
