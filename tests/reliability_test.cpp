@@ -24,8 +24,8 @@
 namespace {
 
 namespace fs = std::filesystem;
-using game::IoError;
 using game::InputError;
+using game::IoError;
 using game::testing::expect_error;
 using game::testing::message_of;
 using game::testing::ScratchDir;
@@ -116,10 +116,13 @@ TEST(FileIdentity, SpellingsLinksAndNewPathsOfOneFileAreTheSameFile) {
 }
 
 TEST(FileIdentity, ClashesNameBothOptionsAndThePath) {
-  const std::string message =
-      message_of<InputError>([] { game::refuse_clashing_files({{"--data", "x.pt"}, {"--grid", ""}}, {{"--out", "./x.pt"}, {"--curve", ""}}); });
+  const std::string message = message_of<InputError>([] {
+    game::refuse_clashing_files({{"--data", "x.pt"}, {"--grid", ""}}, {{"--out", "./x.pt"}, {"--curve", ""}});
+  });
   EXPECT_EQ(message, "--out and --data name the same file (./x.pt): the output would overwrite the input; give --out another path");
-  EXPECT_NE(message_of<InputError>([] { game::refuse_clashing_files({}, {{"--out", "f"}, {"--curve", "f"}}); }).find("--out and --curve"),
+  EXPECT_NE(message_of<InputError>([] {
+              game::refuse_clashing_files({}, {{"--out", "f"}, {"--curve", "f"}});
+            }).find("--out and --curve"),
             std::string::npos);
   EXPECT_NO_THROW(game::refuse_clashing_files({{"--source", "d.pt"}, {"--target", "d.pt"}}, {{"--out", "r.json"}}));  // inputs may share
 }
@@ -247,6 +250,28 @@ TEST(RunFolder, AResumeRemovesLeftoverTemporariesAndCountsThem) {
   game::claim_run_folder(out, identity, options, {"search", "transfer"});
   EXPECT_TRUE(fs::exists(out / game::RunFolderLock::kFileName));
   EXPECT_FALSE(fs::exists(out / "transfer" / "trial-001.json"));
+}
+
+// ---- Class 3: flags are range-checked in their declared type, never wrapped.
+
+TEST(Flags, SeedIsADecimalUnsignedAndNothingElse) {
+  for (const char* bad : {"-5", "2.5", "18446744073709551616", "0x10", "true", "' 7'"})
+    expect_error(std::string("--seed ") + bad + " env rollout --env mc2d --steps 1", "--seed must be an integer in [0, 18446744073709551615]");
+  EXPECT_EQ(game::testing::game("--seed 18446744073709551615 env rollout --env mc2d --steps 1").status, 0);
+}
+
+TEST(Flags, ThreadsAndCountsAreBounded) {
+  expect_error("--threads 100000 env info --env mc2d", "--threads must be in [0, 1024]");
+  expect_error("--threads -1 env info --env mc2d", "--threads must be in [0, 1024]");
+  ScratchDir dir;
+  // --trials 0 meant "the config's" without a word; now it is checked as the config's key.
+  expect_error("experiment mountain-car --trials 0 --out " + dir.file("r"),
+               "defaults with --trials: 'transfer_trials' must be an integer in [1, 100000], got 0");
+  expect_error("experiment keepaway --trials 1000000 --out " + dir.file("r"), "'transfer_trials' must be an integer in [1, 100000]");
+  expect_error("experiment h5 --domain mountain-car --trials 0 --out " + dir.file("r"), "'trials' must be an integer in [1, 10000], got 0");
+  expect_error("experiment h5 --domain mountain-car --rerank -1 --out " + dir.file("r"), "--rerank must be >= 0");
+  EXPECT_FALSE(fs::exists(dir.file("r")));
+  expect_error("evolve --models m.pt --source s.pt --value-tuples -5", "--value-tuples");
 }
 
 }  // namespace
