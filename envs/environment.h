@@ -44,6 +44,9 @@ struct TaskSpec {
 
   bool operator==(const TaskSpec& other) const;
   bool operator!=(const TaskSpec& other) const { return !(*this == other); }
+  // The first way this task differs from `other`, for messages ("variable 'x' bounds [-1.2,
+  // 0.6] vs [-1.5, 0.6]": two files of one task name can still differ); "" when equal.
+  std::string difference(const TaskSpec& other) const;
 };
 
 struct StepResult {

@@ -93,7 +93,7 @@ TEST(RunCli, DataModelsAndSearchBadInput) {
 
   // Data and models: mismatched task, unknown grid key, missing files, an action without tuples.
   expect_error("data collect --env mc3d --episodes 1 --out " + dir.file("x.pt"), "exactly one of --random, --train, --agent");
-  expect_error("models eval --models " + m + " --data " + d2, "does not match the models' task");
+  expect_error("models eval --models " + m + " --data " + d2, "the dataset's task does not match the models' in " + m + " (task 'mc2d' vs 'mc3d'");
   game::write_file_atomically(grid, std::string(R"({"hidden": [[6]]})"));
   expect_error("models train --data " + d3 + " --out " + dir.file("m2.pt") + " --grid " + grid, "unknown key 'hidden'");
   EXPECT_FALSE(std::filesystem::exists(dir.file("m2.pt")));

@@ -102,7 +102,7 @@ void KeepawayDomain::load_source(const ExperimentData& data) {
   source_agent_ = std::make_shared<const LoadedAgent>(load_agent((data.out / source_agent_file()).string()));
   if (source_agent_->info.task != data.source.task)
     throw IoError(fmt::format("{}: the source agent's task is not the source dataset's ({})", (data.out / source_agent_file()).string(),
-                              data.source.task.name));
+                              source_agent_->info.task.difference(data.source.task)));
 }
 
 std::vector<TransferAgent> KeepawayDomain::prepare_mapping_agents(const ExperimentData& data, std::vector<TransferAgent> candidates) {

@@ -107,7 +107,8 @@ void run_eval(const EvalOptions& o, const GlobalOptions& global) {
   }
   auto env = make_environment(loaded.info.task.name, {o.max_steps});
   if (env->spec() != loaded.info.task)
-    throw InputError(fmt::format("{}: the agent's task metadata does not match environment '{}'", o.agent, loaded.info.task.name));
+    throw InputError(fmt::format("{}: the agent's task metadata does not match environment '{}' ({})", o.agent, loaded.info.task.name,
+                                 loaded.info.task.difference(env->spec())));
   loaded.agent->set_learning(false);
   loaded.agent->set_epsilon(o.epsilon);
   std::vector<EpisodeResult> episodes;

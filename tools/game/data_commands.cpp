@@ -126,7 +126,9 @@ void run_collect(const CollectOptions& o, const GlobalOptions& global) {
     env = make_environment(env_name, {o.max_steps});
     const int episodes = o.episodes.value_or(kDefaultEpisodes);
     if (loaded) {
-      if (env->spec() != loaded->info.task) throw InputError(fmt::format("{}: the agent's task metadata does not match '{}'", o.agent, env_name));
+      if (env->spec() != loaded->info.task)
+        throw InputError(
+            fmt::format("{}: the agent's task metadata does not match '{}' ({})", o.agent, env_name, loaded->info.task.difference(env->spec())));
       agent = std::move(loaded->agent);
       agent->set_learning(false);
     } else if (o.train) {

@@ -46,7 +46,7 @@ nlohmann::json seconds_summary(const std::vector<double>& seconds) {
 std::unique_ptr<SarsaKeepers> keepers_from(LoadedAgent&& loaded, const std::string& path, const TaskSpec& task, int keepers, std::uint64_t seed) {
   if (loaded.info.task != task)
     throw InputError(
-        fmt::format("{}: the agent was trained on {}, not {} (its state variables or bounds differ)", path, loaded.info.task.name, task.name));
+        fmt::format("{}: the agent was trained on {}, not {} ({})", path, loaded.info.task.name, task.name, loaded.info.task.difference(task)));
   try {
     return std::make_unique<SarsaKeepers>(task, keepers, loaded.release_weight_sets(), seed);
   } catch (const InputError& e) {

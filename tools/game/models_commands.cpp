@@ -114,8 +114,8 @@ void run_eval(const EvalOptions& o) {
   const LoadedBank loaded = load_bank(o.models);
   const TransitionDataset data = load_dataset(o.data);
   if (data.task != loaded.bank.task())
-    throw InputError(fmt::format("{}: dataset task '{}' does not match the models' task '{}' in {} (names, bounds and actions must agree)", o.data,
-                                 data.task.name, loaded.bank.task().name, o.models));
+    throw InputError(fmt::format("{}: the dataset's task does not match the models' in {} ({}; names, bounds and actions must agree)", o.data,
+                                 o.models, data.task.difference(loaded.bank.task())));
   const ScaledTransitions t = scaled_transitions(data);
   const int v = loaded.bank.num_actions(), m = loaded.bank.num_state_variables();
   nlohmann::json networks = nlohmann::json::array();
