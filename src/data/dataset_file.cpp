@@ -34,6 +34,23 @@ torch::Tensor field(const c10::impl::GenericDict& dict, const std::string& path,
   return t.contiguous();
 }
 
+// The number of tuples: the first dimension of every per-tuple field present, which must agree;
+// when they do not, all are named, so a short field is not blamed on the next one checked.
+std::int64_t tuple_count(const c10::impl::GenericDict& dict, const std::string& path) {
+  std::vector<std::string> sizes;
+  std::int64_t n = -1;
+  bool agree = true;
+  for (const char* key : {"states", "actions", "rewards", "next_states", "terminated", "durations"}) {
+    if (!dict.contains(key) || !dict.at(key).isTensor() || dict.at(key).toTensor().dim() == 0) continue;
+    const std::int64_t rows = dict.at(key).toTensor().size(0);
+    agree = agree && (n < 0 || rows == n);
+    if (n < 0) n = rows;
+    sizes.push_back(fmt::format("{} {}", key, rows));
+  }
+  if (!agree) throw IoError(fmt::format("{}: the fields disagree on the number of tuples ({}): truncated or edited", path, fmt::join(sizes, ", ")));
+  return n;
+}
+
 template <typename T>
 std::vector<T> to_vector(const torch::Tensor& t) {
   const T* data = t.data_ptr<T>();
@@ -92,7 +109,7 @@ TransitionDataset load_dataset(const std::string& path) {
   if (!dict.contains("actions")) throw IoError(fmt::format("{}: missing field 'actions'", path));
   const torch::Tensor actions = dict.at("actions").isTensor() ? dict.at("actions").toTensor() : torch::Tensor();
   if (!actions.defined() || actions.dim() != 1) throw IoError(fmt::format("{}: field 'actions' must be a 1-D int64 tensor", path));
-  const std::int64_t n = actions.size(0);
+  const std::int64_t n = tuple_count(dict, path);
   const std::int64_t m = data.task.num_state_variables();
   data.states = to_vector<float>(field(dict, path, "states", torch::kFloat32, {n, m}));
   data.actions = to_vector<std::int64_t>(field(dict, path, "actions", torch::kInt64, {n}));
