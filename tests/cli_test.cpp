@@ -159,8 +159,8 @@ TEST_F(Cli, TheFrontRunsTorchFreeCommandsWithoutLibTorchAndHandsTheRestToTheFull
   EXPECT_EQ(front_info.status, 0);
   EXPECT_EQ(front_info.out, full_info.out);
   EXPECT_EQ(game("models info " + path("none.pt")).err, game_at(full, "models info " + path("none.pt")).err);
-  expect_error("--threads 100000 env info --env mc2d", "--threads must be at most 1024, got 100000");
-  expect_error("--threads 100000 models info " + path("none.pt"), "--threads must be at most 1024, got 100000");
+  expect_error("--threads 100000 env info --env mc2d", "--threads must be in [0, 1024] (0 = all cores), got 100000");
+  expect_error("--threads 100000 models info " + path("none.pt"), "--threads must be in [0, 1024] (0 = all cores), got 100000");
 
   // What the front links: no LibTorch (that is the start-up it saves).
   const CommandRun libraries = game_at("ldd", GAME_BINARY);

@@ -2,12 +2,14 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "data/dataset_file.h"
 #include "distributed/cluster.h"
 #include "experiments/runner/search_objectives.h"
+#include "experiments/runner/run_lock.h"
 #include "fitness/search_trials.h"
 #include "search/searcher_factory.h"
 #include "util/errors.h"
@@ -174,7 +176,9 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
   };
   check_plan_objectives(domain.searches(), domain);
   StageClock clock;
+  std::optional<RunFolderLock> lock;  // held by the root until the run ends or fails
   on_root(ranks, [&] {
+    lock.emplace(out);
     claim_run_folder(out, {{"experiment", domain.name()}, {"config", domain.config_json()}}, options, {"search", "transfer"});
     dataset_stages(domain, out, report);
   });

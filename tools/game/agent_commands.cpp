@@ -10,6 +10,7 @@
 
 #include "envs/registry.h"
 #include "game/cli.h"
+#include "game/file_options.h"
 #include "game/keepaway_commands.h"
 #include "game/progress.h"
 #include "game/train_options.h"
@@ -33,6 +34,7 @@ void write_curve(const std::string& path, const std::vector<EpisodeResult>& epis
 }
 
 void run_train(const TrainOptions& o, const GlobalOptions& global) {
+  check_file_options({{"--init", o.init}}, {{"--out", o.out}, {"--curve", o.curve}});
   if (is_smdp_task(o.env)) return run_keepaway_train(o, global);
   if (o.hours) throw InputError("--hours counts simulated time, for Keepaway tasks; Mountain Car trains for --episodes");
   if (o.independent) throw InputError("--independent is for Keepaway's several keepers");
@@ -105,7 +107,8 @@ void run_eval(const EvalOptions& o, const GlobalOptions& global) {
   }
   auto env = make_environment(loaded.info.task.name, {o.max_steps});
   if (env->spec() != loaded.info.task)
-    throw InputError(fmt::format("{}: the agent's task metadata does not match environment '{}'", o.agent, loaded.info.task.name));
+    throw InputError(fmt::format("{}: the agent's task metadata does not match environment '{}' ({})", o.agent, loaded.info.task.name,
+                                 loaded.info.task.difference(env->spec())));
   loaded.agent->set_learning(false);
   loaded.agent->set_epsilon(o.epsilon);
   std::vector<EpisodeResult> episodes;

@@ -45,6 +45,9 @@ void register_stats_commands(CLI::App& app, const GlobalOptions& global, Command
 // "1,2.5,-3" -> numbers; throws InputError naming `option` and the bad item.
 std::vector<double> parse_number_list(const std::string& text, const std::string& option);
 std::vector<int> parse_int_list(const std::string& text, const std::string& option);
+// A decimal integer in [0, 2^64 - 1], nothing else (no sign, space or hex); throws InputError
+// naming `option` and the text.
+std::uint64_t parse_unsigned(const std::string& text, const std::string& option);
 
 // Parses argv with the subcommands of `registrars`, sets the threads with `set_threads` (it
 // returns the count in force) and runs the parsed command: the part of run_cli() that does not
@@ -60,10 +63,10 @@ int run_cli(int argc, const char* const* argv, std::string* error = nullptr);
 // The same with the arguments after the program name.
 int run_cli(const std::vector<std::string>& args, std::string* error = nullptr);
 
+// More threads than any machine this runs on has cores: a typo (100000 hung in thread start-up).
+constexpr int kMaxThreads = 1024;
 // --threads as a count: 0 = all cores; refuses a negative count or one past kMaxThreads.
 int resolve_threads(int requested);
-constexpr int kMaxThreads = 1024;
-
 // Sets LibTorch's intra-op threads to resolve_threads(requested); returns the count in force.
 int configure_threads(int requested);
 

@@ -15,6 +15,7 @@
 #include "fitness/mapping_problem.h"
 #include "fitness/search_trials.h"
 #include "game/cli.h"
+#include "game/file_options.h"
 #include "game/progress.h"
 #include "objectives/objective_factory.h"
 #include "rl/agent_file.h"
@@ -151,6 +152,7 @@ void run_island_evolve(const EvolveOptions& o, const GlobalOptions& global) {
 void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
   if (o.trials < 1) throw InputError(fmt::format("--trials must be >= 1, got {}", o.trials));
   if (o.fes < 1) throw InputError(fmt::format("--fes must be >= 1, got {}", o.fes));
+  check_file_options({{"--models", o.models}, {"--source", o.source}, {"--target", o.target}, {"--agent", o.agent}}, {{"--out", o.out}});
   if (o.islands.islands > 0) return run_island_evolve(o, global);
   const auto searcher = searcher_from(o);
   Problem p = load_mapping_problem(o.models, o.source);
@@ -236,8 +238,13 @@ void register_search_commands(CLI::App& app, const GlobalOptions& global, Comman
   evolve->add_option("--agent", e->agent, "Source agent file (transferred-value, model-rollout)");
   evolve->add_option("--method", e->method, "Transfer method of the values: q-value reuse | cmac weights (default: by the source task)");
   evolve->add_option("--weight-scale", e->weight_scale, "CMAC weight transfer's factor")->capture_default_str();
-  evolve->add_option("--value-tuples", e->objective_settings.value_tuples, "transferred-value: D_target rows used")->capture_default_str();
-  evolve->add_option("--rollout-starts", e->objective_settings.rollout_starts, "model-rollout: start states")->capture_default_str();
+  // Checked as text before the conversion, which would wrap -5 into a huge std::size_t.
+  evolve->add_option("--value-tuples", e->objective_settings.value_tuples, "transferred-value: D_target rows used")
+      ->capture_default_str()
+      ->check(CLI::Range(1L, kMaxValueTuples));
+  evolve->add_option("--rollout-starts", e->objective_settings.rollout_starts, "model-rollout: start states")
+      ->capture_default_str()
+      ->check(CLI::Range(1L, kMaxRolloutStarts));
   evolve->add_option("--rollout-horizon", e->objective_settings.rollout_horizon, "model-rollout: steps per rollout")->capture_default_str();
   evolve
       ->add_option("--islands", e->islands.islands,

@@ -11,8 +11,8 @@
 namespace game::cli {
 
 int resolve_threads(int requested) {
-  if (requested < 0) throw InputError(fmt::format("--threads must be >= 0 (0 = all cores), got {}", requested));
-  if (requested > kMaxThreads) throw InputError(fmt::format("--threads must be at most {}, got {}", kMaxThreads, requested));
+  if (requested < 0 || requested > kMaxThreads)
+    throw InputError(fmt::format("--threads must be in [0, {}] (0 = all cores), got {}", kMaxThreads, requested));
   return requested > 0 ? requested : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
