@@ -226,6 +226,29 @@ TEST(Experiment, ForceReplacesAnotherRunAndOneThreadGivesTheSameResults) {
   EXPECT_EQ(results_of(out), results_of(tiny_out()));
 }
 
+// A second run in the folder of a running one (fresh, --resume or --force) refuses, naming the
+// first one's pid, and leaves it be: the first ends with the fixture's results.
+TEST(Experiment, ASecondRunBesideARunningOneRefusesNamingItsPid) {
+  ASSERT_TRUE(fs::exists(fs::path(tiny_out()) / "summary.json")) << "needs the fixture Experiment.TinyRunProducesACompleteReport";
+  ScratchDir dir;
+  const fs::path out = dir.file("busy");
+  const pid_t first = game::testing::start_game(tiny_run(out));
+  for (int i = 0; i < 12000 && !fs::exists(out / "experiment.json"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(fs::exists(out / game::RunFolderLock::kFileName)) << "the first run did not take the lock";
+  for (const char* mode : {"", " --resume", " --force"}) {
+    const std::string command = std::string(GAME_BINARY) + " " + tiny_run(out, mode) + " >/dev/null 2>" + dir.file("err");
+    const int status = std::system(command.c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << mode;
+    const std::string err = game::read_file(dir.file("err"));
+    EXPECT_NE(err.find("another game run holds it (pid " + std::to_string(first) + ")"), std::string::npos) << mode << ": " << err;
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(first, &status, 0), first);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  EXPECT_EQ(results_of(out), results_of(tiny_out()));
+  EXPECT_FALSE(fs::exists(out / game::RunFolderLock::kFileName));
+}
+
 // Over MPI (GAME_WITH_MPI): ranks x threads, the same files as one process; a failing rank;
 // the island model. Each needs mpirun and is skipped without it.
 #ifdef GAME_MPIRUN

@@ -42,15 +42,21 @@ inline std::map<std::string, Stamp> finished_files(const fs::path& out) {
   return files;
 }
 
-// Starts `command` (game's arguments, writing into `out`) and SIGKILLs it as soon as `ready`
-// holds. Fails the test if the run ended before the kill.
-inline void run_and_kill(const std::string& command, const fs::path& out, const std::function<bool()>& ready, const std::string& stage) {
+// Starts `command` (game's arguments) in the background; returns the game process's pid.
+inline pid_t start_game(const std::string& command) {
   const pid_t child = fork();
   if (child == 0) {
     // exec: the shell becomes the game process, so the child's pid is the one to kill.
     execl("/bin/sh", "sh", "-c", ("exec " + std::string(GAME_BINARY) + " " + command + " >/dev/null 2>&1").c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
+  return child;
+}
+
+// Starts `command` (game's arguments, writing into `out`) and SIGKILLs it as soon as `ready`
+// holds. Fails the test if the run ended before the kill.
+inline void run_and_kill(const std::string& command, const fs::path& out, const std::function<bool()>& ready, const std::string& stage) {
+  const pid_t child = start_game(command);
   bool killed = false;
   int status = 0;
   // Polls until the stage is reached or the run ends (at most about 4 minutes, inside the

@@ -4,9 +4,8 @@
 
 #include <fmt/format.h>
 
-#include "experiments/runner/run_lock.h"
-
 #include "distributed/cluster.h"
+#include "experiments/runner/run_lock.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 
