@@ -156,6 +156,16 @@ TEST(FileIdentity, AFailedModelsTrainLeavesNoBundle) {
   fs::create_directory(dir.file("m.report.json"));
   expect_error("models train --data " + dir.file("d.pt") + " --out " + dir.file("m.pt"), "the report (--out's .report.json)");
   EXPECT_FALSE(fs::exists(dir.file("m.pt")));
+  // The bundle fails after the training (a link into a folder that does not exist): the report
+  // written just before it is taken back.
+  const std::string data = dir.file("d3.pt"), grid = dir.file("grid.json");
+  ASSERT_EQ(game::testing::game("data collect --env mc3d --episodes 2 --random --max-steps 1000 --seed 1 --out " + data).status, 0);
+  write_text(grid, R"({"hidden_layers": [[6]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [2], "refit_restarts": 1})");
+  fs::create_symlink("nowhere/b.pt", dir.file("b.pt"));
+  const auto failed = game::testing::game("models train --data " + data + " --grid " + grid + " --folds 0 --out " + dir.file("b.pt"));
+  EXPECT_EQ(failed.status, 2);
+  EXPECT_NE(failed.error.find("b.pt: cannot open for writing"), std::string::npos) << failed.err;  // after the progress line
+  EXPECT_FALSE(fs::exists(dir.file("b.report.json")));
 }
 
 // ---- Class 7: one run at a time in a run folder.
