@@ -11,6 +11,7 @@
 #include "rl/task_json.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/zip_structure.h"
 
 namespace game {
 
@@ -79,6 +80,7 @@ LoadedBank load_bank(const std::string& path) {
   torch::jit::ExtraFilesMap extra{{"meta.json", ""}, {"report.json", ""}};
   torch::jit::Module module;
   check_input_file(path);
+  check_zip_structure(read_file(path), path);  // before LibTorch's zip reader, which overruns on some malformed archives
   try {
     module = torch::jit::load(path, c10::nullopt, extra);
   } catch (const std::exception&) {

@@ -7,6 +7,7 @@
 
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/json_integer.h"
 
 namespace game {
 
@@ -36,20 +37,22 @@ GridSpec grid_from_json(const nlohmann::json& j, const std::string& origin) {
   for (const auto& [key, value] : j.items()) {
     try {
       if (key == "hidden_layers") {
-        grid.hidden_layers = value.get<std::vector<std::vector<int>>>();
+        if (!value.is_array()) throw InputError(fmt::format("must be a list of layer shapes, got {}", value.dump()));
+        grid.hidden_layers.clear();
+        for (const auto& shape : value) grid.hidden_layers.push_back(json_integers<int>(shape, "a layer width"));
       } else if (key == "activations") {
         grid.activations.clear();
         for (const auto& name : value.get<std::vector<std::string>>()) grid.activations.push_back(parse_activation(name));
       } else if (key == "learning_rates") {
         grid.learning_rates = value.get<std::vector<double>>();
       } else if (key == "epochs") {
-        grid.epochs = value.get<std::vector<int>>();
+        grid.epochs = json_integers<int>(value, "an epoch count");
       } else if (key == "batch_size") {
-        grid.batch_size = value.get<int>();
+        grid.batch_size = json_integer<int>(value, "the batch size");
       } else if (key == "max_tuples_per_action") {
-        grid.max_tuples_per_action = value.get<long>();
+        grid.max_tuples_per_action = json_integer<long>(value, "the tuple cap");
       } else if (key == "refit_restarts") {
-        grid.refit_restarts = value.get<int>();
+        grid.refit_restarts = json_integer<int>(value, "the restart count");
       } else {
         throw InputError(
             fmt::format("{}: unknown key '{}' (known: hidden_layers, activations, learning_rates, epochs, batch_size, "

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 #include <torch/serialize.h>
@@ -15,6 +16,7 @@
 #include "test_support.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/zip_structure.h"
 
 namespace game {
 namespace {
@@ -139,6 +141,31 @@ TEST_F(BadDatasetFile, RefusesTruncatedAndForeignFiles) {
   write_file_atomically(dir_.file("text.pt"), std::string("hello"), true);
   EXPECT_THROW(load_dataset(dir_.file("text.pt")), IoError);
   EXPECT_THROW(load_dataset(dir_.file("missing.pt")), IoError);
+}
+
+// The archive is checked before LibTorch's zip reader sees it (util/zip_structure.h): an end
+// record or directory that points outside the file is refused naming it, not read past.
+TEST_F(BadDatasetFile, RefusesArchivesWhoseDirectoryPointsOutsideTheFile) {
+  const std::string bytes = read_file(dir_.file("good.pt"));
+  const std::size_t end = bytes.rfind(std::string("PK\x05\x06", 4));
+  ASSERT_NE(end, std::string::npos);
+  auto refused = [&](std::string edited, const std::string& needle) {
+    write_file_atomically(dir_.file("edited.pt"), edited, true);
+    const std::string e = testing::message_of<IoError>([&] { load_dataset(dir_.file("edited.pt")); });
+    EXPECT_NE(e.find("edited.pt: not a well-formed torch archive (" + needle), std::string::npos) << e;
+  };
+  refused(bytes.substr(0, end), "no zip end record");
+  std::string far = bytes;
+  const std::size_t zip64_locator = end - 20;
+  const std::uint64_t past_end = bytes.size() + 100;
+  std::memcpy(far.data() + zip64_locator + 8, &past_end, sizeof(past_end));
+  refused(far, "a zip64 locator that points at no zip64 end record");
+  std::string entry = bytes;
+  const std::size_t first = bytes.find(std::string("PK\x01\x02", 4));
+  const std::uint32_t nowhere = static_cast<std::uint32_t>(first - 3);  // inside the last entry's data
+  std::memcpy(entry.data() + first + 42, &nowhere, sizeof(nowhere));
+  refused(entry, "the entry at byte");
+  check_zip_structure(bytes, "good.pt");  // the file LibTorch wrote passes
 }
 
 TEST(Split, DisjointCoveringStratifiedAndSeeded) {

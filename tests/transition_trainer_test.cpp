@@ -134,7 +134,13 @@ TEST(Grid, ParsesKnownKeysAndNamesUnknownOnes) {
     return testing::message_of<InputError>([&] { grid_from_json(nlohmann::json::parse(text), "g.json"); });
   };
   EXPECT_NE(error(R"({"learning_rate": [0.1]})").find("g.json: unknown key 'learning_rate'"), std::string::npos);
-  EXPECT_NE(error(R"({"epochs": "ten"})").find("g.json: key 'epochs' has the wrong type"), std::string::npos);
+  EXPECT_NE(error(R"({"epochs": "ten"})").find("g.json: key 'epochs': an epoch count must be a list of integers, got \"ten\""), std::string::npos);
+  EXPECT_NE(error(R"({"activations": "relu"})").find("g.json: key 'activations' has the wrong type"), std::string::npos);
+  // Integers strictly: nlohmann's get<int> would truncate these or convert them with undefined
+  // behaviour (tests/fuzz found the float).
+  EXPECT_NE(error(R"({"hidden_layers": [[5e56]]})").find("key 'hidden_layers': a layer width must be an integer in"), std::string::npos);
+  EXPECT_NE(error(R"({"batch_size": 4294967496})").find("the batch size must be an integer in"), std::string::npos);
+  EXPECT_NE(error(R"({"epochs": [2.5]})").find("an epoch count must be an integer in"), std::string::npos);
   EXPECT_NE(error(R"({"activations": ["swish"]})").find("unknown activation 'swish'"), std::string::npos);
   EXPECT_NE(error(R"({"epochs": [5, 3]})").find("strictly ascending"), std::string::npos);
   EXPECT_NE(error(R"({"learning_rates": [-1]})").find("learning_rates: -1"), std::string::npos);

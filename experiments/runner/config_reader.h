@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "util/errors.h"
+#include "util/json_integer.h"
 
 namespace game {
 
@@ -52,10 +53,7 @@ void ConfigReader::read(const std::string& key, T& out, T min, T max) {
   const nlohmann::json& v = raw(key);
   if (v.is_null()) return;
   if constexpr (std::is_integral_v<T>) {
-    if (!v.is_number_integer()) fail(key, fmt::format("must be an integer in [{}, {}], got {}", min, max, v.dump()));
-    // long double holds every 64-bit integer exactly, signed or not.
-    const long double x = v.is_number_unsigned() ? static_cast<long double>(v.get<std::uint64_t>()) : static_cast<long double>(v.get<std::int64_t>());
-    if (x < static_cast<long double>(min) || x > static_cast<long double>(max))
+    if (!json_integer_within(v, static_cast<long double>(min), static_cast<long double>(max)))
       fail(key, fmt::format("must be an integer in [{}, {}], got {}", min, max, v.dump()));
     out = v.get<T>();
   } else {

@@ -10,6 +10,7 @@
 #include "rl/task_json.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/zip_structure.h"
 
 namespace game {
 
@@ -83,6 +84,7 @@ void save_dataset(const std::string& path, const TransitionDataset& data) {
 
 TransitionDataset load_dataset(const std::string& path) {
   const std::string bytes = read_file(path);
+  check_zip_structure(bytes, path);  // before LibTorch's zip reader, which overruns on some malformed archives
   c10::IValue value;
   try {
     value = torch::pickle_load(std::vector<char>(bytes.begin(), bytes.end()));

@@ -8,6 +8,7 @@
 #include "rl/task_json.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/json_integer.h"
 #include "util/random.h"
 
 namespace game {
@@ -138,13 +139,13 @@ LoadedAgent load_agent(const std::string& path, std::uint64_t seed) {
   try {
     const auto header = nlohmann::json::parse(in.take(header_size, "header"));
     loaded.info.task = task_from_json(header.at("task"));
-    loaded.info.seed = header.at("seed").get<std::uint64_t>();
-    loaded.info.episodes_trained = header.at("episodes_trained").get<long>();
+    loaded.info.seed = json_integer<std::uint64_t>(header.at("seed"), "seed");
+    loaded.info.episodes_trained = json_integer<long>(header.at("episodes_trained"), "episodes_trained", 0);
     const auto& c = header.at("tile_coding");
     coding.layout = parse_layout(c.at("layout").get<std::string>());
-    coding.tilings = c.at("tilings").get<int>();
-    coding.tiles = c.at("tiles").get<std::vector<int>>();
-    coding.table_size = c.at("table_size").get<std::size_t>();
+    coding.tilings = json_integer<int>(c.at("tilings"), "tilings", 1);
+    coding.tiles = json_integers<int>(c.at("tiles"), "tiles", 1);
+    coding.table_size = json_integer<std::size_t>(c.at("table_size"), "table_size");
     const auto& s = header.at("sarsa");
     settings.alpha = s.at("alpha").get<double>();
     settings.lambda = s.at("lambda").get<double>();
@@ -154,9 +155,15 @@ LoadedAgent load_agent(const std::string& path, std::uint64_t seed) {
     if (coding.num_variables() != loaded.info.task.num_state_variables())
       throw InputError(
           fmt::format("tile coding covers {} variables but the task has {}", coding.num_variables(), loaded.info.task.num_state_variables()));
-    sets = header.value("weight_sets", std::size_t{1});
+    sets = header.contains("weight_sets") ? json_integer<std::size_t>(header.at("weight_sets"), "weight_sets") : 1;
     if (sets < 1 || sets > kMaxWeightSets) throw InputError(fmt::format("weight_sets must be in 1..{}, got {}", kMaxWeightSets, sets));
     std::shared_ptr<const TileCoder> coder(make_tile_coder(coding));
+    // The weights the header describes must be in the file before any is allocated: a header
+    // edited to a huge table would otherwise ask for terabytes.
+    const long double described = static_cast<long double>(coder->num_features()) * loaded.info.task.num_actions() * static_cast<long double>(sets);
+    const long double needed = described * sizeof(double) + static_cast<long double>(sets + 1) * sizeof(std::uint64_t);  // weights, counts, checksum
+    if (needed > static_cast<long double>(in.remaining()))
+      throw InputError(fmt::format("the header describes {} weights, more than the file's {} bytes hold", static_cast<double>(described), bytes.size()));
     loaded.agent = std::make_unique<SarsaLambda>(coder, loaded.info.task.num_actions(), settings, seed);
     for (std::size_t k = 1; k < sets; ++k)
       loaded.others.push_back(std::make_unique<SarsaLambda>(coder, loaded.info.task.num_actions(), settings, derive_seed(seed, k)));
