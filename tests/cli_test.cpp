@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -324,6 +325,51 @@ TEST_F(CliModels, CollectTrainInspectAndEvaluate) {
 }  // namespace
 
 namespace {
+
+// A full disk (injected: util/fault_injection.h) during each output of each kind of command:
+// exit 2 with one error line naming the file and the cause, the file that was being written
+// intact as it was before, and no temporary left beside it. (Outputs a command wrote before the
+// failing one are complete files of the new run.)
+class CliFullDisk : public Cli {
+ protected:
+  // Runs `args` once with each of its outputs, `outputs` in the order the command writes them,
+  // failing in turn.
+  void expect_each_write_fails_cleanly(const std::string& args, const std::vector<std::string>& outputs) {
+    for (std::size_t w = 1; w <= outputs.size(); ++w) {
+      const std::string& failing = outputs[w - 1];
+      const std::string before = game::read_file(failing);
+      const CommandRun r = game_at("GAME_FAULT_FULL_DISK_AT_WRITE=" + std::to_string(w) + " " + GAME_BINARY, args);
+      EXPECT_EQ(r.status, 2) << args << " (output " << w << ")";
+      std::size_t errors = 0;
+      for (std::size_t at = r.err.find("game: error: "); at != std::string::npos; at = r.err.find("game: error: ", at + 1)) ++errors;
+      EXPECT_EQ(errors, 1u) << r.err;
+      EXPECT_NE(r.err.find("game: error: " + failing + ": write failed: No space left on device\n"), std::string::npos) << r.err;
+      EXPECT_TRUE(before == game::read_file(failing)) << failing << " changed when its write in '" << args << "' failed";
+      for (const auto& entry : std::filesystem::directory_iterator(path("")))
+        EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path() << " left by output " << w << " of " << args;
+    }
+  }
+};
+
+TEST_F(CliFullDisk, EveryKindOfOutputKeepsThePreviousFile) {
+  const std::string agent = path("a.agent"), curve = path("a.csv"), source = path("s.pt"), target = path("t.pt"), models = path("m.pt"),
+                    report = path("m.report.json"), grid = path("grid.json"), search = path("e.json"), trace = path("trace.jsonl");
+  game::write_file_atomically(
+      grid, std::string(R"({"hidden_layers": [[4]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [2], "refit_restarts": 1})"));
+  ASSERT_EQ(game("agent train --env mc2d --episodes 3 --seed 1 --out " + agent + " --curve " + curve).status, 0);
+  ASSERT_EQ(game("data collect --env mc2d --episodes 2 --random --seed 1 --out " + source).status, 0);
+  ASSERT_EQ(game("data collect --env mc3d --episodes 1 --random --max-steps 300 --seed 1 --out " + target).status, 0);
+  ASSERT_EQ(game("models train --data " + target + " --out " + models + " --grid " + grid + " --folds 0").status, 0);
+  ASSERT_EQ(game("evolve --algo rmhc --models " + models + " --source " + source + " --trials 1 --fes 5 --out " + search).status, 0);
+  ASSERT_EQ(game("env rollout --env keepaway-3v2 --policy hold --episodes 1 --seed 1 --trace " + trace).status, 0);
+
+  expect_each_write_fails_cleanly("agent train --env mc2d --episodes 3 --seed 2 --out " + agent + " --curve " + curve, {agent, curve});
+  expect_each_write_fails_cleanly("data collect --env mc2d --episodes 2 --random --seed 2 --out " + source, {source});
+  expect_each_write_fails_cleanly("models train --data " + target + " --out " + models + " --grid " + grid + " --folds 0 --seed 2", {report, models});
+  expect_each_write_fails_cleanly("evolve --algo rmhc --models " + models + " --source " + source + " --trials 1 --fes 5 --seed 2 --out " + search,
+                                  {search});
+  expect_each_write_fails_cleanly("env rollout --env keepaway-3v2 --policy hold --episodes 1 --seed 2 --trace " + trace, {trace});
+}
 
 class CliSearch : public Cli {};
 

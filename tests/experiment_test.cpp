@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <set>
 #include <thread>
 #include <vector>
 
@@ -210,6 +211,67 @@ TEST(Experiment, ResumeAfterKillsInTheModelsSearchAndTransferStagesGivesTheSameR
       EXPECT_EQ(after.at(name).content, stamp.content) << name << " changed after kill " << k + 1;
       EXPECT_TRUE(after.at(name) == stamp) << name << " was rewritten after kill " << k + 1;
     }
+}
+
+// No temporary, and no lock, left in a run folder.
+std::vector<std::string> leftovers_in(const fs::path& out) {
+  std::vector<std::string> found;
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    const std::string name = entry.path().filename().string();
+    if (name.find(".tmp.") != std::string::npos || name == game::RunFolderLock::kFileName) found.push_back(name);
+  }
+  return found;
+}
+
+// SIGKILL at each of a run's first 20 outputs after its claim of the folder: a fresh run dies
+// as output k, complete in its temporary file, is about to be renamed into place
+// (util/fault_injection.h), then a resume finishes it with the uninterrupted fixture's results.
+TEST(Experiment, KilledAtEachOfTwentyOutputsAndResumedGivesTheSameResults) {
+  ASSERT_TRUE(fs::exists(fs::path(tiny_out()) / "summary.json")) << "needs the fixture Experiment.TinyRunProducesACompleteReport";
+  ScratchDir dir;
+  const auto expected = results_of(tiny_out());
+  std::set<std::size_t> finished_counts;
+  for (int output = 2; output <= 21; ++output) {  // output 1 is experiment.json, the claim
+    const fs::path out = dir.file(fmt::format("killed-at-{}", output));
+    const int status = std::system((fmt::format("GAME_FAULT_KILL_AT_WRITE={} ", output) + std::string(GAME_BINARY) + " " + tiny_run(out) +
+                                    " >/dev/null 2>&1")
+                                       .c_str());
+    // The shell reports its killed child as 128 + 9, or is itself the killed process (exec).
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
+    ASSERT_EQ(code, 128 + SIGKILL) << "the run was not killed at output " << output;
+    finished_counts.insert(finished_files(out).size());
+    ASSERT_EQ(run(tiny_run(out, " --resume")), 0) << "output " << output;
+    EXPECT_EQ(results_of(out), expected) << "killed at output " << output;
+    EXPECT_TRUE(leftovers_in(out).empty()) << "killed at output " << output << ": " << leftovers_in(out).front();
+    fs::remove_all(out);
+  }
+  EXPECT_GE(finished_counts.size(), 10u);  // the kills fell at many different points of the run
+}
+
+// Ctrl-C stops a run cleanly: exit 130, one line, no temporaries or lock left; --resume ends
+// with the fixture's results.
+TEST(Experiment, SigintStopsCleanlyAndTheRunResumes) {
+  ASSERT_TRUE(fs::exists(fs::path(tiny_out()) / "summary.json")) << "needs the fixture Experiment.TinyRunProducesACompleteReport";
+  ScratchDir dir;
+  const fs::path out = dir.file("interrupted");
+  const pid_t child = fork();
+  if (child == 0) {
+    const std::string command = "exec " + std::string(GAME_BINARY) + " " + tiny_run(out) + " >/dev/null 2>" + dir.file("stderr.txt");
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  for (int i = 0; i < 24000 && !fs::exists(out / "models.pt"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ASSERT_TRUE(fs::exists(out / "models.pt"));
+  kill(child, SIGINT);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by a signal, not by the handler";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  const std::string err = game::read_file(dir.file("stderr.txt"));
+  EXPECT_NE(err.find("game: interrupted (SIGINT): finished outputs are kept; run again with --resume to go on\n"), std::string::npos) << err;
+  EXPECT_TRUE(leftovers_in(out).empty()) << leftovers_in(out).front();
+  ASSERT_EQ(run(tiny_run(out, " --resume")), 0);
+  EXPECT_EQ(results_of(out), results_of(tiny_out()));
 }
 
 TEST(Experiment, ForceReplacesAnotherRunAndOneThreadGivesTheSameResults) {

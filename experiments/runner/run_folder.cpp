@@ -27,11 +27,12 @@ namespace {
 
 bool is_lock(const fs::path& entry) { return entry.filename() == RunFolderLock::kFileName; }
 
-// Whether the folder holds anything besides our lock.
+// Whether the folder holds anything besides our lock and the temporaries of a run killed
+// before it wrote experiment.json.
 bool holds_anything(const fs::path& out) {
   if (!fs::exists(out)) return false;
   for (const auto& entry : fs::directory_iterator(out))
-    if (!is_lock(entry.path())) return true;
+    if (!is_lock(entry.path()) && !is_temporary_file_name(entry.path().filename().string())) return true;
   return false;
 }
 
@@ -68,10 +69,12 @@ void claim_run_folder(const fs::path& out, const nlohmann::json& identity, const
     }
   } else if (holds_anything(out) && !options.force) {
     throw InputError(fmt::format("{}: is not empty and holds no experiment.json; use another --out, or --force", out.string()));
+  } else if (fs::exists(out)) {
+    remove_temporaries(out);
   }
-  for (const auto& folder : subfolders) fs::create_directories(out / folder);
   fs::create_directories(out);
-  write_json(marker, identity);
+  write_json(marker, identity);  // first: a run killed before it leaves the folder as it found it (but temporaries)
+  for (const auto& folder : subfolders) fs::create_directories(out / folder);
 }
 
 nlohmann::json stage_json(const fs::path& file, const std::function<nlohmann::json()>& make) {

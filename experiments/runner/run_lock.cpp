@@ -14,6 +14,7 @@
 
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/interrupt_cleanup.h"
 
 namespace game {
 
@@ -66,7 +67,10 @@ RunFolderLock::RunFolderLock(const fs::path& folder) : file_(folder / kFileName)
   fs::create_directories(folder);
   // Two tries: the second after taking a stale lock away.
   for (int attempt = 0; attempt < 2; ++attempt) {
-    if (try_create(file_)) return;
+    if (try_create(file_)) {
+      interrupt_slot_ = remove_on_interrupt(file_.c_str());  // Ctrl-C leaves no lock behind
+      return;
+    }
     const std::string content = content_of(file_);
     if (content.empty()) continue;  // removed between our try and the read (its owner ended), or just being written
     std::istringstream fields(content);
@@ -92,6 +96,7 @@ RunFolderLock::RunFolderLock(const fs::path& folder) : file_(folder / kFileName)
 }
 
 RunFolderLock::~RunFolderLock() {
+  release_interrupt_slot(interrupt_slot_);
   if (content_of(file_) == lock_content()) ::unlink(file_.c_str());  // ours still (not removed by hand and taken by another run)
 }
 

@@ -7,7 +7,7 @@
 // it is removed when the lock is destroyed, at a normal end or while an error unwinds. A run
 // killed outright leaves it behind: a lock whose pid no longer runs on this host is stale and
 // is taken over, with a note on stderr. A lock from another host cannot be checked and is
-// refused like a live one.
+// refused like a live one. Ctrl-C (util/interrupt_cleanup.h) removes it too.
 
 #include <filesystem>
 
@@ -26,6 +26,7 @@ class RunFolderLock {
 
  private:
   std::filesystem::path file_;
+  int interrupt_slot_ = -1;  // util/interrupt_cleanup.h
 };
 
 }  // namespace game

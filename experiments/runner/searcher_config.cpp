@@ -7,6 +7,7 @@
 
 #include "objectives/objective_factory.h"
 #include "search/searcher_factory.h"
+#include "util/json_integer.h"
 
 namespace game {
 
@@ -28,7 +29,7 @@ void check_budget(const nlohmann::json& settings, const std::string& name, const
     if (!settings.contains(key)) continue;
     const auto& v = settings.at(key);
     const long max = std::string(key) == "fes" ? 1'000'000'000L : 100'000L;
-    if (!v.is_number_integer() || v.get<long>() < 1 || v.get<long>() > max)
+    if (!json_integer_within(v, 1, static_cast<long double>(max)))
       reader.fail("searchers", fmt::format("{}: '{}' must be an integer in [1, {}], got {}", name, key, max, v.dump()));
   }
 }

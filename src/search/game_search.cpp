@@ -5,6 +5,7 @@
 
 #include "search/game_population.h"
 #include "util/errors.h"
+#include "util/json_integer.h"
 
 namespace game {
 
@@ -30,21 +31,25 @@ GameSearch::GameSearch(const GameSettings& s) : settings_(s) {
 GameSettings GameSettings::from_json(const nlohmann::json& j, const std::string& origin, GameSettings base) {
   if (!j.is_object()) throw InputError(fmt::format("{}: 'game' must be an object, got {}", origin, j.dump()));
   for (const auto& [key, v] : j.items()) {
-    if (key == "population")
-      base.population = v.get<int>();
-    else if (key == "crossover_rate")
-      base.crossover_rate = v.get<double>();
-    else if (key == "mutation_rate")
-      base.mutation_rate = v.get<double>();
-    else if (key == "crossover")
-      base.crossover = parse_crossover(v.get<std::string>());
-    else if (key == "tournament")
-      base.tournament = v.get<int>();
-    else if (key == "elite")
-      base.elite = v.get<int>();
-    else
-      throw InputError(
-          fmt::format("{}: unknown key 'game.{}' (known: population, crossover_rate, mutation_rate, crossover, tournament, elite)", origin, key));
+    try {
+      if (key == "population")
+        base.population = json_integer<int>(v, "game.population");
+      else if (key == "crossover_rate")
+        base.crossover_rate = v.get<double>();
+      else if (key == "mutation_rate")
+        base.mutation_rate = v.get<double>();
+      else if (key == "crossover")
+        base.crossover = parse_crossover(v.get<std::string>());
+      else if (key == "tournament")
+        base.tournament = json_integer<int>(v, "game.tournament");
+      else if (key == "elite")
+        base.elite = json_integer<int>(v, "game.elite");
+      else
+        throw InputError(
+            fmt::format("{}: unknown key 'game.{}' (known: population, crossover_rate, mutation_rate, crossover, tournament, elite)", origin, key));
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(fmt::format("{}: 'game.{}' has the wrong type ({})", origin, key, v.dump()));
+    }
   }
   return base;
 }

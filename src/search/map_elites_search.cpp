@@ -10,6 +10,7 @@
 
 #include "search/genetic_operators.h"
 #include "util/errors.h"
+#include "util/json_integer.h"
 
 namespace game {
 
@@ -30,13 +31,13 @@ MapElitesSettings MapElitesSettings::from_json(const nlohmann::json& j) {
   for (const auto& [key, v] : j.items()) {
     try {
       if (key == "initial")
-        s.initial = v.get<int>();
+        s.initial = json_integer<int>(v, "map-elites settings: initial");
       else if (key == "tournament")
-        s.tournament = v.get<int>();
+        s.tournament = json_integer<int>(v, "map-elites settings: tournament");
       else if (key == "novel")
         s.novel = v.get<bool>();
       else if (key == "batch")
-        s.batch = v.get<int>();
+        s.batch = json_integer<int>(v, "map-elites settings: batch");
       else if (key == "crossover_rate")
         s.crossover_rate = v.get<double>();
       else if (key == "mutation_rate")

@@ -1,16 +1,21 @@
 #include "util/atomic_file.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <regex>
 #include <sstream>
 
+#include <signal.h>
 #include <unistd.h>
 
 #include "util/errors.h"
+#include "util/fault_injection.h"
 #include "util/file_identity.h"
+#include "util/interrupt_cleanup.h"
 
 namespace game {
 
@@ -78,18 +83,27 @@ bool is_temporary_file_name(const std::string& name) {
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary) {
   const std::string target = output_target(path);
   const std::string temporary = temporary_name_for(target);
+  const int cleanup = remove_on_interrupt(temporary.c_str());
+  const WriteFault fault = next_write_fault();
   try {
     std::ofstream out(temporary, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
-    if (!out) throw IoError(path + ": cannot open for writing");
+    if (!out) throw IoError(path + ": cannot open for writing: " + std::strerror(errno));
     write(out);
     out.flush();
-    if (!out) throw IoError(path + ": write failed");
+    if (fault == WriteFault::full_disk) {
+      errno = ENOSPC;
+      out.setstate(std::ios::badbit);
+    }
+    if (!out) throw IoError(path + ": write failed: " + std::strerror(errno));
     out.close();
-    if (std::rename(temporary.c_str(), target.c_str()) != 0) throw IoError(path + ": cannot rename the temporary file into place");
+    if (fault == WriteFault::kill) ::kill(::getpid(), SIGKILL);
+    if (std::rename(temporary.c_str(), target.c_str()) != 0) throw IoError(path + ": cannot rename the temporary file into place: " + std::strerror(errno));
   } catch (...) {
     std::remove(temporary.c_str());
+    release_interrupt_slot(cleanup);
     throw;
   }
+  release_interrupt_slot(cleanup);
 }
 
 void write_file_atomically(const std::string& path, const std::string& content, bool binary) {

@@ -4,9 +4,11 @@
 
 #include "game/front.h"
 #include "util/allocator.h"
+#include "util/interrupt_cleanup.h"
 
 int main(int argc, char** argv) {
   if (!game::cli::is_torch_free_command(argc, argv)) return game::cli::exec_full_binary(argv);
   game::keep_freed_memory();
+  game::install_interrupt_cleanup();
   return game::cli::run_torch_free_cli(argc, argv);
 }

@@ -1,0 +1,21 @@
+#pragma once
+// Ctrl-C (SIGINT) and SIGTERM stop a command cleanly: the temporaries of the outputs being
+// written and the run folder's lock are removed, one line says what happened and how to go on,
+// and the process exits 130 (SIGINT) or 143 (SIGTERM). Whatever was renamed into place is
+// complete (util/atomic_file.h), so `--resume` goes on from there.
+//
+// The handler may only make async-signal-safe calls: the paths to remove sit in a fixed table
+// of slots, claimed and released around each write by the writer.
+
+namespace game {
+
+// Installs the handler for SIGINT and SIGTERM (main() does, once).
+void install_interrupt_cleanup();
+
+// Marks `path` for removal if the process is interrupted, until the returned slot is released;
+// `path` must stay alive until then. Returns -1 (no cleanup, still correct) when every slot is
+// taken.
+int remove_on_interrupt(const char* path);
+void release_interrupt_slot(int slot);
+
+}  // namespace game
