@@ -3,10 +3,25 @@ include(GoogleTest)
 # One test binary per unit keeps rebuilds small; all run under ctest. Every test carries a
 # label, `unit` (in-process) or `e2e` (drives the `game` binary or Python), and a TIMEOUT in
 # seconds: `ctest -L unit` is the quick run. game_test(name label timeout libraries...)
+# The tests of the torch-free libraries (envs, rl, search, stats, transfer) are labelled
+# `unit-torch-free` (so `ctest -L unit` still runs them) and build as the target
+# `torch_free_tests`: the sanitizer run CI affords (tools/test --sanitize, `ctest -L torch-free`).
+set(GAME_TORCH_FREE_LIBRARIES game_envs game_rl game_search game_stats game_transfer game_mapping)
+add_custom_target(torch_free_tests)
 function(game_test name label timeout)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  set(torch_free TRUE)
+  foreach(library IN LISTS ARGN)
+    if(NOT library IN_LIST GAME_TORCH_FREE_LIBRARIES AND NOT library MATCHES "^nlohmann_json")
+      set(torch_free FALSE)
+    endif()
+  endforeach()
+  if(torch_free)
+    set(label ${label}-torch-free)
+    add_dependencies(torch_free_tests ${name})
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label} TIMEOUT ${timeout})
 endfunction()
 
