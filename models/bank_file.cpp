@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include <torch/script.h>
+#include <ATen/CPUGeneratorImpl.h>
 #include <torch/torch.h>
 
 #include <fmt/format.h>
@@ -54,6 +55,25 @@ nlohmann::json bank_meta(const TransitionBank& bank) {
   }
   meta["groups"] = groups;
   return meta;
+}
+
+// meta.json must describe what the TorchScript module itself computes, or a bundle whose
+// metadata was edited (an activation changed, two outputs swapped) would load and score
+// wrongly: each group's outputs are compared with the module's own buffer, and the whole
+// bank's predictions on seeded probe states with the module's forward().
+void check_meta_matches_module(const TransitionBank& bank, torch::jit::Module& module, const std::string& path) {
+  for (std::size_t g = 0; g < bank.groups().size(); ++g) {
+    const torch::Tensor stored = module.attr(fmt::format("g{}_outputs", g)).toTensor();
+    const std::vector<int>& described = bank.groups()[g].outputs;
+    bool same = stored.numel() == static_cast<std::int64_t>(described.size());
+    for (std::size_t k = 0; same && k < described.size(); ++k) same = stored[static_cast<std::int64_t>(k)].item<std::int64_t>() == described[k];
+    if (!same) throw IoError(fmt::format("{}: meta.json's outputs of group {} are not the networks' in the module (edited?)", path, g));
+  }
+  torch::NoGradGuard no_grad;
+  const torch::Tensor probe = torch::rand({64, bank.num_state_variables()}, torch::make_generator<at::CPUGeneratorImpl>(7));
+  const torch::Tensor own = module.forward({probe}).toTensor(), described = bank.predict(probe);
+  if (!own.sizes().equals(described.sizes()) || !torch::allclose(own, described, 1e-4, 1e-5))
+    throw IoError(fmt::format("{}: meta.json does not describe the networks in the module (an activation or a layer edited?)", path));
 }
 
 }  // namespace
@@ -108,6 +128,7 @@ LoadedBank load_bank(const std::string& path) {
       groups.push_back(std::move(group));
     }
     loaded.bank = TransitionBank(task, std::move(groups), path);
+    check_meta_matches_module(loaded.bank, module, path);
     loaded.report = extra["report.json"].empty() ? nlohmann::json::object() : nlohmann::json::parse(extra["report.json"]);
   } catch (const nlohmann::json::exception& e) {
     throw IoError(fmt::format("{}: bad meta.json: {}", path, e.what()));

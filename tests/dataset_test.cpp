@@ -123,6 +123,12 @@ TEST_F(BadDatasetFile, NamesTheFileAndField) {
   });
   EXPECT_NE(e.find("next_states[2] p is inf"), std::string::npos) << e;
   e = error_after([](auto& d) {
+    auto s = d.at("states").toTensor().clone();
+    s[5][0] = 25;  // p's bounds are [0, 10]
+    d.insert_or_assign("states", s);
+  });
+  EXPECT_NE(e.find("states[5] p is 25, far outside the task's bounds [0, 10]"), std::string::npos) << e;
+  e = error_after([](auto& d) {
     auto a = d.at("actions").toTensor().clone();
     a[3] = 7;
     d.insert_or_assign("actions", a);

@@ -2,8 +2,10 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <limits>
 
+#include <torch/script.h>
 #include <torch/serialize.h>
 #include <torch/torch.h>
 
@@ -176,6 +178,33 @@ TEST_F(BankFile, RefusesBrokenFiles) {
   EXPECT_THROW(load_bank(dir_.file("missing.pt")), IoError);
   save_dataset(dir_.file("d.pt"), data_);
   EXPECT_THROW(load_bank(dir_.file("d.pt")), IoError);  // a dataset is not a models bundle
+}
+
+// A bundle whose meta.json was edited no longer matches its own TorchScript networks: refused.
+TEST_F(BankFile, RefusesMetadataThatDoesNotDescribeItsNetworks) {
+  auto edited = [&](const std::function<void(nlohmann::json&)>& edit) {
+    torch::jit::ExtraFilesMap extra{{"meta.json", ""}, {"report.json", ""}};
+    torch::jit::Module module = torch::jit::load(dir_.file("m.pt"), c10::nullopt, extra);
+    nlohmann::json meta = nlohmann::json::parse(extra["meta.json"]);
+    edit(meta);
+    extra["meta.json"] = meta.dump();
+    module.save(dir_.file("edited.pt"), extra);
+    return testing::message_of<IoError>([&] { load_bank(dir_.file("edited.pt")); });
+  };
+  std::string e = edited([](nlohmann::json& meta) {
+    auto& group = meta["groups"][0];
+    group["activation"] = group["activation"] == "relu" ? "tanh" : "relu";
+  });
+  EXPECT_NE(e.find("edited.pt: meta.json does not describe the networks in the module"), std::string::npos) << e;
+  e = edited([](nlohmann::json& meta) {  // two networks' outputs swapped, between groups or within the only one
+    auto& groups = meta["groups"];
+    if (groups.size() >= 2)
+      std::swap(groups[0]["outputs"][0], groups[1]["outputs"][0]);
+    else
+      std::swap(groups[0]["outputs"][0], groups[0]["outputs"][1]);
+  });
+  EXPECT_NE(e.find("edited.pt: meta.json's outputs of group 0 are not the networks' in the module"), std::string::npos) << e;
+  EXPECT_NO_THROW(load_bank(dir_.file("m.pt")));
 }
 
 // Python (Debian's python3-torch) loads both files with plain torch and agrees with C++.

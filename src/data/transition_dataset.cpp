@@ -45,11 +45,19 @@ void TransitionDataset::validate(const std::string& origin) const {
       throw IoError(fmt::format("{}: durations[{}] = {} (refused: a transition lasts at least one step)", origin, i, durations[i]));
     if (!std::isfinite(rewards[i])) throw IoError(fmt::format("{}: rewards[{}] is {} (refused)", origin, i, rewards[i]));
     for (std::size_t j = 0; j < m; ++j) {
-      const auto& name = task.state_variables[j].name;
+      const auto& variable = task.state_variables[j];
+      const auto& name = variable.name;
       if (!std::isfinite(states[i * m + j]))
         throw IoError(fmt::format("{}: states[{}] {} is {} (refused: no NaN or infinite values)", origin, i, name, states[i * m + j]));
       if (!std::isfinite(next_states[i * m + j]))
         throw IoError(fmt::format("{}: next_states[{}] {} is {} (refused: no NaN or infinite values)", origin, i, name, next_states[i * m + j]));
+      // Far outside the task's declared bounds (more than their width beyond one) is not data
+      // of that task: a wrong task in the meta, or edited values.
+      const double width = variable.high - variable.low;
+      for (const auto& [field, value] : {std::pair<const char*, float>{"states", states[i * m + j]}, {"next_states", next_states[i * m + j]}})
+        if (value < variable.low - width || value > variable.high + width)
+          throw IoError(fmt::format("{}: {}[{}] {} is {}, far outside the task's bounds [{}, {}] (refused: another task's data, or edited)", origin,
+                                    field, i, name, value, variable.low, variable.high));
     }
   }
 }
