@@ -24,6 +24,7 @@
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/file_identity.h"
+#include "util/memory_budget.h"
 
 namespace {
 
@@ -286,6 +287,20 @@ TEST(Flags, ThreadsAndCountsAreBounded) {
   expect_error("experiment h5 --domain mountain-car --rerank -1 --out " + dir.file("r"), "--rerank must be >= 0");
   EXPECT_FALSE(fs::exists(dir.file("r")));
   expect_error("evolve --models m.pt --source s.pt --value-tuples -5", "--value-tuples");
+}
+
+// ---- Class 2: sizes checked before the work, with the estimate in the message.
+TEST(Sizes, CountsThatCannotFitInMemoryOrEndAreRefusedUpFront) {
+  ScratchDir dir;
+  const std::string out = dir.file("d.pt");
+  expect_error("data collect --env mc2d --random --episodes 2000000000 --out " + out,
+               "data collect: about 1.03e+06 GiB (up to 2000000000 episodes x 5000 steps of tuples), more than this machine's");
+  if (game::machine_memory_bytes() < 89ULL << 30)  // a bigger machine holds this curve
+    expect_error("agent train --env mc2d --episodes 2000000000 --out " + dir.file("a.agent"),
+                 "agent train: about 89.4 GiB (the learning curve of 2000000000 episodes, twice)");
+  expect_error("agent train --env keepaway-3v2 --hours inf --out " + dir.file("k.agent"), "--hours must be a number of simulated hours in (0, 100000], got inf");
+  expect_error("data collect --env keepaway-3v2 --random --hours 1e9 --out " + out, "--hours must be a number of simulated hours in (0, 100000]");
+  EXPECT_FALSE(fs::exists(out));
 }
 
 // ---- Class 8: messages that name what is wrong.

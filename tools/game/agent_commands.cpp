@@ -20,6 +20,7 @@
 #include "rl/learning_defaults.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/memory_budget.h"
 
 namespace game::cli {
 
@@ -43,6 +44,8 @@ void run_train(const TrainOptions& o, const GlobalOptions& global) {
   const int max_steps = o.max_steps.value_or(5000);
   if (episodes_to_train < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", episodes_to_train));
   if (max_steps < 1) throw InputError(fmt::format("--max-steps must be >= 1, got {}", max_steps));
+  refuse_beyond_memory(2.0L * episodes_to_train * sizeof(EpisodeResult), "agent train",
+                       fmt::format("the learning curve of {} episodes, twice", episodes_to_train), "lower --episodes");
   auto env = make_environment(o.env, {max_steps});
   const TaskSpec& task = env->spec();
   const LearningDefaults d = learning_settings(o, task);

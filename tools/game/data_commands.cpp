@@ -21,6 +21,7 @@
 #include "rl/sarsa_keepers.h"
 #include "rl/task_json.h"
 #include "util/errors.h"
+#include "util/memory_budget.h"
 #include "util/random.h"
 
 namespace game::cli {
@@ -95,7 +96,7 @@ void run_collect(const CollectOptions& o, const GlobalOptions& global) {
   if ((o.train ? 1 : 0) + (o.random ? 1 : 0) + (o.agent.empty() ? 0 : 1) != 1)
     throw InputError("give exactly one of --random, --train, --agent FILE");
   if (o.episodes && *o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", *o.episodes));
-  if (o.hours && !(*o.hours > 0)) throw InputError(fmt::format("--hours must be > 0, got {}", *o.hours));
+  if (o.hours) check_simulated_hours(*o.hours, "--hours");
   if (!o.save_agent.empty() && !o.train) throw InputError("--save-agent needs --train");
   check_file_options({{"--agent", o.agent}}, {{"--out", o.out}, {"--save-agent", o.save_agent}});
   std::string env_name = o.env;
@@ -125,6 +126,10 @@ void run_collect(const CollectOptions& o, const GlobalOptions& global) {
   } else {
     env = make_environment(env_name, {o.max_steps});
     const int episodes = o.episodes.value_or(kDefaultEpisodes);
+    // At most max_steps tuples an episode, each held as vectors, as tensors and as the file's bytes.
+    const long double tuple_bytes = 3.0L * (8.0L * env->spec().num_state_variables() + 21);
+    refuse_beyond_memory(static_cast<long double>(episodes) * o.max_steps * tuple_bytes, "data collect",
+                         fmt::format("up to {} episodes x {} steps of tuples", episodes, o.max_steps), "lower --episodes or --max-steps");
     if (loaded) {
       if (env->spec() != loaded->info.task)
         throw InputError(

@@ -23,6 +23,7 @@
 #include "transfer/keeper_learning.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/memory_budget.h"
 
 namespace game::cli {
 
@@ -86,7 +87,7 @@ void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
   if (o.threshold) throw InputError("--threshold (steps to the goal) is for Mountain Car");
   if (!o.init.empty() && o.independent) throw InputError("--init keeps the weight sets of its file; it excludes --independent");
   const double hours = o.hours.value_or(4.0);
-  if (!(hours > 0)) throw InputError(fmt::format("--hours must be > 0, got {}", hours));
+  check_simulated_hours(hours, "--hours");
   if (o.episodes && *o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", *o.episodes));
   KeepawaySmdp task(parse_keepaway_name(o.env));
   const LearningDefaults d = learning_settings(o, task.spec());
