@@ -301,6 +301,13 @@ TEST(Sizes, CountsThatCannotFitInMemoryOrEndAreRefusedUpFront) {
   expect_error("agent train --env keepaway-3v2 --hours inf --out " + dir.file("k.agent"), "--hours must be a number of simulated hours in (0, 100000], got inf");
   expect_error("data collect --env keepaway-3v2 --random --hours 1e9 --out " + out, "--hours must be a number of simulated hours in (0, 100000]");
   EXPECT_FALSE(fs::exists(out));
+  // An experiment whose datasets or search traces cannot fit is refused before it makes a folder.
+  const std::string big = dir.file("big.json"), run = dir.file("run");
+  game::write_file_atomically(big, std::string(R"({"source_episodes": 10000000})"));
+  expect_error("experiment mountain-car --config " + big + " --out " + run, "experiment mountain-car: about 5.17e+03 GiB (datasets at their episodes' step caps");
+  game::write_file_atomically(big, std::string(R"({"search_fes": 1000000000, "search_trials": 100000})"));
+  expect_error("experiment keepaway --config " + big + " --out " + run, "lower the episode counts, search_fes or search_trials");
+  EXPECT_FALSE(fs::exists(run));
 }
 
 // ---- Class 8: messages that name what is wrong.

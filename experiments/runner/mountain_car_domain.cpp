@@ -130,6 +130,15 @@ MountainCarDomain::MountainCarDomain(MountainCarExperimentConfig config) : confi
   base_learning_ = {d.tile_coding, d.sarsa, config_.threshold_steps, config_.threshold_window, config_.curve_episodes, config_.max_episodes};
 }
 
+long double MountainCarDomain::dataset_bytes_bound() const {
+  // At most max_steps tuples an episode, each as vectors, tensors and the file's bytes.
+  auto bound = [](long episodes, const std::string& task) {
+    const long double tuple_bytes = 3.0L * (8.0L * task_spec(task).num_state_variables() + 21);
+    return static_cast<long double>(episodes) * EnvironmentOptions{}.max_steps * tuple_bytes;
+  };
+  return bound(config_.source_episodes, kSource) + bound(config_.target_exploration_episodes, kTarget);
+}
+
 void MountainCarDomain::make_source(const fs::path& dataset, const fs::path& agent_file, const ExperimentProgress& progress) {
   progress("source: training MC2D while recording", 0, 1);
   auto env = make_environment(kSource);

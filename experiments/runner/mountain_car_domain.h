@@ -33,6 +33,7 @@ class MountainCarDomain final : public TransferDomain {
   std::uint64_t seed() const override { return config_.seed; }
   std::string source_agent_file() const override { return "mc2d.agent"; }
   ValueTransfer value_transfer() const override { return {"q-value reuse", 1.0}; }
+  long double dataset_bytes_bound() const override;
   void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) override;
   TransitionDataset make_target(const ExperimentProgress& progress) override;
   TrainerOptions models_options() const override;

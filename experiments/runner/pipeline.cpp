@@ -13,6 +13,7 @@
 #include "fitness/search_trials.h"
 #include "search/searcher_factory.h"
 #include "util/errors.h"
+#include "util/memory_budget.h"
 #include "util/random.h"
 #include "util/seed_streams.h"
 
@@ -35,6 +36,16 @@ ValueTransfer TransferDomain::value_transfer() const {
 }
 
 namespace {
+
+// What a run will hold at once, bounded before any work: the datasets (the domain's bound) and
+// every search file's traces (one value an FE a trial, about 64 bytes as JSON in memory).
+void check_run_memory(const TransferDomain& domain) {
+  long double trace_bytes = 0;
+  for (const SearchPlan& plan : domain.searches()) trace_bytes += 64.0L * plan.trials * static_cast<long double>(plan.fes);
+  refuse_beyond_memory(domain.dataset_bytes_bound() + trace_bytes, "experiment " + domain.name(),
+                       fmt::format("datasets at their episodes' step caps, and {:.3g} search trace values", static_cast<double>(trace_bytes / 64)),
+                       "lower the episode counts, search_fes or search_trials");
+}
 
 // The datasets: each made by the domain unless its file is there.
 void dataset_stages(TransferDomain& domain, const fs::path& out, const ExperimentProgress& report) {
@@ -175,6 +186,7 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
     if (progress && ranks.is_root()) progress(stage, done, total);
   };
   check_plan_objectives(domain.searches(), domain);
+  check_run_memory(domain);
   StageClock clock;
   std::optional<RunFolderLock> lock;  // held by the root until the run ends or fails
   on_root(ranks, [&] {

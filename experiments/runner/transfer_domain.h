@@ -109,6 +109,9 @@ class TransferDomain {
   // How the source agent's values reach the target, for searchers whose objective judges the
   // transferred values (transferred-value, model-rollout). A domain without one throws InputError.
   virtual ValueTransfer value_transfer() const;
+  // An upper bound on what the datasets will hold in memory, in bytes (0: not estimated), so a
+  // config whose counts cannot fit is refused before any work (util/memory_budget.h).
+  virtual long double dataset_bytes_bound() const { return 0; }
 };
 
 }  // namespace game
