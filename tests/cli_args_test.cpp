@@ -65,7 +65,7 @@ TEST(RunCli, KeepawayBadInputGivesOneLineAndExitTwo) {
   expect_error("env rollout --env keepaway-3v2 --policy greedy", "unknown keeper policy 'greedy'");
   expect_error("env rollout --env keepaway-3v2 --steps 4", "--steps is for Mountain Car");
   expect_error("env rollout --env mc2d --trace " + dir.file("t.jsonl"), "--trace is for Keepaway");
-  expect_error("agent train --env keepaway-3v2 --hours 0", "--hours must be > 0");
+  expect_error("agent train --env keepaway-3v2 --hours 0", "--hours must be a number of simulated hours in (0, 100000], got 0");
   expect_error("agent train --env mc2d --hours 1", "--hours counts simulated time");
   expect_error("data collect --env keepaway-3v2 --random --max-steps 10 --out " + dir.file("d.pt"), "--max-steps is for Mountain Car");
   expect_error("data collect --env keepaway-3v2 --random --transition step --out " + dir.file("d.pt"), "'decision' or 'cycle'");
