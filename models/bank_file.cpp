@@ -100,9 +100,11 @@ LoadedBank load_bank(const std::string& path) {
   torch::jit::ExtraFilesMap extra{{"meta.json", ""}, {"report.json", ""}};
   torch::jit::Module module;
   check_input_file(path);
-  check_zip_structure(read_file(path), path);  // before LibTorch's zip reader, which overruns on some malformed archives
+  const std::string bytes = read_file(path);
+  check_zip_structure(bytes, path);  // before LibTorch's zip reader, which overruns on some malformed archives
   try {
-    module = torch::jit::load(path, c10::nullopt, extra);
+    std::istringstream archive(bytes);  // the bytes just checked, not a second read of the file
+    module = torch::jit::load(archive, c10::nullopt, extra);
   } catch (const std::exception&) {
     throw IoError(fmt::format("{}: not a TorchScript archive (truncated, or not a models bundle)", path));
   }

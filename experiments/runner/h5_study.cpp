@@ -8,11 +8,11 @@
 
 #include "data/dataset_file.h"
 #include "experiments/runner/h5_candidates.h"
+#include "experiments/runner/search_objectives.h"
 #include "experiments/runner/search_summary.h"
 #include "experiments/runner/transfer_tests.h"
 #include "fitness/search_trials.h"
 #include "objectives/objective_factory.h"
-#include "rl/agent_file.h"
 #include "search/searcher_factory.h"
 #include "stats/bootstrap.h"
 #include "util/atomic_file.h"
@@ -77,9 +77,7 @@ std::vector<TransferAgent> H5Study::prepare_agents(const ExperimentData& data, c
   const TaskSpec& source_task = data.source.task;
   const TaskSpec& target_task = data.models.bank.task();
   const IntertaskMapping hand = hand_coded_mapping(source_task, target_task);
-  // The domain's transfer method, from an agent it prepares for the hand-coded mapping.
-  const TransferAgent probe = domain_->prepare_mapping_agents(data, {{"hand-coded", "", hand, {}, 0, nlohmann::json::object()}}).front();
-  const StudyObjectives objectives = study_objectives(data, probe, *domain_, config_, options.threads);
+  const StudyObjectives objectives = study_objectives(data, *domain_, config_, options.threads);
   std::vector<std::pair<std::string, IntertaskMapping>> searched;
   for (const std::string& objective : config_.search_objectives) {
     const std::string stage = "search: objective " + objective;
@@ -121,11 +119,8 @@ std::vector<TransferAgent> H5Study::prepare_agents(const ExperimentData& data, c
   return agents;
 }
 
-StudyObjectives study_objectives(const ExperimentData& data, const TransferAgent& probe, const TransferDomain& domain, const H5Config& config,
-                                 int threads) {
-  auto source = std::make_shared<const LoadedAgent>(load_agent((data.out / domain.source_agent_file()).string()));
-  const double scale = probe.settings.contains("weight_scale") ? probe.settings["weight_scale"].get<double>() : 1.0;
-  auto transfer = std::make_shared<const TransferredValues>(source, data.models.bank.task(), probe.method, scale);
+StudyObjectives study_objectives(const ExperimentData& data, const TransferDomain& domain, const H5Config& config, int threads) {
+  auto transfer = domain_transferred_values(domain, data.out, data.models.bank.task());
   ObjectiveSettings settings;
   settings.value_tuples = static_cast<std::size_t>(config.value_tuples);
   settings.rollout_starts = static_cast<std::size_t>(config.rollout_starts);

@@ -72,15 +72,14 @@ class H5Study final : public TransferDomain {
   nlohmann::json scores_;  // OUT/scores.json
 };
 
-// What make_objective needs for this study: the source agent's values through the transfer
-// method of `probe` (an agent of prepare_mapping_agents), the datasets, the config's settings.
+// What make_objective needs for this study: the source agent's values through the domain's
+// transfer method (search_objectives.h), the datasets, the config's settings.
 struct StudyObjectives {
   std::shared_ptr<const TransferredValues> transfer;
   ObjectiveInputs inputs;
   ObjectiveSettings settings;
 };
-StudyObjectives study_objectives(const ExperimentData& data, const TransferAgent& probe, const TransferDomain& domain, const H5Config& config,
-                                 int threads);
+StudyObjectives study_objectives(const ExperimentData& data, const TransferDomain& domain, const H5Config& config, int threads);
 
 // Every objective's score of `agents`' mappings: {"objectives": [names], "scores": {agent: {objective: value}}}.
 nlohmann::json score_candidates(const StudyObjectives& objectives, const std::vector<TransferAgent>& agents, const ExperimentProgress& progress);

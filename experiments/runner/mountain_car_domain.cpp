@@ -131,10 +131,9 @@ MountainCarDomain::MountainCarDomain(MountainCarExperimentConfig config) : confi
 }
 
 long double MountainCarDomain::dataset_bytes_bound() const {
-  // At most max_steps tuples an episode, each as vectors, tensors and the file's bytes.
+  // At most max_steps tuples an episode.
   auto bound = [](long episodes, const std::string& task) {
-    const long double tuple_bytes = 3.0L * (8.0L * task_spec(task).num_state_variables() + 21);
-    return static_cast<long double>(episodes) * EnvironmentOptions{}.max_steps * tuple_bytes;
+    return game::dataset_bytes_bound(static_cast<long double>(episodes) * EnvironmentOptions{}.max_steps, task_spec(task).num_state_variables());
   };
   return bound(config_.source_episodes, kSource) + bound(config_.target_exploration_episodes, kTarget);
 }

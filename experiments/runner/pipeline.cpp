@@ -39,9 +39,9 @@ namespace {
 
 // What a run will hold at once, bounded before any work: the datasets (the domain's bound) and
 // every search file's traces (one value an FE a trial, about 64 bytes as JSON in memory).
-void check_run_memory(const TransferDomain& domain) {
+void check_run_memory(const TransferDomain& domain, const std::vector<SearchPlan>& plans) {
   long double trace_bytes = 0;
-  for (const SearchPlan& plan : domain.searches()) trace_bytes += 64.0L * plan.trials * static_cast<long double>(plan.fes);
+  for (const SearchPlan& plan : plans) trace_bytes += 64.0L * plan.trials * static_cast<long double>(plan.fes);
   refuse_beyond_memory(domain.dataset_bytes_bound() + trace_bytes, "experiment " + domain.name(),
                        fmt::format("datasets at their episodes' step caps, and {:.3g} search trace values", static_cast<double>(trace_bytes / 64)),
                        "lower the episode counts, search_fes or search_trials");
@@ -185,8 +185,9 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
   const ExperimentProgress report = [&](const std::string& stage, long done, long total) {
     if (progress && ranks.is_root()) progress(stage, done, total);
   };
-  check_plan_objectives(domain.searches(), domain);
-  check_run_memory(domain);
+  const std::vector<SearchPlan> plans = domain.searches();
+  check_plan_objectives(plans, domain);
+  check_run_memory(domain, plans);
   StageClock clock;
   std::optional<RunFolderLock> lock;  // held by the root until the run ends or fails
   on_root(ranks, [&] {
@@ -200,7 +201,6 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
   const TransitionDataset source_data = load_dataset((out / "d_source.pt").string());
   const TransitionDataset target_data = load_dataset((out / "d_target.pt").string());
   const LoadedBank models = load_bank((out / "models.pt").string());
-  const std::vector<SearchPlan> plans = domain.searches();
   auto searches = search_stage(ranks, plans, domain, {models.bank, source_data, target_data, out, options.threads}, report);
   clock.lap("search");
   MappedFitness fitness(models.bank, source_data);

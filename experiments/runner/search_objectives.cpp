@@ -6,7 +6,6 @@
 #include "mapping/intertask_mapping.h"
 #include "objectives/objective_factory.h"
 #include "rl/agent_file.h"
-#include "transfer/transferred_values.h"
 #include "util/random.h"
 #include "util/seed_streams.h"
 
@@ -17,13 +16,16 @@ void check_plan_objectives(const std::vector<SearchPlan>& plans, const TransferD
     if (objective_needs_transfer(plan.objective)) domain.value_transfer();
 }
 
+std::shared_ptr<const TransferredValues> domain_transferred_values(const TransferDomain& domain, const std::filesystem::path& out,
+                                                                   const TaskSpec& target) {
+  const ValueTransfer how = domain.value_transfer();
+  auto source = std::make_shared<const LoadedAgent>(load_agent((out / domain.source_agent_file()).string()));
+  return std::make_shared<const TransferredValues>(source, target, how.method, how.scale);
+}
+
 FitnessFactory plan_objective(const SearchPlan& plan, const TransferDomain& domain, const SearchInputs& inputs) {
   std::shared_ptr<const TransferredValues> transfer;
-  if (objective_needs_transfer(plan.objective)) {
-    const ValueTransfer how = domain.value_transfer();
-    auto source = std::make_shared<const LoadedAgent>(load_agent((inputs.out / domain.source_agent_file()).string()));
-    transfer = std::make_shared<const TransferredValues>(source, inputs.models.task(), how.method, how.scale);
-  }
+  if (objective_needs_transfer(plan.objective)) transfer = domain_transferred_values(domain, inputs.out, inputs.models.task());
   ObjectiveSettings settings;
   settings.seed = derive_seed(domain.seed(), seed_streams::kSearchObjective);
   settings.threads = inputs.threads;

@@ -7,6 +7,7 @@
 // same fitness as every other searcher's.
 
 #include <filesystem>
+#include <memory>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 #include "experiments/runner/transfer_domain.h"
 #include "fitness/search_trials.h"
 #include "models/transition_bank.h"
+#include "transfer/transferred_values.h"
 
 namespace game {
 
@@ -25,6 +27,12 @@ struct SearchInputs {
   std::filesystem::path out;  // the run folder (its source agent file)
   int threads = 1;
 };
+
+// The source agent (OUT/source_agent_file()) carried into `target` by the domain's own transfer
+// method (TransferDomain::value_transfer()): what the transferred-value and model-rollout
+// objectives judge, for the searches and the H5 study alike.
+std::shared_ptr<const TransferredValues> domain_transferred_values(const TransferDomain& domain, const std::filesystem::path& out,
+                                                                   const TaskSpec& target);
 
 // Refuses (InputError) a plan whose objective needs a transfer method the domain lacks: called
 // before the first stage, so a config cannot fail after hours of work.

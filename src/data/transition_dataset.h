@@ -47,4 +47,11 @@ struct TransitionDataset {
   void validate(const std::string& origin) const;
 };
 
+// An upper bound on the memory `tuples` tuples of `state_variables` variables take while a
+// dataset is made and saved: held as vectors, as tensors and as the file's bytes
+// (util/memory_budget.h refuses counts past the machine's memory with it).
+inline long double dataset_bytes_bound(long double tuples, std::size_t state_variables) {
+  return tuples * 3.0L * (2.0L * sizeof(float) * static_cast<long double>(state_variables) + sizeof(std::int64_t) * 2 + sizeof(float) + 1);
+}
+
 }  // namespace game

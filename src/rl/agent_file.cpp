@@ -17,22 +17,13 @@ namespace {
 
 constexpr char kMagic[8] = {'G', 'A', 'M', 'E', 'A', 'G', 'N', 'T'};
 
-std::uint64_t fnv1a(const char* data, std::size_t size) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (std::size_t i = 0; i < size; ++i) {
-    hash ^= static_cast<unsigned char>(data[i]);
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
-
 // The last 8 bytes hold the FNV-1a checksum of everything before them.
 bool checksum_matches(const std::string& bytes) {
   std::uint64_t stored = 0;
   if (bytes.size() < sizeof(stored)) return false;
   const std::size_t body = bytes.size() - sizeof(stored);
   std::memcpy(&stored, bytes.data() + body, sizeof(stored));
-  return stored == fnv1a(bytes.data(), body);
+  return stored == agent_file_checksum(bytes.data(), body);
 }
 
 template <typename T>
@@ -73,6 +64,15 @@ class Reader {
 };
 
 }  // namespace
+
+std::uint64_t agent_file_checksum(const char* data, std::size_t size) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a 64
+  for (std::size_t i = 0; i < size; ++i) {
+    hash ^= static_cast<unsigned char>(data[i]);
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
 
 std::vector<const SarsaLambda*> LoadedAgent::weight_sets() const {
   std::vector<const SarsaLambda*> sets{agent.get()};
@@ -116,7 +116,7 @@ void save_agents(const std::string& path, const std::vector<const SarsaLambda*>&
     put<std::uint64_t>(bytes, a->weights().size());
     bytes.append(reinterpret_cast<const char*>(a->weights().data()), a->weights().size() * sizeof(double));
   }
-  put<std::uint64_t>(bytes, fnv1a(bytes.data(), bytes.size()));
+  put<std::uint64_t>(bytes, agent_file_checksum(bytes.data(), bytes.size()));
   write_file_atomically(path, bytes, /*binary=*/true);
 }
 

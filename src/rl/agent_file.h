@@ -55,4 +55,7 @@ void save_agents(const std::string& path, const std::vector<const SarsaLambda*>&
 // `seed` seeds the loaded agent's action selection (set k > 0: derive_seed(seed, k)). Throws IoError on any problem.
 LoadedAgent load_agent(const std::string& path, std::uint64_t seed = 0);
 
+// The checksum an agent file ends with: FNV-1a 64 over every byte before it.
+std::uint64_t agent_file_checksum(const char* data, std::size_t size);
+
 }  // namespace game

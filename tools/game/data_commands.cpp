@@ -126,9 +126,8 @@ void run_collect(const CollectOptions& o, const GlobalOptions& global) {
   } else {
     env = make_environment(env_name, {o.max_steps});
     const int episodes = o.episodes.value_or(kDefaultEpisodes);
-    // At most max_steps tuples an episode, each held as vectors, as tensors and as the file's bytes.
-    const long double tuple_bytes = 3.0L * (8.0L * env->spec().num_state_variables() + 21);
-    refuse_beyond_memory(static_cast<long double>(episodes) * o.max_steps * tuple_bytes, "data collect",
+    // At most max_steps tuples an episode.
+    refuse_beyond_memory(dataset_bytes_bound(static_cast<long double>(episodes) * o.max_steps, env->spec().num_state_variables()), "data collect",
                          fmt::format("up to {} episodes x {} steps of tuples", episodes, o.max_steps), "lower --episodes or --max-steps");
     if (loaded) {
       if (env->spec() != loaded->info.task)
