@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "models/batched_adam.h"
+#include "models/train_kernel.h"
 #include "util/errors.h"
 #include "util/random.h"
 #include "util/seed_streams.h"
@@ -144,15 +145,85 @@ FitResult fit_batched(const Architecture& architecture, const std::vector<Sample
   FitResult result;
   result.networks = StackedMlp(architecture, k_count);
   for (std::size_t k = 0; k < jobs.size(); ++k) result.networks.initialize(static_cast<std::int64_t>(k), jobs[k].init_seed);
-  result.networks.flat().set_requires_grad(true);
-  BatchedAdam adam(result.networks.flat(), torch::tensor(learning_rates, torch::kFloat32));
   result.checkpoint_mse.assign(jobs.size(), std::vector<double>(options.checkpoints.size(), std::numeric_limits<double>::quiet_NaN()));
 
+  // Scores the jobs that have just completed a checkpoint epoch on their validation pools.
+  auto score_checkpoints = [&](long step) {
+    if (options.checkpoints.empty() || validation.empty()) return;
+    std::vector<std::int64_t> due;
+    std::vector<std::size_t> which;
+    for (std::size_t k = 0; k < jobs.size(); ++k) {
+      const auto per_epoch = orders[static_cast<std::size_t>(slot[k])].steps_per_epoch();
+      if ((step + 1) % per_epoch != 0) continue;
+      const long epoch = (step + 1) / per_epoch;
+      for (std::size_t c = 0; c < options.checkpoints.size(); ++c)
+        if (options.checkpoints[c] == epoch && epoch <= jobs[k].epochs) {
+          due.push_back(static_cast<std::int64_t>(k));
+          which.push_back(c);
+        }
+    }
+    if (due.empty()) return;
+    const StackedMlp scored = result.networks.select(torch::tensor(due, torch::kInt64));
+    std::vector<int> pool_of, target_of;
+    for (auto k : due) {
+      pool_of.push_back(jobs[static_cast<std::size_t>(k)].pool);
+      target_of.push_back(jobs[static_cast<std::size_t>(k)].target);
+    }
+    const auto mse = networks_mse(scored, validation, pool_of, target_of);
+    for (std::size_t i = 0; i < due.size(); ++i) result.checkpoint_mse[static_cast<std::size_t>(due[i])][which[i]] = mse[i];
+  };
   std::vector<std::int64_t> rows(static_cast<std::size_t>(pools_used * batch));
-  std::vector<std::uint8_t> active(jobs.size(), 1);
-  for (long step = 0; step < steps; ++step) {
+  auto draw_rows = [&](long step) {
     for (std::int64_t s = 0; s < pools_used; ++s)
       orders[static_cast<std::size_t>(s)].rows(step, offsets[static_cast<std::size_t>(s)], rows.data() + s * batch);
+  };
+
+  if (options.engine == FitEngine::Kernel) {
+    // The minibatch of every pool column by column (inputs and targets), padded with zeros.
+    std::vector<int> widths{m};
+    for (int h : architecture.hidden) widths.push_back(h);
+    widths.push_back(1);
+    const TrainShape shape = train_shape(architecture.activation, widths);
+    const auto parameters = static_cast<std::int64_t>(shape.parameters);
+    const std::int64_t stride = train_padded(batch);
+    const torch::Tensor inputs_rows = all_inputs.to(torch::kFloat32).contiguous(), targets_rows = all_targets.to(torch::kFloat32).contiguous();
+    const float* input_values = inputs_rows.data_ptr<float>();
+    const float* target_values = targets_rows.data_ptr<float>();
+    std::vector<float> columns(static_cast<std::size_t>(pools_used * m * stride), 0.0f), labels(columns.size(), 0.0f);
+    float* weights = result.networks.flat().data_ptr<float>();
+    std::vector<float> first(static_cast<std::size_t>(k_count * parameters), 0.0f), second(first.size(), 0.0f);
+    std::vector<long> taken(jobs.size(), 0);
+    TrainScratch scratch;
+    for (long step = 0; step < steps; ++step) {
+      draw_rows(step);
+      for (std::int64_t s = 0; s < pools_used; ++s)
+        for (std::int64_t b = 0; b < batch; ++b) {
+          const std::int64_t row = rows[static_cast<std::size_t>(s * batch + b)];
+          for (int i = 0; i < m; ++i) {
+            const auto at = static_cast<std::size_t>((s * m + i) * stride + b);
+            columns[at] = input_values[row * m + i];
+            labels[at] = target_values[row * m + i];
+          }
+        }
+      for (std::size_t k = 0; k < jobs.size(); ++k) {
+        if (step >= total_steps[k]) continue;
+        const auto row_start = static_cast<std::size_t>(static_cast<std::int64_t>(k) * parameters);
+        train_step(shape, weights + row_start, first.data() + row_start, second.data() + row_start,
+                   adam_step(static_cast<double>(learning_rates[k]), ++taken[k]), columns.data() + slot[k] * m * stride,
+                   labels.data() + (slot[k] * m + target[k]) * stride, batch, stride, scratch);
+      }
+      score_checkpoints(step);
+      if (progress) progress(step + 1, steps);
+    }
+    result.steps = steps;
+    return result;
+  }
+
+  result.networks.flat().set_requires_grad(true);
+  BatchedAdam adam(result.networks.flat(), torch::tensor(learning_rates, torch::kFloat32));
+  std::vector<std::uint8_t> active(jobs.size(), 1);
+  for (long step = 0; step < steps; ++step) {
+    draw_rows(step);
     const torch::Tensor row_tensor = torch::from_blob(rows.data(), {pools_used * batch}, torch::kInt64);
     const torch::Tensor pool_inputs = all_inputs.index_select(0, row_tensor).view({pools_used, batch, m});
     const torch::Tensor y =
@@ -164,32 +235,7 @@ FitResult fit_batched(const Architecture& architecture, const std::vector<Sample
     loss.backward();
     for (std::size_t k = 0; k < jobs.size(); ++k) active[k] = step < total_steps[k];
     adam.step(torch::from_blob(active.data(), {k_count}, torch::kUInt8).to(torch::kBool));
-
-    // Score the jobs that have just completed a checkpoint epoch.
-    if (!options.checkpoints.empty() && !validation.empty()) {
-      std::vector<std::int64_t> due;
-      std::vector<std::size_t> which;
-      for (std::size_t k = 0; k < jobs.size(); ++k) {
-        const auto per_epoch = orders[static_cast<std::size_t>(slot[k])].steps_per_epoch();
-        if ((step + 1) % per_epoch != 0) continue;
-        const long epoch = (step + 1) / per_epoch;
-        for (std::size_t c = 0; c < options.checkpoints.size(); ++c)
-          if (options.checkpoints[c] == epoch && epoch <= jobs[k].epochs) {
-            due.push_back(static_cast<std::int64_t>(k));
-            which.push_back(c);
-          }
-      }
-      if (!due.empty()) {
-        const StackedMlp scored = result.networks.select(torch::tensor(due, torch::kInt64));
-        std::vector<int> pool_of, target_of;
-        for (auto k : due) {
-          pool_of.push_back(jobs[static_cast<std::size_t>(k)].pool);
-          target_of.push_back(jobs[static_cast<std::size_t>(k)].target);
-        }
-        const auto mse = networks_mse(scored, validation, pool_of, target_of);
-        for (std::size_t i = 0; i < due.size(); ++i) result.checkpoint_mse[static_cast<std::size_t>(due[i])][which[i]] = mse[i];
-      }
-    }
+    score_checkpoints(step);
     if (progress) progress(step + 1, steps);
   }
   result.networks.flat().set_requires_grad(false);

@@ -35,11 +35,17 @@ struct FitJob {
   std::uint64_t init_seed = 0;
 };
 
+// Kernel: the hand-written training step (models/train_kernel.h), the default. Torch: the same
+// steps as LibTorch ops with autograd and BatchedAdam, the reference the kernel is checked
+// and benchmarked against (the results agree up to float rounding).
+enum class FitEngine { Kernel, Torch };
+
 struct FitOptions {
   int batch_size = 200;
   // Epoch counts after which each job is scored on its validation pool (same index as its
   // training pool); counts beyond a job's own epochs are skipped (NaN).
   std::vector<int> checkpoints;
+  FitEngine engine = FitEngine::Kernel;
 };
 
 struct FitResult {

@@ -193,7 +193,7 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
   auto fit_unit = [&](std::size_t u) {
     const CvUnit& unit = units[u];
     const std::string stage = "cv " + architectures[unit.arch].name();
-    FitResult fit = fit_jobs(architectures[unit.arch], fold_train, fold_validation, unit.jobs, {grid.batch_size, grid.epochs},
+    FitResult fit = fit_jobs(architectures[unit.arch], fold_train, fold_validation, unit.jobs, {grid.batch_size, grid.epochs, options.engine},
                              [&](long step, long) { advance(u, step, stage, 1.0); });
     advance(u, fit.steps, stage, 1.0);
     return std::move(fit.checkpoint_mse);
@@ -291,7 +291,7 @@ TrainedBank train_transition_bank(const TransitionDataset& data, const TrainerOp
                         derive_seed(options.seed, kRefitInitStream, static_cast<std::uint64_t>(out * restarts + r))});
       }
     const std::string stage = "refit " + architectures[arch].name();
-    const FitResult fit = fit_jobs(architectures[arch], refit_train, {}, jobs, {grid.batch_size, {}},
+    const FitResult fit = fit_jobs(architectures[arch], refit_train, {}, jobs, {grid.batch_size, {}, options.engine},
                                    [&](long step, long) { advance(slot, step * refit_step_weight, stage, 0.999); });
     std::vector<int> pool_of, target_of;
     for (const auto& job : jobs) {

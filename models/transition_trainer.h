@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "data/transition_dataset.h"
+#include "models/batched_fit.h"
 #include "models/grid.h"
 #include "models/transition_bank.h"
 
@@ -28,6 +29,8 @@ struct TrainerOptions {
   std::uint64_t seed = 0;
   // false: train every network on its own (the baseline the batching is benchmarked against).
   bool batched = true;
+  // The hand-written training step (the default) or LibTorch's, the reference (batched_fit.h).
+  FitEngine engine = FitEngine::Kernel;
 };
 
 struct NetworkSetting {

@@ -18,11 +18,13 @@ SamplePool random_pool(std::int64_t n, std::uint64_t seed) {
   return {x, y, seed * 7 + 1};
 }
 
-TEST(BatchedFit, BatchEqualsSeparateRuns) {
+class BatchedFitByEngine : public ::testing::TestWithParam<FitEngine> {};
+
+TEST_P(BatchedFitByEngine, BatchEqualsSeparateRuns) {
   const std::vector<SamplePool> pools{random_pool(600, 1), random_pool(450, 2)};
   const std::vector<FitJob> jobs{{0, 0, 0.01, 3, 11}, {0, 1, 0.1, 2, 12}, {1, 2, 0.001, 4, 13}, {1, 0, 0.05, 1, 14}, {0, 2, 0.2, 3, 15}};
   const Architecture architecture{3, {6, 5}, Activation::Tanh};
-  const FitOptions options{100, {1, 2}};
+  const FitOptions options{100, {1, 2}, GetParam()};
   const FitResult together = fit_batched(architecture, pools, pools, jobs, options);
   const FitResult separately = fit_separately(architecture, pools, pools, jobs, options);
   EXPECT_TRUE(torch::allclose(together.networks.flat(), separately.networks.flat(), 1e-5, 1e-6));
@@ -40,6 +42,9 @@ TEST(BatchedFit, BatchEqualsSeparateRuns) {
   EXPECT_TRUE(std::isnan(together.checkpoint_mse[3][1]));  // job 3 trains 1 epoch only
   EXPECT_EQ(together.steps, 3 * (600 / 100));              // the longest job: 3 epochs of pool 0
 }
+
+INSTANTIATE_TEST_SUITE_P(Engines, BatchedFitByEngine, ::testing::Values(FitEngine::Kernel, FitEngine::Torch),
+                         [](const ::testing::TestParamInfo<FitEngine>& engine) { return engine.param == FitEngine::Kernel ? std::string("Kernel") : std::string("Torch"); });
 
 TEST(BatchedFit, LearnsAndScoresOnValidation) {
   const std::vector<SamplePool> train{random_pool(2000, 3)}, validation{random_pool(500, 4)};
@@ -89,11 +94,11 @@ TEST(BatchedAdam, InactiveNetworksDoNotMove) {
 }
 
 TEST(BatchedFit, PooledLayoutEqualsSeparateRuns) {
-  // Two jobs per pool, pool-major: the pooled first layer is used.
+  // Two jobs per pool, pool-major: LibTorch's pooled first layer is used.
   const std::vector<SamplePool> pools{random_pool(500, 5), random_pool(400, 6)};
   const std::vector<FitJob> jobs{{0, 0, 0.01, 2, 1}, {0, 2, 0.05, 3, 2}, {1, 1, 0.02, 3, 3}, {1, 0, 0.1, 1, 4}};
   const Architecture architecture{3, {7}, Activation::Tanh};
-  const FitOptions options{100, {1, 3}};
+  const FitOptions options{100, {1, 3}, FitEngine::Torch};
   const FitResult together = fit_batched(architecture, pools, pools, jobs, options);
   const FitResult separately = fit_separately(architecture, pools, pools, jobs, options);
   EXPECT_TRUE(torch::allclose(together.networks.flat(), separately.networks.flat(), 1e-5, 1e-6));

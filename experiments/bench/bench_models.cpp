@@ -1,68 +1,157 @@
-// The transition networks' grid search on MC3D data, batched against one network at a time,
-// with the same grid, folds, data and epochs, in one run:
-//   build/bench_models [--epochs 2] [--episodes 50] [--threads 1] [--max-tuples 10000]
-// Prints both wall times, the ratio (goal: at least 10x) and the largest difference between
-// the two banks' test MSEs (they train the same networks from the same seeds).
+// The transition networks' grid search, trained by each engine in turn on the same data, grid,
+// folds and seeds, in one run:
+//   build/bench_models [--data FILE | --episodes 50] [--grid FILE] [--epochs N] [--threads 2]
+//                      [--max-tuples 10000] [--engines kernel,torch]
+// --data: a dataset from `game data collect` (default: MC3D, --episodes random episodes);
+// --grid: a grid file (default: the authors' MC grid; --epochs N keeps one epoch count);
+// --engines: any of kernel (the hand-written training step, the default), kernel:TARGET (the
+// same with one instruction set: x86-64, avx2, avx512; how much float rounding alone moves the
+// results), torch (LibTorch with autograd, the reference), separate (LibTorch, one network at
+// a time); the first is the base the others are compared with.
+// Prints each wall time, its ratio to the first engine's (goal for the MC3D grid on 2 cores:
+// 60 s), how many networks chose the same setting, the largest test-MSE difference, and how
+// far the cross-validation MSEs move, by learning rate.
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
+#include <map>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <ATen/Parallel.h>
 
 #include "data/collect.h"
+#include "data/dataset_file.h"
 #include "envs/registry.h"
+#include "models/grid.h"
+#include "models/simd_target.h"
 #include "models/transition_trainer.h"
 #include "util/allocator.h"
 
+namespace {
+
+struct Run {
+  std::string engine;
+  double seconds = 0;
+  game::TrainedBank bank;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+void compare(const Run& base, const Run& other) {
+  const auto& a = base.bank.networks;
+  const auto& b = other.bank.networks;
+  int same = 0;
+  double largest = 0, largest_same = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const bool chosen_same = a[i].chosen.hidden == b[i].chosen.hidden && a[i].chosen.activation == b[i].chosen.activation &&
+                             a[i].chosen.learning_rate == b[i].chosen.learning_rate && a[i].chosen.epochs == b[i].chosen.epochs;
+    const double diff = std::abs(a[i].test_mse - b[i].test_mse);
+    same += chosen_same ? 1 : 0;
+    largest = std::max(largest, diff);
+    if (chosen_same) largest_same = std::max(largest_same, diff);
+  }
+  std::printf("%s against %s: %.1fx faster; same setting chosen for %d of %zu networks; largest test-MSE difference %.3g (%.3g where the "
+              "setting is the same)\n",
+              base.engine.c_str(), other.engine.c_str(), other.seconds / base.seconds, same, a.size(), largest, largest_same);
+  // Relative CV-MSE differences by learning rate: float rounding grows with the step size.
+  const auto& ca = base.bank.report["cv_results"];
+  const auto& cb = other.bank.report["cv_results"];
+  std::map<double, std::vector<double>> relative;
+  for (std::size_t i = 0; i < ca.size() && i < cb.size(); ++i) {
+    const double x = ca[i]["cv_mse"].get<double>(), y = cb[i]["cv_mse"].get<double>();
+    relative[ca[i]["learning_rate"].get<double>()].push_back(std::abs(x - y) / std::max(1e-300, std::abs(x)));
+  }
+  for (const auto& [lr, values] : relative)
+    std::printf("  learning rate %-6g CV-MSE relative difference: median %.2g, largest %.2g (%zu settings)\n", lr, median(values),
+                *std::max_element(values.begin(), values.end()), values.size());
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  int epochs = 2, episodes = 50, threads = 1;
+  int epochs = 0, episodes = 50, threads = 2;
   long max_tuples = 10000;
+  std::string data_path, grid_path, engines = "kernel,torch";
   for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i];
-    const int value = std::atoi(argv[i + 1]);
+    const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--epochs")
-      epochs = value;
+      epochs = std::atoi(value.c_str());
     else if (flag == "--episodes")
-      episodes = value;
+      episodes = std::atoi(value.c_str());
     else if (flag == "--threads")
-      threads = value;
+      threads = std::atoi(value.c_str());
     else if (flag == "--max-tuples")
-      max_tuples = value;
+      max_tuples = std::atol(value.c_str());
+    else if (flag == "--data")
+      data_path = value;
+    else if (flag == "--grid")
+      grid_path = value;
+    else if (flag == "--engines")
+      engines = value;
     else {
-      std::fprintf(stderr, "bench_models: unknown option %s (--epochs, --episodes, --threads, --max-tuples)\n", flag.c_str());
+      std::fprintf(stderr,
+                   "bench_models: unknown option %s (--data, --episodes, --grid, --epochs, --threads, --max-tuples, --engines)\n",
+                   flag.c_str());
       return 2;
     }
   }
-  game::keep_freed_memory();
-  at::set_num_threads(threads);
-  auto env = game::make_environment("mc3d");
-  const game::TransitionDataset data = game::collect_random(*env, episodes, 1);
-  game::TrainerOptions options;
-  options.grid.epochs = {epochs};
-  options.grid.max_tuples_per_action = max_tuples;
-  options.seed = 1;
-  std::printf("MC3D grid search: %zu tuples (at most %ld per action), %zu settings x 5 folds x 20 networks, %d epoch(s), %d thread(s)\n", data.size(),
-              max_tuples, options.grid.settings(), epochs, threads);
+  try {
+    game::keep_freed_memory();
+    at::set_num_threads(threads);
+    game::TransitionDataset data;
+    if (data_path.empty()) {
+      auto env = game::make_environment("mc3d");
+      data = game::collect_random(*env, episodes, 1);
+    } else {
+      data = game::load_dataset(data_path);
+    }
+    game::TrainerOptions options;
+    if (!grid_path.empty()) options.grid = game::load_grid(grid_path);
+    if (epochs > 0) options.grid.epochs = {epochs};
+    options.grid.max_tuples_per_action = max_tuples;
+    options.seed = 1;
+    std::printf("grid search on %s: %zu tuples (at most %ld per action), %zu settings x %d folds x %d networks, epochs up to %d, %d thread(s)\n",
+                data.task.name.c_str(), data.size(), max_tuples, options.grid.settings(), options.folds,
+                data.task.num_actions() * data.task.num_state_variables(), options.grid.epochs.back(), threads);
 
-  auto timed = [&](bool batched) {
-    options.batched = batched;
-    const auto start = std::chrono::steady_clock::now();
-    game::TrainedBank bank = game::train_transition_bank(data, options);
-    return std::make_pair(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), bank);
-  };
-  const auto [batched_seconds, batched] = timed(true);
-  std::printf("batched:              %8.2f s\n", batched_seconds);
-  std::fflush(stdout);
-  const auto [separate_seconds, separate] = timed(false);
-  std::printf("one network at a time: %8.2f s\n", separate_seconds);
-  double largest = 0;
-  for (std::size_t i = 0; i < batched.networks.size(); ++i)
-    largest = std::max(largest, std::abs(batched.networks[i].test_mse - separate.networks[i].test_mse));
-  std::printf("ratio (one at a time / batched): %.1fx   largest test-MSE difference: %.2g\n", separate_seconds / batched_seconds, largest);
+    std::vector<Run> runs;
+    std::stringstream list(engines);
+    for (std::string engine; std::getline(list, engine, ',');) {
+      const std::size_t colon = engine.find(':');
+      const std::string kind = engine.substr(0, colon), target = colon == std::string::npos ? "" : engine.substr(colon + 1);
+      if (kind != "kernel" && kind != "torch" && kind != "separate") {
+        std::fprintf(stderr, "bench_models: --engines: unknown engine '%s' (kernel, kernel:TARGET, torch, separate)\n", engine.c_str());
+        return 2;
+      }
+      options.batched = kind != "separate";
+      options.engine = kind == "kernel" ? game::FitEngine::Kernel : game::FitEngine::Torch;
+      const std::string best = game::kernel_target();
+      if (!target.empty() && !game::set_kernel_target(target)) {
+        std::fprintf(stderr, "bench_models: --engines: kernel target '%s' cannot run here\n", target.c_str());
+        return 2;
+      }
+      const auto start = std::chrono::steady_clock::now();
+      game::TrainedBank bank = game::train_transition_bank(data, options);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const std::string label = kind == "kernel" ? "kernel (" + std::string(game::kernel_target()) + ")" : kind;
+      game::set_kernel_target(best);
+      std::printf("%-18s %8.2f s\n", label.c_str(), seconds);
+      std::fflush(stdout);
+      runs.push_back({label, seconds, std::move(bank)});
+    }
+    for (std::size_t r = 1; r < runs.size(); ++r) compare(runs[0], runs[r]);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_models: %s\n", e.what());
+    return 1;
+  }
   return 0;
 }

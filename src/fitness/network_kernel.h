@@ -10,7 +10,7 @@
 // L1, with the activation applied in registers as the layer is computed; (3) tanh is a
 // vectorised rational approximation (the one Eigen uses, generic_fast_tanh_float, within a few
 // ulp of tanh), logistic is 0.5 tanh(x / 2) + 0.5; (4) the loops are compiled for AVX-512,
-// AVX2 + FMA and plain x86-64, picked at run time; (5) nothing is allocated once the
+// AVX2 + FMA and plain x86-64, picked at run time (models/simd_target.h); (5) nothing is allocated once the
 // caller's scratch has grown to the largest block.
 //
 // The data layout: for each source action, its tuples' scaled values column by column (source
@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "models/activation.h"
+#include "models/simd_target.h"  // kernel_target(), set_kernel_target()
 #include "models/stacked_mlp.h"
 
 namespace game {
@@ -62,12 +63,5 @@ void network_errors(const KernelNetwork* networks, int m, const std::vector<int>
 // The activation in place over n floats, with the kernel's own code: what the bench's
 // activation rate measures.
 void kernel_activate(Activation activation, float* x, std::int64_t n);
-
-// "avx512", "avx2" or "x86-64": the code network_errors runs (the best this CPU supports).
-const char* kernel_target();
-// The targets this CPU can run, plainest first; for tests and benchmarks, switching to one of
-// them (false if it cannot run here). Not for use while other threads are in the kernel.
-std::vector<std::string> kernel_targets();
-bool set_kernel_target(const std::string& name);
 
 }  // namespace game
