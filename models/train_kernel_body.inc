@@ -11,21 +11,124 @@ GAME_KERNEL_INLINE vf derivative_from_output(vf a) {
   else return a > 0.0f ? splat(1.0f) : splat(0.0f);
 }
 
-GAME_KERNEL_INLINE float horizontal_sum(vf v) {
-  float total = 0;
-  for (int i = 0; i < kW; ++i) total += v[i];
-  return total;
+// Register blocking: U units x NV vectors of columns per tile of a dense product (U * NV
+// accumulators, within the target's registers).
+#if GAME_KERNEL_ISA == 512
+constexpr int kUnits = 4, kVectors = 3, kGradIn = 4, kGradOut = 4;
+#elif GAME_KERNEL_ISA == 256
+constexpr int kUnits = 4, kVectors = 2, kGradIn = 2, kGradOut = 4;
+#else
+constexpr int kUnits = 2, kVectors = 2, kGradIn = 2, kGradOut = 2;
+#endif
+static_assert(kGradIn * kGradOut == kW, "a gradient block fills one vector of sums");
+
+// Lane sums of kW accumulators at once, as one vector: each level adds the two halves of
+// every pair's lanes, 2 shuffles and an add for two accumulators, instead of kW scalar adds
+// each. Lane l of acc[0] ends with the sum of accumulator bit_reversed(l).
+template <int S>
+GAME_KERNEL_INLINE vf fold_pair(vf a, vf b) {
+  vi low, high;
+  for (int l = 0; l < kW; ++l) {
+    low[l] = (l & S) ? kW + l - S : l;  // a's lane l where bit S is clear, b's lane l - S where set
+    high[l] = (l & S) ? kW + l : l + S;
+  }
+  return __builtin_shuffle(a, b, low) + __builtin_shuffle(a, b, high);
+}
+template <int S>
+GAME_KERNEL_INLINE void fold_all(vf* acc) {
+  for (int j = 0; j < S; ++j) acc[j] = fold_pair<S>(acc[2 * j], acc[2 * j + 1]);
+  if constexpr (S > 1) fold_all<S / 2>(acc);
+}
+GAME_KERNEL_INLINE int bit_reversed(int l) {
+  int r = 0;
+  for (int bit = 1, top = kW / 2; bit < kW; bit *= 2, top /= 2)
+    if (l & bit) r |= top;
+  return r;
 }
 
-// out[o][c] = act(b[o] + sum_i w[i][o] in[i][c]) for c < stride, two units at a time.
+// One tile of a dense product: for U units (rows `unit`, clamped into range) and NV vectors of
+// columns from c, sum_k weight(unit, k) * in[k][c..], then out[unit][c..] = epilogue(unit, c, sum)
+// for the units below `valid`. weight(u, k) = w[u * unit_stride + k * input_stride].
+template <int U, int NV, class Epilogue>
+GAME_KERNEL_INLINE void dense_tile(const float* in, int n_in, const float* w, std::ptrdiff_t unit_stride, std::ptrdiff_t input_stride,
+                                   const int* unit, int valid, float* out, std::int64_t c, std::int64_t stride, const Epilogue& epilogue) {
+  vf acc[U][NV];
+  for (int u = 0; u < U; ++u)
+    for (int v = 0; v < NV; ++v) acc[u][v] = splat(0.0f);
+  for (int k = 0; k < n_in; ++k) {
+    vf x[NV];
+    for (int v = 0; v < NV; ++v) x[v] = load(in + static_cast<std::ptrdiff_t>(k) * stride + c + kW * v);
+    for (int u = 0; u < U; ++u) {
+      const float wk = w[unit[u] * unit_stride + k * input_stride];
+      for (int v = 0; v < NV; ++v) acc[u][v] += wk * x[v];
+    }
+  }
+  for (int u = 0; u < valid; ++u)
+    for (int v = 0; v < NV; ++v) {
+      const std::int64_t at = c + kW * v;
+      store(out + static_cast<std::ptrdiff_t>(unit[u]) * stride + at, epilogue(unit[u], at, acc[u][v]));
+    }
+}
+
+template <int U, int NV, class Epilogue>
+GAME_KERNEL_INLINE void dense(const float* in, int n_in, const float* w, std::ptrdiff_t unit_stride, std::ptrdiff_t input_stride, int n_out,
+                              float* out, std::int64_t stride, const Epilogue& epilogue) {
+  for (int first = 0; first < n_out; first += U) {
+    int unit[U];
+    for (int u = 0; u < U; ++u) unit[u] = std::min(first + u, n_out - 1);
+    const int valid = std::min(U, n_out - first);
+    std::int64_t c = 0;
+    for (; c + kW * NV <= stride; c += kW * NV) dense_tile<U, NV>(in, n_in, w, unit_stride, input_stride, unit, valid, out, c, stride, epilogue);
+    for (; c < stride; c += kW) dense_tile<U, 1>(in, n_in, w, unit_stride, input_stride, unit, valid, out, c, stride, epilogue);
+  }
+}
+
+// out[o][c] = act(b[o] + sum_i w[i][o] in[i][c]) for c < stride.
 template <Act A>
 GAME_KERNEL_INLINE void forward_layer(const float* in, int n_in, const float* w, const float* b, int n_out, float* out, std::int64_t stride) {
-  for (int o = 0; o < n_out; ++o)
-    for (std::int64_t c = 0; c < stride; c += kW) {
-      vf acc = splat(b[o]);
-      for (int i = 0; i < n_in; ++i) acc += w[static_cast<std::ptrdiff_t>(i) * n_out + o] * load(in + static_cast<std::ptrdiff_t>(i) * stride + c);
-      store(out + static_cast<std::ptrdiff_t>(o) * stride + c, activate<A>(acc));
+  dense<kUnits, kVectors>(in, n_in, w, 1, n_out, n_out, out, stride,
+                          [&](int o, std::int64_t, vf sum) { return activate<A>(sum + b[o]); });
+}
+
+// g_w[i][o] = sum_c delta[o][c] in[i][c], BI inputs x BO outputs (one vector of sums) a block;
+// g_b[o] = sum_c delta[o][c], kW outputs a block.
+template <int BI, int BO>
+GAME_KERNEL_INLINE void weight_gradients(const float* in, int n_in, int n_out, const float* delta, float* g_w, float* g_b, std::int64_t stride) {
+  for (int i0 = 0; i0 < n_in; i0 += BI)
+    for (int o0 = 0; o0 < n_out; o0 += BO) {
+      const float* x[BI];
+      const float* d[BO];
+      for (int ii = 0; ii < BI; ++ii) x[ii] = in + static_cast<std::ptrdiff_t>(std::min(i0 + ii, n_in - 1)) * stride;
+      for (int oo = 0; oo < BO; ++oo) d[oo] = delta + static_cast<std::ptrdiff_t>(std::min(o0 + oo, n_out - 1)) * stride;
+      vf acc[kW];
+      for (int a = 0; a < kW; ++a) acc[a] = splat(0.0f);
+      for (std::int64_t c = 0; c < stride; c += kW) {
+        vf dv[BO];
+        for (int oo = 0; oo < BO; ++oo) dv[oo] = load(d[oo] + c);
+        for (int ii = 0; ii < BI; ++ii) {
+          const vf xv = load(x[ii] + c);
+          for (int oo = 0; oo < BO; ++oo) acc[ii * BO + oo] += xv * dv[oo];
+        }
+      }
+      fold_all<kW / 2>(acc);
+      for (int l = 0; l < kW; ++l) {
+        const int a = bit_reversed(l), i = i0 + a / BO, o = o0 + a % BO;
+        if (i < n_in && o < n_out) g_w[static_cast<std::ptrdiff_t>(i) * n_out + o] = acc[0][l];
+      }
     }
+  for (int o0 = 0; o0 < n_out; o0 += kW) {
+    vf acc[kW];
+    for (int a = 0; a < kW; ++a) acc[a] = splat(0.0f);
+    for (int oo = 0; oo < kW; ++oo) {
+      const float* d = delta + static_cast<std::ptrdiff_t>(std::min(o0 + oo, n_out - 1)) * stride;
+      for (std::int64_t c = 0; c < stride; c += kW) acc[oo] += load(d + c);
+    }
+    fold_all<kW / 2>(acc);
+    for (int l = 0; l < kW; ++l) {
+      const int o = o0 + bit_reversed(l);
+      if (o < n_out) g_b[o] = acc[0][l];
+    }
+  }
 }
 
 // For a layer with inputs `in` [n_in][stride], weights w [n_in][n_out] and output deltas
@@ -34,28 +137,14 @@ GAME_KERNEL_INLINE void forward_layer(const float* in, int n_in, const float* w,
 template <Act A>
 GAME_KERNEL_INLINE void backward_layer(const float* in, int n_in, const float* w, int n_out, const float* delta, float* g_w, float* g_b,
                                        float* delta_in, std::int64_t stride) {
-  for (int o = 0; o < n_out; ++o) {
-    const float* d = delta + static_cast<std::ptrdiff_t>(o) * stride;
-    vf bias_sum = splat(0.0f);
-    for (std::int64_t c = 0; c < stride; c += kW) bias_sum += load(d + c);
-    g_b[o] = horizontal_sum(bias_sum);
-    for (int i = 0; i < n_in; ++i) {
-      const float* x = in + static_cast<std::ptrdiff_t>(i) * stride;
-      vf sum = splat(0.0f);
-      for (std::int64_t c = 0; c < stride; c += kW) sum += load(d + c) * load(x + c);
-      g_w[static_cast<std::ptrdiff_t>(i) * n_out + o] = horizontal_sum(sum);
-    }
-  }
+  if (n_out == 1)
+    weight_gradients<kW, 1>(in, n_in, n_out, delta, g_w, g_b, stride);
+  else
+    weight_gradients<kGradIn, kGradOut>(in, n_in, n_out, delta, g_w, g_b, stride);
   if (delta_in == nullptr) return;
-  for (int i = 0; i < n_in; ++i) {
-    const float* wi = w + static_cast<std::ptrdiff_t>(i) * n_out;
-    for (std::int64_t c = 0; c < stride; c += kW) {
-      vf sum = splat(0.0f);
-      for (int o = 0; o < n_out; ++o) sum += wi[o] * load(delta + static_cast<std::ptrdiff_t>(o) * stride + c);
-      const std::ptrdiff_t at = static_cast<std::ptrdiff_t>(i) * stride + c;
-      store(delta_in + at, sum * derivative_from_output<A>(load(in + at)));
-    }
-  }
+  dense<kUnits, kVectors>(delta, n_out, w, n_out, 1, n_in, delta_in, stride, [&](int i, std::int64_t at, vf sum) {
+    return sum * derivative_from_output<A>(load(in + static_cast<std::ptrdiff_t>(i) * stride + at));
+  });
 }
 
 template <Act A>
@@ -97,12 +186,10 @@ GAME_KERNEL_INLINE void step_body(const TrainShape& shape, float* p, float* firs
   float* delta_below = s.delta_b.data();
   vi index;
   for (int i = 0; i < kW; ++i) index[i] = i;
-  for (std::int64_t c = 0; c < stride; c += kW) {
-    vf acc = splat(b_out);
-    for (int i = 0; i < width(last); ++i) acc += w_out[i] * load(top + static_cast<std::ptrdiff_t>(i) * stride + c);
-    const vi limit = vi{} + static_cast<int>(std::min<std::int64_t>(batch - c, kW));
-    store(delta + c, index < limit ? (acc - load(labels + c)) * scale : splat(0.0f));
-  }
+  dense<1, 4>(top, width(last), w_out, 1, 1, 1, delta, stride, [&](int, std::int64_t at, vf sum) {
+    const vi limit = vi{} + static_cast<int>(std::min<std::int64_t>(batch - at, kW));
+    return index < limit ? (sum + b_out - load(labels + at)) * scale : splat(0.0f);
+  });
   // Backward, top layer first.
   float* g = s.gradient.data();
   for (int l = last; l >= 0; --l) {
