@@ -7,8 +7,10 @@
 //
 // One epoch of a pool of N tuples is floor(N / B) minibatches of B = min(batch_size, smallest
 // pool) tuples of a fresh seeded permutation (the remainder waits for a later epoch, as with
-// drop_last). Losses are the per-network mean squared errors, summed over networks, and
-// BatchedAdam steps each network only while it still has epochs to go.
+// drop_last). Losses are the per-network mean squared errors, summed over networks, and Adam
+// steps each network only while it still has epochs to go: the training kernel
+// (train_kernel.h) network by network, or, with FitEngine::Torch, LibTorch's autograd and
+// BatchedAdam over the whole stack.
 
 #include <cstdint>
 #include <functional>
