@@ -192,7 +192,6 @@ FitResult fit_batched(const Architecture& architecture, const std::vector<Sample
     std::vector<float> columns(static_cast<std::size_t>(pools_used * m * stride), 0.0f), labels(columns.size(), 0.0f);
     float* weights = result.networks.flat().data_ptr<float>();
     std::vector<float> first(static_cast<std::size_t>(k_count * parameters), 0.0f), second(first.size(), 0.0f);
-    std::vector<long> taken(jobs.size(), 0);
     TrainScratch scratch;
     for (long step = 0; step < steps; ++step) {
       draw_rows(step);
@@ -205,11 +204,13 @@ FitResult fit_batched(const Architecture& architecture, const std::vector<Sample
             labels[at] = target_values[row * m + i];
           }
         }
+      // Every job trains from step 0 until its own last step, so its Adam step count is step + 1.
+      const AdamStep adam = adam_step(1.0, step + 1);
       for (std::size_t k = 0; k < jobs.size(); ++k) {
         if (step >= total_steps[k]) continue;
         const auto row_start = static_cast<std::size_t>(static_cast<std::int64_t>(k) * parameters);
         train_step(shape, weights + row_start, first.data() + row_start, second.data() + row_start,
-                   adam_step(static_cast<double>(learning_rates[k]), ++taken[k]), columns.data() + slot[k] * m * stride,
+                   adam.at_rate(static_cast<double>(learning_rates[k])), columns.data() + slot[k] * m * stride,
                    labels.data() + (slot[k] * m + target[k]) * stride, batch, stride, scratch);
       }
       score_checkpoints(step);

@@ -40,12 +40,15 @@ namespace avx512 {
 #pragma GCC pop_options
 #endif
 
-// GAME_KERNEL_CALL(fn, args...): fn of the namespace kernel_isa() names.
+// GAME_KERNEL_CALL(fn, args...): in a function returning void, calls fn of the namespace
+// kernel_isa() names (reading the choice once).
 #ifdef GAME_KERNEL_X86
-#define GAME_KERNEL_CALL(fn, ...)                               \
-  (kernel_isa() == SimdIsa::Avx512 ? avx512::fn(__VA_ARGS__)    \
-   : kernel_isa() == SimdIsa::Avx2 ? avx2::fn(__VA_ARGS__)      \
-                                   : generic::fn(__VA_ARGS__))
+#define GAME_KERNEL_CALL(fn, ...)                           \
+  switch (kernel_isa()) {                                   \
+    case SimdIsa::Avx512: return avx512::fn(__VA_ARGS__);   \
+    case SimdIsa::Avx2: return avx2::fn(__VA_ARGS__);       \
+    case SimdIsa::X86_64: return generic::fn(__VA_ARGS__);  \
+  }
 #else
-#define GAME_KERNEL_CALL(fn, ...) generic::fn(__VA_ARGS__)
+#define GAME_KERNEL_CALL(fn, ...) return generic::fn(__VA_ARGS__)
 #endif

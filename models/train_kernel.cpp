@@ -32,13 +32,19 @@ TrainShape train_shape(Activation activation, const std::vector<int>& widths) {
 AdamStep adam_step(double learning_rate, long t, double beta1, double beta2, double eps) {
   AdamStep step;
   const double steps = static_cast<double>(std::max(1L, t));
-  step.step_size = static_cast<float>(learning_rate / (1 - std::pow(beta1, steps)));
+  step.bias_correction1 = 1 - std::pow(beta1, steps);
   step.root_correction2 = static_cast<float>(std::sqrt(1 - std::pow(beta2, steps)));
   step.beta1 = static_cast<float>(beta1);
   step.beta2 = static_cast<float>(beta2);
   step.one_minus_beta1 = static_cast<float>(1 - beta1);
   step.one_minus_beta2 = static_cast<float>(1 - beta2);
   step.eps = static_cast<float>(eps);
+  return step.at_rate(learning_rate);
+}
+
+AdamStep AdamStep::at_rate(double learning_rate) const {
+  AdamStep step = *this;
+  step.step_size = static_cast<float>(learning_rate / bias_correction1);
   return step;
 }
 

@@ -41,6 +41,9 @@ struct AdamStep {
   float root_correction2 = 1;
   // The constants as torch's float ops see them (1 - b computed in double, then rounded).
   float beta1 = 0.9f, beta2 = 0.999f, one_minus_beta1 = 0.1f, one_minus_beta2 = 0.001f, eps = 1e-8f;
+  double bias_correction1 = 1;  // 1 - b1^t
+  // The same step t at another learning rate (every network taking its t-th step shares the rest).
+  AdamStep at_rate(double learning_rate) const;
 };
 AdamStep adam_step(double learning_rate, long t, double beta1 = 0.9, double beta2 = 0.999, double eps = 1e-8);
 

@@ -1,4 +1,5 @@
-// The batched training engine: one batch of K networks computes what K separate runs would.
+// The batched training engines: one batch of K networks computes what K separate runs would,
+// and the training kernel fits the same networks as LibTorch.
 
 #include <gtest/gtest.h>
 
@@ -45,6 +46,33 @@ TEST_P(BatchedFitByEngine, BatchEqualsSeparateRuns) {
 
 INSTANTIATE_TEST_SUITE_P(Engines, BatchedFitByEngine, ::testing::Values(FitEngine::Kernel, FitEngine::Torch),
                          [](const ::testing::TestParamInfo<FitEngine>& engine) { return engine.param == FitEngine::Kernel ? std::string("Kernel") : std::string("Torch"); });
+
+TEST(BatchedFit, TheKernelFitsTheSameNetworksAsLibTorch) {
+  // Two pools, jobs of different epochs and learning rates (masked steps), checkpoints.
+  const std::vector<SamplePool> train{random_pool(700, 1), random_pool(520, 2)}, validation{random_pool(200, 3), random_pool(200, 4)};
+  const std::vector<FitJob> jobs{{0, 0, 0.003, 4, 1}, {1, 1, 0.01, 2, 2}, {0, 2, 0.001, 3, 3}, {1, 0, 0.005, 4, 4}};
+  for (const Architecture& architecture :
+       {Architecture{3, {10}, Activation::Tanh}, Architecture{3, {8, 6}, Activation::Logistic}, Architecture{3, {12}, Activation::Relu}}) {
+    FitOptions options{100, {1, 2, 4}, FitEngine::Torch};
+    const FitResult torch_fit = fit_batched(architecture, train, validation, jobs, options);
+    options.engine = FitEngine::Kernel;
+    const FitResult kernel_fit = fit_batched(architecture, train, validation, jobs, options);
+    EXPECT_EQ(kernel_fit.steps, torch_fit.steps);
+    EXPECT_TRUE(torch::allclose(kernel_fit.networks.flat(), torch_fit.networks.flat(), 1e-3, 1e-4)) << architecture.name();
+    StackedMlp initial(architecture, static_cast<std::int64_t>(jobs.size()));
+    for (std::size_t k = 0; k < jobs.size(); ++k) initial.initialize(static_cast<std::int64_t>(k), jobs[k].init_seed);
+    EXPECT_FALSE(torch::allclose(kernel_fit.networks.flat(), initial.flat(), 1e-2, 1e-2));  // they trained
+    for (std::size_t k = 0; k < jobs.size(); ++k)
+      for (std::size_t e = 0; e < 3; ++e) {
+        if (std::isnan(torch_fit.checkpoint_mse[k][e])) {
+          EXPECT_TRUE(std::isnan(kernel_fit.checkpoint_mse[k][e])) << architecture.name() << " job " << k;
+        } else {
+          EXPECT_NEAR(kernel_fit.checkpoint_mse[k][e], torch_fit.checkpoint_mse[k][e], 1e-5 + 1e-3 * torch_fit.checkpoint_mse[k][e])
+              << architecture.name() << " job " << k << " checkpoint " << e;
+        }
+      }
+  }
+}
 
 TEST(BatchedFit, LearnsAndScoresOnValidation) {
   const std::vector<SamplePool> train{random_pool(2000, 3)}, validation{random_pool(500, 4)};

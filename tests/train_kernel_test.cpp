@@ -1,12 +1,11 @@
 // The hand-written training step against LibTorch: its gradient equals autograd's on the same
-// network and minibatch, on every instruction set this CPU runs, and whole fits by the two
-// engines end in the same networks and validation scores.
+// network and minibatch, and its step is torch's Adam, on every instruction set this CPU runs
+// (whole fits by the two engines: batched_fit_test.cpp).
 
 #include <gtest/gtest.h>
 
 #include <torch/torch.h>
 
-#include "models/batched_fit.h"
 #include "models/simd_target.h"
 #include "models/stacked_mlp.h"
 #include "models/train_kernel.h"
@@ -75,38 +74,6 @@ TEST_F(TrainKernelOnEveryTarget, GradientEqualsAutogradAndTheStepIsAdams) {
       const torch::Tensor kernel_step = torch::from_blob(ours.data(), {1, static_cast<std::int64_t>(ours.size())}).clone();
       EXPECT_TRUE(torch::allclose(kernel_step, p.detach(), 1e-5, 1e-6)) << name;
     }
-  }
-}
-
-SamplePool random_pool(std::int64_t n, std::uint64_t seed) {
-  torch::manual_seed(static_cast<std::uint64_t>(seed));
-  torch::Tensor x = torch::rand({n, 3});
-  torch::Tensor y = torch::stack({x.select(1, 0) * 0.5 + x.select(1, 1) * x.select(1, 2), torch::sin(3 * x.select(1, 1)), 1 - x.select(1, 2)}, 1);
-  return {x, y, seed * 5 + 3};
-}
-
-TEST(TrainKernel, FitsTheSameNetworksAsLibTorch) {
-  // Two pools, jobs of different epochs and learning rates (masked steps), checkpoints.
-  const std::vector<SamplePool> train{random_pool(700, 1), random_pool(520, 2)}, validation{random_pool(200, 3), random_pool(200, 4)};
-  const std::vector<FitJob> jobs{{0, 0, 0.003, 4, 1}, {1, 1, 0.01, 2, 2}, {0, 2, 0.001, 3, 3}, {1, 0, 0.005, 4, 4}};
-  for (const Case& c : {Case{Activation::Tanh, {10}}, Case{Activation::Logistic, {8, 6}}, Case{Activation::Relu, {12}}}) {
-    const Architecture architecture{3, c.hidden, c.activation};
-    FitOptions options{100, {1, 2, 4}, FitEngine::Torch};
-    const FitResult torch_fit = fit_batched(architecture, train, validation, jobs, options);
-    options.engine = FitEngine::Kernel;
-    const FitResult kernel_fit = fit_batched(architecture, train, validation, jobs, options);
-    EXPECT_EQ(kernel_fit.steps, torch_fit.steps);
-    EXPECT_TRUE(torch::allclose(kernel_fit.networks.flat(), torch_fit.networks.flat(), 1e-3, 1e-4)) << architecture.name();
-    EXPECT_FALSE(torch::allclose(kernel_fit.networks.flat()[0], kernel_fit.networks.flat()[2], 1e-2, 1e-2));  // they trained
-    for (std::size_t k = 0; k < jobs.size(); ++k)
-      for (std::size_t e = 0; e < 3; ++e) {
-        if (std::isnan(torch_fit.checkpoint_mse[k][e])) {
-          EXPECT_TRUE(std::isnan(kernel_fit.checkpoint_mse[k][e])) << architecture.name() << " job " << k;
-        } else {
-          EXPECT_NEAR(kernel_fit.checkpoint_mse[k][e], torch_fit.checkpoint_mse[k][e], 1e-5 + 1e-3 * torch_fit.checkpoint_mse[k][e])
-              << architecture.name() << " job " << k << " checkpoint " << e;
-        }
-      }
   }
 }
 

@@ -104,6 +104,26 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  // Every engine checked before any work, so a typo in the last one costs nothing.
+  struct Engine {
+    std::string kind, target;  // "kernel:avx2" -> kernel, avx2
+  };
+  std::vector<Engine> engine_list;
+  std::stringstream list(engines);
+  for (std::string engine; std::getline(list, engine, ',');) {
+    const std::size_t colon = engine.find(':');
+    const std::string kind = engine.substr(0, colon), target = colon == std::string::npos ? "" : engine.substr(colon + 1);
+    if (kind != "kernel" && kind != "torch" && kind != "separate") {
+      std::fprintf(stderr, "bench_models: --engines: unknown engine '%s' (kernel, kernel:TARGET, torch, separate)\n", engine.c_str());
+      return 2;
+    }
+    const std::vector<std::string> runnable = game::kernel_targets();
+    if (!target.empty() && (kind != "kernel" || std::find(runnable.begin(), runnable.end(), target) == runnable.end())) {
+      std::fprintf(stderr, "bench_models: --engines: '%s': only the kernel takes a target, one this CPU runs\n", engine.c_str());
+      return 2;
+    }
+    engine_list.push_back({kind, target});
+  }
   try {
     game::keep_freed_memory();
     at::set_num_threads(threads);
@@ -124,21 +144,11 @@ int main(int argc, char** argv) {
                 data.task.num_actions() * data.task.num_state_variables(), options.grid.epochs.back(), threads);
 
     std::vector<Run> runs;
-    std::stringstream list(engines);
-    for (std::string engine; std::getline(list, engine, ',');) {
-      const std::size_t colon = engine.find(':');
-      const std::string kind = engine.substr(0, colon), target = colon == std::string::npos ? "" : engine.substr(colon + 1);
-      if (kind != "kernel" && kind != "torch" && kind != "separate") {
-        std::fprintf(stderr, "bench_models: --engines: unknown engine '%s' (kernel, kernel:TARGET, torch, separate)\n", engine.c_str());
-        return 2;
-      }
+    for (const auto& [kind, target] : engine_list) {
       options.batched = kind != "separate";
       options.engine = kind == "kernel" ? game::FitEngine::Kernel : game::FitEngine::Torch;
       const std::string best = game::kernel_target();
-      if (!target.empty() && !game::set_kernel_target(target)) {
-        std::fprintf(stderr, "bench_models: --engines: kernel target '%s' cannot run here\n", target.c_str());
-        return 2;
-      }
+      if (!target.empty()) game::set_kernel_target(target);
       const auto start = std::chrono::steady_clock::now();
       game::TrainedBank bank = game::train_transition_bank(data, options);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

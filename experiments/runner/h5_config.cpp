@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-#include "experiments/runner/config_reader.h"
+#include "util/config_reader.h"
 #include "objectives/objective_factory.h"
 
 namespace game {

@@ -4,7 +4,7 @@
 
 #include "envs/keepaway/keepaway_config.h"
 #include "envs/registry.h"
-#include "experiments/runner/config_reader.h"
+#include "util/config_reader.h"
 #include "experiments/runner/searcher_config.h"
 #include "experiments/runner/shared_config_keys.h"
 #include "search/game_search.h"

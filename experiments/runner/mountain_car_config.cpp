@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include "envs/registry.h"
-#include "experiments/runner/config_reader.h"
+#include "util/config_reader.h"
 #include "experiments/runner/shared_config_keys.h"
 #include "rl/learning_defaults.h"
 #include "search/game_search.h"

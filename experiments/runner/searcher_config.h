@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "experiments/runner/config_reader.h"
+#include "util/config_reader.h"
 #include "experiments/runner/transfer_domain.h"
 
 namespace game {

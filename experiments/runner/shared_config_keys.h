@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/runner/config_reader.h"
+#include "util/config_reader.h"
 #include "experiments/runner/searcher_config.h"
 #include "models/grid.h"
 

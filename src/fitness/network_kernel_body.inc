@@ -1,6 +1,5 @@
-// The kernel's code, included once per instruction set by network_kernel.cpp, each time in
-// its own namespace under its own #pragma GCC target, with GAME_KERNEL_ISA saying which (512,
-// 256 or 0: GCC's C++ front end does not set __AVX512F__ and friends for a pragma).
+// The kernel's code, compiled once per instruction set by network_kernel.cpp through
+// models/simd_compile.inc (each time in its own namespace, GAME_KERNEL_ISA saying which).
 // Everything here is inlined into the two entry points at the end, errors() and activate().
 
 #include "models/simd_math.inc"

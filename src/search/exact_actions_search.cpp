@@ -204,11 +204,7 @@ ExactActionsSettings ExactActionsSettings::from_json(const nlohmann::json& j) {
       game[key] = v;
     }
   }
-  try {
-    s.game = GameSettings::from_json(game, "exact-actions settings", GameSettings::mountain_car());
-  } catch (const nlohmann::json::exception&) {
-    throw InputError(fmt::format("exact-actions settings: a value has the wrong type in {}", j.dump()));
-  }
+  s.game = GameSettings::from_json(game, "exact-actions settings", GameSettings::mountain_car());
   return s;
 }
 

@@ -5,7 +5,7 @@
 
 #include "search/game_population.h"
 #include "util/errors.h"
-#include "util/json_integer.h"
+#include "util/config_reader.h"
 
 namespace game {
 
@@ -28,29 +28,21 @@ GameSearch::GameSearch(const GameSettings& s) : settings_(s) {
     throw InputError(fmt::format("game: elite must be in 0..population-1 ({}), got {}", s.population - 1, s.elite));
 }
 
+void read_crossover(ConfigReader& reader, CrossoverKind& out) {
+  std::string name = crossover_name(out);
+  reader.read("crossover", name, {crossover_name(CrossoverKind::OnePoint), crossover_name(CrossoverKind::Fusion)});
+  out = parse_crossover(name);
+}
+
 GameSettings GameSettings::from_json(const nlohmann::json& j, const std::string& origin, GameSettings base) {
-  if (!j.is_object()) throw InputError(fmt::format("{}: 'game' must be an object, got {}", origin, j.dump()));
-  for (const auto& [key, v] : j.items()) {
-    try {
-      if (key == "population")
-        base.population = json_integer<int>(v, "game.population");
-      else if (key == "crossover_rate")
-        base.crossover_rate = v.get<double>();
-      else if (key == "mutation_rate")
-        base.mutation_rate = v.get<double>();
-      else if (key == "crossover")
-        base.crossover = parse_crossover(v.get<std::string>());
-      else if (key == "tournament")
-        base.tournament = json_integer<int>(v, "game.tournament");
-      else if (key == "elite")
-        base.elite = json_integer<int>(v, "game.elite");
-      else
-        throw InputError(
-            fmt::format("{}: unknown key 'game.{}' (known: population, crossover_rate, mutation_rate, crossover, tournament, elite)", origin, key));
-    } catch (const nlohmann::json::exception&) {
-      throw InputError(fmt::format("{}: 'game.{}' has the wrong type ({})", origin, key, v.dump()));
-    }
-  }
+  ConfigReader reader(j, origin, "game.");
+  reader.read("population", base.population);
+  reader.read("crossover_rate", base.crossover_rate);
+  reader.read("mutation_rate", base.mutation_rate);
+  read_crossover(reader, base.crossover);
+  reader.read("tournament", base.tournament);
+  reader.read("elite", base.elite);
+  reader.refuse_unknown();
   return base;
 }
 

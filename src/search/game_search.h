@@ -23,6 +23,9 @@ enum class CrossoverKind { OnePoint, Fusion };
 const char* crossover_name(CrossoverKind kind);
 // "one-point" or "fusion"; throws InputError otherwise.
 CrossoverKind parse_crossover(const std::string& name);
+class ConfigReader;
+// The settings key "crossover" into `out` when present (util/config_reader.h).
+void read_crossover(ConfigReader& reader, CrossoverKind& out);
 
 struct GameSettings {
   int population = 10;

@@ -10,7 +10,7 @@
 
 #include "search/genetic_operators.h"
 #include "util/errors.h"
-#include "util/json_integer.h"
+#include "util/config_reader.h"
 
 namespace game {
 
@@ -26,31 +26,16 @@ int distinct(const std::vector<int>& genes) { return static_cast<int>(std::set<i
 std::vector<int> mapping_descriptors(const IntertaskMapping& mapping) { return {distinct(mapping.action), distinct(mapping.state)}; }
 
 MapElitesSettings MapElitesSettings::from_json(const nlohmann::json& j) {
-  if (!j.is_object()) throw InputError(fmt::format("map-elites settings must be a JSON object, got {}", j.dump()));
+  ConfigReader reader(j, "map-elites settings");
   MapElitesSettings s;
-  for (const auto& [key, v] : j.items()) {
-    try {
-      if (key == "initial")
-        s.initial = json_integer<int>(v, "map-elites settings: initial");
-      else if (key == "tournament")
-        s.tournament = json_integer<int>(v, "map-elites settings: tournament");
-      else if (key == "novel")
-        s.novel = v.get<bool>();
-      else if (key == "batch")
-        s.batch = json_integer<int>(v, "map-elites settings: batch");
-      else if (key == "crossover_rate")
-        s.crossover_rate = v.get<double>();
-      else if (key == "mutation_rate")
-        s.mutation_rate = v.get<double>();
-      else if (key == "crossover")
-        s.crossover = parse_crossover(v.get<std::string>());
-      else
-        throw InputError(fmt::format(
-            "map-elites settings: unknown key '{}' (known: initial, batch, tournament, crossover_rate, mutation_rate, crossover, novel)", key));
-    } catch (const nlohmann::json::exception&) {
-      throw InputError(fmt::format("map-elites settings: '{}' has the wrong type ({})", key, v.dump()));
-    }
-  }
+  reader.read("initial", s.initial);
+  reader.read("batch", s.batch);
+  reader.read("tournament", s.tournament);
+  reader.read("crossover_rate", s.crossover_rate);
+  reader.read("mutation_rate", s.mutation_rate);
+  read_crossover(reader, s.crossover);
+  reader.read("novel", s.novel);
+  reader.refuse_unknown();
   return s;
 }
 

@@ -1,4 +1,4 @@
-#include "experiments/runner/config_reader.h"
+#include "util/config_reader.h"
 
 #include <algorithm>
 

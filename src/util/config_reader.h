@@ -1,8 +1,8 @@
 #pragma once
-// Reading an experiment config's keys strictly: each key once, in its declared type and range.
-// An integer key takes only a JSON integer that fits its type (not true, not 2.5, not 2^40 for
-// an int, not -1 for an unsigned seed); a real takes a finite number; a key the config does not
-// know is refused with the keys it does. Every message names the origin, the key and the value.
+// Reading a config's keys strictly (experiment configs, searcher settings): each key once, in
+// its declared type and range. An integer key takes only a JSON integer that fits its type
+// (not true, not 2.5, not 2^40 for an int, not -1 for an unsigned seed); a real takes a finite
+// number; a key the config does not know is refused with the keys it does. Every message names the origin, the key and the value.
 
 #include <cmath>
 #include <cstdint>
