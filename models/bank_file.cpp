@@ -99,7 +99,6 @@ void save_bank(const std::string& path, const TransitionBank& bank, const nlohma
 LoadedBank load_bank(const std::string& path) {
   torch::jit::ExtraFilesMap extra{{"meta.json", ""}, {"report.json", ""}};
   torch::jit::Module module;
-  check_input_file(path);
   const std::string bytes = read_file(path);
   check_zip_structure(bytes, path);  // before LibTorch's zip reader, which overruns on some malformed archives
   try {

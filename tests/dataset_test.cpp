@@ -101,6 +101,12 @@ class BadDatasetFile : public ::testing::Test {
   TransitionDataset data_;
 };
 
+TEST_F(BadDatasetFile, AShortFieldIsNamedWithEveryFieldsLength) {
+  const std::string message =
+      error_after([](auto& dict) { dict.insert_or_assign("actions", dict.at("actions").toTensor().slice(0, 0, 9).clone()); });
+  EXPECT_NE(message.find("the fields disagree on the number of tuples (states 10, actions 9, rewards 10"), std::string::npos) << message;
+}
+
 TEST_F(BadDatasetFile, NamesTheFileAndField) {
   std::string e = error_after([](auto& d) { (void)d.erase("rewards"); });
   EXPECT_NE(e.find("bad.pt: missing field 'rewards'"), std::string::npos) << e;

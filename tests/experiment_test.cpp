@@ -33,6 +33,7 @@
 namespace {
 
 namespace fs = std::filesystem;
+using game::testing::finished_file_count;
 using game::testing::finished_files;
 using game::testing::run_and_kill;
 using game::testing::ScratchDir;
@@ -239,7 +240,7 @@ TEST(Experiment, KilledAtEachOfTwentyOutputsAndResumedGivesTheSameResults) {
     // The shell reports its killed child as 128 + 9, or is itself the killed process (exec).
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
     ASSERT_EQ(code, 128 + SIGKILL) << "the run was not killed at output " << output;
-    finished_counts.insert(finished_files(out).size());
+    finished_counts.insert(finished_file_count(out));
     ASSERT_EQ(run(tiny_run(out, " --resume")), 0) << "output " << output;
     EXPECT_EQ(results_of(out), expected) << "killed at output " << output;
     EXPECT_TRUE(leftovers_in(out).empty()) << "killed at output " << output << ": " << leftovers_in(out).front();
@@ -254,12 +255,7 @@ TEST(Experiment, SigintStopsCleanlyAndTheRunResumes) {
   ASSERT_TRUE(fs::exists(fs::path(tiny_out()) / "summary.json")) << "needs the fixture Experiment.TinyRunProducesACompleteReport";
   ScratchDir dir;
   const fs::path out = dir.file("interrupted");
-  const pid_t child = fork();
-  if (child == 0) {
-    const std::string command = "exec " + std::string(GAME_BINARY) + " " + tiny_run(out) + " >/dev/null 2>" + dir.file("stderr.txt");
-    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  const pid_t child = game::testing::start_game(tiny_run(out), dir.file("stderr.txt"));
   for (int i = 0; i < 24000 && !fs::exists(out / "models.pt"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   ASSERT_TRUE(fs::exists(out / "models.pt"));
   kill(child, SIGINT);
@@ -296,7 +292,11 @@ TEST(Experiment, ASecondRunBesideARunningOneRefusesNamingItsPid) {
   const fs::path out = dir.file("busy");
   const pid_t first = game::testing::start_game(tiny_run(out));
   for (int i = 0; i < 12000 && !fs::exists(out / "experiment.json"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  ASSERT_TRUE(fs::exists(out / game::RunFolderLock::kFileName)) << "the first run did not take the lock";
+  // Stopped (still alive, holding its lock) while the others try, so it cannot finish first.
+  kill(first, SIGSTOP);
+  const bool locked = fs::exists(out / game::RunFolderLock::kFileName);
+  if (!locked) kill(first, SIGCONT);
+  ASSERT_TRUE(locked) << "the first run did not take the lock";
   for (const char* mode : {"", " --resume", " --force"}) {
     const std::string command = std::string(GAME_BINARY) + " " + tiny_run(out, mode) + " >/dev/null 2>" + dir.file("err");
     const int status = std::system(command.c_str());
@@ -304,6 +304,7 @@ TEST(Experiment, ASecondRunBesideARunningOneRefusesNamingItsPid) {
     const std::string err = game::read_file(dir.file("err"));
     EXPECT_NE(err.find("another game run holds it (pid " + std::to_string(first) + ")"), std::string::npos) << mode << ": " << err;
   }
+  kill(first, SIGCONT);
   int status = 0;
   ASSERT_EQ(waitpid(first, &status, 0), first);
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);

@@ -13,11 +13,7 @@
 #include <fstream>
 #include <string>
 
-#include <torch/serialize.h>
-#include <torch/torch.h>
-
 #include "cli_in_process.h"
-#include "data/dataset_file.h"
 #include "experiments/runner/run_folder.h"
 #include "experiments/runner/run_lock.h"
 #include "test_support.h"
@@ -321,19 +317,6 @@ TEST(Messages, TasksOfOneNameSayHowTheyDiffer) {
   renamed.actions[1] = "Pull";
   EXPECT_EQ(task.difference(renamed), "actions [Stay, Push] vs [Stay, Pull]");
   EXPECT_EQ(task.difference(task), "");
-}
-
-TEST(Messages, AShortFieldOfADatasetIsNamedWithEveryFieldsLength) {
-  ScratchDir dir;
-  const std::string path = dir.file("d.pt");
-  game::save_dataset(path, game::testing::linear_dataset(10, 1));
-  const std::string bytes = game::read_file(path);
-  auto dict = torch::pickle_load(std::vector<char>(bytes.begin(), bytes.end())).toGenericDict();
-  dict.insert_or_assign("actions", dict.at("actions").toTensor().slice(0, 0, 9).clone());
-  const std::vector<char> edited = torch::pickle_save(c10::IValue(dict));
-  game::write_file_atomically(path, std::string(edited.begin(), edited.end()), true);
-  const std::string message = message_of<IoError>([&] { game::load_dataset(path); });
-  EXPECT_NE(message.find("the fields disagree on the number of tuples (states 10, actions 9, rewards 10"), std::string::npos) << message;
 }
 
 }  // namespace

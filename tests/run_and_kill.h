@@ -29,25 +29,41 @@ struct Stamp {
   bool operator==(const Stamp& o) const { return content == o.content && written == o.written; }
 };
 
-inline std::map<std::string, Stamp> finished_files(const fs::path& out) {
-  std::map<std::string, Stamp> files;
+// Calls visit(entry, name) for each finished output of a run folder (name relative to `out`).
+template <typename Visit>
+void for_each_finished_file(const fs::path& out, const Visit& visit) {
   for (const auto& entry : fs::recursive_directory_iterator(out)) {
     const std::string name = fs::relative(entry.path(), out).string();
     // Temporary files are unfinished; experiment.json, the folder's claim, is rewritten by
     // every run with the same content; the lock is the killed run's, taken over by the next.
     if (!entry.is_regular_file() || name.find(".tmp.") != std::string::npos || name == "experiment.json" || name == RunFolderLock::kFileName)
       continue;
-    files[name] = {game::read_file(entry.path().string()), fs::last_write_time(entry.path())};
+    visit(entry, name);
   }
+}
+
+inline std::map<std::string, Stamp> finished_files(const fs::path& out) {
+  std::map<std::string, Stamp> files;
+  for_each_finished_file(out, [&](const fs::directory_entry& entry, const std::string& name) {
+    files[name] = {game::read_file(entry.path().string()), fs::last_write_time(entry.path())};
+  });
   return files;
 }
 
-// Starts `command` (game's arguments) in the background; returns the game process's pid.
-inline pid_t start_game(const std::string& command) {
+// How many finished outputs the folder holds, without reading them.
+inline std::size_t finished_file_count(const fs::path& out) {
+  std::size_t count = 0;
+  for_each_finished_file(out, [&](const fs::directory_entry&, const std::string&) { ++count; });
+  return count;
+}
+
+// Starts `command` (game's arguments) in the background, its stderr into `err`; returns the
+// game process's pid.
+inline pid_t start_game(const std::string& command, const std::string& err = "/dev/null") {
   const pid_t child = fork();
   if (child == 0) {
     // exec: the shell becomes the game process, so the child's pid is the one to kill.
-    execl("/bin/sh", "sh", "-c", ("exec " + std::string(GAME_BINARY) + " " + command + " >/dev/null 2>&1").c_str(), static_cast<char*>(nullptr));
+    execl("/bin/sh", "sh", "-c", ("exec " + std::string(GAME_BINARY) + " " + command + " >/dev/null 2>" + err).c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   return child;

@@ -28,7 +28,7 @@ FitnessFactory plan_objective(const SearchPlan& plan, const TransferDomain& doma
   if (objective_needs_transfer(plan.objective)) transfer = domain_transferred_values(domain, inputs.out, inputs.models.task());
   ObjectiveSettings settings;
   settings.seed = derive_seed(domain.seed(), seed_streams::kSearchObjective);
-  settings.threads = inputs.threads;
+  // settings.threads stays 1: the trials already run side by side on the threads (run_search_trials).
   const ObjectiveInputs objective_inputs{inputs.models, inputs.source, &inputs.target, transfer};
   const std::string objective = plan.objective;
   make_objective(objective, objective_inputs, settings);  // refuses a bad input now, not in a trial

@@ -32,7 +32,7 @@ std::unique_ptr<MappingFitness> make_objective(const std::string& name, const Ob
     f->paper().set_threads(settings.threads);
     return f;
   }
-  if (name != "transferred-value" && name != "model-rollout")
+  if (!objective_needs_transfer(name))
     throw InputError(fmt::format("unknown objective '{}' (known: {})", name, fmt::join(objective_names(), ", ")));
   if (!in.target || !in.transfer) throw InputError(fmt::format("objective '{}' needs the target dataset and the source agent", name));
   const MappingSpace space = MappingSpace::between(in.source.task, in.models.task());

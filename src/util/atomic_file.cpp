@@ -111,8 +111,6 @@ void write_file_atomically(const std::string& path, const std::string& content, 
       path, [&](std::ostream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); }, binary);
 }
 
-void check_input_file(const std::string& path) { open_input(path); }
-
 std::string read_file(const std::string& path) {
   std::ifstream in = open_input(path);
   std::ostringstream content;

@@ -31,12 +31,8 @@ void check_output_file(const std::string& path);
 // left behind only by a process killed while writing.
 bool is_temporary_file_name(const std::string& name);
 
-// Throws IoError naming `path` when it is a folder or cannot be opened for reading: for
-// loaders that open files themselves, so that a folder is not reported as a corrupt file.
-void check_input_file(const std::string& path);
-
-// Reads a whole file; throws IoError naming the file if check_input_file refuses it or the
-// read fails.
+// Reads a whole file; throws IoError naming the file if it is a folder, cannot be opened or
+// the read fails.
 std::string read_file(const std::string& path);
 
 }  // namespace game

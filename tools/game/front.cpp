@@ -17,7 +17,13 @@ namespace game::cli {
 
 namespace {
 
-constexpr std::array<std::string_view, 3> kTorchFreeCommands{"env", "agent", "stats"};
+// The commands the front runs itself, each with what registers it.
+struct TorchFreeCommand {
+  std::string_view name;
+  CommandRegistrar registrar;
+};
+constexpr std::array<TorchFreeCommand, 3> kTorchFreeCommands{
+    {{"env", register_env_commands}, {"agent", register_agent_commands}, {"stats", register_stats_commands}}};
 constexpr std::array<std::string_view, 2> kGlobalOptionsWithValue{"--threads", "--seed"};
 constexpr const char* kFullBinaryName = "game-torch";
 
@@ -53,11 +59,17 @@ bool is_torch_free_command(int argc, const char* const* argv) {
       return false;  // before a subcommand: the help that lists every command
     }
   }
-  return contains(kTorchFreeCommands, command);
+  for (const TorchFreeCommand& c : kTorchFreeCommands)
+    if (c.name == command) return true;
+  return false;
 }
 
 int run_torch_free_cli(int argc, const char* const* argv) {
-  static const std::vector<CommandRegistrar> torch_free_commands{register_env_commands, register_agent_commands, register_stats_commands};
+  static const std::vector<CommandRegistrar> torch_free_commands = [] {
+    std::vector<CommandRegistrar> registrars;
+    for (const TorchFreeCommand& c : kTorchFreeCommands) registrars.push_back(c.registrar);
+    return registrars;
+  }();
   return run_command_line(argc, argv, torch_free_commands, resolve_threads, nullptr);
 }
 
