@@ -41,19 +41,18 @@ add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter)
 # AddressSanitizer and UndefinedBehaviorSanitizer over everything we compile (tools/test
 # --sanitize): the first finding stops the process with a report, so a test that hits one fails.
 option(GAME_SANITIZE "Build with -fsanitize=address,undefined (-fno-sanitize-recover)" OFF)
-if(GAME_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
-endif()
 # libFuzzer (clang; tools/fuzz): every library with coverage feedback and the same sanitizers;
 # the fuzz targets in tests/fuzz/ add libFuzzer's main.
 option(GAME_FUZZ "Build tests/fuzz/ as libFuzzer targets (needs clang)" OFF)
+if(GAME_SANITIZE OR GAME_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
 if(GAME_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "GAME_FUZZ needs clang (CXX=clang++); tools/fuzz sets it up")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(src)

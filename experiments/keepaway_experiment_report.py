@@ -12,7 +12,8 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from report_common import hypothesis_lines, on_paper_fitness, map_elites_lines, mean_curve, plt, rank_sum_lines, save, searcher_name as name, searches_of, write_text  # noqa: E402
+from report_common import hypothesis_lines, map_elites_lines, mean_curve, plt, rank_sum_lines, save, searches_of, write_text  # noqa: E402
+from table1_report import display_name as name, on_paper_fitness  # noqa: E402  (the searchers' names, one list for every report)
 
 
 

@@ -7,8 +7,6 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from table1_report import display_name, on_paper_fitness  # noqa: E402  (the searchers' names, one list for every report)
-
 
 def save(fig, path):
     fig.tight_layout()
@@ -26,10 +24,6 @@ def write_text(path, lines):
 def mean_curve(curves):
     length = min(len(c) for c in curves)
     return [sum(c[i] for c in curves) / len(curves) for i in range(length)]
-
-
-def searcher_name(algo):
-    return display_name(algo)
 
 
 def searches_of(out, table):

@@ -40,15 +40,17 @@ inline std::vector<std::string> words(const std::string& line) {
   return out;
 }
 
-inline Ran game(const std::string& args) {
+inline Ran game(const std::vector<std::string>& args) {
   Ran r;
   ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
-  r.status = game::cli::run_cli(words(args), &r.error);
+  r.status = game::cli::run_cli(args, &r.error);
   r.err = ::testing::internal::GetCapturedStderr();
   r.out = ::testing::internal::GetCapturedStdout();
   return r;
 }
+
+inline Ran game(const std::string& args) { return game(words(args)); }
 
 // A failure: status 2 and exactly one line on stderr, "game: error: ..." mentioning `needle`.
 inline void expect_error(const std::string& args, const std::string& needle) {

@@ -13,7 +13,7 @@
 #include "data/collect.h"
 #include "envs/registry.h"
 #include "fitness/mapped_fitness.h"
-#include "game/cli.h"
+#include "cli_in_process.h"
 #include "hash_fitness.h"
 #include "models/transition_trainer.h"
 #include "search/exact_actions_search.h"
@@ -288,13 +288,9 @@ TEST(SearchersBeyondGame, AreRegisteredWithTheirSettings) {
 
 // `game evolve` in-process: the new algorithms and --settings, on a tiny problem.
 int run_game(const std::vector<std::string>& args, std::string* err) {
-  ::testing::internal::CaptureStdout();
-  ::testing::internal::CaptureStderr();
-  std::string error;
-  const int status = cli::run_cli(args, &error);
-  *err = ::testing::internal::GetCapturedStderr();
-  ::testing::internal::GetCapturedStdout();
-  return status;
+  const testing::Ran r = testing::game(args);
+  *err = r.err;
+  return r.status;
 }
 
 TEST(SearchersBeyondGame, RunFromGameEvolveWithSettings) {

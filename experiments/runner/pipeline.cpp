@@ -84,7 +84,7 @@ std::map<std::string, nlohmann::json> search_stage(Cluster& ranks, const std::ve
       int done = 0;
       const TrialDone on_trial = [&](int, const nlohmann::json&) { report(stage, ++done, plan.trials); };
       nlohmann::json result =
-          plan.objective == "fitness"
+          plan.objective == kPaperFitness
               ? run_search_trials(*searcher, inputs.models, inputs.source, plan.trials, plan.fes, search_seed, on_trial, inputs.threads)
               : run_search_trials(*searcher, plan_objective(plan, domain, inputs), inputs.source.task, inputs.models.task(), plan.trials, plan.fes,
                                   search_seed, on_trial, inputs.threads);
@@ -201,9 +201,9 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
   const TransitionDataset source_data = load_dataset((out / "d_source.pt").string());
   const TransitionDataset target_data = load_dataset((out / "d_target.pt").string());
   const LoadedBank models = load_bank((out / "models.pt").string());
-  auto searches = search_stage(ranks, plans, domain, {models.bank, source_data, target_data, out, options.threads}, report);
-  clock.lap("search");
   MappedFitness fitness(models.bank, source_data);
+  auto searches = search_stage(ranks, plans, domain, {models.bank, source_data, target_data, fitness, out, options.threads}, report);
+  clock.lap("search");
   const ExperimentData data{out, source_data, target_data, models, fitness, plans, std::move(searches)};
 
   // Every rank prepares the agents (a domain that tunes them spreads its runs over the ranks,

@@ -37,10 +37,9 @@ FitnessFactory plan_objective(const SearchPlan& plan, const TransferDomain& doma
 
 void record_objective(nlohmann::json& search, const SearchPlan& plan, const SearchInputs& inputs) {
   search["objective"] = plan.objective;
-  if (plan.objective == "fitness") return;
-  MappedFitness fitness(inputs.models, inputs.source);
+  if (plan.objective == kPaperFitness) return;
   for (auto& trial : search["trials"])
-    trial["paper_fitness"] = fitness.fitness(IntertaskMapping{trial["state"].get<std::vector<int>>(), trial["action"].get<std::vector<int>>()});
+    trial["paper_fitness"] = inputs.fitness.fitness(IntertaskMapping{trial["state"].get<std::vector<int>>(), trial["action"].get<std::vector<int>>()});
 }
 
 double paper_fitness(const nlohmann::json& trial) { return trial.value("paper_fitness", trial["fitness"].get<double>()); }

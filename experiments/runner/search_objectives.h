@@ -24,6 +24,7 @@ struct SearchInputs {
   const TransitionBank& models;
   const TransitionDataset& source;
   const TransitionDataset& target;
+  MappedFitness& fitness;  // the paper's, on models and source: scores other objectives' finds
   std::filesystem::path out;  // the run folder (its source agent file)
   int threads = 1;
 };

@@ -32,7 +32,7 @@ nlohmann::json search_table(const ExperimentData& data) {
     }
     const nlohmann::json& best = best_trial(data.searches.at(plan.name));  // by the plan's own objective
     const double best_fitness = paper_fitness(best);
-    if (plan.objective == "fitness") overall_best = std::max(overall_best, best_fitness);
+    if (plan.objective == kPaperFitness) overall_best = std::max(overall_best, best_fitness);
     table.push_back({{"algorithm", plan.name},
                      {"objective", plan.objective},
                      {"best_score", best["fitness"]},

@@ -37,15 +37,20 @@ void check_budget(const nlohmann::json& settings, const std::string& name, const
 // "rmhc@discriminative" -> ("rmhc", "discriminative"); "rmhc" -> ("rmhc", "fitness").
 std::pair<std::string, std::string> searcher_and_objective(const std::string& key) {
   const std::size_t at = key.find('@');
-  if (at == std::string::npos) return {key, "fitness"};
+  if (at == std::string::npos) return {key, kPaperFitness};
   return {key.substr(0, at), key.substr(at + 1)};
+}
+
+// Its inverse: the config key of a searcher maximising `objective`.
+std::string plan_key(const std::string& searcher, const std::string& objective) {
+  return objective == kPaperFitness ? searcher : searcher + "@" + objective;
 }
 
 void check_objective(const std::string& key, const ConfigReader& reader) {
   const auto [searcher, objective] = searcher_and_objective(key);
   const auto& known = objective_names();
-  if (std::find(known.begin() + 1, known.end(), objective) != known.end()) return;  // known[0] is the paper's fitness
-  if (objective == known.front())
+  if (objective != kPaperFitness && std::find(known.begin(), known.end(), objective) != known.end()) return;
+  if (objective == kPaperFitness)
     reader.fail("searchers", fmt::format("'{}': the paper's fitness is the default objective; name the searcher '{}'", key, searcher));
   reader.fail("searchers", fmt::format("'{}': unknown objective '{}' after '@' (known: {})", key, objective,
                                        fmt::join(known.begin() + 1, known.end(), ", ")));
@@ -57,7 +62,7 @@ std::vector<std::string> ordered_keys(const nlohmann::json& searchers) {
   std::vector<std::string> keys;
   for (const std::string& searcher : searcher_names())
     for (const std::string& objective : objective_names()) {
-      const std::string key = objective == "fitness" ? searcher : searcher + "@" + objective;
+      const std::string key = plan_key(searcher, objective);
       if (searchers.contains(key)) keys.push_back(key);
     }
   return keys;

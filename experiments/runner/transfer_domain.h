@@ -29,6 +29,7 @@
 #include "mapping/intertask_mapping.h"
 #include "models/bank_file.h"
 #include "models/transition_trainer.h"
+#include "objectives/objective_factory.h"
 
 namespace game {
 
@@ -48,7 +49,7 @@ struct TransferAgent {
 struct SearchPlan {
   std::string name;                 // the config's key, its row, file (OUT/search/NAME.json) and agent: "rmhc", "rmhc@discriminative"
   std::string searcher;             // a registered name (search/searcher_factory.h)
-  std::string objective = "fitness";  // what it maximises (objectives/objective_factory.h); "fitness" is the paper's
+  std::string objective = kPaperFitness;  // what it maximises (objectives/objective_factory.h)
   nlohmann::json settings = nlohmann::json::object();
   int trials = 1;
   long fes = 0;

@@ -15,14 +15,14 @@
 namespace game {
 
 const std::vector<std::string>& objective_names() {
-  static const std::vector<std::string> names{"fitness", "discriminative", "transferred-value", "model-rollout"};
+  static const std::vector<std::string> names{kPaperFitness, "discriminative", "transferred-value", "model-rollout"};
   return names;
 }
 
 bool objective_needs_transfer(const std::string& name) { return name == "transferred-value" || name == "model-rollout"; }
 
 std::unique_ptr<MappingFitness> make_objective(const std::string& name, const ObjectiveInputs& in, const ObjectiveSettings& settings) {
-  if (name == "fitness") {
+  if (name == kPaperFitness) {
     auto f = std::make_unique<MappedFitness>(in.models, in.source);
     f->set_threads(settings.threads);
     return f;

@@ -41,7 +41,9 @@ struct ObjectiveInputs {
   std::shared_ptr<const TransferredValues> transfer;  // the source agent through the domain's method
 };
 
-const std::vector<std::string>& objective_names();  // "fitness" first
+// The paper's offline fitness: the default objective, and the first of objective_names().
+inline constexpr const char* kPaperFitness = "fitness";
+const std::vector<std::string>& objective_names();  // kPaperFitness first
 // Whether the objective judges the transferred values (ObjectiveInputs::target and transfer).
 bool objective_needs_transfer(const std::string& name);
 // Throws InputError for an unknown name (listing the names) or a missing input.

@@ -65,10 +65,10 @@ double SarsaLambda::q_of(const FeatureIndex* features, int action, const double*
   return q;
 }
 
-const double* SarsaLambda::prior_at(const double* scaled_state, std::vector<double>& out) const {
+const double* SarsaLambda::prior_at(const double* scaled_state, double* out) const {
   if (!prior_) return nullptr;
-  prior_(scaled_state, out.data());
-  return out.data();
+  prior_(scaled_state, out);
+  return out;
 }
 
 // Stack room for the scratch of q_values: more active features than Keepaway 4v3's 19 x 32
@@ -84,12 +84,8 @@ double SarsaLambda::q_value(const double* scaled_state, int action) const {
 void SarsaLambda::q_values(const double* scaled_state, double* out) const {
   ScratchBuffer<FeatureIndex, kStackFeatures> features(static_cast<std::size_t>(coder_->num_active()));
   coder_->active_features(scaled_state, features.data());
-  const double* p = nullptr;
   ScratchBuffer<double, kStackActions> prior(static_cast<std::size_t>(num_actions_));
-  if (prior_) {
-    prior_(scaled_state, prior.data());
-    p = prior.data();
-  }
+  const double* p = prior_at(scaled_state, prior.data());
   for (int a = 0; a < num_actions_; ++a) out[a] = q_of(features.data(), a, p);
 }
 
@@ -113,7 +109,7 @@ int SarsaLambda::choose_from_features(const FeatureIndex* features, const double
 
 int SarsaLambda::choose_action(const double* scaled_state) {
   coder_->active_features(scaled_state, next_.data());
-  return choose_from_features(next_.data(), prior_at(scaled_state, prior_next_));
+  return choose_from_features(next_.data(), prior_at(scaled_state, prior_next_.data()));
 }
 
 void SarsaLambda::clear_traces() {
@@ -188,7 +184,7 @@ void SarsaLambda::update(double delta, double decay) {
 int SarsaLambda::begin_episode(const double* scaled_state) {
   clear_traces();
   coder_->active_features(scaled_state, current_.data());
-  current_action_ = choose_from_features(current_.data(), prior_at(scaled_state, prior_current_));
+  current_action_ = choose_from_features(current_.data(), prior_at(scaled_state, prior_current_.data()));
   if (learning_) set_traces(current_.data(), current_action_);
   return current_action_;
 }
@@ -196,7 +192,7 @@ int SarsaLambda::begin_episode(const double* scaled_state) {
 int SarsaLambda::step(double reward, const double* scaled_next, int duration) {
   if (current_action_ < 0) throw InputError("sarsa: step() before begin_episode()");
   coder_->active_features(scaled_next, next_.data());
-  const double* prior_next = prior_at(scaled_next, prior_next_);
+  const double* prior_next = prior_at(scaled_next, prior_next_.data());
   const double* prior_current = prior_ ? prior_current_.data() : nullptr;
   const int next_action = choose_from_features(next_.data(), prior_next);
   if (learning_) {

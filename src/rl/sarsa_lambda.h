@@ -78,7 +78,7 @@ class SarsaLambda {
   double q_of(const FeatureIndex* features, int action, const double* prior) const;
   int choose_from_features(const FeatureIndex* features, const double* prior);
   // The prior at `scaled_state` into `out`, or nullptr without a prior.
-  const double* prior_at(const double* scaled_state, std::vector<double>& out) const;
+  const double* prior_at(const double* scaled_state, double* out) const;
   void update(double delta, double decay);
   void set_traces(const FeatureIndex* features, int action);
   void clear_traces();

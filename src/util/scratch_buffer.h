@@ -12,14 +12,12 @@ namespace game {
 template <typename T, std::size_t N>
 class ScratchBuffer {
  public:
-  explicit ScratchBuffer(std::size_t size) : size_(size) {
+  explicit ScratchBuffer(std::size_t size) {
     if (size > N) heap_.resize(size);
   }
-  T* data() { return size_ > N ? heap_.data() : stack_.data(); }
-  std::size_t size() const { return size_; }
+  T* data() { return heap_.empty() ? stack_.data() : heap_.data(); }
 
  private:
-  std::size_t size_;
   std::array<T, N> stack_;
   std::vector<T> heap_;
 };

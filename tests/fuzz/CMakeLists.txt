@@ -4,12 +4,7 @@
 # - otherwise: each target with a replay main, and a ctest that runs its corpus (the seed
 #   inputs made from real files, and every finding kept as a regression input) on every build.
 function(game_fuzz_target name)
-  set(torch_free TRUE)
-  foreach(library IN LISTS ARGN)
-    if(NOT library IN_LIST GAME_TORCH_FREE_LIBRARIES)
-      set(torch_free FALSE)
-    endif()
-  endforeach()
+  game_is_torch_free(torch_free ${ARGN})
   if(GAME_FUZZ)
     add_executable(${name} ${name}.cpp)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
