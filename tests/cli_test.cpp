@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "child_support.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
 
@@ -27,18 +28,14 @@ class Cli : public ::testing::Test {
  protected:
   CommandRun game(const std::string& args) const { return game_at(GAME_BINARY, args); }
   // `program args`, its stdout, stderr and exit status.
-  CommandRun game_at(const std::string& program, const std::string& args) const {
-    const std::string err_path = dir_.file("stderr.txt");
-    const std::string command = program + " " + args + " 2>" + err_path;
-    CommandRun run;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    char buffer[4096];
-    std::size_t n;
-    while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) run.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    run.err = game::read_file(err_path);
-    return run;
+  CommandRun game_at(const std::string& program, const std::string& args,
+                     const std::vector<std::pair<std::string, std::string>>& environment = {}) const {
+    game::ChildOptions options;
+    options.environment = environment;
+    options.capture_stdout = true;
+    options.stderr_path = dir_.file("stderr.txt");
+    const game::ChildResult result = game::run_child(game::testing::command_line(program, args), options);
+    return {result.signaled ? -1 : result.status, result.out, game::read_file(options.stderr_path)};
   }
   std::string path(const std::string& name) const { return dir_.file(name); }
 
@@ -245,7 +242,7 @@ TEST_F(CliKeepaway, TrainForSimulatedHoursThenRollOutTheAgentWithATrace) {
 
   // The viewer turns the trace into a page.
   const std::string page = path("trace.html");
-  ASSERT_EQ(std::system(("/usr/bin/python3 " GAME_SOURCE_DIR "/tools/keepaway_viewer.py " + trace + " -o " + page + " >/dev/null").c_str()), 0);
+  ASSERT_EQ(game::testing::run_program("/usr/bin/python3", GAME_SOURCE_DIR "/tools/keepaway_viewer.py " + trace + " -o " + page), 0);
   EXPECT_NE(game::read_file(page).find("game-keepaway-trace"), std::string::npos);
 
   // agent eval runs Keepaway agents the same way; the fixed policies by name.
@@ -337,7 +334,7 @@ class CliFullDisk : public Cli {
     for (std::size_t w = 1; w <= outputs.size(); ++w) {
       const std::string& failing = outputs[w - 1];
       const std::string before = game::read_file(failing);
-      const CommandRun r = game_at("GAME_FAULT_FULL_DISK_AT_WRITE=" + std::to_string(w) + " " + GAME_BINARY, args);
+      const CommandRun r = game_at(GAME_BINARY, args, {{"GAME_FAULT_FULL_DISK_AT_WRITE", std::to_string(w)}});
       EXPECT_EQ(r.status, 2) << args << " (output " << w << ")";
       std::size_t errors = 0;
       for (std::size_t at = r.err.find("game: error: "); at != std::string::npos; at = r.err.find("game: error: ", at + 1)) ++errors;
@@ -380,7 +377,7 @@ TEST_F(CliSearch, FitnessAndEvolveOnMountainCar) {
       grid, std::string(R"({"hidden_layers": [[6]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [3], "refit_restarts": 1})"));
   ASSERT_EQ(game("models train --data " + target + " --out " + m + " --grid " + grid + " --folds 0").status, 0);
 
-  CommandRun r = game("fitness --models " + m + " --source " + source + " --mapping x,x_dot,x,x_dot\\|Neutral,Left,Right,Left,Right");
+  CommandRun r = game("fitness --models " + m + " --source " + source + " --mapping 'x,x_dot,x,x_dot|Neutral,Left,Right,Left,Right'");
   ASSERT_EQ(r.status, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["genes"], "0,1,0,1|1,0,2,0,2");

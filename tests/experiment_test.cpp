@@ -13,7 +13,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -24,6 +23,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "child_support.h"
 #include "run_and_kill.h"
 #include "stats/rank_sum.h"
 #include "stats/summary.h"
@@ -48,9 +48,18 @@ const fs::path kFixture = fs::path(GAME_FIXTURE_DIR) / "tiny";
 std::string tiny_config() { return (kFixture / "tiny.json").string(); }
 std::string tiny_out() { return (kFixture / "mc").string(); }
 
-int run(const std::string& args) {
-  const int status = std::system((std::string(GAME_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+int run(const std::string& args) { return game::testing::run_program(GAME_BINARY, args); }
+
+// The exit status of `argv` (with `environment` set), its stderr in *err (and err_file).
+int run_capturing(const std::vector<std::string>& argv, const fs::path& err_file, std::string* err,
+                  const std::vector<std::pair<std::string, std::string>>& environment = {}) {
+  game::ChildOptions options;
+  options.stdout_path = "/dev/null";
+  options.stderr_path = err_file.string();
+  options.environment = environment;
+  const int status = game::run_child(argv, options).status;
+  *err = game::read_file(err_file.string());
+  return status;
 }
 
 nlohmann::json json_of(const fs::path& file) { return nlohmann::json::parse(game::read_file(file.string())); }
@@ -234,11 +243,7 @@ TEST(Experiment, KilledAtEachOfTwentyOutputsAndResumedGivesTheSameResults) {
   std::set<std::size_t> finished_counts;
   for (int output = 2; output <= 21; ++output) {  // output 1 is experiment.json, the claim
     const fs::path out = dir.file(fmt::format("killed-at-{}", output));
-    const int status = std::system((fmt::format("GAME_FAULT_KILL_AT_WRITE={} ", output) + std::string(GAME_BINARY) + " " + tiny_run(out) +
-                                    " >/dev/null 2>&1")
-                                       .c_str());
-    // The shell reports its killed child as 128 + 9, or is itself the killed process (exec).
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
+    const int code = game::testing::run_program(GAME_BINARY, tiny_run(out), "/dev/null", {{"GAME_FAULT_KILL_AT_WRITE", std::to_string(output)}});
     ASSERT_EQ(code, 128 + SIGKILL) << "the run was not killed at output " << output;
     finished_counts.insert(finished_file_count(out));
     ASSERT_EQ(run(tiny_run(out, " --resume")), 0) << "output " << output;
@@ -298,10 +303,8 @@ TEST(Experiment, ASecondRunBesideARunningOneRefusesNamingItsPid) {
   if (!locked) kill(first, SIGCONT);
   ASSERT_TRUE(locked) << "the first run did not take the lock";
   for (const char* mode : {"", " --resume", " --force"}) {
-    const std::string command = std::string(GAME_BINARY) + " " + tiny_run(out, mode) + " >/dev/null 2>" + dir.file("err");
-    const int status = std::system(command.c_str());
-    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 2) << mode;
-    const std::string err = game::read_file(dir.file("err"));
+    std::string err;
+    EXPECT_EQ(run_capturing(game::testing::command_line(GAME_BINARY, tiny_run(out, mode)), dir.file("err"), &err), 2) << mode;
     EXPECT_NE(err.find("another game run holds it (pid " + std::to_string(first) + ")"), std::string::npos) << mode << ": " << err;
   }
   kill(first, SIGCONT);
@@ -315,15 +318,13 @@ TEST(Experiment, ASecondRunBesideARunningOneRefusesNamingItsPid) {
 // Over MPI (GAME_WITH_MPI): ranks x threads, the same files as one process; a failing rank;
 // the island model. Each needs mpirun and is skipped without it.
 #ifdef GAME_MPIRUN
-std::string mpirun(int ranks) { return fmt::format("{} --allow-run-as-root --oversubscribe -np {} {}", GAME_MPIRUN, ranks, GAME_BINARY); }
-#endif
-
-// The command's exit status, with its stderr in *err.
-int run_capturing(const std::string& command, const fs::path& err_file, std::string* err) {
-  const int status = std::system((command + " >/dev/null 2>" + err_file.string()).c_str());
-  *err = game::read_file(err_file.string());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+// `game args` as `ranks` MPI ranks.
+std::vector<std::string> mpirun(int ranks, const std::string& args) {
+  std::vector<std::string> argv = {GAME_MPIRUN, "--allow-run-as-root", "--oversubscribe", "-np", std::to_string(ranks), GAME_BINARY};
+  for (const std::string& word : game::testing::words(args)) argv.push_back(word);
+  return argv;
 }
+#endif
 
 TEST(Experiment, MpiTwoRanksGiveTheSameFilesAndResumeOneProcessRuns) {
 #ifndef GAME_MPIRUN
@@ -334,7 +335,7 @@ TEST(Experiment, MpiTwoRanksGiveTheSameFilesAndResumeOneProcessRuns) {
   const fs::path out = dir.file("mpi");
   std::string err;
   ASSERT_EQ(
-      run_capturing(mpirun(2) + " experiment mountain-car --threads 1 --config " + tiny_config() + " --out " + out.string(), dir.file("err"), &err),
+      run_capturing(mpirun(2, "experiment mountain-car --threads 1 --config " + tiny_config() + " --out " + out.string()), dir.file("err"), &err),
       0)
       << err;
   EXPECT_EQ(results_of(out), results_of(tiny_out()));
@@ -344,7 +345,7 @@ TEST(Experiment, MpiTwoRanksGiveTheSameFilesAndResumeOneProcessRuns) {
   fs::remove(cut / "search" / "rmhc.json");
   fs::remove(cut / "summary.json");
   for (const auto& agent : fs::directory_iterator(cut / "transfer")) fs::remove(agent.path() / "trial-001.json");
-  ASSERT_EQ(run_capturing(mpirun(2) + " experiment mountain-car --threads 1 --resume --config " + tiny_config() + " --out " + cut.string(),
+  ASSERT_EQ(run_capturing(mpirun(2, "experiment mountain-car --threads 1 --resume --config " + tiny_config() + " --out " + cut.string()),
                           dir.file("err"), &err),
             0)
       << err;
@@ -362,9 +363,9 @@ TEST(Experiment, MpiFailingRankStopsTheRunWithOneErrorAndItsTrialsResume) {
   std::string err;
   // Rank 1 throws in its third transfer trial (every rank gets its first jobs of a stage before
   // the root's own threads start, so rank 1 gets more than two of the 16).
-  const std::string command =
-      "GAME_TEST_RANK_FAILS=transfer:2 " + mpirun(2) + " experiment mountain-car --threads 1 --config " + tiny_config() + " --out " + out.string();
-  EXPECT_NE(run_capturing(command, dir.file("err"), &err), 0);
+  EXPECT_NE(run_capturing(mpirun(2, "experiment mountain-car --threads 1 --config " + tiny_config() + " --out " + out.string()), dir.file("err"), &err,
+                          {{"GAME_TEST_RANK_FAILS", "transfer:2"}}),
+            0);
   std::size_t errors = 0;
   for (std::size_t at = err.find("game: error:"); at != std::string::npos; at = err.find("game: error:", at + 1)) ++errors;
   EXPECT_EQ(errors, 1u) << err;
@@ -388,8 +389,8 @@ TEST(Experiment, MpiIslandGameIsTheSameOnTwoRanksMigratesAndKeepsTheTotalBudget)
       " evolve --models {0}/models.pt --source {0}/d_source.pt --islands 2 --pop 6 --fes 101 --trials 2 --migration-interval 2 --threads 1 --out ",
       tiny_out());
   std::string err;
-  ASSERT_EQ(run_capturing(std::string(GAME_BINARY) + args + dir.file("one.json"), dir.file("err"), &err), 0) << err;
-  ASSERT_EQ(run_capturing(mpirun(2) + args + dir.file("two.json"), dir.file("err"), &err), 0) << err;
+  ASSERT_EQ(run_capturing(game::testing::command_line(GAME_BINARY, args + dir.file("one.json")), dir.file("err"), &err), 0) << err;
+  ASSERT_EQ(run_capturing(mpirun(2, args + dir.file("two.json")), dir.file("err"), &err), 0) << err;
   auto without_times = [](nlohmann::json j) {
     j.erase("ranks");
     for (auto& trial : j["trials"])

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_and_kill.h"
+#include "child_support.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
 
@@ -35,10 +36,7 @@ const fs::path kStudy = fs::path(GAME_FIXTURE_DIR) / "tiny-h5";
 std::string from_run() { return (kFixture / "mc").string(); }
 std::string study_config() { return (kStudy / "h5.json").string(); }
 
-int run(const std::string& args, const std::string& output = "/dev/null") {
-  const int status = std::system((std::string(GAME_BINARY) + " " + args + " >" + output + " 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args, const std::string& output = "/dev/null") { return game::testing::run_program(GAME_BINARY, args, output); }
 
 nlohmann::json json_of(const fs::path& file) { return nlohmann::json::parse(game::read_file(file.string())); }
 
@@ -129,12 +127,9 @@ TEST(H5Experiment, MpiTwoRanksGiveTheOneProcessFiles) {
   ASSERT_TRUE(fs::exists(whole / "summary.json")) << "needs H5Experiment.TinyStudyHasEveryScoreBenefitCorrelationAndFigure";
   ScratchDir dir;
   const fs::path out = dir.path() / "ranks";
-  const std::string mpirun = std::string(GAME_MPIRUN) + " --allow-run-as-root --oversubscribe -np 2 " + GAME_BINARY + " ";
   const std::string command = study(out);
-  ASSERT_EQ(std::system((mpirun + command.substr(0, command.find(" --threads 2")) + " --threads 1" +
-                         command.substr(command.find(" --threads 2") + 12) + " >/dev/null 2>&1")
-                            .c_str()),
-            0);
+  const std::string one_thread = command.substr(0, command.find(" --threads 2")) + " --threads 1" + command.substr(command.find(" --threads 2") + 12);
+  ASSERT_EQ(game::testing::run_program(GAME_MPIRUN, "--allow-run-as-root --oversubscribe -np 2 " GAME_BINARY " " + one_thread), 0);
   EXPECT_EQ(results_of(out), results_of(whole));
 #endif
 }

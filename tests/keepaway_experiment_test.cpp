@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_and_kill.h"
+#include "child_support.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
 
@@ -33,10 +34,10 @@ nlohmann::json json_of(const fs::path& file) { return nlohmann::json::parse(game
 
 int run(const std::string& args, std::string* output = nullptr) {
   const std::string log = fs::temp_directory_path() / ("keepaway_experiment_test." + std::to_string(::getpid()) + ".log");
-  const int status = std::system((std::string(GAME_BINARY) + " " + args + " >" + log + " 2>&1").c_str());
+  const int status = game::testing::run_program(GAME_BINARY, args, log);
   if (output) *output = game::read_file(log);
   fs::remove(log);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return status;
 }
 
 // Every result file but the figures, the report and the wall times: timings.json, the

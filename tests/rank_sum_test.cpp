@@ -21,6 +21,7 @@
 #include "stats/summary.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
+#include "util/child_process.h"
 #include "util/errors.h"
 
 namespace game {
@@ -101,8 +102,7 @@ for x, y in cases["spearman"]:
 json.dump(out, open(sys.argv[2], "w"))
 )";
     write_file_atomically(dir.file("ref.py"), script);
-    const std::string command = "/usr/bin/python3 " + dir.file("ref.py") + " " + dir.file("in.json") + " " + dir.file("out.json") + " 2>/dev/null";
-    if (std::system(command.c_str()) != 0) return std::nullopt;
+    if (run_child({"/usr/bin/python3", dir.file("ref.py"), dir.file("in.json"), dir.file("out.json")}, {{}, "", "/dev/null"}).status != 0) return std::nullopt;
     return nlohmann::json::parse(read_file(dir.file("out.json")));
   }();
   return cached;

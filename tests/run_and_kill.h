@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include "child_support.h"
 #include "experiments/runner/run_lock.h"
 #include "util/atomic_file.h"
 
@@ -60,12 +61,11 @@ inline std::size_t finished_file_count(const fs::path& out) {
 // Starts `command` (game's arguments) in the background, its stderr into `err`; returns the
 // game process's pid.
 inline pid_t start_game(const std::string& command, const std::string& err = "/dev/null") {
-  const pid_t child = fork();
-  if (child == 0) {
-    // exec: the shell becomes the game process, so the child's pid is the one to kill.
-    execl("/bin/sh", "sh", "-c", ("exec " + std::string(GAME_BINARY) + " " + command + " >/dev/null 2>" + err).c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
+  ChildOptions options;
+  options.stdout_path = "/dev/null";
+  options.stderr_path = err;
+  const pid_t child = start_child(command_line(GAME_BINARY, command), options);
+  EXPECT_GT(child, 0) << "cannot start " << GAME_BINARY;
   return child;
 }
 

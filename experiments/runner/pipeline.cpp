@@ -1,13 +1,14 @@
 #include "experiments/runner/pipeline.h"
 
 #include <chrono>
-#include <cstdlib>
 #include <optional>
 
 #include <fmt/format.h>
 
 #include "data/dataset_file.h"
 #include "distributed/cluster.h"
+#include "experiments/runner/report_script.h"
+#include "experiments/runner/search_file.h"
 #include "experiments/runner/search_objectives.h"
 #include "experiments/runner/run_lock.h"
 #include "fitness/search_trials.h"
@@ -94,6 +95,7 @@ std::map<std::string, nlohmann::json> search_stage(Cluster& ranks, const std::ve
       });
     }
     searches[plan.name] = read_json(file);
+    check_search_file(searches[plan.name], plan.trials, plan.objective != kPaperFitness, inputs.source.task, inputs.models.task(), file.string());
   }
   return searches;
 }
@@ -153,12 +155,6 @@ TrialFiles transfer_stage(Cluster& ranks, const TransferDomain& domain, const st
   for (std::size_t a = 0; a < agents.size(); ++a)
     for (int t = 0; t < trials; ++t) files[a].push_back(read_json(trial_file(out, agents[a], t)));
   return files;
-}
-
-void draw_report(const std::string& script, const fs::path& out) {
-  const std::string command = fmt::format("/usr/bin/python3 '{}' '{}'", script, out.string());
-  if (std::system(command.c_str()) != 0)
-    throw IoError(fmt::format("{}: the report could not be drawn ({} failed; is python3-matplotlib installed?)", out.string(), command));
 }
 
 // Wall seconds of each stage this invocation ran (a resumed run times only what it redid),

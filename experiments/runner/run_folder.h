@@ -17,7 +17,7 @@ struct ExperimentOptions {
   bool resume = false;
   bool force = false;
   int threads = 1;
-  std::string report_script;  // drawn after the summary (python3 SCRIPT OUT); empty: none
+  std::string report_script;  // full path, drawn after the summary (report_script.h); empty: none
 };
 
 // stage, done, total

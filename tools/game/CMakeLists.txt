@@ -8,7 +8,6 @@ target_include_directories(game_cli_core PUBLIC ${PROJECT_SOURCE_DIR}/tools)
 
 add_library(game_cli STATIC full_cli.cpp data_commands.cpp models_commands.cpp search_commands.cpp experiment_command.cpp threads.cpp)
 target_link_libraries(game_cli PUBLIC game_cli_core game_experiments game_fitness game_search game_models game_data_torch game_data game_distributed ${TORCH_LIBRARIES})
-target_compile_definitions(game_cli PRIVATE GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(game-torch main.cpp)
 target_link_libraries(game-torch PRIVATE game_cli)
@@ -17,3 +16,21 @@ add_executable(game front_main.cpp front.cpp)
 target_link_libraries(game PRIVATE game_cli_core)
 add_dependencies(game game-torch)  # the front execs it: building (or testing) game builds both
 set_target_properties(game game-torch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The report scripts travel with the binaries (experiments/runner/report_script.h): copied to
+# BUILD/share/game/experiments here, and installed to PREFIX/share/game/experiments.
+set(GAME_SCRIPTS_DIR ${PROJECT_BINARY_DIR}/share/game/experiments)
+file(GLOB GAME_REPORT_SCRIPTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/experiments/*.py)
+set(GAME_REPORT_SCRIPTS_OUT)
+foreach(source ${GAME_REPORT_SCRIPTS})
+  get_filename_component(name ${source} NAME)
+  add_custom_command(OUTPUT ${GAME_SCRIPTS_DIR}/${name} COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${GAME_SCRIPTS_DIR}/${name}
+                     DEPENDS ${source} COMMENT "share/game/experiments/${name}")
+  list(APPEND GAME_REPORT_SCRIPTS_OUT ${GAME_SCRIPTS_DIR}/${name})
+endforeach()
+add_custom_target(game_report_scripts ALL DEPENDS ${GAME_REPORT_SCRIPTS_OUT})
+add_dependencies(game-torch game_report_scripts)
+
+include(GNUInstallDirs)
+install(TARGETS game game-torch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${GAME_REPORT_SCRIPTS} DESTINATION ${CMAKE_INSTALL_DATADIR}/game/experiments)
