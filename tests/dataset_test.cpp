@@ -172,6 +172,14 @@ TEST_F(BadDatasetFile, RefusesArchivesWhoseDirectoryPointsOutsideTheFile) {
   const std::uint64_t past_end = bytes.size() + 100;
   std::memcpy(far.data() + zip64_locator + 8, &past_end, sizeof(past_end));
   refused(far, "a zip64 locator that points at no zip64 end record");
+  // The (zip64) end record's directory offset, then its size, pointing past the file.
+  std::uint64_t zip64_end = 0;
+  std::memcpy(&zip64_end, bytes.data() + zip64_locator + 8, sizeof(zip64_end));
+  for (const std::size_t field : {std::size_t{48}, std::size_t{40}}) {  // offset, size
+    std::string outside = bytes;
+    std::memcpy(outside.data() + zip64_end + field, &past_end, sizeof(past_end));
+    refused(outside, "a central directory outside the file");
+  }
   std::string entry = bytes;
   const std::size_t first = bytes.find(std::string("PK\x01\x02", 4));
   const std::uint32_t nowhere = static_cast<std::uint32_t>(first - 3);  // inside the last entry's data

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <limits>
@@ -9,12 +10,14 @@
 #include <torch/serialize.h>
 #include <torch/torch.h>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "data/dataset_file.h"
 #include "data/dataset_tensors.h"
 #include "models/bank_file.h"
 #include "models/transition_trainer.h"
+#include "child_support.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -195,7 +198,9 @@ TEST_F(BankFile, RefusesMetadataThatDoesNotDescribeItsNetworks) {
     auto& group = meta["groups"][0];
     group["activation"] = group["activation"] == "relu" ? "tanh" : "relu";
   });
-  EXPECT_NE(e.find("edited.pt: meta.json does not describe the networks in the module"), std::string::npos) << e;
+  // meta.json's activation no longer matches the module's code: the code the exporter would
+  // write for what meta.json says differs from the file's.
+  EXPECT_NE(e.find("edited.pt: entry 'edited/code/__torch__.py' differs, not what GAME's exporter writes"), std::string::npos) << e;
   e = edited([](nlohmann::json& meta) {  // two networks' outputs swapped, between groups or within the only one
     auto& groups = meta["groups"];
     if (groups.size() >= 2)
@@ -207,9 +212,53 @@ TEST_F(BankFile, RefusesMetadataThatDoesNotDescribeItsNetworks) {
   EXPECT_NO_THROW(load_bank(dir_.file("m.pt")));
 }
 
+// A bundle is data: one whose TorchScript forward() writes a file when run (the issue's
+// exploit, through torch.from_file), carrying a genuine meta.json, report and parameters, is
+// refused before any of its code runs, and the file is never made. So are an archive with an
+// entry more, and a module with an attribute more (its pickled structure differs).
+TEST_F(BankFile, RefusesABundleWhoseCodeIsNotTheExportersBeforeRunningIt) {
+  const std::string planted = dir_.file("PWNED");
+  torch::jit::ExtraFilesMap extra{{"meta.json", ""}, {"report.json", ""}};
+  torch::jit::load(dir_.file("m.pt"), c10::nullopt, extra);  // the genuine metadata
+  auto hostile = [&](const std::string& name, const std::string& forward, bool extra_attribute, bool extra_entry) {
+    torch::jit::Module module("GameTransitionBank");
+    module.register_attribute("training", c10::BoolType::get(), false);
+    for (std::size_t g = 0; g < trained_.bank.groups().size(); ++g) {
+      const auto& group = trained_.bank.groups()[g];
+      for (int l = 0; l < group.networks.layers(); ++l) {
+        module.register_parameter(fmt::format("g{}_w{}", g, l), group.networks.weight(l).contiguous().clone(), false);
+        module.register_parameter(fmt::format("g{}_b{}", g, l), group.networks.bias(l).contiguous().clone(), false);
+      }
+      module.register_buffer(fmt::format("g{}_outputs", g),
+                             torch::tensor(std::vector<std::int64_t>(group.outputs.begin(), group.outputs.end()), torch::kInt64));
+    }
+    if (extra_attribute) module.register_attribute("payload", c10::StringType::get(), std::string("x"));
+    module.define(forward);
+    torch::jit::ExtraFilesMap files = extra;
+    if (extra_entry) files["evil.py"] = "print('hello')";
+    module.save(dir_.file(name), files);
+    return testing::message_of<IoError>([&] { load_bank(dir_.file(name)); });
+  };
+  // (its result used, or TorchScript's optimiser drops the call)
+  const std::string writes_a_file = "def forward(self, states: Tensor) -> Tensor:\n"
+                                    "    planted = torch.from_file('" + planted + "', True, 4)\n"
+                                    "    return torch.zeros([2, states.size(0), 2]) + 0 * planted.sum()\n";
+  std::string e = hostile("from_file.pt", writes_a_file, false, false);
+  EXPECT_NE(e.find("from_file.pt: entry 'from_file/code/__torch__.py'"), std::string::npos) << e;
+  EXPECT_NE(e.find("refused before any of it is loaded"), std::string::npos) << e;
+  EXPECT_FALSE(std::filesystem::exists(planted)) << "the bundle's code ran";
+  const std::string harmless = "def forward(self, states: Tensor) -> Tensor:\n    return torch.zeros([2, states.size(0), 2])\n";
+  e = hostile("entry.pt", harmless, false, true);
+  EXPECT_NE(e.find("entry.pt: 27 archive entries where the exporter writes 26"), std::string::npos) << e;
+  e = hostile("attribute.pt", harmless, true, false);
+  EXPECT_NE(e.find("attribute.pt: entry 'attribute/"), std::string::npos) << e;
+  EXPECT_FALSE(std::filesystem::exists(planted));
+  EXPECT_NO_THROW(load_bank(dir_.file("m.pt")));
+}
+
 // Python (Debian's python3-torch) loads both files with plain torch and agrees with C++.
 TEST_F(BankFile, PythonTorchLoadsModelsAndDataset) {
-  if (std::system("/usr/bin/python3 -c 'import torch' >/dev/null 2>&1") != 0)
+  if (testing::run_program("/usr/bin/python3", "-c 'import torch'") != 0)
     GTEST_SKIP() << "/usr/bin/python3 has no torch module (apt-get install python3-torch): cannot check Python interop";
   save_dataset(dir_.file("d.pt"), data_);
   const torch::Tensor inputs = torch::rand({9000, 2});  // more than one chunk
@@ -224,9 +273,10 @@ TEST_F(BankFile, PythonTorchLoadsModelsAndDataset) {
   expected.insert("terminated", torch::from_blob(data_.terminated.data(), {n}, torch::kUInt8).to(torch::kBool));
   const auto bytes = torch::pickle_save(c10::IValue(expected));
   write_file_atomically(dir_.file("expected.pt"), std::string(bytes.begin(), bytes.end()), true);
-  const std::string command = "/usr/bin/python3 " + std::string(GAME_SOURCE_DIR) + "/tests/python/check_interop.py " + dir_.file("m.pt") + " " +
-                              dir_.file("d.pt") + " " + dir_.file("expected.pt");
-  EXPECT_EQ(std::system(command.c_str()), 0) << command;
+  const std::vector<std::string> command = {"/usr/bin/python3", GAME_SOURCE_DIR "/tests/python/check_interop.py", dir_.file("m.pt"), dir_.file("d.pt"),
+                                            dir_.file("expected.pt")};
+  ChildOptions shown;  // its output in the test's log
+  EXPECT_EQ(run_child(command, shown).status, 0) << command[1];
 }
 
 }  // namespace

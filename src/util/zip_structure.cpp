@@ -65,10 +65,11 @@ Directory find_directory(const Archive& zip) {
   return d;
 }
 
-void check_entry(const Archive& zip, std::uint64_t entry, const Directory& d, std::uint64_t& next) {
+ZipEntry check_entry(const Archive& zip, const std::string& bytes, std::uint64_t entry, const Directory& d, std::uint64_t& next) {
   if (zip.at<std::uint32_t>(entry) != kDirectoryEntry) zip.fail(fmt::format("no directory entry at byte {}", entry));
   const auto flags = zip.at<std::uint16_t>(entry + 8);
-  const auto stored = zip.at<std::uint32_t>(entry + 20);
+  const auto method = zip.at<std::uint16_t>(entry + 10);
+  const auto stored = zip.at<std::uint32_t>(entry + 20), uncompressed = zip.at<std::uint32_t>(entry + 24);
   const auto name = zip.at<std::uint16_t>(entry + 28), extra = zip.at<std::uint16_t>(entry + 30), comment = zip.at<std::uint16_t>(entry + 32);
   const std::uint64_t local = zip.at<std::uint32_t>(entry + 42);
   next = entry + kEntrySize + name + extra + comment;
@@ -79,15 +80,18 @@ void check_entry(const Archive& zip, std::uint64_t entry, const Directory& d, st
     zip.fail(fmt::format("the entry at byte {} points at no local header", entry));
   const std::uint64_t data = local + kLocalSize + zip.at<std::uint16_t>(local + 26) + zip.at<std::uint16_t>(local + 28);
   if (data > d.offset || stored > d.offset - data) zip.fail(fmt::format("the data of the entry at byte {} runs into the directory", entry));
+  return {bytes.substr(entry + kEntrySize, name), method, data, stored, uncompressed};
 }
 
 }  // namespace
 
-void check_zip_structure(const std::string& bytes, const std::string& path) {
+std::vector<ZipEntry> check_zip_structure(const std::string& bytes, const std::string& path) {
   const Archive zip(bytes, path);
   const Directory d = find_directory(zip);
+  std::vector<ZipEntry> entries;
   std::uint64_t entry = d.offset;
-  for (std::uint64_t i = 0; i < d.entries; ++i) check_entry(zip, entry, d, entry);
+  for (std::uint64_t i = 0; i < d.entries; ++i) entries.push_back(check_entry(zip, bytes, entry, d, entry));
+  return entries;
 }
 
 }  // namespace game
