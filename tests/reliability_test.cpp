@@ -11,6 +11,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include "cli_in_process.h"
@@ -76,11 +77,23 @@ TEST(OutputFiles, ASymlinkIsWrittenThroughToItsTarget) {
   EXPECT_NE(message.find("is a folder (through the symlink to"), std::string::npos) << message;
 }
 
-TEST(OutputFiles, AFolderGivenAsAnInputIsCalledAFolder) {
+// An input must be a regular file, said at once and by what it is: a folder, a FIFO (which
+// would block the read until a writer came, for ever; a FIFO planted as a run's models.pt hung
+// --resume), a device such as /dev/zero (which would be read until memory ran out).
+TEST(InputFiles, WhatIsNotARegularFileIsRefusedAtOnceByWhatItIs) {
   ScratchDir dir;
-  EXPECT_EQ(message_of<IoError>([&] { game::read_file(dir.path().string()); }), dir.path().string() + ": is a folder, not a file");
-  expect_error("agent eval --agent " + dir.path().string(), "is a folder, not a file");
-  expect_error("models info " + dir.path().string(), "is a folder, not a file");
+  EXPECT_EQ(message_of<IoError>([&] { game::read_file(dir.path().string()); }),
+            dir.path().string() + ": is a folder, not a regular file; an input must be a regular file");
+  expect_error("agent eval --agent " + dir.path().string(), "is a folder, not a regular file");
+  expect_error("models info " + dir.path().string(), "is a folder, not a regular file");
+  const std::string fifo = dir.file("fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(message_of<IoError>([&] { game::read_file(fifo); }), fifo + ": is a FIFO (named pipe), not a regular file; an input must be a regular file");
+  expect_error("data info " + fifo, fifo + ": is a FIFO (named pipe), not a regular file");
+  expect_error("models info " + fifo, fifo + ": is a FIFO (named pipe), not a regular file");
+  EXPECT_EQ(message_of<IoError>([&] { game::read_file("/dev/zero"); }), "/dev/zero: is a character device, not a regular file; an input must be a regular file");
+  expect_error("data info /dev/zero", "/dev/zero: is a character device, not a regular file");
+  expect_error("agent eval --agent /dev/zero", "/dev/zero: is a character device, not a regular file");
 }
 
 TEST(OutputFiles, CommandsRefuseAFifoOutputBeforeTheirWork) {
@@ -195,32 +208,47 @@ pid_t ended_pid() {
 }
 
 TEST(RunLock, ALiveOwnerIsRefusedByPidAndAStaleLockIsTakenOver) {
+  using game::RunFolderLock;
   ScratchDir dir;
-  const fs::path folder = dir.path() / "run", lock_file = folder / game::RunFolderLock::kFileName;
+  const fs::path folder = dir.path() / "run", lock_file = folder / RunFolderLock::kFileName;
+  const std::string ours = RunFolderLock::content_for(::getpid());
   {
-    const game::RunFolderLock lock(folder);
-    EXPECT_EQ(game::read_file(lock_file.string()), std::to_string(::getpid()) + " " + host() + "\n");
-    const std::string message = message_of<InputError>([&] { game::RunFolderLock second(folder); });
+    const RunFolderLock lock(folder);
+    EXPECT_EQ(game::read_file(lock_file.string()), ours);
+    std::istringstream fields(ours);
+    std::string pid, lock_host, start, boot;
+    EXPECT_TRUE(fields >> pid >> lock_host >> start >> boot) << ours;  // PID HOST START BOOT
+    EXPECT_EQ(pid + " " + lock_host, std::to_string(::getpid()) + " " + host());
+    const std::string message = message_of<InputError>([&] { RunFolderLock second(folder); });
     EXPECT_NE(message.find("(pid " + std::to_string(::getpid()) + ")"), std::string::npos) << message;
   }
   EXPECT_FALSE(fs::exists(lock_file));  // released
 
   const LiveChild child;
-  write_text(lock_file.string(), std::to_string(child.pid()) + " " + host() + "\n");
-  EXPECT_NE(message_of<InputError>([&] { game::RunFolderLock lock(folder); }).find("(pid " + std::to_string(child.pid()) + ")"), std::string::npos);
+  write_text(lock_file.string(), RunFolderLock::content_for(child.pid()));
+  EXPECT_NE(message_of<InputError>([&] { RunFolderLock lock(folder); }).find("(pid " + std::to_string(child.pid()) + ")"), std::string::npos);
   write_text(lock_file.string(), "1 another-host\n");
-  EXPECT_NE(message_of<InputError>([&] { game::RunFolderLock lock(folder); }).find("pid 1 on host another-host"), std::string::npos);
+  EXPECT_NE(message_of<InputError>([&] { RunFolderLock lock(folder); }).find("pid 1 on host another-host"), std::string::npos);
 
+  // Stale: a pid that has ended; a live pid that is another process than the lock's writer (pid
+  // 1 with another start time, the child in another boot); an older "PID HOST" lock naming a
+  // live process that is no game binary (pid 1 used to block the folder for good).
+  std::string child_start, child_boot, ignored;
+  std::istringstream(RunFolderLock::content_for(child.pid())) >> ignored >> ignored >> child_start >> child_boot;
   const pid_t gone = ended_pid();
-  write_text(lock_file.string(), std::to_string(gone) + " " + host() + "\n");
-  ::testing::internal::CaptureStderr();
-  {
-    const game::RunFolderLock lock(folder);
-    EXPECT_EQ(game::read_file(lock_file.string()), std::to_string(::getpid()) + " " + host() + "\n");
+  for (const std::string& stale :
+       {std::to_string(gone) + " " + host() + " 1 " + child_boot + "\n", "1 " + host() + " 123456789 " + child_boot + "\n",
+        std::to_string(child.pid()) + " " + host() + " " + child_start + " another-boot\n", "1 " + host() + "\n"}) {
+    write_text(lock_file.string(), stale);
+    ::testing::internal::CaptureStderr();
+    {
+      const RunFolderLock lock(folder);
+      EXPECT_EQ(game::read_file(lock_file.string()), ours) << stale;
+    }
+    const std::string note = ::testing::internal::GetCapturedStderr();
+    EXPECT_NE(note.find("taking over the lock of pid " + stale.substr(0, stale.find(' '))), std::string::npos) << stale << ": " << note;
+    EXPECT_FALSE(fs::exists(lock_file));
   }
-  const std::string note = ::testing::internal::GetCapturedStderr();
-  EXPECT_NE(note.find("taking over the lock of pid " + std::to_string(gone)), std::string::npos) << note;
-  EXPECT_FALSE(fs::exists(lock_file));
 }
 
 TEST(RunLock, ExperimentBesideALiveRunRefusesFreshResumeAndForce) {
@@ -229,7 +257,7 @@ TEST(RunLock, ExperimentBesideALiveRunRefusesFreshResumeAndForce) {
   fs::create_directory(out);
   const LiveChild child;
   const std::string lock_file = out + "/" + game::RunFolderLock::kFileName;
-  write_text(lock_file, std::to_string(child.pid()) + " " + host() + "\n");
+  write_text(lock_file, game::RunFolderLock::content_for(child.pid()));
   for (const char* mode : {"", " --resume", " --force"})
     expect_error(std::string("experiment mountain-car --out ") + out + mode, "another game run holds it (pid " + std::to_string(child.pid()) + ")");
   EXPECT_TRUE(fs::exists(lock_file));  // the live run's lock stays

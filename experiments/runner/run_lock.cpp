@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -28,7 +29,47 @@ std::string host_name() {
   return name;
 }
 
-std::string lock_content() { return fmt::format("{} {}\n", ::getpid(), host_name()); }
+// The start time of process `pid` in clock ticks after boot (field 22 of /proc/PID/stat), or
+// "" when it does not run.
+std::string process_start(long pid) {
+  std::string stat;
+  try {
+    stat = read_file(fmt::format("/proc/{}/stat", pid));
+  } catch (const IoError&) {
+    return "";
+  }
+  // The command name (field 2) is in parentheses and may hold spaces: count after its end.
+  const std::size_t name_end = stat.rfind(')');
+  if (name_end == std::string::npos) return "";
+  std::istringstream fields(stat.substr(name_end + 1));
+  std::string field;
+  for (int k = 3; k <= 22 && (fields >> field); ++k)
+    if (k == 22) return field;
+  return "";
+}
+
+std::string boot_id() {
+  try {
+    std::string id = read_file("/proc/sys/kernel/random/boot_id");
+    while (!id.empty() && std::isspace(static_cast<unsigned char>(id.back()))) id.pop_back();
+    return id.empty() ? "unknown-boot" : id;
+  } catch (const IoError&) {
+    return "unknown-boot";
+  }
+}
+
+// Whether `pid` runs one of our binaries (an older lock names no start time to compare).
+bool runs_game(long pid) {
+  try {
+    std::string name = read_file(fmt::format("/proc/{}/comm", pid));
+    while (!name.empty() && std::isspace(static_cast<unsigned char>(name.back()))) name.pop_back();
+    return name == "game" || name == "game-torch";
+  } catch (const IoError&) {
+    return false;
+  }
+}
+
+std::string lock_content() { return RunFolderLock::content_for(::getpid()); }
 
 // Creates the lock file with our pid and host; false when it exists already.
 bool try_create(const fs::path& file) {
@@ -60,6 +101,8 @@ std::string content_of(const fs::path& file) {
 
 }  // namespace
 
+std::string RunFolderLock::content_for(long pid) { return fmt::format("{} {} {} {}\n", pid, host_name(), process_start(pid), boot_id()); }
+
 RunFolderLock::RunFolderLock(const fs::path& folder) : file_(folder / kFileName) {
   std::error_code error;
   if (fs::exists(folder, error) && !fs::is_directory(folder, error))
@@ -75,20 +118,25 @@ RunFolderLock::RunFolderLock(const fs::path& folder) : file_(folder / kFileName)
     if (content.empty()) continue;  // removed between our try and the read (its owner ended), or just being written
     std::istringstream fields(content);
     long pid = 0;
-    std::string host;
+    std::string host, start, boot;
     const std::string remedy = fmt::format("remove {} if no run is going on there", file_.string());
-    if (!(fields >> pid >> host) || pid <= 0)
-      throw InputError(fmt::format("{}: locked by a lock file that is not 'PID HOST' ('{}'); {}", folder.string(), content, remedy));
+    if (!(fields >> pid >> host) || pid <= 0 || content.size() > 512)
+      throw InputError(fmt::format("{}: locked by a lock file that is not 'PID HOST START BOOT' ('{}'); {}", folder.string(),
+                                   content.substr(0, 120), remedy));
+    const bool with_start = static_cast<bool>(fields >> start >> boot);
     if (host != host_name())
       throw InputError(
           fmt::format("{}: another game run holds it (pid {} on host {}); wait for it to end, or {}", folder.string(), pid, host, remedy));
-    if (process_alive(pid))
+    // The very process that wrote the lock: alive, and started when the lock says, in this boot.
+    const bool held = process_alive(pid) && (with_start ? boot == boot_id() && !start.empty() && process_start(pid) == start : runs_game(pid));
+    if (held)
       throw InputError(fmt::format("{}: another game run holds it (pid {}); wait for it to end, or stop it first", folder.string(), pid));
     // Stale. Removed only if unchanged since we read it, so a lock another process has just
     // taken over is not removed in its place.
     if (content_of(file_) == content) {
       ::unlink(file_.c_str());
-      std::fprintf(stderr, "game: note: %s: taking over the lock of pid %ld, which is no longer running\n", folder.string().c_str(), pid);
+      std::fprintf(stderr, "game: note: %s: taking over the lock of pid %ld, which is no longer running (or is another process now)\n",
+                   folder.string().c_str(), pid);
       std::fflush(stderr);
     }
   }

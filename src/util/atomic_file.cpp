@@ -1,6 +1,7 @@
 #include "util/atomic_file.h"
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -9,13 +10,18 @@
 #include <regex>
 #include <sstream>
 
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <fmt/format.h>
 
 #include "util/errors.h"
 #include "util/fault_injection.h"
 #include "util/file_identity.h"
 #include "util/interrupt_cleanup.h"
+#include "util/memory_budget.h"
 
 namespace game {
 
@@ -23,12 +29,20 @@ namespace fs = std::filesystem;
 
 namespace {
 
+constexpr std::size_t kMaxFileNameBytes = 255;  // NAME_MAX of Linux file systems
+
 std::string temporary_name_for(const std::string& path) {
   // The pid and a random suffix keep concurrent writers (parallel trials) apart.
   std::random_device device;
-  std::ostringstream name;
-  name << path << ".tmp." << ::getpid() << "." << std::hex << device();
-  return name.str();
+  std::ostringstream suffix;
+  suffix << ".tmp." << ::getpid() << "." << std::hex << device();
+  // A name near the file system's limit (255 bytes) keeps its suffix by giving up the end of
+  // its base name: the temporary must be creatable wherever the output is.
+  const std::size_t slash = path.find_last_of('/');
+  const std::size_t base = slash == std::string::npos ? 0 : slash + 1;
+  std::string name = path;
+  if (path.size() - base + suffix.str().size() > kMaxFileNameBytes) name.resize(base + kMaxFileNameBytes - suffix.str().size());
+  return name + suffix.str();
 }
 
 const char* kind_of(fs::file_type type) {
@@ -49,8 +63,11 @@ const char* kind_of(fs::file_type type) {
 }
 
 // The file the content lands on: `path`, or its symlink's target; refuses what is not a
-// regular file or a new path.
+// regular file or a new path, and a name longer than a file system takes.
 std::string output_target(const std::string& path) {
+  if (fs::path(path).filename().string().size() > kMaxFileNameBytes)
+    throw IoError(fmt::format("{}...: a file name of {} bytes, more than the {} a file system takes", path.substr(0, 80),
+                              fs::path(path).filename().string().size(), kMaxFileNameBytes));
   const fs::path target = file_behind(path);
   std::error_code error;
   const fs::file_type type = fs::status(target, error).type();
@@ -59,16 +76,6 @@ std::string output_target(const std::string& path) {
     throw IoError(path + ": is " + kind_of(type) + through + ", not a regular file; an output must be a regular file or a new path");
   }
   return target.string();
-}
-
-// An input stream on `path`; a folder (which std::ifstream opens on Linux, to read nothing)
-// and a missing file are refused.
-std::ifstream open_input(const std::string& path) {
-  std::error_code error;
-  if (fs::is_directory(path, error)) throw IoError(path + ": is a folder, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path + ": cannot open for reading (missing file?)");
-  return in;
 }
 
 }  // namespace
@@ -112,11 +119,41 @@ void write_file_atomically(const std::string& path, const std::string& content, 
 }
 
 std::string read_file(const std::string& path) {
-  std::ifstream in = open_input(path);
-  std::ostringstream content;
-  content << in.rdbuf();
-  if (in.bad()) throw IoError(path + ": read failed");
-  return content.str();
+  // O_NONBLOCK: opening a FIFO must not wait for a writer before it can be refused.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) {
+    if (errno == ENOENT) throw IoError(path + ": cannot open for reading (missing file?)");
+    throw IoError(path + ": cannot open for reading: " + std::strerror(errno));
+  }
+  struct FdCloser {
+    int fd;
+    ~FdCloser() { ::close(fd); }
+  } closer{fd};
+  struct stat info {};
+  if (::fstat(fd, &info) != 0) throw IoError(path + ": cannot read: " + std::strerror(errno));
+  // The file that was opened is the one checked (fstat, not a second lookup of the path).
+  if (!S_ISREG(info.st_mode)) {
+    const fs::file_type type = S_ISDIR(info.st_mode) ? fs::file_type::directory : S_ISCHR(info.st_mode) ? fs::file_type::character
+                               : S_ISBLK(info.st_mode) ? fs::file_type::block : S_ISFIFO(info.st_mode) ? fs::file_type::fifo
+                               : S_ISSOCK(info.st_mode) ? fs::file_type::socket : fs::file_type::unknown;
+    throw IoError(path + ": is " + kind_of(type) + ", not a regular file; an input must be a regular file");
+  }
+  const auto size = static_cast<std::uint64_t>(info.st_size);
+  refuse_beyond_memory(static_cast<long double>(size), path, "the file's size", "is it the file you meant?");
+  // Read to the end, not to st_size: files of /proc say 0 and hold text.
+  std::string content;
+  content.reserve(static_cast<std::size_t>(size));
+  char buffer[65536];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof(buffer));
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw IoError(path + ": read failed: " + std::strerror(errno));
+    if (n == 0) break;
+    content.append(buffer, static_cast<std::size_t>(n));
+    if (content.size() > size + sizeof(buffer))  // growing while read: bounded like its size
+      refuse_beyond_memory(static_cast<long double>(content.size()), path, "what was read of it", "is it the file you meant?");
+  }
+  return content;
 }
 
 }  // namespace game

@@ -31,8 +31,9 @@ void check_output_file(const std::string& path);
 // left behind only by a process killed while writing.
 bool is_temporary_file_name(const std::string& name);
 
-// Reads a whole file; throws IoError naming the file if it is a folder, cannot be opened or
-// the read fails.
+// Reads a whole file; throws IoError naming the file if it is not a regular file (a folder, a
+// FIFO, a device such as /dev/zero: refused before anything is read or waited for), is larger
+// than the machine's memory, cannot be opened or the read fails.
 std::string read_file(const std::string& path);
 
 }  // namespace game

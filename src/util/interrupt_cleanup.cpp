@@ -18,11 +18,31 @@ void write_stderr(const char* text) {
   (void)ignored;
 }
 
+// Every signal whose default action ends the process without a core dump: each of them would
+// otherwise leave the temporaries and the lock behind.
+struct Ending {
+  int signal;
+  const char* line;
+};
+constexpr Ending kEndings[] = {
+    {SIGINT, "game: interrupted (SIGINT): finished outputs are kept; run again with --resume to go on\n"},
+    {SIGTERM, "game: terminated (SIGTERM): finished outputs are kept; run again with --resume to go on\n"},
+    {SIGHUP, "game: hung up (SIGHUP: the terminal closed): finished outputs are kept; run again with --resume to go on\n"},
+    {SIGPIPE, nullptr},  // `game ... | head`: ending quietly, as by default, is what a pipeline expects
+    {SIGXCPU, "game: stopped (SIGXCPU: the CPU time limit): finished outputs are kept; run again with --resume to go on\n"},
+    {SIGXFSZ, "game: stopped (SIGXFSZ: the file size limit): finished outputs are kept\n"},
+    {SIGUSR1, "game: stopped (SIGUSR1): finished outputs are kept; run again with --resume to go on\n"},
+    {SIGUSR2, "game: stopped (SIGUSR2): finished outputs are kept; run again with --resume to go on\n"},
+    {SIGALRM, "game: stopped (SIGALRM): finished outputs are kept; run again with --resume to go on\n"},
+    {SIGVTALRM, "game: stopped (SIGVTALRM): finished outputs are kept; run again with --resume to go on\n"},
+    {SIGPROF, "game: stopped (SIGPROF): finished outputs are kept; run again with --resume to go on\n"},
+};
+
 void on_interrupt(int signal) {
   for (auto& slot : slots)
     if (const char* path = slot.load()) ::unlink(path);
-  write_stderr(signal == SIGINT ? "game: interrupted (SIGINT): finished outputs are kept; run again with --resume to go on\n"
-                                : "game: terminated (SIGTERM): finished outputs are kept; run again with --resume to go on\n");
+  for (const Ending& ending : kEndings)
+    if (ending.signal == signal && ending.line) write_stderr(ending.line);
   ::_exit(128 + signal);
 }
 
@@ -32,8 +52,12 @@ void install_interrupt_cleanup() {
   struct sigaction action {};
   action.sa_handler = on_interrupt;
   sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
+  for (const Ending& ending : kEndings) {
+    struct sigaction previous {};
+    // A signal ignored when we started (nohup's SIGHUP, a shell's SIGPIPE) stays ignored.
+    if (sigaction(ending.signal, nullptr, &previous) == 0 && previous.sa_handler == SIG_IGN) continue;
+    sigaction(ending.signal, &action, nullptr);
+  }
 }
 
 int remove_on_interrupt(const char* path) {

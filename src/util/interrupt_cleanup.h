@@ -1,7 +1,9 @@
 #pragma once
-// Ctrl-C (SIGINT) and SIGTERM stop a command cleanly: the temporaries of the outputs being
-// written and the run folder's lock are removed, one line says what happened and how to go on,
-// and the process exits 130 (SIGINT) or 143 (SIGTERM). Whatever was renamed into place is
+// Ctrl-C (SIGINT), SIGTERM and every other signal that ends a process by default without a
+// core (SIGHUP, SIGPIPE, SIGXCPU, SIGXFSZ, SIGUSR1/2, SIGALRM, SIGVTALRM, SIGPROF) stop a
+// command cleanly: the temporaries of the outputs being written and the run folder's lock are
+// removed, one line says what happened and how to go on, and the process exits 128 + the
+// signal's number (130 for SIGINT, 143 for SIGTERM). Whatever was renamed into place is
 // complete (util/atomic_file.h), so `--resume` goes on from there.
 //
 // The handler may only make async-signal-safe calls: the paths to remove sit in a fixed table
@@ -9,7 +11,7 @@
 
 namespace game {
 
-// Installs the handler for SIGINT and SIGTERM (main() does, once).
+// Installs the handler for those signals (main() does, once); one ignored at start stays ignored.
 void install_interrupt_cleanup();
 
 // Marks `path` for removal if the process is interrupted, until the returned slot is released;
