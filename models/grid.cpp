@@ -5,8 +5,10 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "models/stacked_mlp.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/json_text.h"
 #include "util/json_integer.h"
 
 namespace game {
@@ -14,9 +16,13 @@ namespace game {
 void GridSpec::validate(const std::string& origin) const {
   auto fail = [&](const std::string& what) { throw InputError(fmt::format("{}: {}", origin, what)); };
   if (hidden_layers.empty()) fail("hidden_layers: needs at least one shape");
-  for (const auto& shape : hidden_layers)
+  for (const auto& shape : hidden_layers) {
+    // The training and fitness kernels (and the paper's networks) have at least one hidden layer.
+    if (shape.empty()) fail("hidden_layers: a shape needs at least one hidden layer, got []");
+    if (shape.size() > kMaxHiddenLayers) fail(fmt::format("hidden_layers: {} layers in one shape, at most {}", shape.size(), kMaxHiddenLayers));
     for (int width : shape)
       if (width < 1 || width > 1024) fail(fmt::format("hidden_layers: width {} is outside 1..1024", width));
+  }
   if (activations.empty()) fail("activations: needs at least one");
   if (learning_rates.empty()) fail("learning_rates: needs at least one");
   for (double lr : learning_rates)
@@ -37,7 +43,7 @@ GridSpec grid_from_json(const nlohmann::json& j, const std::string& origin) {
   for (const auto& [key, value] : j.items()) {
     try {
       if (key == "hidden_layers") {
-        if (!value.is_array()) throw InputError(fmt::format("must be a list of layer shapes, got {}", value.dump()));
+        if (!value.is_array()) throw InputError(fmt::format("must be a list of layer shapes, got {}", brief_json(value)));
         grid.hidden_layers.clear();
         for (const auto& shape : value) grid.hidden_layers.push_back(json_integers<int>(shape, "a layer width"));
       } else if (key == "activations") {
@@ -60,7 +66,7 @@ GridSpec grid_from_json(const nlohmann::json& j, const std::string& origin) {
                         origin, key));
       }
     } catch (const nlohmann::json::exception&) {
-      throw InputError(fmt::format("{}: key '{}' has the wrong type: {}", origin, key, value.dump()));
+      throw InputError(fmt::format("{}: key '{}' has the wrong type: {}", origin, key, brief_json(value)));
     } catch (const InputError& e) {
       const std::string message = e.what();
       if (message.rfind(origin, 0) == 0) throw;
@@ -72,13 +78,7 @@ GridSpec grid_from_json(const nlohmann::json& j, const std::string& origin) {
 }
 
 GridSpec load_grid(const std::string& path) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(fmt::format("{}: not valid JSON ({})", path, e.what()));
-  }
-  return grid_from_json(j, path);
+  return grid_from_json(read_json_file(path), path);
 }
 
 nlohmann::json grid_to_json(const GridSpec& grid) {

@@ -1,5 +1,5 @@
 # Utilities shared by every layer: errors, atomic files, the seeded RNG.
-add_library(game_util STATIC util/atomic_file.cpp util/file_identity.cpp util/allocator.cpp util/parallel_jobs.cpp util/zip_structure.cpp util/fault_injection.cpp util/interrupt_cleanup.cpp util/memory_budget.cpp util/config_reader.cpp)
+add_library(game_util STATIC util/atomic_file.cpp util/file_identity.cpp util/allocator.cpp util/parallel_jobs.cpp util/zip_structure.cpp util/fault_injection.cpp util/interrupt_cleanup.cpp util/memory_budget.cpp util/config_reader.cpp util/child_process.cpp util/json_text.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(game_util PUBLIC Threads::Threads fmt::fmt nlohmann_json::nlohmann_json)
 target_include_directories(game_util PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

@@ -17,7 +17,7 @@ namespace {
 void read_section(ConfigReader& top, const std::string& key, const std::function<void(ConfigReader&, const nlohmann::json&)>& read) {
   const nlohmann::json& section = top.raw(key);
   if (section.is_null()) return;
-  if (!section.is_object()) top.fail(key, "must be an object, got " + section.dump());
+  if (!section.is_object()) top.fail(key, "must be an object, got " + brief_json(section));
   ConfigReader reader(section, top.origin() + ": " + key);
   read(reader, section);
   reader.refuse_unknown();
@@ -36,7 +36,7 @@ H5Config H5Config::from_json(const nlohmann::json& j, const std::string& origin,
   c.search_objectives = objective_names();
   ConfigReader r(j, origin);
   const nlohmann::json& domain = r.raw("domain");
-  if (!domain.is_null() && !domain.is_object()) r.fail("domain", "must be an object of the domain's config keys, got " + domain.dump());
+  if (!domain.is_null() && !domain.is_object()) r.fail("domain", "must be an object of the domain's config keys, got " + brief_json(domain));
   if (domain.is_object()) c.domain = domain;
   r.read("trials", c.trials, 1, 10000);
   read_section(r, "candidates", [&](ConfigReader& s, const nlohmann::json&) {
@@ -60,11 +60,11 @@ H5Config H5Config::from_json(const nlohmann::json& j, const std::string& origin,
   read_section(r, "search", [&](ConfigReader& s, const nlohmann::json&) {
     const nlohmann::json& objectives = s.raw("objectives");
     if (!objectives.is_null()) {
-      if (!objectives.is_array()) s.fail("objectives", "must be a list of objective names, got " + objectives.dump());
+      if (!objectives.is_array()) s.fail("objectives", "must be a list of objective names, got " + brief_json(objectives));
       c.search_objectives.clear();
       for (const auto& o : objectives) {
         if (!o.is_string() || std::find(objective_names().begin(), objective_names().end(), o.get<std::string>()) == objective_names().end())
-          s.fail("objectives", fmt::format("must name objectives among {}, got {}", fmt::join(objective_names(), ", "), o.dump()));
+          s.fail("objectives", fmt::format("must name objectives among {}, got {}", fmt::join(objective_names(), ", "), brief_json(o)));
         c.search_objectives.push_back(o.get<std::string>());
       }
     }

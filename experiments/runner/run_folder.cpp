@@ -8,6 +8,7 @@
 #include "experiments/runner/run_lock.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/json_text.h"
 
 namespace game {
 
@@ -15,9 +16,9 @@ namespace fs = std::filesystem;
 
 nlohmann::json read_json(const fs::path& path) {
   try {
-    return nlohmann::json::parse(read_file(path.string()));
-  } catch (const nlohmann::json::exception& e) {
-    throw IoError(fmt::format("{}: not valid JSON ({})", path.string(), e.what()));
+    return read_json_file(path.string());
+  } catch (const InputError& e) {
+    throw IoError(e.what());  // a run folder's file, not the user's input
   }
 }
 

@@ -30,7 +30,7 @@ void check_budget(const nlohmann::json& settings, const std::string& name, const
     const auto& v = settings.at(key);
     const long max = std::string(key) == "fes" ? 1'000'000'000L : 100'000L;
     if (!json_integer_within(v, 1, static_cast<long double>(max)))
-      reader.fail("searchers", fmt::format("{}: '{}' must be an integer in [1, {}], got {}", name, key, max, v.dump()));
+      reader.fail("searchers", fmt::format("{}: '{}' must be an integer in [1, {}], got {}", name, key, max, brief_json(v)));
   }
 }
 
@@ -74,7 +74,7 @@ void read_searchers(ConfigReader& reader, SearcherSettings& out, const std::vect
   const nlohmann::json& searchers = reader.raw("searchers");
   if (searchers.is_null()) return;
   if (!searchers.is_object() || searchers.empty())
-    reader.fail("searchers", fmt::format("must name at least one searcher, e.g. {{\"game\": {{}}}}, got {}", searchers.dump()));
+    reader.fail("searchers", fmt::format("must name at least one searcher, e.g. {{\"game\": {{}}}}, got {}", brief_json(searchers)));
   for (const auto& [name, settings] : searchers.items()) {
     if (name.find('@') != std::string::npos) check_objective(name, reader);
     check_budget(settings, name, reader);
@@ -87,7 +87,7 @@ void read_searchers(ConfigReader& reader, SearcherSettings& out, const std::vect
   for (const std::string& name : required)
     if (!searchers.contains(name))
       reader.fail("searchers",
-                  fmt::format("must include '{}' (the hypotheses compare {}), got {}", name, fmt::join(required, ", "), searchers.dump()));
+                  fmt::format("must include '{}' (the hypotheses compare {}), got {}", name, fmt::join(required, ", "), brief_json(searchers)));
   out.clear();
   for (const std::string& key : ordered_keys(searchers)) out.emplace_back(key, searchers.at(key));
 }

@@ -10,6 +10,7 @@
 
 #include "search/genetic_operators.h"
 #include "util/errors.h"
+#include "util/json_text.h"
 
 namespace game {
 
@@ -193,12 +194,12 @@ std::vector<int> solve_action_genes(SearchLog& log, const MappingSpace& space, c
 }
 
 ExactActionsSettings ExactActionsSettings::from_json(const nlohmann::json& j) {
-  if (!j.is_object()) throw InputError(fmt::format("exact-actions settings must be a JSON object, got {}", j.dump()));
+  if (!j.is_object()) throw InputError(fmt::format("exact-actions settings must be a JSON object, got {}", brief_json(j)));
   ExactActionsSettings s;
   nlohmann::json game = nlohmann::json::object();
   for (const auto& [key, v] : j.items()) {
     if (key == "search") {
-      if (!v.is_string()) throw InputError(fmt::format("exact-actions settings: 'search' has the wrong type ({})", v.dump()));
+      if (!v.is_string()) throw InputError(fmt::format("exact-actions settings: 'search' has the wrong type ({})", brief_json(v)));
       s.search = v.get<std::string>();
     } else {
       game[key] = v;

@@ -11,6 +11,7 @@
 #include "search/master_search.h"
 #include "search/rmhc_search.h"
 #include "util/errors.h"
+#include "util/json_text.h"
 
 namespace game {
 
@@ -23,12 +24,12 @@ void read(const nlohmann::json& settings, const std::string& searcher, const cha
   try {
     out = settings.at(key).get<T>();
   } catch (const nlohmann::json::exception&) {
-    throw InputError(fmt::format("{} settings: '{}' has the wrong type ({})", searcher, key, settings.at(key).dump()));
+    throw InputError(fmt::format("{} settings: '{}' has the wrong type ({})", searcher, key, brief_json(settings.at(key))));
   }
 }
 
 void refuse_unknown_keys(const nlohmann::json& settings, const std::string& searcher, const std::vector<std::string>& known) {
-  if (!settings.is_object()) throw InputError(fmt::format("{} settings must be a JSON object, got {}", searcher, settings.dump()));
+  if (!settings.is_object()) throw InputError(fmt::format("{} settings must be a JSON object, got {}", searcher, brief_json(settings)));
   for (const auto& [key, value] : settings.items())
     if (std::find(known.begin(), known.end(), key) == known.end())
       throw InputError(fmt::format("{} settings: unknown key '{}' (known: {})", searcher, key, fmt::join(known, ", ")));
@@ -38,7 +39,7 @@ std::unique_ptr<Searcher> make_game(const nlohmann::json& settings) {
   try {
     return std::make_unique<GameSearch>(GameSettings::from_json(settings, "game settings", GameSettings::mountain_car()));
   } catch (const nlohmann::json::exception&) {
-    throw InputError(fmt::format("game settings: a value has the wrong type in {}", settings.dump()));
+    throw InputError(fmt::format("game settings: a value has the wrong type in {}", brief_json(settings)));
   }
 }
 

@@ -9,8 +9,8 @@ namespace game {
 ConfigReader::ConfigReader(const nlohmann::json& config, std::string origin, std::string prefix)
     : config_(config), origin_(std::move(origin)), prefix_(std::move(prefix)) {
   if (!config_.is_object()) {
-    if (prefix_.empty()) throw InputError(fmt::format("{}: the config is a JSON object, got {}", origin_, config_.dump()));
-    throw InputError(fmt::format("{}: '{}' must be a JSON object, got {}", origin_, prefix_.substr(0, prefix_.size() - 1), config_.dump()));
+    if (prefix_.empty()) throw InputError(fmt::format("{}: the config is a JSON object, got {}", origin_, brief_json(config_)));
+    throw InputError(fmt::format("{}: '{}' must be a JSON object, got {}", origin_, prefix_.substr(0, prefix_.size() - 1), brief_json(config_)));
   }
 }
 
@@ -24,7 +24,7 @@ const nlohmann::json& ConfigReader::raw(const std::string& key) {
 void ConfigReader::read(const std::string& key, bool& out) {
   const nlohmann::json& v = raw(key);
   if (v.is_null()) return;
-  if (!v.is_boolean()) fail(key, fmt::format("must be true or false, got {}", v.dump()));
+  if (!v.is_boolean()) fail(key, fmt::format("must be true or false, got {}", brief_json(v)));
   out = v.get<bool>();
 }
 
@@ -32,7 +32,7 @@ void ConfigReader::read(const std::string& key, std::string& out, const std::set
   const nlohmann::json& v = raw(key);
   if (v.is_null()) return;
   if (!v.is_string() || (!allowed.empty() && !allowed.count(v.get<std::string>())))
-    fail(key, fmt::format("must be one of {}, got {}", fmt::join(allowed, ", "), v.dump()));
+    fail(key, fmt::format("must be one of {}, got {}", fmt::join(allowed, ", "), brief_json(v)));
   out = v.get<std::string>();
 }
 
@@ -43,7 +43,7 @@ void ConfigReader::read(const std::string& key, std::vector<double>& out, double
     return !x.is_number() || !std::isfinite(x.get<double>()) || x.get<double>() < min || x.get<double>() > max;
   };
   if (!v.is_array() || std::any_of(v.begin(), v.end(), bad))
-    fail(key, fmt::format("must be a list of numbers in [{}, {}], got {}", min, max, v.dump()));
+    fail(key, fmt::format("must be a list of numbers in [{}, {}], got {}", min, max, brief_json(v)));
   out = v.get<std::vector<double>>();
 }
 

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "util/errors.h"
+#include "util/json_text.h"
 #include "util/json_integer.h"
 
 namespace game {
@@ -54,11 +55,11 @@ void ConfigReader::read(const std::string& key, T& out, T min, T max) {
   if (v.is_null()) return;
   if constexpr (std::is_integral_v<T>) {
     if (!json_integer_within(v, static_cast<long double>(min), static_cast<long double>(max)))
-      fail(key, fmt::format("must be an integer in [{}, {}], got {}", min, max, v.dump()));
+      fail(key, fmt::format("must be an integer in [{}, {}], got {}", min, max, brief_json(v)));
     out = v.get<T>();
   } else {
     if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < min || v.get<double>() > max)
-      fail(key, fmt::format("must be a number in [{}, {}], got {}", min, max, v.dump()));
+      fail(key, fmt::format("must be a number in [{}, {}], got {}", min, max, brief_json(v)));
     out = v.get<T>();
   }
 }

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "util/errors.h"
+#include "util/json_text.h"
 
 namespace game {
 
@@ -29,7 +30,7 @@ template <typename T>
 T json_integer(const nlohmann::json& v, const std::string& what, T min = std::numeric_limits<T>::lowest(), T max = std::numeric_limits<T>::max()) {
   static_assert(std::is_integral_v<T> && !std::is_same_v<T, bool>);
   if (!json_integer_within(v, static_cast<long double>(min), static_cast<long double>(max)))
-    throw InputError(fmt::format("{} must be an integer in [{}, {}], got {}", what, min, max, v.dump()));
+    throw InputError(fmt::format("{} must be an integer in [{}, {}], got {}", what, min, max, brief_json(v)));
   return v.get<T>();
 }
 
@@ -37,7 +38,7 @@ T json_integer(const nlohmann::json& v, const std::string& what, T min = std::nu
 template <typename T>
 std::vector<T> json_integers(const nlohmann::json& v, const std::string& what, T min = std::numeric_limits<T>::lowest(),
                              T max = std::numeric_limits<T>::max()) {
-  if (!v.is_array()) throw InputError(fmt::format("{} must be a list of integers, got {}", what, v.dump()));
+  if (!v.is_array()) throw InputError(fmt::format("{} must be a list of integers, got {}", what, brief_json(v)));
   std::vector<T> out;
   for (const auto& item : v) out.push_back(json_integer<T>(item, what, min, max));
   return out;

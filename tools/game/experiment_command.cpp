@@ -13,10 +13,12 @@
 #include "experiments/runner/keepaway_domain.h"
 #include "experiments/runner/mountain_car_domain.h"
 #include "experiments/runner/pipeline.h"
+#include "experiments/runner/report_script.h"
 #include "game/cli.h"
 #include "game/progress.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/json_text.h"
 #include "util/file_identity.h"
 
 namespace game::cli {
@@ -33,11 +35,7 @@ struct ExperimentCliOptions {
 
 nlohmann::json read_config(const std::string& path) {
   if (path.empty()) return nlohmann::json::object();
-  try {
-    return nlohmann::json::parse(read_file(path));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(fmt::format("{}: not valid JSON ({})", path, e.what()));
-  }
+  return read_json_file(path);
 }
 
 // --trials put into the config `j` as `key`, so the config's reader checks it in the key's own
@@ -96,12 +94,12 @@ std::unique_ptr<H5Study> make_study(const H5CliOptions& o, const GlobalOptions& 
     const std::string marker = o.from + "/experiment.json";
     nlohmann::json run;
     try {
-      run = nlohmann::json::parse(read_file(marker));
+      run = read_json_file(marker);
     } catch (const std::exception& e) {
       throw InputError(fmt::format("{}: --from needs a run folder of game experiment {} ({})", marker, o.domain, e.what()));
     }
     if (run.value("experiment", "") != o.domain)
-      throw InputError(fmt::format("{}: 'experiment' is {}, not {}", marker, run.value("experiment", nlohmann::json(nullptr)).dump(), o.domain));
+      throw InputError(fmt::format("{}: 'experiment' is {}, not {}", marker, brief_json(run.value("experiment", nlohmann::json(nullptr))), o.domain));
     domain_config = run.at("config");
     domain_origin = marker + " patched by " + domain_origin;
   }
@@ -129,7 +127,7 @@ void run_domain(const std::string& name, const std::string& report_script, const
   options.resume = o.resume;
   options.force = o.force;
   options.threads = configure_threads(global.threads);
-  options.report_script = std::string(GAME_SOURCE_DIR) + "/experiments/" + report_script;
+  options.report_script = find_report_script(report_script);  // before any work: a missing script is said now
   Progress progress("experiment " + name);
   double transfer_start = -1;
   const nlohmann::json summary = run_experiment(*domain, options, [&](const std::string& stage, long done, long total) {

@@ -24,6 +24,7 @@
 #include "search/searcher_factory.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/json_text.h"
 #include "util/random.h"
 #include "util/seed_streams.h"
 
@@ -93,8 +94,8 @@ std::unique_ptr<Searcher> searcher_from(const EvolveOptions& o) {
   if (!o.settings.empty()) {
     nlohmann::json extra;
     try {
-      extra = nlohmann::json::parse(o.settings);
-    } catch (const nlohmann::json::exception&) {
+      extra = parse_json(o.settings, "--settings");
+    } catch (const InputError&) {
       throw InputError(fmt::format("--settings must be a JSON object, got '{}'", o.settings));
     }
     if (!extra.is_object()) throw InputError(fmt::format("--settings must be a JSON object, got '{}'", o.settings));
