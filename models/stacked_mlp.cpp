@@ -21,6 +21,10 @@ bool Architecture::operator<(const Architecture& o) const {
 
 StackedMlp::StackedMlp(Architecture architecture, std::int64_t count) : architecture_(std::move(architecture)), count_(count) {
   if (architecture_.inputs < 1) throw InputError(fmt::format("network inputs must be >= 1, got {}", architecture_.inputs));
+  // The training and fitness kernels compute at least one hidden layer.
+  if (architecture_.hidden.empty()) throw InputError("a network needs at least one hidden layer, got hidden []");
+  if (architecture_.hidden.size() > kMaxHiddenLayers)
+    throw InputError(fmt::format("a network has at most {} hidden layers, got {}", kMaxHiddenLayers, architecture_.hidden.size()));
   for (int h : architecture_.hidden)
     if (h < 1 || h > 4096) throw InputError(fmt::format("hidden layer width must be in 1..4096, got {}", h));
   widths_.push_back(architecture_.inputs);

@@ -15,6 +15,8 @@
 
 namespace game {
 
+inline constexpr std::size_t kMaxHiddenLayers = 16;
+
 struct Architecture {
   int inputs = 1;
   std::vector<int> hidden;  // hidden layer widths, e.g. {20} or {10, 10}

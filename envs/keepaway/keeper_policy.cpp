@@ -8,6 +8,9 @@
 namespace game::keepaway {
 
 int HandCodedKeeper::choose(int, const std::vector<double>& state, long) {
+  if (static_cast<int>(state.size()) != layout_.size())
+    throw InputError(fmt::format("the hand-coded keeper of {} vs {} reads a state of {} variables, got {}", layout_.keepers, layout_.takers,
+                                 layout_.size(), state.size()));
   auto at = [&](int index) { return state[static_cast<std::size_t>(index)]; };
   if (at(layout_.dist_k1_taker(1)) > kSafeDistance) return 0;
   int best = 0;

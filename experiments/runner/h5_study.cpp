@@ -8,6 +8,7 @@
 
 #include "data/dataset_file.h"
 #include "experiments/runner/h5_candidates.h"
+#include "experiments/runner/search_file.h"
 #include "experiments/runner/search_objectives.h"
 #include "experiments/runner/search_summary.h"
 #include "experiments/runner/transfer_tests.h"
@@ -82,7 +83,8 @@ std::vector<TransferAgent> H5Study::prepare_agents(const ExperimentData& data, c
   for (const std::string& objective : config_.search_objectives) {
     const std::string stage = "search: objective " + objective;
     progress(stage, 0, config_.search_trials);
-    const nlohmann::json search = stage_json(data.out / "search" / ("objective-" + objective + ".json"), [&] {
+    const fs::path file = data.out / "search" / ("objective-" + objective + ".json");
+    const nlohmann::json search = stage_json(file, [&] {
       nlohmann::json settings = nlohmann::json::object();
       for (const SearchPlan& plan : data.plans)
         if (plan.name == config_.search_searcher) settings = plan.settings;  // its run on the paper's fitness
@@ -95,10 +97,12 @@ std::vector<TransferAgent> H5Study::prepare_agents(const ExperimentData& data, c
       j["objective"] = objective;
       return j;
     });
+    check_search_file(search, config_.search_trials, false, source_task, target_task, file.string());
     searched.emplace_back(objective, mapping_of(best_trial(search)));
   }
   progress("candidates", 0, 1);
-  const nlohmann::json listed = stage_json(data.out / "candidates.json", [&] {
+  const fs::path candidates_file = data.out / "candidates.json";
+  const nlohmann::json listed = stage_json(candidates_file, [&] {
     nlohmann::json list = nlohmann::json::array();
     for (const TransferAgent& c : h5_candidates(data, hand, searched, config_, derive_seed(seed(), seed_streams::kH5Candidates)))
       list.push_back({{"name", c.name},
@@ -110,10 +114,17 @@ std::vector<TransferAgent> H5Study::prepare_agents(const ExperimentData& data, c
                       {"fitness", c.fitness}});
     return list;
   });
+  if (!listed.is_array()) throw IoError(fmt::format("{}: must be a list of candidates (remove it to list them again)", candidates_file.string()));
   std::vector<TransferAgent> candidates;
-  for (const auto& c : listed)
+  for (const auto& c : listed) {
+    const std::string where = fmt::format("candidate {}", candidates.size());
+    check_mapping_record(c, source_task, target_task, candidates_file.string(), where);
+    if (!c.contains("name") || !c["name"].is_string() || !c.contains("found_by") || !c["found_by"].is_array() ||
+        !std::all_of(c["found_by"].begin(), c["found_by"].end(), [](const nlohmann::json& f) { return f.is_string(); }))
+      throw IoError(fmt::format("{}: {} needs a 'name' and a 'found_by' list of names (remove it to list them again)", candidates_file.string(), where));
     candidates.push_back(
         {c["name"], "", mapping_of(c), c["found_by"].get<std::vector<std::string>>(), c["fitness"].get<double>(), nlohmann::json::object()});
+  }
   std::vector<TransferAgent> agents = domain_->prepare_mapping_agents(data, std::move(candidates));
   scores_ = stage_json(data.out / "scores.json", [&] { return score_candidates(objectives, agents, progress); });
   return agents;

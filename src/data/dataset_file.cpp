@@ -10,6 +10,7 @@
 #include "rl/task_json.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/json_text.h"
 #include "util/zip_structure.h"
 
 namespace game {
@@ -19,6 +20,23 @@ namespace {
 template <typename T>
 torch::Tensor to_tensor(const std::vector<T>& values, std::vector<std::int64_t> shape, torch::Dtype dtype) {
   return torch::from_blob(const_cast<T*>(values.data()), shape, dtype).clone();
+}
+
+// A pickled tensor is a view (offset, sizes, strides) into a storage whose bytes the file holds;
+// the view is the file's claim, so it must lie inside them before anything reads through it.
+void check_within_storage(const torch::Tensor& t, const std::string& path, const char* key) {
+  const std::int64_t offset = t.storage_offset();
+  if (offset < 0) throw IoError(fmt::format("{}: field '{}' has a negative storage offset ({})", path, key, offset));
+  long double last = static_cast<long double>(offset);
+  for (std::int64_t d = 0; d < t.dim(); ++d) {
+    if (t.size(d) == 0) return;  // no element is read
+    if (t.stride(d) < 0) throw IoError(fmt::format("{}: field '{}' has a negative stride ({} in dimension {})", path, key, t.stride(d), d));
+    last += static_cast<long double>(t.size(d) - 1) * static_cast<long double>(t.stride(d));
+  }
+  const long double needed = (last + 1) * static_cast<long double>(t.element_size());
+  if (!t.storage() || needed > static_cast<long double>(t.storage().nbytes()))
+    throw IoError(fmt::format("{}: field '{}' reaches byte {:.0f} of a storage of {} bytes (edited or truncated)", path, key, static_cast<double>(needed),
+                              t.storage() ? t.storage().nbytes() : 0));
 }
 
 torch::Tensor field(const c10::impl::GenericDict& dict, const std::string& path, const char* key, torch::Dtype dtype,
@@ -32,6 +50,7 @@ torch::Tensor field(const c10::impl::GenericDict& dict, const std::string& path,
                               std::string(c10::toString(dtype))));
   if (t.sizes().vec() != shape)
     throw IoError(fmt::format("{}: field '{}' has shape [{}], expected [{}]", path, key, fmt::join(t.sizes().vec(), ", "), fmt::join(shape, ", ")));
+  check_within_storage(t, path, key);
   return t.contiguous();
 }
 
@@ -98,7 +117,7 @@ TransitionDataset load_dataset(const std::string& path) {
   TransitionDataset data;
   int version = kDatasetFormatVersion;
   try {
-    const auto meta = nlohmann::json::parse(dict.at("meta").toStringRef());
+    const auto meta = parse_json(dict.at("meta").toStringRef(), path + ": meta");
     data.task = task_from_file_meta(meta, "game.transitions", kDatasetFormatVersion, path, kOldestDatasetFormatVersion);
     version = meta.at("version").get<int>();
     data.transition = meta.value("transition", std::string("decision"));

@@ -1,5 +1,6 @@
 #include "rl/agent_file.h"
 
+#include <cmath>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -8,6 +9,7 @@
 #include "rl/task_json.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/json_text.h"
 #include "util/json_integer.h"
 #include "util/random.h"
 
@@ -137,7 +139,7 @@ LoadedAgent load_agent(const std::string& path, std::uint64_t seed) {
   SarsaSettings settings;
   std::size_t sets = 1;
   try {
-    const auto header = nlohmann::json::parse(in.take(header_size, "header"));
+    const auto header = parse_json(in.take(header_size, "header"), "the header");
     loaded.info.task = task_from_json(header.at("task"));
     loaded.info.seed = json_integer<std::uint64_t>(header.at("seed"), "seed");
     loaded.info.episodes_trained = json_integer<long>(header.at("episodes_trained"), "episodes_trained", 0);
@@ -179,6 +181,9 @@ LoadedAgent load_agent(const std::string& path, std::uint64_t seed) {
     if (count != weights.size()) throw IoError(fmt::format("{}: {} weights stored, but its header describes {}", path, count, weights.size()));
     const std::string data = in.take(count * sizeof(double), "weights");
     std::memcpy(weights.data(), data.data(), data.size());
+    for (std::size_t i = 0; i < weights.size(); ++i)
+      if (!std::isfinite(weights[i]))
+        throw IoError(fmt::format("{}: weight {} of set {} is {} (a Q-value must be finite)", path, i, k, weights[i]));
   }
   if (in.remaining() != sizeof(std::uint64_t)) throw IoError(fmt::format("{}: unexpected bytes after the weights", path));
   return loaded;

@@ -9,7 +9,9 @@
 namespace game {
 
 nlohmann::json task_to_json(const TaskSpec& task);
-// Throws nlohmann::json::exception on a missing or mistyped field.
+// Throws nlohmann::json::exception on a missing or mistyped field, InputError for a task no
+// learner can use (no name, variables or actions; bounds not finite low < high; two variables
+// of one name) or one that names a registered task but differs from it.
 TaskSpec task_from_json(const nlohmann::json& j);
 
 // The metadata every file of ours carries: {"format", "version", "env", "state_variables",
