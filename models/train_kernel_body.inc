@@ -32,7 +32,15 @@ GAME_KERNEL_INLINE vf fold_pair(vf a, vf b) {
     low[l] = (l & S) ? kW + l - S : l;  // a's lane l where bit S is clear, b's lane l - S where set
     high[l] = (l & S) ? kW + l : l + S;
   }
+#if defined(__clang__)
+  // clang has no __builtin_shuffle (its __builtin_shufflevector takes literal lanes only): the
+  // same lanes one at a time, for the sanitizer and fuzz builds that use clang.
+  vf sum;
+  for (int l = 0; l < kW; ++l) sum[l] = (low[l] < kW ? a[low[l]] : b[low[l] - kW]) + (high[l] < kW ? a[high[l]] : b[high[l] - kW]);
+  return sum;
+#else
   return __builtin_shuffle(a, b, low) + __builtin_shuffle(a, b, high);
+#endif
 }
 template <int S>
 GAME_KERNEL_INLINE void fold_all(vf* acc) {

@@ -47,6 +47,7 @@ game_test(transfer_test unit 300 game_transfer)
 game_test(sarsa_tuning_test unit 300 game_transfer)
 game_test(cmac_weight_transfer_test unit 120 game_transfer)
 game_test(keeper_learning_test unit 120 game_transfer)
+game_test(h5_benefits_test unit 60 game_experiments)
 game_test(mapped_fitness_test unit 120 game_fitness game_data)
 game_test(pipeline_test unit 300 game_experiments)
 game_test(fitness_kernel_test unit 120 game_fitness)
@@ -147,6 +148,11 @@ if(GAME_BUILD_PYTHON)
                          ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR};GAME_BINARY=$<TARGET_FILE:game>;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()
+
+# tools/check-safety over the repository (no shell, no code from a file), and the check's own
+# test that it finds each planted kind of call.
+add_test(NAME safety.CheckSafety COMMAND /usr/bin/python3 -m unittest -v test_check_safety WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(safety.CheckSafety PROPERTIES TIMEOUT 60 LABELS unit ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
 # Fuzz targets of the readers (tests/fuzz/): replayed on their corpora here, fuzzed by tools/fuzz.
 add_subdirectory(fuzz)

@@ -88,7 +88,10 @@ TEST(KeepawayReferee, TakersInRangeForFourCyclesTakeTheBall) {
   Rng rng(1);
   Referee referee;
   world.place({{5, 5}, {20, 5}, {5, 20}, {12.8, 12}, {20, 20}}, {12, 12});  // taker 0.8 m from the ball
-  for (int cycle = 1; cycle <= kTakerPossessionCycles; ++cycle) {
+  // 4 as the server's keepaway referee counts (ANCHORS.md), pinned here rather than read from
+  // kTakerPossessionCycles, which this test checks.
+  constexpr int kServerTakeCycles = 4;
+  for (int cycle = 1; cycle <= kServerTakeCycles; ++cycle) {
     world.step(rng);
     EXPECT_EQ(referee.judge(world), EpisodeEnd::None) << cycle;
     EXPECT_EQ(referee.taker_cycles(), cycle);

@@ -7,6 +7,7 @@
 #include "rl/learning_defaults.h"
 #include "transfer/keeper_learning.h"
 #include "util/errors.h"
+#include "util/random.h"
 
 namespace game {
 namespace {
@@ -14,6 +15,38 @@ namespace {
 SarsaKeepers fresh_keepers(const keepaway::KeepawaySmdp& task) {
   const auto d = learning_defaults(task.spec());
   return SarsaKeepers(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, /*shared=*/true, 3);
+}
+
+// A keeper's reward (and SMDP duration) is the cycles since its own last decision, not since the
+// episode's start or since another keeper's decision: keeper 0 decides first at cycle 5 (keeper
+// 1 at 0 and 9), again at 12 and the episode ends at 20, so its updates are rewards 7 and 8,
+// exactly those of one Sarsa(lambda) agent stepped by hand.
+TEST(KeeperLearning, AKeepersRewardCountsFromItsOwnLastDecision) {
+  keepaway::KeepawaySmdp task(keepaway::parse_keepaway_name("keepaway-3v2"));
+  const TaskSpec& spec = task.spec();
+  auto d = learning_defaults(spec);
+  d.sarsa.epsilon = 0;
+  SarsaKeepers keepers(spec, 3, d.tile_coding, d.sarsa, /*shared=*/false, 11);
+  SarsaLambda by_hand(std::shared_ptr<const TileCoder>(make_tile_coder(d.tile_coding)), spec.num_actions(), d.sarsa, derive_seed(11, 0));
+  auto state = [&](double t) {  // a distinct state each time, inside the bounds
+    std::vector<double> raw(static_cast<std::size_t>(spec.num_state_variables()));
+    for (std::size_t j = 0; j < raw.size(); ++j)
+      raw[j] = spec.state_variables[j].low + (spec.state_variables[j].high - spec.state_variables[j].low) * (0.1 + 0.08 * t + 0.01 * static_cast<double>(j));
+    return raw;
+  };
+  keepers.begin_episode();
+  keepers.choose(1, state(0), 0);
+  keepers.choose(0, state(1), 5);
+  keepers.choose(1, state(2), 9);
+  keepers.choose(0, state(3), 12);
+  keepers.end_episode(20, /*truncated=*/false);
+  by_hand.begin_episode(spec.scaled(state(1)).data());
+  by_hand.step(7.0, spec.scaled(state(3)).data(), 7);
+  by_hand.end_episode(8.0, 8);
+  EXPECT_EQ(keepers.agent(0).weights(), by_hand.weights());
+  bool learned = false;
+  for (double w : by_hand.weights()) learned = learned || w != 0.0;
+  EXPECT_TRUE(learned);  // the comparison is of updated weights, not of two zero tables
 }
 
 TEST(KeeperLearning, RunsTheSimulatedBudgetOrTheEpisodeCap) {
