@@ -1,43 +1,15 @@
 #pragma once
 // Running programs from tests as the project does, without a shell (util/child_process.h): a
-// command's arguments are written as one string for readability and split at spaces; '...'
-// or "..." keeps a word with spaces (or a JSON value) together. No test starts /bin/sh.
+// command's arguments are written as one string (command_words.h). No test starts /bin/sh.
 
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "command_words.h"
 #include "util/child_process.h"
 
 namespace game::testing {
-
-inline std::vector<std::string> words(const std::string& text) {
-  std::vector<std::string> out;
-  std::string word;
-  bool in_word = false;
-  char quote = 0;
-  for (char c : text) {
-    if (quote) {
-      if (c == quote) {
-        quote = 0;
-      } else {
-        word += c;
-      }
-    } else if (c == '\'' || c == '"') {
-      quote = c;
-      in_word = true;
-    } else if (c == ' ' || c == '\n' || c == '\t') {
-      if (in_word) out.push_back(word);
-      word.clear();
-      in_word = false;
-    } else {
-      word += c;
-      in_word = true;
-    }
-  }
-  if (in_word) out.push_back(word);
-  return out;
-}
 
 // `program` followed by the words of `args`.
 inline std::vector<std::string> command_line(const std::string& program, const std::string& args) {

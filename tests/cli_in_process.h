@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "command_words.h"
 #include "game/cli.h"
 
 namespace game::testing {
@@ -17,28 +18,6 @@ struct Ran {
   int status = -1;
   std::string out, err, error;
 };
-
-// Splits like a shell for the simple cases used here: spaces, and '...' quoting.
-inline std::vector<std::string> words(const std::string& line) {
-  std::vector<std::string> out;
-  std::string word;
-  bool quoted = false, any = false;
-  for (char c : line) {
-    if (c == '\'') {
-      quoted = !quoted;
-      any = true;
-    } else if (c == ' ' && !quoted) {
-      if (any) out.push_back(word);
-      word.clear();
-      any = false;
-    } else {
-      word += c;
-      any = true;
-    }
-  }
-  if (any) out.push_back(word);
-  return out;
-}
 
 inline Ran game(const std::vector<std::string>& args) {
   Ran r;

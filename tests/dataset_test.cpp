@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <functional>
+
+#include <nlohmann/json.hpp>
 
 #include <torch/serialize.h>
 #include <torch/torch.h>
@@ -144,6 +147,45 @@ TEST_F(BadDatasetFile, NamesTheFileAndField) {
   EXPECT_NE(e.find("meta.version 3 is not supported (this build reads 1 to 2)"), std::string::npos) << e;
   e = error_after([](auto& d) { (void)d.erase("durations"); });
   EXPECT_NE(e.find("bad.pt: missing field 'durations'"), std::string::npos) << e;
+}
+
+// A pickled tensor is a view whose offset and strides the file states: one reaching past the
+// bytes of its storage is refused (data info used to copy past them), edited here in the
+// pickle itself as a hostile file would be (offset 0 -> 5, row stride 2 -> 3 of 'states').
+TEST_F(BadDatasetFile, RefusesTensorsReachingPastTheirStorage) {
+  const std::string bytes = read_file(dir_.file("good.pt"));
+  const std::string states_view = std::string("K\x00(K\nK\x02t(K\x02K\x01t", 14);  // offset 0, sizes (10, 2), strides (2, 1)
+  const std::size_t at = bytes.find(states_view);
+  ASSERT_NE(at, std::string::npos) << "the pickle's layout changed; find the states view again";
+  for (const auto& [position, value] : {std::pair<std::size_t, char>{1, 5}, {10, 3}}) {
+    std::string edited = bytes;
+    edited[at + position] = value;
+    write_file_atomically(dir_.file("view.pt"), edited, true);
+    const std::string e = testing::message_of<IoError>([&] { load_dataset(dir_.file("view.pt")); });
+    EXPECT_NE(e.find("view.pt: field 'states' reaches byte"), std::string::npos) << e;
+    EXPECT_NE(e.find("of a storage of 80 bytes (edited or truncated)"), std::string::npos) << e;
+  }
+}
+
+// The task a file describes is one a learner can use, and the registered one where it names one.
+TEST_F(BadDatasetFile, RefusesTasksThatCannotBeOrAreNotTheOnesTheyName) {
+  auto with_meta = [&](const std::function<void(nlohmann::json&)>& edit) {
+    return error_after([&](auto& d) {
+      nlohmann::json meta = nlohmann::json::parse(d.at("meta").toStringRef());
+      edit(meta);
+      d.insert_or_assign("meta", meta.dump());
+    });
+  };
+  std::string e = with_meta([](nlohmann::json& m) { m["state_variables"][0]["low"] = 20.0; });  // p: [20, 10]
+  EXPECT_NE(e.find("variable 'p' has bounds [20, 10], which need finite low < high"), std::string::npos) << e;
+  e = with_meta([](nlohmann::json& m) { m["env"] = "mc3d"; });  // mc3d's name on the toy task's variables
+  EXPECT_NE(e.find("it names task 'mc3d' but is not that task (2 state variables vs 4"), std::string::npos) << e;
+  e = with_meta([](nlohmann::json& m) { m["env"] = ""; });
+  EXPECT_NE(e.find("the task has no name"), std::string::npos) << e;
+  e = with_meta([](nlohmann::json& m) { m.erase("env"); });
+  EXPECT_NE(e.find("bad.pt: meta.env does not name a task"), std::string::npos) << e;
+  e = with_meta([](nlohmann::json& m) { m["state_variables"][1]["name"] = "p"; });
+  EXPECT_NE(e.find("two state variables are named 'p'"), std::string::npos) << e;
 }
 
 TEST_F(BadDatasetFile, RefusesTruncatedAndForeignFiles) {

@@ -126,6 +126,9 @@ TransitionDataset load_dataset(const std::string& path) {
     data.episodes = meta.at("episodes").get<long>();
   } catch (const nlohmann::json::exception& e) {
     throw IoError(fmt::format("{}: bad meta: {}", path, e.what()));
+  } catch (const InputError& e) {  // a task no learner can use, or JSON refused
+    const std::string what = e.what();
+    throw IoError(what.rfind(path, 0) == 0 ? what : fmt::format("{}: bad meta: {}", path, what));
   }
   if (!dict.contains("actions")) throw IoError(fmt::format("{}: missing field 'actions'", path));
   const torch::Tensor actions = dict.at("actions").isTensor() ? dict.at("actions").toTensor() : torch::Tensor();
