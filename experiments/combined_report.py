@@ -3,22 +3,24 @@ RESULTS/keepaway/report.md (whichever exist), with a table of H1-H5 in both doma
 
 usage: combined_report.py RESULTS
 """
-import json
 import os
 import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from report_common import write_text  # noqa: E402
+from script_files import check_files, open_input, read_json, run  # noqa: E402
 
 DOMAINS = (("mc", "Mountain Car"), ("keepaway", "Keepaway"))
 
 
 def main(results):
+    check_files(inputs=[(f"{folder}/{name}", os.path.join(results, folder, name)) for folder, _ in DOMAINS for name in ("summary.json", "report.md")],
+                outputs=[("report.md", os.path.join(results, "report.md"))])
     present = [(folder, title) for folder, title in DOMAINS if os.path.exists(os.path.join(results, folder, "summary.json"))]
     if not present:
         sys.exit(f"combined_report: no summary.json under {results}/mc or {results}/keepaway")
-    summaries = {folder: json.load(open(os.path.join(results, folder, "summary.json"))) for folder, _ in present}
+    summaries = {folder: read_json(os.path.join(results, folder, "summary.json")) for folder, _ in present}
     lines = ["# GAME: both domains of the paper", "",
              "Each section below is its domain's own report (also in " + ", ".join(f"`{f}/report.md`" for f, _ in present) + ").", "",
              "## Hypotheses in both domains", "", "| hypothesis | " + " | ".join(t for _, t in present) + " |",
@@ -31,7 +33,8 @@ def main(results):
             cells.append("-" if h is None else ("supported" if h["supported"] else "not supported"))
         lines.append(f"| {hid} | " + " | ".join(cells) + " |")
     for folder, _ in present:
-        text = open(os.path.join(results, folder, "report.md")).read()
+        with open_input(os.path.join(results, folder, "report.md")) as f:
+            text = f.read()
         # Headings one level down; figures relative to RESULTS.
         text = re.sub(r"^(#+) ", lambda m: "#" + m.group(1) + " ", text, flags=re.M)
         text = re.sub(r"\]\((figure\d\.png)\)", rf"]({folder}/\1)", text)
@@ -40,4 +43,6 @@ def main(results):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    if len(sys.argv) != 2:
+        sys.exit("usage: combined_report.py RESULTS")
+    run("combined_report", main, sys.argv[1])

@@ -7,12 +7,12 @@ hand-coded one and the paper fitness's, the candidates) and OUT/scatter-OBJECTIV
 score against each benefit, one point per candidate). Statistics come from summary.json
 (computed in C++).
 """
-import json
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from report_common import hypothesis_lines, plt, rank_sum_lines, save, write_text  # noqa: E402
+from script_files import check_files, read_json, run  # noqa: E402
 
 UNITS = {"mountain-car": {"time_to_threshold": "steps to threshold", "jump_start": "mean steps, first episodes",
                           "area_under_curve": "mean steps per episode"},
@@ -42,8 +42,8 @@ def scatter(out, summary, objective):
 
 
 def main(out):
-    with open(os.path.join(out, "summary.json")) as f:
-        summary = json.load(f)
+    check_files(inputs=[("summary.json", os.path.join(out, "summary.json"))], outputs=[("report.md", os.path.join(out, "report.md"))])
+    summary = read_json(os.path.join(out, "summary.json"))
     for objective in summary["objectives"]:
         scatter(out, summary, objective)
     sign = summary["benefit_sign"]
@@ -85,4 +85,4 @@ def main(out):
 if __name__ == "__main__":
     if len(sys.argv) != 2:
         sys.exit("usage: h5_report.py OUT_DIR")
-    main(sys.argv[1])
+    run("h5_report", main, sys.argv[1])

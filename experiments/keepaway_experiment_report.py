@@ -7,13 +7,13 @@ OUT/figure4.png (episode seconds against simulated hours: each trial's mean over
 window, mean over trials; right panel shifted by the source keepers' hours). Statistics come
 from summary.json (computed in C++).
 """
-import json
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from report_common import hypothesis_lines, map_elites_lines, mean_curve, plt, rank_sum_lines, save, searches_of, write_text  # noqa: E402
 from table1_report import display_name as name, on_paper_fitness  # noqa: E402  (the searchers' names, one list for every report)
+from script_files import check_files, read_json, run  # noqa: E402
 
 
 
@@ -73,7 +73,7 @@ def table2_lines(summary):
 
 def network_lines(out):
     """Test 1 - MSE of each of the target's networks (action x variable), from models.report.json."""
-    report = json.load(open(os.path.join(out, "models.report.json")))
+    report = read_json(os.path.join(out, "models.report.json"))
     networks = report["networks"]
     actions = list(dict.fromkeys(n["action"] for n in networks))
     variables = list(dict.fromkeys(n["variable"] for n in networks))
@@ -104,7 +104,9 @@ def transfer_lines(summary):
 
 
 def main(out):
-    summary = json.load(open(os.path.join(out, "summary.json")))
+    check_files(inputs=[(name, os.path.join(out, name)) for name in ("summary.json", "models.report.json")],
+                outputs=[(name, os.path.join(out, name)) for name in ("report.md", "figure2.png", "figure4.png", "map_elites.png")])
+    summary = read_json(os.path.join(out, "summary.json"))
     cfg = summary["config"]
     searches = searches_of(out, summary["table2"])
     figure2(out, summary, searches)
@@ -126,4 +128,6 @@ def main(out):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    if len(sys.argv) != 2:
+        sys.exit("usage: keepaway_experiment_report.py OUT_DIR")
+    run("keepaway_experiment_report", main, sys.argv[1])

@@ -8,11 +8,13 @@ achieved within the training budget without transfer") gives here.
 """
 import csv
 import glob
-import json
 import math
 import os
 import statistics
 import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_files import check_files, open_input, read_json, run, save_figure, write_text  # noqa: E402
 
 # Stone, Kuhlmann, Taylor & Liu (2006), 3v2 on 20 x 20 m; recalled, see ANCHORS.md.
 PUBLISHED_3V2_20X20 = {"random": 5.5, "hold": 4.8, "handcoded": 9.6}
@@ -22,14 +24,9 @@ WINDOW = 1000  # episodes, as the paper's learning curves and threshold
 LABELS = {"random": "random", "hold": "always hold", "handcoded": "hand-coded"}
 
 
-def load(path):
-    with open(path) as f:
-        return json.load(f)
-
-
 def curve(path):
     """(sim_hours, seconds) per episode."""
-    with open(path) as f:
+    with open_input(path) as f:
         rows = list(csv.DictReader(f))
     return [float(r["sim_hours"]) for r in rows], [float(r["seconds"]) for r in rows]
 
@@ -58,7 +55,7 @@ def runs(out, env, weights):
     found = []
     for path in sorted(glob.glob(os.path.join(out, f"curve_{env}_{weights}_*.csv"))):
         seed = path.rsplit("_", 1)[1].split(".")[0]
-        found.append((seed, curve(path), load(os.path.join(out, f"greedy_{env}_{weights}_{seed}.json"))))
+        found.append((seed, curve(path), read_json(os.path.join(out, f"greedy_{env}_{weights}_{seed}.json"))))
     return found
 
 
@@ -73,7 +70,7 @@ def fixed_policies(out):
             if not os.path.exists(path):
                 cells.append("-")
                 continue
-            r = load(path)
+            r = read_json(path)
             fixed[(env, policy)] = r
             cell = f"{r['mean_seconds']:.2f} ± {r['stderr_seconds']:.2f}"
             if env == "keepaway-3v2-20x20":
@@ -109,10 +106,10 @@ def plot(path, title, series, hlines, ylabel):
     ax.legend(loc="upper left", fontsize=8)
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    tmp = path + ".tmp"
-    fig.savefig(tmp, dpi=110, format="png")
-    plt.close(fig)
-    os.replace(tmp, path)
+    try:
+        save_figure(fig, path, dpi=110)
+    finally:
+        plt.close(fig)
     return True
 
 
@@ -182,20 +179,17 @@ def learning_4v3(out, fixed):
     return lines
 
 
-def main():
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    out = sys.argv[1]
+def main(out):
+    check_files(outputs=[(name, os.path.join(out, name)) for name in ("report.md", "learning_3v2.png", "learning_4v3.png")])
     fixed, lines = fixed_policies(out)
     lines = ["# Keepaway on Box2D beside the published figures", ""] + lines
     lines += learning_3v2(out, fixed)
     lines += learning_4v3(out, fixed)
-    tmp = os.path.join(out, ".report.md.tmp")
-    with open(tmp, "w") as f:
-        f.write("\n".join(lines))
-    os.replace(tmp, os.path.join(out, "report.md"))
+    write_text(os.path.join(out, "report.md"), "\n".join(lines))
     print(os.path.join(out, "report.md"))
 
 
 if __name__ == "__main__":
-    main()
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    run("keepaway_report", main, sys.argv[1])

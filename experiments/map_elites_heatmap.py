@@ -10,7 +10,6 @@ cell shows the best elite over all trials and how many trials filled it. Empty c
 blank. Needs matplotlib (Debian: python3-matplotlib; run with /usr/bin/python3).
 """
 import argparse
-import json
 import os
 import sys
 
@@ -19,6 +18,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.patheffects as patheffects  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_files import check_files, read_json, run as run_script, save_figure  # noqa: E402
 
 
 def cells_of(run, trial):
@@ -61,9 +63,10 @@ def draw_heatmap(run, out_png, trial=None, origin="the search"):
                  f"{run.get('fes', '?')} FEs, {which}", fontsize=9)
     fig.colorbar(image, ax=ax, label="elite fitness")
     fig.tight_layout()
-    fig.savefig(out_png + ".tmp.png", dpi=120)
-    plt.close(fig)
-    os.replace(out_png + ".tmp.png", out_png)
+    try:
+        save_figure(fig, out_png, dpi=120)
+    finally:
+        plt.close(fig)
     return len(cells)
 
 
@@ -73,14 +76,14 @@ def main(argv):
     parser.add_argument("out_png")
     parser.add_argument("--trial", type=int, default=None, help="one trial's archive (0-based); default: the best over trials")
     args = parser.parse_args(argv)
-    with open(args.search_json) as f:
-        run = json.load(f)
+    check_files(inputs=[("SEARCH.json", args.search_json)], outputs=[("OUT.png", args.out_png)])
+    search = read_json(args.search_json)
     try:
-        cells = draw_heatmap(run, args.out_png, args.trial, args.search_json)
+        cells = draw_heatmap(search, args.out_png, args.trial, args.search_json)
     except ValueError as e:
-        sys.exit(str(e))
+        sys.exit(f"map_elites_heatmap: error: {e}")
     print(f"wrote {args.out_png}: {cells} cells")
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    run_script("map_elites_heatmap", main, sys.argv[1:])

@@ -8,13 +8,13 @@ shifted by the source agent's episodes). Statistics, the agents' settings and th
 grids come from summary.json (computed in C++).
 """
 import glob
-import json
 import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from report_common import hypothesis_lines, map_elites_lines, mean_curve, plt, rank_sum_lines, save, searches_of, write_text  # noqa: E402
 from table1_report import display_name, on_paper_fitness, table1_lines  # noqa: E402  (one Table I for both drivers)
+from script_files import check_files, read_json, run  # noqa: E402
 
 
 def moving_average(values, window=10):
@@ -89,7 +89,9 @@ def curve_lines(summary):
 
 
 def main(out):
-    summary = json.load(open(os.path.join(out, "summary.json")))
+    check_files(inputs=[("summary.json", os.path.join(out, "summary.json"))],
+                outputs=[(name, os.path.join(out, name)) for name in ("report.md", "figure1.png", "figure3.png", "map_elites.png")])
+    summary = read_json(os.path.join(out, "summary.json"))
     searches = searches_of(out, summary["table1"])
 
     fig, ax = plt.subplots(figsize=(7, 4))
@@ -104,7 +106,7 @@ def main(out):
     offset = summary["source_episodes_offset"]
     fig, axes = plt.subplots(1, 2, figsize=(12, 4), sharey=True)
     for row in summary["transfer"]:
-        curves = [moving_average(json.load(open(f))["steps"]) for f in sorted(glob.glob(os.path.join(out, "transfer", row["agent"], "trial-*.json")))]
+        curves = [moving_average(read_json(f)["steps"]) for f in sorted(glob.glob(os.path.join(out, "transfer", row["agent"], "trial-*.json")))]
         curve = mean_curve(curves)
         axes[0].plot(range(1, len(curve) + 1), curve, label=row["agent"])
         shift = 0 if row["agent"] == "no-transfer" else offset
@@ -156,4 +158,6 @@ def main(out):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    if len(sys.argv) != 2:
+        sys.exit("usage: mountain_car_report.py OUT_DIR")
+    run("mountain_car_report", main, sys.argv[1])

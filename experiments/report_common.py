@@ -1,5 +1,5 @@
-"""What both domains' report scripts share: atomic writes of figures and text, mean curves."""
-import json
+"""What both domains' report scripts share: atomic writes of figures and text (by the file rules
+of script_files.py), mean curves, the searches of a run folder and the report's common tables."""
 import os
 
 import matplotlib
@@ -7,18 +7,19 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+import script_files  # noqa: E402
+
 
 def save(fig, path):
     fig.tight_layout()
-    fig.savefig(path + ".tmp.png", dpi=110)
-    os.replace(path + ".tmp.png", path)
-    plt.close(fig)
+    try:
+        script_files.save_figure(fig, path, dpi=110)
+    finally:
+        plt.close(fig)
 
 
 def write_text(path, lines):
-    with open(path + ".tmp", "w") as f:
-        f.write("\n".join(lines))
-    os.replace(path + ".tmp", path)
+    script_files.write_text(path, "\n".join(lines))
 
 
 def mean_curve(curves):
@@ -29,7 +30,7 @@ def mean_curve(curves):
 def searches_of(out, table):
     """Every searcher's JSON of a run folder, in the order of the summary's search table (the
     registry's order; the config's "searchers" object has none)."""
-    return {row["algorithm"]: json.load(open(os.path.join(out, "search", f"{row['algorithm']}.json"))) for row in table}
+    return {row["algorithm"]: script_files.read_json(os.path.join(out, "search", f"{row['algorithm']}.json")) for row in table}
 
 
 def map_elites_lines(out, searches):

@@ -4,10 +4,12 @@ usage: table1_report.py OUT_DIR [SECONDS]
 Reads OUT/{game,rmhc,master}.json and OUT/hand_coded.json; writes OUT/table1.md and, when
 matplotlib is available, OUT/figure1.png (else a note in the table says it is missing).
 """
-import json
 import os
 import sys
 from statistics import mean
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from script_files import check_files, read_json, run, save_figure, write_text  # noqa: E402
 
 PAPER = {  # Table I of the paper: mean comparisons and FEs before the best was found
     "game": {"comparisons": 2150.2, "fes": 145.4, "fitness": 0.999949},
@@ -72,8 +74,10 @@ def table1_lines(runs, hand_fitness):
 
 
 def main(out, seconds=None):
-    runs = {a: json.load(open(os.path.join(out, f"{a}.json"))) for a in ("game", "rmhc", "master")}
-    hand = json.load(open(os.path.join(out, "hand_coded.json")))
+    check_files(inputs=[(f"{a}.json", os.path.join(out, f"{a}.json")) for a in ("game", "rmhc", "master", "hand_coded")],
+                outputs=[(name, os.path.join(out, name)) for name in ("table1.md", "figure1.png")])
+    runs = {a: read_json(os.path.join(out, f"{a}.json")) for a in ("game", "rmhc", "master")}
+    hand = read_json(os.path.join(out, "hand_coded.json"))
     lines = ["# Table I: Mountain Car (MC2D -> MC3D)", ""] + table1_lines(runs, hand["fitness"])
 
     figure = os.path.join(out, "figure1.png")
@@ -93,17 +97,19 @@ def main(out, seconds=None):
         ax.set_title("Figure 1: Mountain Car")
         ax.legend()
         fig.tight_layout()
-        fig.savefig(figure + ".tmp.png", dpi=120)
-        os.replace(figure + ".tmp.png", figure)
+        try:
+            save_figure(fig, figure, dpi=120)
+        finally:
+            plt.close(fig)
         lines.append("![Figure 1](figure1.png)")
     except ImportError:
         lines.append("(figure1.png not drawn: matplotlib is missing; apt-get install python3-matplotlib and use /usr/bin/python3)")
     if seconds:
         lines += ["", f"Whole run: {seconds} s."]
-    with open(os.path.join(out, "table1.md.tmp"), "w") as f:
-        f.write("\n".join(lines) + "\n")
-    os.replace(os.path.join(out, "table1.md.tmp"), os.path.join(out, "table1.md"))
+    write_text(os.path.join(out, "table1.md"), "\n".join(lines) + "\n")
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else None)
+    if len(sys.argv) not in (2, 3):
+        sys.exit("usage: table1_report.py OUT_DIR [SECONDS]")
+    run("table1_report", main, *sys.argv[1:])

@@ -10,7 +10,10 @@ import argparse
 import json
 import os
 import sys
-import tempfile
+
+# The file rules every script keeps (experiments/script_files.py), found beside this checkout's tools/.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "experiments"))
+from script_files import FileRuleError, check_files, open_input, run, save_figure, write_text  # noqa: E402
 
 PAGE = r"""<!doctype html>
 <html><head><meta charset="utf-8"><title>Keepaway trace: __TITLE__</title>
@@ -66,57 +69,38 @@ requestAnimationFrame(frame);
 
 
 def read_trace(path):
-    try:
-        with open(path) as f:
+    with open_input(path) as f:
+        try:
             lines = [line for line in f if line.strip()]
-    except OSError as e:
-        sys.exit(f"keepaway_viewer: error: {path}: {e.strerror}")
+        except UnicodeDecodeError as e:
+            raise FileRuleError(path, f"not a text file ({e})") from None
     if not lines:
-        sys.exit(f"keepaway_viewer: error: {path}: empty file")
+        raise FileRuleError(path, "empty file")
     try:
         header = json.loads(lines[0])
         rows = [json.loads(line) for line in lines[1:]]
     except json.JSONDecodeError as e:
-        sys.exit(f"keepaway_viewer: error: {path}: not JSON lines ({e})")
-    if header.get("format") != "game-keepaway-trace":
-        sys.exit(f"keepaway_viewer: error: {path}: not a Keepaway trace (format {header.get('format')!r})")
+        raise FileRuleError(path, f"not JSON lines ({e})") from None
+    if not isinstance(header, dict) or header.get("format") != "game-keepaway-trace":
+        raise FileRuleError(path, f"not a Keepaway trace (format {header.get('format') if isinstance(header, dict) else None!r})")
     if header.get("version") != 1:
-        sys.exit(f"keepaway_viewer: error: {path}: trace version {header.get('version')} (this viewer reads 1)")
+        raise FileRuleError(path, f"trace version {header.get('version')} (this viewer reads 1)")
     return header, rows
 
 
-def write_atomically(path, write):
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=os.path.splitext(path)[1])
-    os.close(fd)
-    try:
-        write(tmp)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
-
-
-def write_html(header, rows, path):
+def page(header, rows):
     data = json.dumps({"header": header, "rows": rows}, separators=(",", ":")).replace("</", "<\\/")
-    page = PAGE.replace("__TITLE__", header["env"]).replace("__DATA__", data)
-
-    def write(tmp):
-        with open(tmp, "w") as f:
-            f.write(page)
-
-    write_atomically(path, write)
+    return PAGE.replace("__TITLE__", header["env"]).replace("__DATA__", data)
 
 
-def write_png(header, rows, path, episode):
+def write_png(header, rows, path, episode, trace):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     cycles = [r for r in rows if r.get("episode") == episode and "ball" in r]
     if not cycles:
-        sys.exit(f"keepaway_viewer: error: no cycles of episode {episode} in the trace")
+        raise FileRuleError(trace, f"no cycles of episode {episode} (--episode) to draw")
     size = header["field_size"]
     fig, ax = plt.subplots(figsize=(6, 6))
     ax.set_facecolor("#2e7d32")
@@ -136,11 +120,8 @@ def write_png(header, rows, path, episode):
     if end:
         title += f": {end['seconds']} s, {end['end']}"
     ax.set_title(title)
-
-    def write(tmp):
-        fig.savefig(tmp, dpi=100, format="png")
-
-    write_atomically(path, write)
+    save_figure(fig, path, dpi=100)
+    plt.close(fig)
 
 
 def main():
@@ -151,15 +132,16 @@ def main():
     parser.add_argument("--episode", type=int, default=0, help="episode for --png (default 0)")
     parser.add_argument("--max-episodes", type=int, default=20, help="episodes to put in the page (default 20)")
     args = parser.parse_args()
+    out = args.out or os.path.splitext(args.trace)[0] + ".html"
+    check_files(inputs=[("TRACE", args.trace)], outputs=[("-o", out), ("--png", args.png)])
     header, rows = read_trace(args.trace)
     rows = [r for r in rows if r.get("episode", 0) < args.max_episodes]
-    out = args.out or os.path.splitext(args.trace)[0] + ".html"
-    write_html(header, rows, out)
+    write_text(out, page(header, rows))
     print(out)
     if args.png:
-        write_png(header, rows, args.png, args.episode)
+        write_png(header, rows, args.png, args.episode, args.trace)
         print(args.png)
 
 
 if __name__ == "__main__":
-    main()
+    run("keepaway_viewer", main)

@@ -12,12 +12,16 @@ import argparse
 import json
 import os
 import subprocess
+import sys
 import tempfile
 import time
 
 import numpy as np
 
 import gamerl
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from script_files import write_text  # noqa: E402  (the scripts' file rules)
 
 
 def timed(fn, min_seconds=1.0):
@@ -63,8 +67,8 @@ def keepaway(episodes=2000):
 def fitness(game, work):
     source, target, models, grid = (os.path.join(work, f) for f in ("source.pt", "target.pt", "models.pt", "grid.json"))
     if not os.path.exists(models):
-        with open(grid, "w") as f:  # 20 networks 4-20-1, as the paper's MC3D bank
-            json.dump({"hidden_layers": [[20]], "activations": ["tanh"], "learning_rates": [0.01], "epochs": [10], "refit_restarts": 1}, f)
+        # 20 networks 4-20-1, as the paper's MC3D bank
+        write_text(grid, json.dumps({"hidden_layers": [[20]], "activations": ["tanh"], "learning_rates": [0.01], "epochs": [10], "refit_restarts": 1}))
         for args in (["data", "collect", "--env", "mc2d", "--episodes", "100", "--train", "--seed", "1", "--out", source],
                      ["data", "collect", "--env", "mc3d", "--episodes", "50", "--random", "--seed", "1", "--out", target],
                      ["models", "train", "--data", target, "--out", models, "--grid", grid, "--folds", "0"]):

@@ -10,8 +10,15 @@ import csv
 import io
 import json
 import os
+import resource
+import signal
+import socket
+import stat
 import subprocess
+import sys
 import tempfile
+import textwrap
+import time
 import unittest
 
 import numpy as np
@@ -19,6 +26,7 @@ import numpy as np
 import gamerl
 
 GAME = os.environ.get("GAME_BINARY", "build/game")
+REPO = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
 
 def game(*args):
@@ -233,6 +241,150 @@ class MappingTools(unittest.TestCase):
             gamerl.load_mapping_problem(self.models, os.path.join(self.dir.name, "nothing.pt"))
         with self.assertRaisesRegex(ValueError, "both for"):
             gamerl.load_mapping_problem(self.models, self.target)
+
+
+
+VIEWER = os.path.join(REPO, "tools", "keepaway_viewer.py")
+HEATMAP = os.path.join(REPO, "experiments", "map_elites_heatmap.py")
+# Each report script and the report it writes into its folder.
+REPORTS = (("combined_report", "report.md"), ("h5_report", "report.md"), ("keepaway_experiment_report", "report.md"),
+           ("keepaway_report", "report.md"), ("mountain_car_report", "report.md"), ("table1_report", "table1.md"))
+
+
+def _bounded_memory():
+    # A script that reads /dev/zero whole fails here with MemoryError instead of taking the machine.
+    resource.setrlimit(resource.RLIMIT_AS, (4 << 30, 4 << 30))
+
+
+def script(path, *args):
+    """Runs one of our Python scripts with an argument list (no shell); a hang fails the test."""
+    return subprocess.run([sys.executable, path, *args], capture_output=True, text=True, timeout=120, preexec_fn=_bounded_memory)
+
+
+def keepaway_trace(path, env="keepaway-3v2"):
+    """A small trace from `game env rollout`, its env renamed to `env`; returns its rows."""
+    game("env", "rollout", "--env", "keepaway-3v2", "--policy", "random", "--episodes", "2", "--seed", "1", "--trace", path)
+    with open(path) as f:
+        rows = [json.loads(line) for line in f if line.strip()]
+    rows[0]["env"] = env
+    with open(path, "w") as f:
+        f.write("".join(json.dumps(r) + "\n" for r in rows))
+    return rows
+
+
+class ScriptFileRules(unittest.TestCase):
+    """The Python scripts keep the C++ side's file rules (experiments/script_files.py): inputs are
+    regular files; outputs are regular files or new paths, never an input; writes are atomic."""
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+        self.trace = self.path("trace.jsonl")
+        keepaway_trace(self.trace)
+        self.search = self.path("search.json")
+        with open(self.search, "w") as f:
+            json.dump({"algorithm": "map-elites", "trials": [{"archive": [{"descriptors": [1, 2], "fitness": 0.9}]}]}, f)
+        self.socket = socket.socket(socket.AF_UNIX)
+        self.socket.bind(self.path("socket"))
+        os.mkfifo(self.path("fifo"))
+        os.mkdir(self.path("folder"))
+
+    def tearDown(self):
+        self.socket.close()
+        self.tmp.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def assert_refused(self, run, script_name, path, what):
+        lines = run.stderr.strip().splitlines()
+        self.assertNotEqual(run.returncode, 0, run.stdout)
+        self.assertEqual(len(lines), 1, run.stderr[-2000:])
+        self.assertTrue(lines[0].startswith(f"{script_name}: error: {path}: "), lines[0])
+        self.assertIn(what, lines[0])
+
+    def content(self, path):
+        with open(path, "rb") as f:
+            return f.read()
+
+    def test_an_output_that_is_not_a_regular_file_is_refused_and_left_alone(self):
+        for name, kind, test in (("fifo", "FIFO", stat.S_ISFIFO), ("socket", "socket", stat.S_ISSOCK), ("folder", "folder", stat.S_ISDIR)):
+            out = self.path(name)
+            self.assert_refused(script(VIEWER, self.trace, "-o", out), "keepaway_viewer", out, kind)
+            self.assert_refused(script(VIEWER, self.trace, "-o", self.path("page.html"), "--png", out), "keepaway_viewer", out, kind)
+            self.assert_refused(script(HEATMAP, self.search, out), "map_elites_heatmap", out, kind)
+            self.assertTrue(test(os.stat(out).st_mode), name)
+        self.assertFalse(os.path.exists(self.path("page.html")))  # refused before any work
+        os.symlink("fifo", self.path("to-fifo"))
+        self.assert_refused(script(VIEWER, self.trace, "-o", self.path("to-fifo")), "keepaway_viewer", self.path("to-fifo"), "through the symlink")
+
+    def test_an_output_over_an_input_or_another_output_is_refused_before_any_work(self):
+        trace = self.content(self.trace)
+        os.link(self.trace, self.path("hard-link"))
+        os.symlink("trace.jsonl", self.path("soft-link"))
+        for out in (self.trace, self.path("hard-link"), self.path("soft-link"), os.path.join(self.dir, "folder", "..", "trace.jsonl")):
+            self.assert_refused(script(VIEWER, self.trace, "-o", out), "keepaway_viewer", out, "-o and TRACE name the same file")
+        self.assert_refused(script(VIEWER, self.trace, "--png", self.trace), "keepaway_viewer", self.trace, "--png and TRACE")
+        self.assert_refused(script(VIEWER, self.path("trace.html")), "keepaway_viewer", self.path("trace.html"), "")  # no such input
+        page = self.path("page.html")
+        self.assert_refused(script(VIEWER, self.trace, "-o", page, "--png", page), "keepaway_viewer", page, "-o and --png name the same file")
+        self.assertFalse(os.path.exists(page))
+        self.assertEqual(self.content(self.trace), trace)
+        search = self.content(self.search)
+        self.assert_refused(script(HEATMAP, self.search, self.search), "map_elites_heatmap", self.search, "name the same file")
+        self.assertEqual(self.content(self.search), search)
+
+    def test_a_symlinked_output_is_written_through_to_its_target(self):
+        os.symlink("page.html", self.path("link.html"))
+        run = script(VIEWER, self.trace, "-o", self.path("link.html"))
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertTrue(os.path.islink(self.path("link.html")))
+        self.assertIn(b"<canvas", self.content(self.path("page.html")))
+        self.assertEqual(sorted(os.listdir(self.dir)), ["fifo", "folder", "link.html", "page.html", "search.json", "socket", "trace.jsonl"])
+
+    def test_an_input_that_is_not_a_regular_file_is_refused_at_once(self):
+        for source, kind in ((self.path("fifo"), "FIFO"), ("/dev/zero", "character device"), (self.path("folder"), "folder")):
+            self.assert_refused(script(VIEWER, source, "-o", self.path("page.html")), "keepaway_viewer", source, kind)
+            self.assert_refused(script(HEATMAP, source, self.path("map.png")), "map_elites_heatmap", source, kind)
+        out = self.path("run")
+        os.mkdir(out)
+        os.mkfifo(os.path.join(out, "summary.json"))
+        for name in ("h5_report", "mountain_car_report", "keepaway_experiment_report"):
+            self.assert_refused(script(os.path.join(REPO, "experiments", f"{name}.py"), out), name, os.path.join(out, "summary.json"), "FIFO")
+
+    def test_every_report_script_refuses_a_fifo_as_its_report_before_any_work(self):
+        for name, report in REPORTS:
+            out = self.path(name)
+            os.mkdir(out)
+            os.mkfifo(os.path.join(out, report))
+            self.assert_refused(script(os.path.join(REPO, "experiments", f"{name}.py"), out), name, os.path.join(out, report), "FIFO")
+            self.assertEqual(os.listdir(out), [report])
+            self.assertTrue(stat.S_ISFIFO(os.stat(os.path.join(out, report)).st_mode))
+
+    def test_a_failed_or_interrupted_write_leaves_the_old_file_and_no_temporary(self):
+        sys.path.insert(0, os.path.join(REPO, "experiments"))
+        try:
+            import script_files
+        finally:
+            sys.path.pop(0)
+        out = self.path("out.txt")
+        with open(out, "w") as f:
+            f.write("old")
+
+        def half(error):
+            def write(f):
+                f.write("half of a new")
+                f.flush()
+                raise error
+            return write
+
+        for error in (RuntimeError("disk on fire"), KeyboardInterrupt()):
+            with self.assertRaises(type(error)):
+                script_files.write_atomically(out, half(error))
+            self.assertEqual(self.content(out), b"old")
+            self.assertEqual(sorted(os.listdir(self.dir)), ["fifo", "folder", "out.txt", "search.json", "socket", "trace.jsonl"])
+        script_files.write_text(out, "new")
+        self.assertEqual(self.content(out), b"new")
 
 
 if __name__ == "__main__":
