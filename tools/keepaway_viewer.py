@@ -7,8 +7,10 @@ optionally PNG snapshots of one episode's paths (needs python3-matplotlib).
   tools/keepaway_viewer.py trace.jsonl -o trace.html [--png paths.png --episode 0]
 """
 import argparse
+import html
 import json
 import os
+import re
 import sys
 
 # The file rules every script keeps (experiments/script_files.py), found beside this checkout's tools/.
@@ -88,9 +90,20 @@ def read_trace(path):
     return header, rows
 
 
+# JSON inside <script> must not close it or open markup: these become \u escapes, which JSON
+# and JavaScript read back as the same characters.
+_SCRIPT_UNSAFE = {"<": "\\u003c", ">": "\\u003e", "&": "\\u0026", "\u2028": "\\u2028", "\u2029": "\\u2029"}
+
+
+def script_json(value):
+    return re.sub("[<>&\u2028\u2029]", lambda m: _SCRIPT_UNSAFE[m.group()], json.dumps(value, separators=(",", ":")))
+
+
 def page(header, rows):
-    data = json.dumps({"header": header, "rows": rows}, separators=(",", ":")).replace("</", "<\\/")
-    return PAGE.replace("__TITLE__", header["env"]).replace("__DATA__", data)
+    """The HTML page: the title escaped as text, the trace as script-safe JSON, substituted in
+    one pass (so neither can bring in the other's placeholder)."""
+    values = {"TITLE": html.escape(str(header.get("env", "?"))), "DATA": script_json({"header": header, "rows": rows})}
+    return re.sub("__(TITLE|DATA)__", lambda m: values[m.group(1)], PAGE)
 
 
 def write_png(header, rows, path, episode, trace):

@@ -387,5 +387,26 @@ class ScriptFileRules(unittest.TestCase):
         self.assertEqual(self.content(out), b"new")
 
 
+class KeepawayViewerPage(unittest.TestCase):
+    def test_nothing_in_a_trace_becomes_markup_or_script_in_the_page(self):
+        with tempfile.TemporaryDirectory() as d:
+            hostile = "</title><script>alert(1)</script>"
+            rows = keepaway_trace(os.path.join(d, "t.jsonl"), env=hostile)
+            rows.append({"episode": 0, "note": "</script><script>alert(2)</script> & \u2028\u2029 <!--"})
+            with open(os.path.join(d, "t.jsonl"), "w") as f:
+                f.write("".join(json.dumps(r) + "\n" for r in rows))
+            run = script(VIEWER, os.path.join(d, "t.jsonl"), "-o", os.path.join(d, "t.html"))
+            self.assertEqual(run.returncode, 0, run.stderr)
+            with open(os.path.join(d, "t.html"), encoding="utf-8") as f:
+                page = f.read()
+        self.assertEqual(page.count("<script"), 1)
+        self.assertEqual(page.count("</script"), 1)
+        self.assertNotIn("<!--", page)
+        self.assertNotIn("\u2028", page)
+        self.assertIn("<title>Keepaway trace: &lt;/title&gt;&lt;script&gt;alert(1)&lt;/script&gt;</title>", page)
+        data = page[page.index("const trace = ") + len("const trace = "):page.index(";\nconst head")]
+        self.assertEqual(json.loads(data), {"header": rows[0], "rows": rows[1:]})  # the same data, read back by JSON (and JavaScript)
+
+
 if __name__ == "__main__":
     unittest.main()
