@@ -140,7 +140,7 @@ endforeach()
 
 # The gamerl Python package, through Debian's /usr/bin/python3: one ctest per test class.
 if(GAME_BUILD_PYTHON)
-  foreach(case GymnasiumStyle SameAsTheCli KeepawayAec MappingTools ScriptFileRules KeepawayViewerPage)
+  foreach(case GymnasiumStyle SameAsTheCli KeepawayAec MappingTools EnvRobustness ScriptFileRules KeepawayViewerPage)
     add_test(NAME gamerl.${case} COMMAND /usr/bin/python3 -m unittest -v test_gamerl.${case}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(gamerl.${case} PROPERTIES TIMEOUT 300 LABELS e2e

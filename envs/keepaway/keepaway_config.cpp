@@ -15,7 +15,9 @@ void KeepawayConfig::validate() const {
         fmt::format("keepaway: need {} <= takers < keepers <= {}, got {} keepers and {} takers", kMinTakers, kMaxKeepers, keepers, takers));
   if (!(field_size >= kMinFieldSize && field_size <= kMaxFieldSize))
     throw InputError(fmt::format("keepaway: field size must be in [{}, {}] m, got {}", kMinFieldSize, kMaxFieldSize, field_size));
-  if (!(max_episode_seconds > 0)) throw InputError(fmt::format("keepaway: max_episode_seconds must be > 0, got {}", max_episode_seconds));
+  // Finite and bounded: the cap becomes a cycle count (a long), which inf or 1e300 would overflow.
+  if (!(max_episode_seconds > 0 && max_episode_seconds <= kMaxEpisodeSeconds))
+    throw InputError(fmt::format("keepaway: max_episode_seconds must be in (0, {:g}], got {}", kMaxEpisodeSeconds, max_episode_seconds));
 }
 
 std::string KeepawayConfig::name() const {

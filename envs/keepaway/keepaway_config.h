@@ -21,6 +21,7 @@ struct KeepawayConfig {
   static constexpr double kMinFieldSize = 10.0;  // m
   static constexpr double kMaxFieldSize = 60.0;  // m
   static constexpr double kDefaultFieldSize = 25.0;
+  static constexpr double kMaxEpisodeSeconds = 1e9;  // about 32 years of simulated play
 
   // Throws InputError naming the field and value at fault.
   void validate() const;

@@ -7,12 +7,16 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <optional>
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 #include "envs/keepaway/keepaway_config.h"
 #include "envs/keepaway/keeper_policy.h"
 #include "envs/registry.h"
 #include "python/errors.h"
+#include "python/one_thread_at_a_time.h"
 #include "python/task_dict.h"
 #include "rl/episode_runner.h"
 #include "util/errors.h"
@@ -28,34 +32,62 @@ py::array_t<double> to_array(const std::vector<double>& values) {
   return py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
 }
 
+std::string not_thread_safe(const std::string& env) {
+  return "this " + env + " env is being stepped by another thread; an env is not thread-safe: give each thread its own";
+}
+
+// Gymnasium's order of calls: step only inside an episode that reset started and that has not
+// ended (stepping on would run from a terminal state).
+void check_running(bool running, bool ever_reset) {
+  if (!ever_reset) throw std::runtime_error("step() called before reset(): call env.reset() to start an episode");
+  if (!running) throw std::runtime_error("step() called after the episode ended (terminated or truncated): call env.reset() to start another");
+}
+
 // One step-based environment (Mountain Car).
 class StepEnv {
  public:
   StepEnv(const std::string& name, int max_steps) : env_(make_environment(name, EnvironmentOptions{max_steps})) {}
 
   py::dict spec() const { return task_dict(env_->spec()); }
-  py::array_t<double> reset(std::uint64_t seed) { return to_array(env_->reset(seed)); }
-  py::array_t<double> reset_to(const std::vector<double>& state) { return to_array(env_->reset_to(state)); }
-  py::tuple step(int action) {
-    env_->step_into(action, result_);
+  py::array_t<double> reset(std::uint64_t seed) {
+    const auto claim = in_use_.claim();
+    const auto observation = to_array(env_->reset(seed));
+    started();
+    return observation;
+  }
+  py::array_t<double> reset_to(const std::vector<double>& state) {
+    const auto claim = in_use_.claim();
+    const auto observation = to_array(env_->reset_to(state));
+    started();
+    return observation;
+  }
+  py::tuple step(std::int64_t action) {
+    const auto claim = in_use_.claim();
+    check_running(running_, ever_reset_);
+    env_->step_into(checked_action(action), result_);
+    running_ = !(result_.terminated || result_.truncated);
     return py::make_tuple(to_array(result_.observation), result_.reward, result_.terminated, result_.truncated);
   }
   // Runs `actions` in turn until they run out or the episode ends; the arrays hold the steps
-  // taken. With `autoreset`, an ended episode restarts from the start distribution (seed
-  // derive_seed(reset_seed, kEpisodeStream, k) for the k-th restart) and the actions go on.
-  py::tuple step_many(const py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>& actions, bool autoreset, std::uint64_t reset_seed) {
+  // taken. Every action is checked as step checks it before any is taken. With `autoreset`, an
+  // ended episode restarts from the start distribution and the actions go on: the k-th restart
+  // of the call starts episode `episode` + k, seeded derive_seed(reset_seed, kEpisodeStream,
+  // episode + k) as reset() numbers episodes, so consecutive calls go on with the sequence.
+  py::tuple step_many(const py::array_t<std::int64_t, py::array::c_style>& actions, bool autoreset, std::uint64_t reset_seed, std::uint64_t episode) {
+    const auto claim = in_use_.claim();
+    check_running(running_, ever_reset_);
     const auto n = static_cast<std::size_t>(actions.size());
+    const std::int64_t* a = actions.data();
+    for (std::size_t i = 0; i < n; ++i) checked_action(a[i], i);
     const auto v = static_cast<std::size_t>(env_->num_state_variables());
     py::array_t<double> observations({static_cast<py::ssize_t>(n), static_cast<py::ssize_t>(v)});
     py::array_t<double> rewards(static_cast<py::ssize_t>(n));
     py::array_t<bool> terminated(static_cast<py::ssize_t>(n)), truncated(static_cast<py::ssize_t>(n));
-    const std::int64_t* a = actions.data();
     double* obs = observations.mutable_data();
     double* rew = rewards.mutable_data();
     bool* term = terminated.mutable_data();
     bool* trunc = truncated.mutable_data();
     std::size_t taken = 0;
-    std::uint64_t episode = 0;
     {
       py::gil_scoped_release release;
       for (; taken < n; ++taken) {
@@ -67,6 +99,7 @@ class StepEnv {
         if (result_.terminated || result_.truncated) {
           if (!autoreset) {
             ++taken;
+            running_ = false;
             break;
           }
           env_->reset(derive_seed(reset_seed, kEpisodeStream, ++episode));
@@ -81,8 +114,19 @@ class StepEnv {
   }
 
  private:
+  // The action as an int, or InputError (ValueError) as the env itself words it; `index` names
+  // its place in a step_many array.
+  int checked_action(std::int64_t action, std::optional<std::size_t> index = std::nullopt) const {
+    if (action >= 0 && action < env_->num_actions()) return static_cast<int>(action);
+    throw InputError(fmt::format("{}: action {} out of range 0..{}{}", env_->spec().name, action, env_->num_actions() - 1,
+                                 index ? fmt::format(" (actions[{}])", *index) : ""));
+  }
+  void started() { running_ = ever_reset_ = true; }
+
   std::unique_ptr<Environment> env_;
   StepResult result_;
+  bool ever_reset_ = false, running_ = false;
+  OneThreadAtATime in_use_{not_thread_safe("Mountain Car")};
 };
 
 // Keepaway as the SMDP: decider(), state() from its view, act(action).
@@ -94,17 +138,48 @@ class Keepaway {
   int keepers() const { return task_.config().keepers; }
   int takers() const { return task_.config().takers; }
   double field_size() const { return task_.config().field_size; }
-  void reset(std::uint64_t seed) { task_.reset(seed); }
-  void act(int action) { task_.act(action); }
-  bool done() const { return task_.done(); }
-  std::string end() const { return episode_end_name(task_.end()); }
-  int decider() const { return task_.decider(); }
-  py::array_t<double> state() const { return to_array(task_.state()); }
-  std::vector<int> teammates() const { return task_.teammates(); }
-  long cycle() const { return task_.cycle(); }
-  double seconds() const { return task_.seconds(); }
+  void reset(std::uint64_t seed) {
+    const auto claim = in_use_.claim();
+    task_.reset(seed);
+    ever_reset_ = true;
+  }
+  void act(int action) {
+    const auto claim = in_use_.claim();
+    check_running(!task_.done(), ever_reset_);
+    py::gil_scoped_release release;
+    task_.act(action);
+  }
+  bool done() const {
+    const auto claim = in_use_.claim();
+    return task_.done();
+  }
+  std::string end() const {
+    const auto claim = in_use_.claim();
+    return episode_end_name(task_.end());
+  }
+  int decider() const {
+    const auto claim = in_use_.claim();
+    return task_.decider();
+  }
+  py::array_t<double> state() const {
+    const auto claim = in_use_.claim();
+    return to_array(task_.state());
+  }
+  std::vector<int> teammates() const {
+    const auto claim = in_use_.claim();
+    return task_.teammates();
+  }
+  long cycle() const {
+    const auto claim = in_use_.claim();
+    return task_.cycle();
+  }
+  double seconds() const {
+    const auto claim = in_use_.claim();
+    return task_.seconds();
+  }
   // Positions [N + M + 1, 2] (keepers, takers, the ball) and facings [N + M], for rendering.
   py::tuple snapshot() const {
+    const auto claim = in_use_.claim();
     const auto& w = task_.world();
     const auto players = static_cast<py::ssize_t>(w.num_players());
     py::array_t<double> positions({players + 1, static_cast<py::ssize_t>(2)});
@@ -121,6 +196,7 @@ class Keepaway {
     return py::make_tuple(positions, facings);
   }
   const keepaway::KeepawaySmdp& task() const { return task_; }
+  const OneThreadAtATime& in_use() const { return in_use_; }
 
  private:
   static keepaway::KeepawayConfig config(const std::string& name, bool noise, double max_episode_seconds) {
@@ -131,15 +207,23 @@ class Keepaway {
     return c;
   }
   keepaway::KeepawaySmdp task_;
+  bool ever_reset_ = false;
+  OneThreadAtATime in_use_{not_thread_safe("Keepaway")};
 };
 
 // The CLI's fixed keepers ("random", "hold", "handcoded"), seeded as `game env rollout` seeds them.
 class FixedKeeper {
  public:
-  FixedKeeper(const std::string& name, const Keepaway& task, std::uint64_t seed) : policy_(keepaway::make_fixed_policy(name, task.task(), seed)) {}
-  int choose(int keeper, const std::vector<double>& state, long cycle) { return policy_->choose(keeper, state, cycle); }
+  FixedKeeper(const std::string& name, const Keepaway& task, std::uint64_t seed)
+      : task_(task), policy_(keepaway::make_fixed_policy(name, task.task(), seed)) {}
+  // The hand-coded keepers read the env's world, so a choice claims the env as its methods do.
+  int choose(int keeper, const std::vector<double>& state, long cycle) {
+    const auto claim = task_.in_use().claim();
+    return policy_->choose(keeper, state, cycle);
+  }
 
  private:
+  const Keepaway& task_;  // kept alive by the binding (py::keep_alive)
   std::unique_ptr<keepaway::KeeperPolicy> policy_;
 };
 
@@ -158,7 +242,7 @@ PYBIND11_MODULE(_envs, m) {
       .def("reset", &StepEnv::reset, py::arg("seed"))
       .def("reset_to", &StepEnv::reset_to, py::arg("state"))
       .def("step", &StepEnv::step, py::arg("action"))
-      .def("step_many", &StepEnv::step_many, py::arg("actions"), py::arg("autoreset") = false, py::arg("reset_seed") = 0);
+      .def("step_many", &StepEnv::step_many, py::arg("actions"), py::arg("autoreset") = false, py::arg("reset_seed") = 0, py::arg("episode") = 0);
 
   py::class_<Keepaway>(m, "Keepaway")
       .def(py::init<const std::string&, bool, double>(), py::arg("name"), py::arg("noise") = true, py::arg("max_episode_seconds") = 600.0)
@@ -167,7 +251,7 @@ PYBIND11_MODULE(_envs, m) {
       .def_property_readonly("takers", &Keepaway::takers)
       .def_property_readonly("field_size", &Keepaway::field_size)
       .def("reset", &Keepaway::reset, py::arg("seed"))
-      .def("act", &Keepaway::act, py::arg("action"), py::call_guard<py::gil_scoped_release>())
+      .def("act", &Keepaway::act, py::arg("action"))
       .def_property_readonly("done", &Keepaway::done)
       .def_property_readonly("end", &Keepaway::end)
       .def_property_readonly("decider", &Keepaway::decider)
@@ -178,7 +262,7 @@ PYBIND11_MODULE(_envs, m) {
       .def("snapshot", &Keepaway::snapshot);
 
   py::class_<FixedKeeper>(m, "FixedKeeper")
-      .def(py::init<const std::string&, const Keepaway&, std::uint64_t>(), py::arg("name"), py::arg("task"), py::arg("seed"))
+      .def(py::init<const std::string&, const Keepaway&, std::uint64_t>(), py::arg("name"), py::arg("task"), py::arg("seed"), py::keep_alive<1, 3>())
       .def("choose", &FixedKeeper::choose, py::arg("keeper"), py::arg("state"), py::arg("cycle"));
 
   m.def("derive_seed", &game::derive_seed, py::arg("base"), py::arg("stream"), py::arg("index") = 0,

@@ -94,6 +94,148 @@ class GymnasiumStyle(unittest.TestCase):
             env.reset(seed=-3)
 
 
+def python_child(code, timeout=120):
+    """Runs `code` in a fresh /usr/bin/python3 (this one's PYTHONPATH), so that an abort or a hang
+    fails the test instead of killing the runner; a child that outlives `timeout` is killed."""
+    return subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True, timeout=timeout)
+
+
+class EnvRobustness(unittest.TestCase):
+    """What an env refuses: a second thread, actions step would refuse, steps out of an episode,
+    a limit it cannot keep; and autoreset's episodes go on across calls."""
+
+    def test_two_threads_on_one_keepaway_env_get_a_runtime_error_not_an_abort(self):
+        run = python_child("""
+            import json, threading, gamerl
+            env = gamerl.make("keepaway-3v2")
+            busy, other = [], []
+            def play():
+                try:
+                    for e in range(2000):
+                        env.play_episode(lambda obs: 0, seed=e)
+                except RuntimeError as e:
+                    busy.append(str(e))
+                except Exception as e:  # the wrapper's own Python state may trip first; not what this asserts
+                    other.append(repr(e))
+            threads = [threading.Thread(target=play) for _ in range(2)]
+            for t in threads: t.start()
+            for t in threads: t.join()
+            decisions = env.play_episode(lambda obs: 0, seed=1)  # one thread at a time is fine again
+            print(json.dumps({"busy": busy, "other": other, "decisions": decisions}))
+        """)
+        self.assertEqual(run.returncode, 0, run.stderr[-2000:])
+        result = json.loads(run.stdout)
+        self.assertTrue(result["busy"], result)
+        self.assertIn("being stepped by another thread", result["busy"][0])
+        self.assertIn("not thread-safe", result["busy"][0])
+        self.assertGreater(result["decisions"], 0)
+
+    def test_a_step_many_in_one_thread_refuses_another_threads_calls(self):
+        run = python_child("""
+            import json, threading, numpy as np, gamerl
+            env = gamerl.make("mc3d")
+            env.reset(seed=1)
+            busy, done = [], threading.Event()
+            def batch():
+                for _ in range(5):
+                    env.step_many(np.zeros(2_000_000, dtype=np.int64), autoreset=True)
+                done.set()
+            def meddle():
+                while not done.is_set() and not busy:
+                    try:
+                        env.reset(seed=2)
+                    except RuntimeError as e:
+                        busy.append(str(e))
+            threads = [threading.Thread(target=batch), threading.Thread(target=meddle)]
+            for t in threads: t.start()
+            for t in threads: t.join()
+            print(json.dumps(busy))
+        """)
+        self.assertEqual(run.returncode, 0, run.stderr[-2000:])
+        busy = json.loads(run.stdout)
+        self.assertTrue(busy, "reset() ran while another thread was inside step_many")
+        self.assertIn("another thread", busy[0])
+
+    def test_step_many_refuses_the_actions_step_refuses_before_taking_any(self):
+        env = gamerl.make("mc3d")
+        fresh = gamerl.make("mc3d")
+        env.reset(seed=6)
+        fresh.reset(seed=6)
+        for actions in (np.array([0, 2 ** 32 + 2]), np.array([1, -1]), np.array([5]), np.array([2 ** 63 - 1])):
+            with self.assertRaisesRegex(ValueError, "out of range 0..4", msg=str(actions)):
+                env.step_many(actions)
+            with self.assertRaisesRegex(ValueError, "out of range 0..4", msg=str(actions)):
+                env.step(actions[-1])
+        for actions in (np.array([0.0, np.nan]), np.array([1.5]), np.array([1.0]), ["1"], np.array([2 ** 64 - 1], dtype=np.uint64)):
+            with self.assertRaises((TypeError, ValueError), msg=str(actions)):
+                env.step_many(actions)
+        np.testing.assert_array_equal(env.step(3)[0], fresh.step(3)[0])  # nothing was taken by the refused calls
+        env.step_many([])  # an empty list has no dtype to refuse
+
+    def test_a_non_integer_action_raises_type_error(self):
+        mc = gamerl.make("mc2d")
+        mc.reset(seed=1)
+        keepaway = gamerl.make("keepaway-3v2")
+        keepaway.reset(seed=1)
+        for env in (mc, keepaway):
+            for action in ("1", 1.0, 1.5, float("nan"), None if env is mc else [1]):
+                with self.assertRaises(TypeError, msg=f"{env.name} {action!r}"):
+                    env.step(action)
+            self.assertFalse((env.action_space if env is mc else env.action_space("keeper_0")).contains("1"))
+        mc.step(np.int64(2))
+        keepaway.step(np.int32(0))
+
+    def test_consecutive_autoreset_calls_go_on_with_the_episode_sequence(self):
+        actions = np.random.default_rng(5).integers(3, size=1000)
+
+        def batched(parts):
+            env = gamerl.make("mc2d", max_episode_steps=40)
+            env.reset(seed=3)
+            return np.concatenate([env.step_many(part, autoreset=True)[0] for part in np.array_split(actions, parts)])
+
+        looped = gamerl.make("mc2d", max_episode_steps=40)  # what a loop of step and reset() gives
+        looped.reset(seed=3)
+        expected = []
+        for a in actions:
+            obs, _, terminated, truncated, _ = looped.step(int(a))
+            expected.append(obs)
+            if terminated or truncated:
+                looped.reset()
+        np.testing.assert_array_equal(batched(1), np.array(expected))
+        np.testing.assert_array_equal(batched(4), np.array(expected))
+
+    def test_stepping_before_reset_or_after_the_end_raises(self):
+        env = gamerl.make("mc2d", max_episode_steps=3)
+        with self.assertRaisesRegex(RuntimeError, "before reset"):
+            env.step(0)
+        with self.assertRaisesRegex(RuntimeError, "before reset"):
+            env.step_many([0, 1])
+        env.reset(seed=1)
+        self.assertEqual(len(env.step_many([1, 1, 1, 1, 1])[0]), 3)
+        with self.assertRaisesRegex(RuntimeError, "ended.*reset"):
+            env.step(0)
+        with self.assertRaisesRegex(RuntimeError, "ended.*reset"):
+            env.step_many([0])
+        env.reset()
+        env.step(0)
+
+        keepaway = gamerl.make("keepaway-3v2")
+        with self.assertRaisesRegex(RuntimeError, "before reset"):
+            keepaway.step(0)
+        keepaway.play_episode(lambda obs: 0, seed=1)
+        for action in (0, None):
+            with self.assertRaisesRegex(RuntimeError, "ended.*reset"):
+                keepaway.step(action)
+
+    def test_max_episode_seconds_must_be_finite_and_positive(self):
+        for seconds in (float("inf"), float("nan"), 0.0, -1.0, 1e300):
+            with self.assertRaisesRegex(ValueError, "max_episode_seconds", msg=str(seconds)):
+                gamerl.make("keepaway-3v2", max_episode_seconds=seconds)
+        env = gamerl.make("keepaway-3v2", max_episode_seconds=2.0)
+        env.play_episode(lambda obs: 0, seed=1)
+        self.assertLessEqual(env.seconds, 2.0)
+
+
 class SameAsTheCli(unittest.TestCase):
     def test_a_trajectory_equals_game_env_rollout(self):
         actions = ["East", "North", "Neutral", "West", "South"] * 30
@@ -122,6 +264,7 @@ class SameAsTheCli(unittest.TestCase):
         obs, rewards, terminated, truncated = short.step_many(np.ones(500, dtype=np.int64))
         self.assertEqual(len(obs), 50)
         self.assertTrue(truncated[-1])
+        short.reset()
         obs, _, _, truncated = short.step_many(np.ones(500, dtype=np.int64), autoreset=True)
         self.assertEqual(len(obs), 500)
         self.assertEqual(int(truncated.sum()), 10)

@@ -9,7 +9,7 @@ import numpy as np
 
 from . import _envs
 from .seeding import EpisodeSeeds
-from .spaces import Box, Discrete
+from .spaces import Box, Discrete, as_action
 
 CYCLE_SECONDS = 0.1
 _COLOURS = {"field": (46, 125, 50), "line": (235, 235, 235), "keeper": (21, 101, 192), "taker": (198, 40, 40),
@@ -35,6 +35,7 @@ class KeepawayEnv:
         self.pixels_per_metre = pixels_per_metre
         self._seeds = EpisodeSeeds()
         self.agents = []
+        self.agent_selection = None  # until reset
 
     def observation_space(self, agent):
         return self._observation_space
@@ -108,6 +109,9 @@ class KeepawayEnv:
         return (self.observe(a) if observe else None), self._cumulative_rewards[a], self.terminations[a], self.truncations[a], self.infos[a]
 
     def step(self, action):
+        if not self.agents:
+            raise RuntimeError("step() called before reset(): call env.reset() to start an episode" if self.agent_selection is None else
+                               "step() called after the episode ended and every keeper left: call env.reset() to start another")
         agent = self.agent_selection
         if self.terminations[agent] or self.truncations[agent]:
             if action is not None:
@@ -117,11 +121,12 @@ class KeepawayEnv:
             if self.agents:
                 self.agent_selection = self.agents[0]
             return
+        action = as_action(action)
         if not self._action_space.contains(action):
             raise ValueError(f"step: action {action!r} out of range 0..{self._action_space.n - 1} ({', '.join(self.action_names)})")
         self._cumulative_rewards[agent] = 0.0
         self._decided_at[agent] = self._task.cycle
-        self._task.act(int(action))
+        self._task.act(action)
         self._after_step()
 
     def fixed_policy(self, name, seed):

@@ -5,7 +5,7 @@ import numpy as np
 
 from . import _envs
 from .seeding import EpisodeSeeds
-from .spaces import Box, Discrete
+from .spaces import Box, Discrete, as_action
 
 
 class MountainCarEnv:
@@ -37,14 +37,23 @@ class MountainCarEnv:
         return obs, {}
 
     def step(self, action):
-        obs, reward, terminated, truncated = self._env.step(int(action))
+        obs, reward, terminated, truncated = self._env.step(as_action(action))
         return obs, reward, terminated, truncated, {}
 
     def step_many(self, actions, autoreset=False):
         """Runs many actions in one call (no Python per step): arrays of observations [k, n],
         rewards, terminated and truncated for the k steps taken. Stops at the end of an episode
-        unless `autoreset`, which restarts from the start distribution and goes on."""
-        return self._env.step_many(np.ascontiguousarray(actions, dtype=np.int64), autoreset, self._seeds.base or 0)
+        unless `autoreset`, which restarts as reset() would (the next episodes of the seed's
+        sequence, going on across calls) and goes on. Actions are integers, each checked as
+        step() checks it, before any is taken."""
+        actions = np.asarray(actions)
+        if actions.size and not np.can_cast(actions.dtype, np.int64, "safe"):  # floats, NaN, strings, uint64 past int64
+            raise TypeError(f"step_many: actions are integers, got an array of {actions.dtype}")
+        obs, rewards, terminated, truncated = self._env.step_many(np.ascontiguousarray(actions, dtype=np.int64), autoreset,
+                                                                  self._seeds.base or 0, self._seeds.episode)
+        if autoreset:
+            self._seeds.started_elsewhere(int(np.count_nonzero(terminated | truncated)))
+        return obs, rewards, terminated, truncated
 
     def render(self):
         return None

@@ -20,3 +20,13 @@ class EpisodeSeeds:
         else:
             self._episode += 1
         return self.base if self._episode == 0 else _envs.derive_seed(self.base, _envs.EPISODE_STREAM, self._episode)
+
+    @property
+    def episode(self):
+        """The index of the episode running (0 after reset(seed))."""
+        return self._episode
+
+    def started_elsewhere(self, episodes):
+        """Counts episodes an env restarted itself (step_many's autoreset), so the next reset()
+        goes on after them instead of replaying their starts."""
+        self._episode += episodes

@@ -1,6 +1,17 @@
 """Observation and action spaces with Gymnasium's attribute names (low, high, shape, dtype, n),
 so code written against gymnasium.spaces.Box and Discrete reads them unchanged."""
+import operator
+
 import numpy as np
+
+
+def as_action(action, where="step"):
+    """An action as an int: Python and NumPy integers pass; anything else (a string, a float,
+    NaN, None) raises TypeError, as Gymnasium's Discrete does not contain it."""
+    try:
+        return operator.index(action)
+    except TypeError:
+        raise TypeError(f"{where}: an action is an integer, got {action!r} ({type(action).__name__})") from None
 
 
 class Box:
@@ -38,8 +49,8 @@ class Discrete:
 
     def contains(self, x):
         try:
-            return float(x) == int(x) and 0 <= int(x) < self.n
-        except (TypeError, ValueError):
+            return 0 <= as_action(x) < self.n
+        except TypeError:
             return False
 
     def sample(self, rng=None):
