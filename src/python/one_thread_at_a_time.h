@@ -1,8 +1,9 @@
 #pragma once
-// An env is not thread-safe, and a method that releases the GIL (Keepaway's act, step_many)
-// lets a second Python thread into it mid-call: two threads in one Box2D world abort the
-// process. So every method that touches one claims it for the call, and a call that finds it
-// claimed raises RuntimeError saying so instead of racing.
+// An env (or a mapping problem, with its fitness cache) is not thread-safe, and a method that
+// releases the GIL (Keepaway's act, step_many, fitness) lets a second Python thread into it
+// mid-call: two threads in one Box2D world abort the process. So every method that touches one
+// claims it for the call, and a call that finds it claimed raises RuntimeError saying so instead
+// of racing.
 
 #include <atomic>
 #include <stdexcept>

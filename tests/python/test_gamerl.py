@@ -385,6 +385,76 @@ class MappingTools(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "both for"):
             gamerl.load_mapping_problem(self.models, self.target)
 
+    def test_a_nul_byte_in_a_path_raises_value_error_instead_of_cutting_the_path(self):
+        with self.assertRaisesRegex(ValueError, "NUL"):
+            gamerl.load_mapping_problem(self.models + "\0.bak", self.source)
+        with self.assertRaisesRegex(ValueError, "NUL"):
+            gamerl.load_mapping_problem(self.models, self.source + "\0")
+
+    def test_the_source_arrays_are_read_only_so_no_write_corrupts_the_fitness(self):
+        mapping = "x,x_dot,x,x_dot|Neutral,Left,Right,Left,Right"
+        before = self.problem.fitness(mapping, cached=False)
+        for which in ("states", "next_states", "actions", "rewards", "terminated", "durations"):
+            view = self.problem.source_array(which)
+            with self.assertRaises(ValueError, msg=which):
+                view[0] = 0
+            with self.assertRaises(ValueError, msg=which):
+                view.flags.writeable = True
+        self.assertEqual(self.problem.fitness(mapping, cached=False), before)
+
+    def test_two_threads_on_one_mapping_problem_get_a_runtime_error(self):
+        run = python_child(f"""
+            import json, threading, gamerl
+            problem = gamerl.load_mapping_problem({self.models!r}, {self.source!r})
+            mapping = "x,x_dot,x,x_dot|Neutral,Left,Right,Left,Right"
+            expected = problem.fitness(mapping, cached=False)
+            busy, wrong = [], []
+            def score():
+                try:
+                    for _ in range(2000):
+                        if problem.fitness(mapping, cached=False) != expected:
+                            wrong.append(1)
+                except RuntimeError as e:
+                    busy.append(str(e))
+            threads = [threading.Thread(target=score) for _ in range(2)]
+            for t in threads: t.start()
+            for t in threads: t.join()
+            print(json.dumps({{"busy": busy, "wrong": len(wrong)}}))
+        """)
+        self.assertEqual(run.returncode, 0, run.stderr[-2000:])
+        result = json.loads(run.stdout)
+        self.assertEqual(result["wrong"], 0)
+        self.assertTrue(result["busy"], result)
+        self.assertIn("another thread", result["busy"][0])
+
+    def test_a_non_finite_setting_raises_value_error_naming_it(self):
+        for value in (float("nan"), float("inf")):
+            with self.assertRaisesRegex(ValueError, "mutation_rate"):
+                self.problem.evolve("game", {"mutation_rate": value}, fes=20)
+
+    def test_ctrl_c_stops_evolve_with_keyboard_interrupt(self):
+        # Many trials of uncached fitness: far longer than the test's patience unless Ctrl-C stops it.
+        child = subprocess.Popen([sys.executable, "-c", textwrap.dedent(f"""
+            import gamerl
+            problem = gamerl.load_mapping_problem({self.models!r}, {self.source!r})
+            print("evolving", flush=True)
+            try:
+                problem.evolve("game", {{"population": 10}}, fes=240, trials=100000, seed=1)
+                print("finished")
+            except KeyboardInterrupt:
+                print("interrupted")
+            print(problem.fitness("x,x_dot,x,x_dot|Neutral,Left,Right,Left,Right") > 0)  # still usable
+        """)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            self.assertEqual(child.stdout.readline().strip(), "evolving")
+            time.sleep(1)  # into the C++ search (a Ctrl-C before it is Python's own)
+            child.send_signal(signal.SIGINT)
+            out, err = child.communicate(timeout=60)
+        finally:
+            child.kill()
+            child.communicate()
+        self.assertEqual(out.split(), ["interrupted", "True"], err[-2000:])
+
 
 
 VIEWER = os.path.join(REPO, "tools", "keepaway_viewer.py")
