@@ -7,6 +7,7 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "data/plain_pickle.h"
 #include "rl/task_json.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -78,7 +79,7 @@ void save_dataset(const std::string& path, const TransitionDataset& data) {
   dict.insert("terminated", to_tensor(data.terminated, {n}, torch::kUInt8).to(torch::kBool));
   dict.insert("durations", to_tensor(data.durations, {n}, torch::kInt64));
   dict.insert("meta", meta.dump());
-  const std::vector<char> bytes = torch::pickle_save(c10::IValue(dict));
+  const std::vector<char> bytes = plain_pickle_save(c10::IValue(dict));  // Python's torch.load(weights_only=True) reads it
   write_file_atomically(path, std::string(bytes.begin(), bytes.end()), /*binary=*/true);
 }
 

@@ -13,7 +13,7 @@ import torch
 
 
 def main(models_path, dataset_path, expected_path):
-    expected = torch.load(expected_path)
+    expected = torch.load(expected_path)  # the calling test's own file (torch::pickle_save, type-tagged), trusted
     extra = {"meta.json": "", "report.json": ""}
     module = torch.jit.load(models_path, _extra_files=extra)
     meta = json.loads(extra["meta.json"])
@@ -32,7 +32,7 @@ def main(models_path, dataset_path, expected_path):
         if error > 1e-5:
             problems.append(f"predictions differ from C++ by {error}")
 
-    data = torch.load(dataset_path)
+    data = torch.load(dataset_path, weights_only=True)  # as the README tells users: a dataset is data, no pickle code runs
     data_meta = json.loads(data["meta"])
     if data_meta.get("format") != "game.transitions":
         problems.append(f"dataset meta.format is {data_meta.get('format')!r}")

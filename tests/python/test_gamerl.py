@@ -455,6 +455,11 @@ class MappingTools(unittest.TestCase):
             child.communicate()
         self.assertEqual(out.split(), ["interrupted", "True"], err[-2000:])
 
+    def test_a_dataset_loads_with_torch_weights_only(self):
+        import torch  # the README's advice: no pickle code runs from a shared dataset
+        data = torch.load(self.source, weights_only=True)
+        self.assertEqual(json.loads(data["meta"])["env"], "mc2d")
+        np.testing.assert_array_equal(data["states"].numpy(), self.problem.source_array("states"))
 
 
 VIEWER = os.path.join(REPO, "tools", "keepaway_viewer.py")
