@@ -9,7 +9,7 @@ import sys
 from statistics import mean
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from script_files import check_files, read_json, run, save_figure, write_text  # noqa: E402
+from script_files import check_files, read_json, run as run_script, save_figure, write_text  # noqa: E402
 
 PAPER = {  # Table I of the paper: mean comparisons and FEs before the best was found
     "game": {"comparisons": 2150.2, "fes": 145.4, "fitness": 0.999949},
@@ -112,4 +112,4 @@ def main(out, seconds=None):
 if __name__ == "__main__":
     if len(sys.argv) not in (2, 3):
         sys.exit("usage: table1_report.py OUT_DIR [SECONDS]")
-    run("table1_report", main, *sys.argv[1:])
+    run_script("table1_report", main, *sys.argv[1:])
