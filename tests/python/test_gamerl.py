@@ -10,8 +10,15 @@ import csv
 import io
 import json
 import os
+import resource
+import signal
+import socket
+import stat
 import subprocess
+import sys
 import tempfile
+import textwrap
+import time
 import unittest
 
 import numpy as np
@@ -19,6 +26,7 @@ import numpy as np
 import gamerl
 
 GAME = os.environ.get("GAME_BINARY", "build/game")
+REPO = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 
 
 def game(*args):
@@ -86,6 +94,148 @@ class GymnasiumStyle(unittest.TestCase):
             env.reset(seed=-3)
 
 
+def python_child(code, timeout=120):
+    """Runs `code` in a fresh /usr/bin/python3 (this one's PYTHONPATH), so that an abort or a hang
+    fails the test instead of killing the runner; a child that outlives `timeout` is killed."""
+    return subprocess.run([sys.executable, "-c", textwrap.dedent(code)], capture_output=True, text=True, timeout=timeout)
+
+
+class EnvRobustness(unittest.TestCase):
+    """What an env refuses: a second thread, actions step would refuse, steps out of an episode,
+    a limit it cannot keep; and autoreset's episodes go on across calls."""
+
+    def test_two_threads_on_one_keepaway_env_get_a_runtime_error_not_an_abort(self):
+        run = python_child("""
+            import json, threading, gamerl
+            env = gamerl.make("keepaway-3v2")
+            busy, other = [], []
+            def play():
+                try:
+                    for e in range(2000):
+                        env.play_episode(lambda obs: 0, seed=e)
+                except RuntimeError as e:
+                    busy.append(str(e))
+                except Exception as e:  # the wrapper's own Python state may trip first; not what this asserts
+                    other.append(repr(e))
+            threads = [threading.Thread(target=play) for _ in range(2)]
+            for t in threads: t.start()
+            for t in threads: t.join()
+            decisions = env.play_episode(lambda obs: 0, seed=1)  # one thread at a time is fine again
+            print(json.dumps({"busy": busy, "other": other, "decisions": decisions}))
+        """)
+        self.assertEqual(run.returncode, 0, run.stderr[-2000:])
+        result = json.loads(run.stdout)
+        self.assertTrue(result["busy"], result)
+        self.assertIn("being stepped by another thread", result["busy"][0])
+        self.assertIn("not thread-safe", result["busy"][0])
+        self.assertGreater(result["decisions"], 0)
+
+    def test_a_step_many_in_one_thread_refuses_another_threads_calls(self):
+        run = python_child("""
+            import json, threading, numpy as np, gamerl
+            env = gamerl.make("mc3d")
+            env.reset(seed=1)
+            busy, done = [], threading.Event()
+            def batch():
+                for _ in range(5):
+                    env.step_many(np.zeros(2_000_000, dtype=np.int64), autoreset=True)
+                done.set()
+            def meddle():
+                while not done.is_set() and not busy:
+                    try:
+                        env.reset(seed=2)
+                    except RuntimeError as e:
+                        busy.append(str(e))
+            threads = [threading.Thread(target=batch), threading.Thread(target=meddle)]
+            for t in threads: t.start()
+            for t in threads: t.join()
+            print(json.dumps(busy))
+        """)
+        self.assertEqual(run.returncode, 0, run.stderr[-2000:])
+        busy = json.loads(run.stdout)
+        self.assertTrue(busy, "reset() ran while another thread was inside step_many")
+        self.assertIn("another thread", busy[0])
+
+    def test_step_many_refuses_the_actions_step_refuses_before_taking_any(self):
+        env = gamerl.make("mc3d")
+        fresh = gamerl.make("mc3d")
+        env.reset(seed=6)
+        fresh.reset(seed=6)
+        for actions in (np.array([0, 2 ** 32 + 2]), np.array([1, -1]), np.array([5]), np.array([2 ** 63 - 1])):
+            with self.assertRaisesRegex(ValueError, "out of range 0..4", msg=str(actions)):
+                env.step_many(actions)
+            with self.assertRaisesRegex(ValueError, "out of range 0..4", msg=str(actions)):
+                env.step(actions[-1])
+        for actions in (np.array([0.0, np.nan]), np.array([1.5]), np.array([1.0]), ["1"], np.array([2 ** 64 - 1], dtype=np.uint64)):
+            with self.assertRaises((TypeError, ValueError), msg=str(actions)):
+                env.step_many(actions)
+        np.testing.assert_array_equal(env.step(3)[0], fresh.step(3)[0])  # nothing was taken by the refused calls
+        env.step_many([])  # an empty list has no dtype to refuse
+
+    def test_a_non_integer_action_raises_type_error(self):
+        mc = gamerl.make("mc2d")
+        mc.reset(seed=1)
+        keepaway = gamerl.make("keepaway-3v2")
+        keepaway.reset(seed=1)
+        for env in (mc, keepaway):
+            for action in ("1", 1.0, 1.5, float("nan"), None if env is mc else [1]):
+                with self.assertRaises(TypeError, msg=f"{env.name} {action!r}"):
+                    env.step(action)
+            self.assertFalse((env.action_space if env is mc else env.action_space("keeper_0")).contains("1"))
+        mc.step(np.int64(2))
+        keepaway.step(np.int32(0))
+
+    def test_consecutive_autoreset_calls_go_on_with_the_episode_sequence(self):
+        actions = np.random.default_rng(5).integers(3, size=1000)
+
+        def batched(parts):
+            env = gamerl.make("mc2d", max_episode_steps=40)
+            env.reset(seed=3)
+            return np.concatenate([env.step_many(part, autoreset=True)[0] for part in np.array_split(actions, parts)])
+
+        looped = gamerl.make("mc2d", max_episode_steps=40)  # what a loop of step and reset() gives
+        looped.reset(seed=3)
+        expected = []
+        for a in actions:
+            obs, _, terminated, truncated, _ = looped.step(int(a))
+            expected.append(obs)
+            if terminated or truncated:
+                looped.reset()
+        np.testing.assert_array_equal(batched(1), np.array(expected))
+        np.testing.assert_array_equal(batched(4), np.array(expected))
+
+    def test_stepping_before_reset_or_after_the_end_raises(self):
+        env = gamerl.make("mc2d", max_episode_steps=3)
+        with self.assertRaisesRegex(RuntimeError, "before reset"):
+            env.step(0)
+        with self.assertRaisesRegex(RuntimeError, "before reset"):
+            env.step_many([0, 1])
+        env.reset(seed=1)
+        self.assertEqual(len(env.step_many([1, 1, 1, 1, 1])[0]), 3)
+        with self.assertRaisesRegex(RuntimeError, "ended.*reset"):
+            env.step(0)
+        with self.assertRaisesRegex(RuntimeError, "ended.*reset"):
+            env.step_many([0])
+        env.reset()
+        env.step(0)
+
+        keepaway = gamerl.make("keepaway-3v2")
+        with self.assertRaisesRegex(RuntimeError, "before reset"):
+            keepaway.step(0)
+        keepaway.play_episode(lambda obs: 0, seed=1)
+        for action in (0, None):
+            with self.assertRaisesRegex(RuntimeError, "ended.*reset"):
+                keepaway.step(action)
+
+    def test_max_episode_seconds_must_be_finite_and_positive(self):
+        for seconds in (float("inf"), float("nan"), 0.0, -1.0, 1e300):
+            with self.assertRaisesRegex(ValueError, "max_episode_seconds", msg=str(seconds)):
+                gamerl.make("keepaway-3v2", max_episode_seconds=seconds)
+        env = gamerl.make("keepaway-3v2", max_episode_seconds=2.0)
+        env.play_episode(lambda obs: 0, seed=1)
+        self.assertLessEqual(env.seconds, 2.0)
+
+
 class SameAsTheCli(unittest.TestCase):
     def test_a_trajectory_equals_game_env_rollout(self):
         actions = ["East", "North", "Neutral", "West", "South"] * 30
@@ -114,6 +264,7 @@ class SameAsTheCli(unittest.TestCase):
         obs, rewards, terminated, truncated = short.step_many(np.ones(500, dtype=np.int64))
         self.assertEqual(len(obs), 50)
         self.assertTrue(truncated[-1])
+        short.reset()
         obs, _, _, truncated = short.step_many(np.ones(500, dtype=np.int64), autoreset=True)
         self.assertEqual(len(obs), 500)
         self.assertEqual(int(truncated.sum()), 10)
@@ -233,6 +384,246 @@ class MappingTools(unittest.TestCase):
             gamerl.load_mapping_problem(self.models, os.path.join(self.dir.name, "nothing.pt"))
         with self.assertRaisesRegex(ValueError, "both for"):
             gamerl.load_mapping_problem(self.models, self.target)
+
+    def test_a_nul_byte_in_a_path_raises_value_error_instead_of_cutting_the_path(self):
+        with self.assertRaisesRegex(ValueError, "NUL"):
+            gamerl.load_mapping_problem(self.models + "\0.bak", self.source)
+        with self.assertRaisesRegex(ValueError, "NUL"):
+            gamerl.load_mapping_problem(self.models, self.source + "\0")
+
+    def test_the_source_arrays_are_read_only_so_no_write_corrupts_the_fitness(self):
+        mapping = "x,x_dot,x,x_dot|Neutral,Left,Right,Left,Right"
+        before = self.problem.fitness(mapping, cached=False)
+        for which in ("states", "next_states", "actions", "rewards", "terminated", "durations"):
+            view = self.problem.source_array(which)
+            with self.assertRaises(ValueError, msg=which):
+                view[0] = 0
+            with self.assertRaises(ValueError, msg=which):
+                view.flags.writeable = True
+        self.assertEqual(self.problem.fitness(mapping, cached=False), before)
+
+    def test_two_threads_on_one_mapping_problem_get_a_runtime_error(self):
+        run = python_child(f"""
+            import json, threading, gamerl
+            problem = gamerl.load_mapping_problem({self.models!r}, {self.source!r})
+            mapping = "x,x_dot,x,x_dot|Neutral,Left,Right,Left,Right"
+            expected = problem.fitness(mapping, cached=False)
+            busy, wrong = [], []
+            def score():
+                try:
+                    for _ in range(2000):
+                        if problem.fitness(mapping, cached=False) != expected:
+                            wrong.append(1)
+                except RuntimeError as e:
+                    busy.append(str(e))
+            threads = [threading.Thread(target=score) for _ in range(2)]
+            for t in threads: t.start()
+            for t in threads: t.join()
+            print(json.dumps({{"busy": busy, "wrong": len(wrong)}}))
+        """)
+        self.assertEqual(run.returncode, 0, run.stderr[-2000:])
+        result = json.loads(run.stdout)
+        self.assertEqual(result["wrong"], 0)
+        self.assertTrue(result["busy"], result)
+        self.assertIn("another thread", result["busy"][0])
+
+    def test_a_non_finite_setting_raises_value_error_naming_it(self):
+        for value in (float("nan"), float("inf")):
+            with self.assertRaisesRegex(ValueError, "mutation_rate"):
+                self.problem.evolve("game", {"mutation_rate": value}, fes=20)
+
+    def test_ctrl_c_stops_evolve_with_keyboard_interrupt(self):
+        # Many trials of uncached fitness: far longer than the test's patience unless Ctrl-C stops it.
+        child = subprocess.Popen([sys.executable, "-c", textwrap.dedent(f"""
+            import gamerl
+            problem = gamerl.load_mapping_problem({self.models!r}, {self.source!r})
+            print("evolving", flush=True)
+            try:
+                problem.evolve("game", {{"population": 10}}, fes=240, trials=100000, seed=1)
+                print("finished")
+            except KeyboardInterrupt:
+                print("interrupted")
+            print(problem.fitness("x,x_dot,x,x_dot|Neutral,Left,Right,Left,Right") > 0)  # still usable
+        """)], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        try:
+            self.assertEqual(child.stdout.readline().strip(), "evolving")
+            time.sleep(1)  # into the C++ search (a Ctrl-C before it is Python's own)
+            child.send_signal(signal.SIGINT)
+            out, err = child.communicate(timeout=60)
+        finally:
+            child.kill()
+            child.communicate()
+        self.assertEqual(out.split(), ["interrupted", "True"], err[-2000:])
+
+    def test_a_dataset_loads_with_torch_weights_only(self):
+        import torch  # the README's advice: no pickle code runs from a shared dataset
+        data = torch.load(self.source, weights_only=True)
+        self.assertEqual(json.loads(data["meta"])["env"], "mc2d")
+        np.testing.assert_array_equal(data["states"].numpy(), self.problem.source_array("states"))
+
+
+VIEWER = os.path.join(REPO, "tools", "keepaway_viewer.py")
+HEATMAP = os.path.join(REPO, "experiments", "map_elites_heatmap.py")
+# Each report script and the report it writes into its folder.
+REPORTS = (("combined_report", "report.md"), ("h5_report", "report.md"), ("keepaway_experiment_report", "report.md"),
+           ("keepaway_report", "report.md"), ("mountain_car_report", "report.md"), ("table1_report", "table1.md"))
+
+
+def _bounded_memory():
+    # A script that reads /dev/zero whole fails here with MemoryError instead of taking the machine.
+    resource.setrlimit(resource.RLIMIT_AS, (4 << 30, 4 << 30))
+
+
+def script(path, *args):
+    """Runs one of our Python scripts with an argument list (no shell); a hang fails the test."""
+    return subprocess.run([sys.executable, path, *args], capture_output=True, text=True, timeout=120, preexec_fn=_bounded_memory)
+
+
+def keepaway_trace(path, env="keepaway-3v2"):
+    """A small trace from `game env rollout`, its env renamed to `env`; returns its rows."""
+    game("env", "rollout", "--env", "keepaway-3v2", "--policy", "random", "--episodes", "2", "--seed", "1", "--trace", path)
+    with open(path) as f:
+        rows = [json.loads(line) for line in f if line.strip()]
+    rows[0]["env"] = env
+    with open(path, "w") as f:
+        f.write("".join(json.dumps(r) + "\n" for r in rows))
+    return rows
+
+
+class ScriptFileRules(unittest.TestCase):
+    """The Python scripts keep the C++ side's file rules (experiments/script_files.py): inputs are
+    regular files; outputs are regular files or new paths, never an input; writes are atomic."""
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+        self.trace = self.path("trace.jsonl")
+        keepaway_trace(self.trace)
+        self.search = self.path("search.json")
+        with open(self.search, "w") as f:
+            json.dump({"algorithm": "map-elites", "trials": [{"archive": [{"descriptors": [1, 2], "fitness": 0.9}]}]}, f)
+        self.socket = socket.socket(socket.AF_UNIX)
+        self.socket.bind(self.path("socket"))
+        os.mkfifo(self.path("fifo"))
+        os.mkdir(self.path("folder"))
+
+    def tearDown(self):
+        self.socket.close()
+        self.tmp.cleanup()
+
+    def path(self, name):
+        return os.path.join(self.dir, name)
+
+    def assert_refused(self, run, script_name, path, what):
+        lines = run.stderr.strip().splitlines()
+        self.assertNotEqual(run.returncode, 0, run.stdout)
+        self.assertEqual(len(lines), 1, run.stderr[-2000:])
+        self.assertTrue(lines[0].startswith(f"{script_name}: error: {path}: "), lines[0])
+        self.assertIn(what, lines[0])
+
+    def content(self, path):
+        with open(path, "rb") as f:
+            return f.read()
+
+    def test_an_output_that_is_not_a_regular_file_is_refused_and_left_alone(self):
+        for name, kind, test in (("fifo", "FIFO", stat.S_ISFIFO), ("socket", "socket", stat.S_ISSOCK), ("folder", "folder", stat.S_ISDIR)):
+            out = self.path(name)
+            self.assert_refused(script(VIEWER, self.trace, "-o", out), "keepaway_viewer", out, kind)
+            self.assert_refused(script(VIEWER, self.trace, "-o", self.path("page.html"), "--png", out), "keepaway_viewer", out, kind)
+            self.assert_refused(script(HEATMAP, self.search, out), "map_elites_heatmap", out, kind)
+            self.assertTrue(test(os.stat(out).st_mode), name)
+        self.assertFalse(os.path.exists(self.path("page.html")))  # refused before any work
+        os.symlink("fifo", self.path("to-fifo"))
+        self.assert_refused(script(VIEWER, self.trace, "-o", self.path("to-fifo")), "keepaway_viewer", self.path("to-fifo"), "through the symlink")
+
+    def test_an_output_over_an_input_or_another_output_is_refused_before_any_work(self):
+        trace = self.content(self.trace)
+        os.link(self.trace, self.path("hard-link"))
+        os.symlink("trace.jsonl", self.path("soft-link"))
+        for out in (self.trace, self.path("hard-link"), self.path("soft-link"), os.path.join(self.dir, "folder", "..", "trace.jsonl")):
+            self.assert_refused(script(VIEWER, self.trace, "-o", out), "keepaway_viewer", out, "-o and TRACE name the same file")
+        self.assert_refused(script(VIEWER, self.trace, "--png", self.trace), "keepaway_viewer", self.trace, "--png and TRACE")
+        self.assert_refused(script(VIEWER, self.path("trace.html")), "keepaway_viewer", self.path("trace.html"), "")  # no such input
+        page = self.path("page.html")
+        self.assert_refused(script(VIEWER, self.trace, "-o", page, "--png", page), "keepaway_viewer", page, "-o and --png name the same file")
+        self.assertFalse(os.path.exists(page))
+        self.assertEqual(self.content(self.trace), trace)
+        search = self.content(self.search)
+        self.assert_refused(script(HEATMAP, self.search, self.search), "map_elites_heatmap", self.search, "name the same file")
+        self.assertEqual(self.content(self.search), search)
+
+    def test_a_symlinked_output_is_written_through_to_its_target(self):
+        os.symlink("page.html", self.path("link.html"))
+        run = script(VIEWER, self.trace, "-o", self.path("link.html"))
+        self.assertEqual(run.returncode, 0, run.stderr)
+        self.assertTrue(os.path.islink(self.path("link.html")))
+        self.assertIn(b"<canvas", self.content(self.path("page.html")))
+        self.assertEqual(sorted(os.listdir(self.dir)), ["fifo", "folder", "link.html", "page.html", "search.json", "socket", "trace.jsonl"])
+
+    def test_an_input_that_is_not_a_regular_file_is_refused_at_once(self):
+        for source, kind in ((self.path("fifo"), "FIFO"), ("/dev/zero", "character device"), (self.path("folder"), "folder")):
+            self.assert_refused(script(VIEWER, source, "-o", self.path("page.html")), "keepaway_viewer", source, kind)
+            self.assert_refused(script(HEATMAP, source, self.path("map.png")), "map_elites_heatmap", source, kind)
+        out = self.path("run")
+        os.mkdir(out)
+        os.mkfifo(os.path.join(out, "summary.json"))
+        for name in ("h5_report", "mountain_car_report", "keepaway_experiment_report"):
+            self.assert_refused(script(os.path.join(REPO, "experiments", f"{name}.py"), out), name, os.path.join(out, "summary.json"), "FIFO")
+
+    def test_every_report_script_refuses_a_fifo_as_its_report_before_any_work(self):
+        for name, report in REPORTS:
+            out = self.path(name)
+            os.mkdir(out)
+            os.mkfifo(os.path.join(out, report))
+            self.assert_refused(script(os.path.join(REPO, "experiments", f"{name}.py"), out), name, os.path.join(out, report), "FIFO")
+            self.assertEqual(os.listdir(out), [report])
+            self.assertTrue(stat.S_ISFIFO(os.stat(os.path.join(out, report)).st_mode))
+
+    def test_a_failed_or_interrupted_write_leaves_the_old_file_and_no_temporary(self):
+        sys.path.insert(0, os.path.join(REPO, "experiments"))
+        try:
+            import script_files
+        finally:
+            sys.path.pop(0)
+        out = self.path("out.txt")
+        with open(out, "w") as f:
+            f.write("old")
+
+        def half(error):
+            def write(f):
+                f.write("half of a new")
+                f.flush()
+                raise error
+            return write
+
+        for error in (RuntimeError("disk on fire"), KeyboardInterrupt()):
+            with self.assertRaises(type(error)):
+                script_files.write_atomically(out, half(error))
+            self.assertEqual(self.content(out), b"old")
+            self.assertEqual(sorted(os.listdir(self.dir)), ["fifo", "folder", "out.txt", "search.json", "socket", "trace.jsonl"])
+        script_files.write_text(out, "new")
+        self.assertEqual(self.content(out), b"new")
+
+
+class KeepawayViewerPage(unittest.TestCase):
+    def test_nothing_in_a_trace_becomes_markup_or_script_in_the_page(self):
+        with tempfile.TemporaryDirectory() as d:
+            hostile = "</title><script>alert(1)</script>"
+            rows = keepaway_trace(os.path.join(d, "t.jsonl"), env=hostile)
+            rows.append({"episode": 0, "note": "</script><script>alert(2)</script> & \u2028\u2029 <!--"})
+            with open(os.path.join(d, "t.jsonl"), "w") as f:
+                f.write("".join(json.dumps(r) + "\n" for r in rows))
+            run = script(VIEWER, os.path.join(d, "t.jsonl"), "-o", os.path.join(d, "t.html"))
+            self.assertEqual(run.returncode, 0, run.stderr)
+            with open(os.path.join(d, "t.html"), encoding="utf-8") as f:
+                page = f.read()
+        self.assertEqual(page.count("<script"), 1)
+        self.assertEqual(page.count("</script"), 1)
+        self.assertNotIn("<!--", page)
+        self.assertNotIn("\u2028", page)
+        self.assertIn("<title>Keepaway trace: &lt;/title&gt;&lt;script&gt;alert(1)&lt;/script&gt;</title>", page)
+        data = page[page.index("const trace = ") + len("const trace = "):page.index(";\nconst head")]
+        self.assertEqual(json.loads(data), {"header": rows[0], "rows": rows[1:]})  # the same data, read back by JSON (and JavaScript)
 
 
 if __name__ == "__main__":
