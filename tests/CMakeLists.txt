@@ -88,7 +88,8 @@ add_test(NAME Experiment.TinyRunProducesACompleteReport COMMAND experiment_test 
 set_tests_properties(Experiment.TinyRunProducesACompleteReport PROPERTIES FIXTURES_SETUP tiny_experiment LABELS e2e TIMEOUT 300)
 foreach(case RefusesTheFolderWithoutResumeAndAnotherConfig ResumeAfterKillsInTheModelsSearchAndTransferStagesGivesTheSameResults
              ForceReplacesAnotherRunAndOneThreadGivesTheSameResults ASecondRunBesideARunningOneRefusesNamingItsPid
-             KilledAtEachOfTwentyOutputsAndResumedGivesTheSameResults SigintStopsCleanlyAndTheRunResumes)
+             KilledAtEachOfTwentyOutputsAndResumedGivesTheSameResults SigintStopsCleanlyAndTheRunResumes
+             AnOutFolderWithQuotesAndACommandInItsNameIsOnlyAName AnEditedSearchFileIsRefusedOnResumeNamingItAndTheField)
   add_test(NAME Experiment.${case} COMMAND experiment_test --gtest_filter=Experiment.${case})
   set_tests_properties(Experiment.${case} PROPERTIES FIXTURES_REQUIRED tiny_experiment LABELS e2e TIMEOUT 300)
 endforeach()

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -84,6 +85,36 @@ TEST_F(AgentFileTest, RefusesOtherFilesAndVersions) {
   EXPECT_NE(load_error().find("version 9"), std::string::npos);
   std::filesystem::remove(path_);
   EXPECT_NE(load_error().find("cannot open"), std::string::npos);
+}
+
+// A Q-value must be a number: an agent file carrying a NaN or an infinity (which the transfer
+// would copy into every target agent) is refused naming the weight.
+TEST_F(AgentFileTest, RefusesNonFiniteWeights) {
+  for (const double bad : {std::nan(""), HUGE_VAL}) {
+    agent_->mutable_weights()[17] = bad;
+    save_agent(path_, *agent_, {env_->spec(), 9, 3});
+    const std::string error = load_error();
+    EXPECT_NE(error.find(path_ + ": weight 17 of set 0 is "), std::string::npos) << error;
+    EXPECT_NE(error.find("(a Q-value must be finite)"), std::string::npos) << error;
+  }
+}
+
+// A name of up to 255 bytes (the file system's limit) is written, its temporary shortening its
+// own base name (one of 236-255 bytes used to fail after the work); a longer one is refused
+// before any work, naming the limit.
+TEST(AtomicFile, NamesUpToTheFileSystemsLimitAreWrittenAndLongerOnesRefused) {
+  game::testing::ScratchDir dir;
+  for (const std::size_t length : {std::size_t{236}, std::size_t{250}, std::size_t{255}}) {
+    const std::string path = dir.file(std::string(length - 5, 'n') + ".json");
+    write_file_atomically(path, std::string("{}"));
+    EXPECT_EQ(read_file(path), "{}") << length;
+  }
+  const std::string too_long = dir.file(std::string(256, 'n'));
+  const std::string error = game::testing::message_of<IoError>([&] { check_output_file(too_long); });
+  EXPECT_NE(error.find("a file name of 256 bytes, more than the 255 a file system takes"), std::string::npos) << error;
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path())) files += entry.is_regular_file();
+  EXPECT_EQ(files, 3);  // no temporary left
 }
 
 TEST(AtomicFile, FailedWriteLeavesTheOldFileAndNoTemporary) {

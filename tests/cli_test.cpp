@@ -172,6 +172,19 @@ TEST_F(Cli, TheFrontRunsTorchFreeCommandsWithoutLibTorchAndHandsTheRestToTheFull
   EXPECT_EQ(orphan.status, 2);
   EXPECT_NE(orphan.err.find("cannot run " + path("game-torch")), std::string::npos) << orphan.err;
   EXPECT_EQ(game_at(lone, "env info --env mc2d").status, 0);
+
+  // The report scripts are found beside the binary (BUILD/share/game/experiments, or
+  // PREFIX/share/game/experiments when installed), never in the checkout that built it: a copy
+  // of both binaries without them says where it looked, before any work.
+  std::filesystem::copy_file(GAME_FULL_BINARY, path("game-torch"));
+  std::filesystem::permissions(path("game-torch"), std::filesystem::perms::owner_exec, std::filesystem::perm_options::add);
+  const CommandRun scriptless = game_at(lone, "experiment mountain-car --out " + path("run"));
+  EXPECT_EQ(scriptless.status, 2) << scriptless.err;
+  EXPECT_NE(scriptless.err.find("report script mountain_car_report.py is neither in " + path("share/game/experiments") + " nor in "),
+            std::string::npos)
+      << scriptless.err;
+  EXPECT_FALSE(std::filesystem::exists(path("run")));
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(GAME_FULL_BINARY).parent_path() / "share/game/experiments/mountain_car_report.py"));
 }
 
 class CliKeepaway : public Cli {};

@@ -289,6 +289,66 @@ TEST(Experiment, ForceReplacesAnotherRunAndOneThreadGivesTheSameResults) {
   EXPECT_EQ(results_of(out), results_of(tiny_out()));
 }
 
+// --out is a folder's name and nothing else, whatever it holds: quotes, a semicolon and a shell
+// command (the report was drawn through a shell, so this ran `touch`, and "bob's run" ran the
+// whole experiment and then failed). The run ends with its report and the fixture's results.
+TEST(Experiment, AnOutFolderWithQuotesAndACommandInItsNameIsOnlyAName) {
+  ASSERT_TRUE(fs::exists(fs::path(tiny_out()) / "summary.json")) << "needs the fixture Experiment.TinyRunProducesACompleteReport";
+  ScratchDir dir;
+  const fs::path planted = dir.path() / "PWNED";
+  const fs::path out = dir.path() / ("bob's run'; touch " + planted.string() + "; echo '");
+  std::string err;
+  ASSERT_EQ(run_capturing({GAME_BINARY, "experiment", "mountain-car", "--threads", "2", "--config", tiny_config(), "--out", out.string()},
+                          dir.file("err"), &err),
+            0)
+      << err;
+  EXPECT_FALSE(fs::exists(planted)) << "a shell ran the name's command";
+  EXPECT_TRUE(fs::exists(out / "report.md"));
+  EXPECT_TRUE(fs::exists(out / "figure1.png"));
+  EXPECT_EQ(results_of(out), results_of(tiny_out()));
+}
+
+// A search file is checked when a resume reads it back: emptied, nulled or edited into other
+// JSON, it is refused naming the file and what is wrong ("trials": [] segfaulted; null, {} or 5
+// gave errors that did not name the file).
+TEST(Experiment, AnEditedSearchFileIsRefusedOnResumeNamingItAndTheField) {
+  ASSERT_TRUE(fs::exists(fs::path(tiny_out()) / "summary.json")) << "needs the fixture Experiment.TinyRunProducesACompleteReport";
+  ScratchDir dir;
+  const fs::path out = dir.path() / "edited";
+  fs::copy(tiny_out(), out, fs::copy_options::recursive);
+  fs::remove(out / "summary.json");
+  const fs::path search = out / "search" / "game.json";
+  const nlohmann::json good = json_of(search);
+  auto edited = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json j = good;
+    edit(j);
+    game::write_file_atomically(search.string(), j.dump());
+    std::string err;
+    EXPECT_EQ(run_capturing(game::testing::command_line(GAME_BINARY, "experiment mountain-car --resume --config " + tiny_config() + " --out " + out.string()),
+                            dir.file("err"), &err),
+              2);
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    return err;
+  };
+  const std::string file = search.string() + ": ";
+  std::string e = edited([](nlohmann::json& j) { j["trials"] = nlohmann::json::array(); });
+  EXPECT_NE(e.find(file + "the search 'trials' must be a list of the plan's 2 trials, got []"), std::string::npos) << e;
+  EXPECT_NE(e.find("(remove it to run the search again)"), std::string::npos) << e;
+  for (const nlohmann::json& bad : {nlohmann::json(nullptr), nlohmann::json::object(), nlohmann::json(5)}) {
+    e = edited([&](nlohmann::json& j) { j["trials"] = bad; });
+    EXPECT_NE(e.find(file + "the search 'trials' must be a list of the plan's 2 trials, got " + bad.dump()), std::string::npos) << e;
+  }
+  e = edited([](nlohmann::json& j) { j = nullptr; });
+  EXPECT_NE(e.find(file + "the search must be a JSON object, got null"), std::string::npos) << e;
+  e = edited([](nlohmann::json& j) { j["trials"][1]["state"] = {0, 1, 9, 0}; });  // MC2D has 2 variables
+  EXPECT_NE(e.find(file + "trial 1 'state' must be 4 integers in [0, 1], got [0,1,9,0]"), std::string::npos) << e;
+  e = edited([](nlohmann::json& j) { j["trials"][0].erase("fitness"); });
+  EXPECT_NE(e.find(file + "trial 0 has no 'fitness'"), std::string::npos) << e;
+  game::write_file_atomically(search.string(), good.dump());
+  ASSERT_EQ(run("experiment mountain-car --resume --config " + tiny_config() + " --out " + out.string()), 0);
+  EXPECT_EQ(results_of(out), results_of(tiny_out()));
+}
+
 // A second run in the folder of a running one (fresh, --resume or --force) refuses, naming the
 // first one's pid, and leaves it be: the first ends with the fixture's results.
 TEST(Experiment, ASecondRunBesideARunningOneRefusesNamingItsPid) {

@@ -118,6 +118,19 @@ TEST(KeepawayReferee, OnlyAKeeperAloneAtTheBallResetsTheCount) {
   EXPECT_EQ(referee.taker_cycles(), 0);
 }
 
+// The hand-coded keeper reads a state of its layout's length, or refuses it (an empty or short
+// one was read out of bounds: fixed_policy("handcoded", 1)([]) segfaulted Python).
+TEST(KeepawayPolicies, TheHandCodedKeeperRefusesAStateOfAnotherLength) {
+  KeepawaySmdp task(parse_keepaway_name("keepaway-3v2"));
+  HandCodedKeeper keeper(task.layout());
+  for (const std::size_t length : {std::size_t{0}, std::size_t{5}, std::size_t{14}}) {
+    const std::string e = testing::message_of<InputError>([&] { keeper.choose(0, std::vector<double>(length, 1.0), 0); });
+    EXPECT_NE(e.find("the hand-coded keeper of 3 vs 2 reads a state of 13 variables, got " + std::to_string(length)), std::string::npos) << e;
+  }
+  task.reset(1);
+  EXPECT_NO_THROW(keeper.choose(0, task.state(), 0));
+}
+
 TEST(KeepawaySmdp, SameSeedSameEpisodesOtherSeedOthers) {
   KeepawaySmdp a(parse_keepaway_name("keepaway-3v2")), b(parse_keepaway_name("keepaway-3v2"));
   HandCodedKeeper pa(a.layout()), pb(b.layout());

@@ -21,6 +21,7 @@
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/file_identity.h"
+#include "util/json_text.h"
 #include "util/memory_budget.h"
 
 namespace {
@@ -332,6 +333,41 @@ TEST(Sizes, CountsThatCannotFitInMemoryOrEndAreRefusedUpFront) {
   game::write_file_atomically(big, std::string(R"({"search_fes": 1000000000, "search_trials": 100000})"));
   expect_error("experiment keepaway --config " + big + " --out " + run, "lower the episode counts, search_fes or search_trials");
   EXPECT_FALSE(fs::exists(run));
+  // A search's records (a trace value an FE) and a tuning grid's runs are estimated too.
+  expect_error("evolve --models m.pt --source s.pt --fes 2147483647 --trials 1000",
+               "evolve: about 1.28e+05 GiB (1000 trials' records with a trace value per FE, 2147483647 FEs each)");
+  std::string alphas = "0.5";
+  for (int k = 1; k < 100000; ++k) alphas += ", 0.5";
+  game::write_file_atomically(big, R"({"tuning": {"alpha": [)" + alphas + R"(], "lambda": [0.9], "seeds": 3}})");
+  expect_error("experiment mountain-car --config " + big + " --out " + run,
+               "tuning: 1e+05 settings x 3 seeds = 3e+05 runs of 250 episodes per agent (7.5e+07 episodes), more than the 100000 runs");
+  EXPECT_FALSE(fs::exists(run));
+}
+
+// ---- JSON from files is read strictly, and what an error quotes of it is short.
+TEST(Json, DeepNestingDuplicateKeysAndHugeValuesAreOneShortLine) {
+  ScratchDir dir;
+  const std::string config = dir.file("c.json"), run = dir.file("run");
+  game::write_file_atomically(config, std::string(100000, '[') + std::string(100000, ']'));  // segfaulted the reader
+  expect_error("experiment mountain-car --config " + config + " --out " + run, config + ": not valid JSON (nested more than 256 deep)");
+  game::write_file_atomically(config, std::string(R"({"seed": 1, "transfer_trials": 3, "seed": 2})"));  // the 1 was dropped unseen
+  expect_error("experiment mountain-car --config " + config + " --out " + run, config + ": not valid JSON (the key 'seed' appears twice in one object)");
+  game::write_file_atomically(config, R"({"searchers": ")" + std::string(20'000'000, 'x') + R"("})");  // was echoed whole
+  const game::testing::Ran r = game::testing::game("experiment mountain-car --config " + config + " --out " + run);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_LT(r.err.size(), 1000u) << r.err.substr(0, 300);
+  EXPECT_NE(r.err.find("xxx... (20000002 characters)"), std::string::npos) << r.err.substr(0, 300);
+  EXPECT_FALSE(fs::exists(run));
+  EXPECT_EQ(game::brief_json(nlohmann::json(std::string(500, 'y')), 10), "\"yyyyyyyyy... (502 characters)");
+}
+
+// ---- Networks the kernels can compute: at least one hidden layer.
+TEST(Grid, AShapeWithoutHiddenLayersIsRefused) {
+  ScratchDir dir;
+  game::write_file_atomically(dir.file("g.json"), std::string(R"({"hidden_layers": [[]], "activations": ["tanh"], "learning_rates": [0.1], "epochs": [2]})"));
+  expect_error("models train --data d.pt --grid " + dir.file("g.json") + " --out " + dir.file("m.pt"),
+               "hidden_layers: a shape needs at least one hidden layer, got []");
+  EXPECT_FALSE(fs::exists(dir.file("m.pt")));
 }
 
 // ---- Class 8: messages that name what is wrong.

@@ -18,6 +18,7 @@
 #include "stats/bootstrap.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/memory_budget.h"
 #include "util/parallel_jobs.h"
 #include "util/random.h"
 #include "util/seed_streams.h"
@@ -49,6 +50,11 @@ H5Study::H5Study(std::unique_ptr<TransferDomain> domain, H5Config config, std::s
     : domain_(std::move(domain)), config_(std::move(config)), from_(std::move(from)) {
   const nlohmann::json d = domain_->config_json();
   benefits_ = {domain_->name(), config_.jump_episodes, config_.auc_episodes, number_or(d, "max_hours", 30), number_or(d, "curve_step_hours", 0.25)};
+  // Its own searches' records, besides what the pipeline checks of the domain's.
+  const auto searches = static_cast<long double>(config_.search_objectives.size());
+  refuse_beyond_memory(searches * search_record_bytes(config_.search_trials, static_cast<long double>(config_.search_fes)), "experiment h5",
+                       fmt::format("{} objectives' searches of {} trials x {} FEs", config_.search_objectives.size(), config_.search_trials, config_.search_fes),
+                       "lower search.fes or search.trials");
 }
 
 nlohmann::json H5Study::config_json() const {

@@ -39,12 +39,17 @@ ValueTransfer TransferDomain::value_transfer() const {
 namespace {
 
 // What a run will hold at once, bounded before any work: the datasets (the domain's bound) and
-// every search file's traces (one value an FE a trial, about 64 bytes as JSON in memory).
+// every search file's records (fitness/search_trials.h).
 void check_run_memory(const TransferDomain& domain, const std::vector<SearchPlan>& plans) {
-  long double trace_bytes = 0;
-  for (const SearchPlan& plan : plans) trace_bytes += 64.0L * plan.trials * static_cast<long double>(plan.fes);
-  refuse_beyond_memory(domain.dataset_bytes_bound() + trace_bytes, "experiment " + domain.name(),
-                       fmt::format("datasets at their episodes' step caps, and {:.3g} search trace values", static_cast<double>(trace_bytes / 64)),
+  long double record_bytes = 0, trials = 0, values = 0;
+  for (const SearchPlan& plan : plans) {
+    record_bytes += search_record_bytes(plan.trials, static_cast<long double>(plan.fes));
+    trials += plan.trials;
+    values += static_cast<long double>(plan.trials) * static_cast<long double>(plan.fes);
+  }
+  refuse_beyond_memory(domain.dataset_bytes_bound() + record_bytes, "experiment " + domain.name(),
+                       fmt::format("datasets at their episodes' step caps, and {:.3g} search trials of {:.3g} trace values", static_cast<double>(trials),
+                                   static_cast<double>(values)),
                        "lower the episode counts, search_fes or search_trials");
 }
 

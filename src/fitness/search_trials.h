@@ -26,6 +26,11 @@
 namespace game {
 
 using TrialDone = std::function<void(int trial, const nlohmann::json& record)>;
+
+// What `trials` trials of `fes` FEs hold in memory as JSON records, bounded from above: about 64
+// bytes per trace value (one an FE) and 4 KB per trial for the rest of its record; for the
+// size checks made before a search starts (util/memory_budget.h).
+inline long double search_record_bytes(long double trials, long double fes) { return trials * (64.0L * fes + 4096.0L); }
 // A fresh objective for one trial (objectives/objective_factory.h): each trial its own cache.
 using FitnessFactory = std::function<std::unique_ptr<MappingFitness>()>;
 

@@ -21,6 +21,15 @@ void SarsaGrid::validate(const std::string& origin, const SarsaSettings& base) c
     if (values->empty()) throw InputError(fmt::format("{}: tuning.{} must list at least one value", origin, name));
   if (seeds < 1) throw InputError(fmt::format("{}: tuning.seeds must be >= 1, got {}", origin, seeds));
   if (episodes < 1) throw InputError(fmt::format("{}: tuning.episodes must be >= 1, got {}", origin, episodes));
+  // The work, estimated before any of it is listed: every agent runs settings x seeds runs.
+  const long double settings = static_cast<long double>(alpha.size()) * static_cast<long double>(lambda.size()) *
+                               static_cast<long double>(std::max<std::size_t>(epsilon.size(), 1));
+  const long double runs = settings * seeds;
+  if (runs > kMaxTuningRuns)
+    throw InputError(fmt::format("{}: tuning: {:.4g} settings x {} seeds = {:.4g} runs of {} episodes per agent ({:.3g} episodes), more than the "
+                                 "{:.0f} runs a tuning grid may take; list fewer values or seeds",
+                                 origin, static_cast<double>(settings), seeds, static_cast<double>(runs), episodes,
+                                 static_cast<double>(runs * episodes), kMaxTuningRuns));
   for (const SarsaSettings& s : grid_settings(base, *this)) {
     try {
       s.validate();

@@ -15,6 +15,10 @@
 
 namespace game {
 
+// The most (setting, seed) runs one agent's tuning grid may take: 100,000 runs of the main
+// job's 250 episodes are days of work, and more is a value typed wrong, refused before it starts.
+inline constexpr double kMaxTuningRuns = 100000;
+
 struct SarsaGrid {
   std::vector<double> alpha{0.1, 0.2, 0.5, 0.75};
   std::vector<double> lambda{0.5, 0.9, 0.99};
@@ -23,7 +27,7 @@ struct SarsaGrid {
   int episodes = 250;           // episodes per (setting, seed)
 
   // Throws InputError naming `origin` and the field: an empty list, a value out of range
-  // (checked as SarsaSettings does), seeds or episodes below 1.
+  // (checked as SarsaSettings does), seeds or episodes below 1, more than kMaxTuningRuns runs.
   void validate(const std::string& origin, const SarsaSettings& base) const;
 };
 
