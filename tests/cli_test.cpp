@@ -2,13 +2,16 @@
 
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -185,6 +188,36 @@ TEST_F(Cli, TheFrontRunsTorchFreeCommandsWithoutLibTorchAndHandsTheRestToTheFull
       << scriptless.err;
   EXPECT_FALSE(std::filesystem::exists(path("run")));
   EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(GAME_FULL_BINARY).parent_path() / "share/game/experiments/mountain_car_report.py"));
+}
+
+// Every signal that ends a process by default leaves nothing half-written: a long traced
+// rollout stopped by SIGHUP, SIGUSR1, SIGXCPU, SIGALRM or SIGPIPE removes its temporary trace
+// (16-31 MB were left) and exits 128 + the signal, with one line but for SIGPIPE.
+TEST_F(Cli, EndingSignalsLeaveNoTemporaries) {
+  for (const int signal : {SIGHUP, SIGUSR1, SIGXCPU, SIGALRM, SIGPIPE}) {
+    const std::string trace = path("trace-" + std::to_string(signal) + ".jsonl");
+    game::ChildOptions options;
+    options.stdout_path = "/dev/null";
+    options.stderr_path = path("stderr.txt");
+    const int child = game::start_child(game::testing::command_line(GAME_BINARY, "env rollout --env keepaway-3v2 --episodes 100000 --trace " + trace), options);
+    ASSERT_GT(child, 0);
+    auto temporaries = [&] {
+      int count = 0;
+      for (const auto& entry : std::filesystem::directory_iterator(path("")))
+        count += entry.path().filename().string().find(".tmp.") != std::string::npos;
+      return count;
+    };
+    for (int i = 0; i < 6000 && temporaries() == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    ASSERT_EQ(temporaries(), 1) << "the rollout wrote no temporary trace";
+    ::kill(child, signal);
+    const game::ChildResult ended = game::wait_child(child);
+    EXPECT_FALSE(ended.signaled) << "ended by signal " << signal << ", not by the handler";
+    EXPECT_EQ(ended.status, 128 + signal);
+    EXPECT_EQ(temporaries(), 0) << "signal " << signal;
+    EXPECT_FALSE(std::filesystem::exists(trace));
+    const std::string err = game::read_file(path("stderr.txt"));
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), signal == SIGPIPE ? 0 : 1) << err;
+  }
 }
 
 class CliKeepaway : public Cli {};
