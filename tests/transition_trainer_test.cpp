@@ -209,6 +209,12 @@ TEST_F(BankFile, RefusesMetadataThatDoesNotDescribeItsNetworks) {
       std::swap(groups[0]["outputs"][0], groups[0]["outputs"][1]);
   });
   EXPECT_NE(e.find("edited.pt: meta.json's outputs of group 0 are not the networks' in the module"), std::string::npos) << e;
+  // No hidden layer (the kernels need one: such a bundle segfaulted them), and networks bigger
+  // than the file could hold (refused before any is allocated).
+  e = edited([](nlohmann::json& meta) { meta["groups"][0]["hidden"] = nlohmann::json::array(); });
+  EXPECT_NE(e.find("edited.pt: bad meta.json: a network needs at least one hidden layer, got hidden []"), std::string::npos) << e;
+  e = edited([](nlohmann::json& meta) { meta["groups"][0]["hidden"] = {4096, 4096, 4096}; });
+  EXPECT_NE(e.find("edited.pt: bad meta.json: its networks need more bytes of parameters than the file's"), std::string::npos) << e;
   EXPECT_NO_THROW(load_bank(dir_.file("m.pt")));
 }
 

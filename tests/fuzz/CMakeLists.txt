@@ -3,8 +3,10 @@
 #   library compiled with coverage for it (the top-level CMakeLists.txt);
 # - otherwise: each target with a replay main, and a ctest that runs its corpus (the seed
 #   inputs made from real files, and every finding kept as a regression input) on every build.
+add_custom_target(fuzz_targets)  # every target, for `tools/fuzz all`
 function(game_fuzz_target name)
   game_is_torch_free(torch_free ${ARGN})
+  add_dependencies(fuzz_targets ${name})
   if(GAME_FUZZ)
     add_executable(${name} ${name}.cpp)
     target_link_options(${name} PRIVATE -fsanitize=fuzzer)
@@ -26,3 +28,4 @@ game_fuzz_target(fuzz_mapping game_mapping game_envs)
 game_fuzz_target(fuzz_config game_experiments game_models)
 game_fuzz_target(fuzz_agent_file game_rl)
 game_fuzz_target(fuzz_dataset_file game_data_torch)
+game_fuzz_target(fuzz_models_bundle game_models)

@@ -391,6 +391,17 @@ class MappingTools(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "NUL"):
             gamerl.load_mapping_problem(self.models, self.source + "\0")
 
+    def test_a_fifo_or_a_device_as_a_file_is_refused_at_once(self):
+        # A FIFO blocked the load for ever and /dev/zero grew to 24 GB.
+        fifo = os.path.join(self.dir.name, "planted.pt")
+        os.mkfifo(fifo)
+        try:
+            for models, source, named, kind in ((fifo, self.source, fifo, "FIFO"), (self.models, "/dev/zero", "/dev/zero", "character device")):
+                with self.assertRaisesRegex(OSError, f"{named}: is a {kind}"):
+                    gamerl.load_mapping_problem(models, source)
+        finally:
+            os.unlink(fifo)
+
     def test_the_source_arrays_are_read_only_so_no_write_corrupts_the_fitness(self):
         mapping = "x,x_dot,x,x_dot|Neutral,Left,Right,Left,Right"
         before = self.problem.fitness(mapping, cached=False)
