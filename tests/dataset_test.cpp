@@ -167,6 +167,33 @@ TEST_F(BadDatasetFile, RefusesTensorsReachingPastTheirStorage) {
   }
 }
 
+// Sizes the pickle declares are checked before the unpickler allocates them: a string declared
+// 2 GB long in a 3 KB file (the fuzzer's out-of-memory), and a tensor whose storage record is
+// read as a wider type than its bytes hold (a fuzz finding: int64 actions over a float record
+// of half their size, read past by data info).
+TEST_F(BadDatasetFile, RefusesDeclaredSizesBeyondWhatTheFileHolds) {
+  const std::string bytes = read_file(dir_.file("good.pt"));
+  const std::string name = std::string("X\x07\x00\x00\x00" "actions", 12);
+  const std::size_t at = bytes.find(name);
+  ASSERT_NE(at, std::string::npos);
+  std::string long_string = bytes;
+  long_string.replace(at + 1, 4, std::string("\xff\xff\xff\x7f", 4));
+  write_file_atomically(dir_.file("long.pt"), long_string, true);
+  std::string e = testing::message_of<IoError>([&] { load_dataset(dir_.file("long.pt")); });
+  EXPECT_NE(e.find("long.pt: not a dataset's pickle (byte "), std::string::npos) << e;
+  EXPECT_NE(e.find(" declares 2147483647 bytes, more than the "), std::string::npos) << e;
+  // actions' storage record swapped for rewards' (floats: 4 bytes each, not 8)
+  const std::size_t actions_storage = bytes.find("LongStorage");
+  ASSERT_NE(actions_storage, std::string::npos);
+  const std::size_t key = bytes.find(std::string("X\x01\x00\x00\x00" "1", 6), actions_storage);
+  ASSERT_NE(key, std::string::npos);
+  std::string swapped = bytes;
+  swapped[key + 5] = '2';
+  write_file_atomically(dir_.file("swapped.pt"), swapped, true);
+  e = testing::message_of<IoError>([&] { load_dataset(dir_.file("swapped.pt")); });
+  EXPECT_NE(e.find("swapped.pt: field 'actions' reaches byte 80 of a storage of 40 bytes"), std::string::npos) << e;
+}
+
 // The task a file describes is one a learner can use, and the registered one where it names one.
 TEST_F(BadDatasetFile, RefusesTasksThatCannotBeOrAreNotTheOnesTheyName) {
   auto with_meta = [&](const std::function<void(nlohmann::json&)>& edit) {

@@ -1,5 +1,13 @@
 #include "data/dataset_file.h"
 
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <sstream>
+#include <string_view>
+
+#include <caffe2/serialize/inline_container.h>
+#include <torch/csrc/jit/serialization/unpickler.h>
 #include <torch/serialize.h>
 #include <torch/torch.h>
 
@@ -7,6 +15,7 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
+#include "data/pickle_scan.h"
 #include "data/plain_pickle.h"
 #include "rl/task_json.h"
 #include "util/atomic_file.h"
@@ -23,9 +32,51 @@ torch::Tensor to_tensor(const std::vector<T>& values, std::vector<std::int64_t> 
   return torch::from_blob(const_cast<T*>(values.data()), shape, dtype).clone();
 }
 
+// The dataset's pickle unpickled as torch::pickle_load does (readArchiveAndTensors in LibTorch's
+// import_read.cpp), keeping the size of the record behind each tensor storage: LibTorch makes a
+// storage at the size its pickle claims (numel x the storage type's size) over the record's
+// bytes, however many those are, so the claim must be checked against them.
+struct PickledDict {
+  c10::IValue value;
+  std::map<const void*, std::size_t> record_bytes;  // storage data -> its record's size
+};
+
+PickledDict unpickle(const std::string& bytes, const std::vector<ZipEntry>& entries, const std::string& path) {
+  for (const ZipEntry& e : entries)  // LibTorch stores every record: a compressed one would be inflated to any size it declares
+    if (e.method != 0 || e.size != e.uncompressed_size) throw IoError(fmt::format("{}: entry '{}' is compressed, which no dataset is", path, e.name));
+  PickledDict out;
+  try {
+    std::istringstream stream(bytes);
+    caffe2::serialize::PyTorchStreamReader reader(&stream);
+    auto [pickle, pickle_size] = reader.getRecord("data.pkl");
+    const std::string_view text(static_cast<const char*>(pickle.get()), pickle_size);
+    check_data_pickle(text, path);
+    std::size_t read = 0;
+    auto read_pickle = [&](char* buffer, std::size_t length) {
+      length = std::min(length, text.size() - read);
+      std::memcpy(buffer, text.data() + read, length);
+      read += length;
+      return length;
+    };
+    auto read_record = [&](const std::string& key) {
+      auto [data, size] = reader.getRecord("data/" + key);
+      out.record_bytes[data.get()] = size;
+      return std::move(data);
+    };
+    torch::jit::Unpickler unpickler(read_pickle, nullptr, nullptr, read_record, c10::nullopt);
+    unpickler.set_version(reader.version());
+    out.value = unpickler.parse_ivalue();
+  } catch (const IoError&) {
+    throw;
+  } catch (const std::exception&) {
+    throw IoError(fmt::format("{}: not a readable torch pickle file (truncated or not a dataset)", path));
+  }
+  return out;
+}
+
 // A pickled tensor is a view (offset, sizes, strides) into a storage whose bytes the file holds;
 // the view is the file's claim, so it must lie inside them before anything reads through it.
-void check_within_storage(const torch::Tensor& t, const std::string& path, const char* key) {
+void check_within_storage(const torch::Tensor& t, const PickledDict& file, const std::string& path, const char* key) {
   const std::int64_t offset = t.storage_offset();
   if (offset < 0) throw IoError(fmt::format("{}: field '{}' has a negative storage offset ({})", path, key, offset));
   long double last = static_cast<long double>(offset);
@@ -35,13 +86,14 @@ void check_within_storage(const torch::Tensor& t, const std::string& path, const
     last += static_cast<long double>(t.size(d) - 1) * static_cast<long double>(t.stride(d));
   }
   const long double needed = (last + 1) * static_cast<long double>(t.element_size());
-  if (!t.storage() || needed > static_cast<long double>(t.storage().nbytes()))
-    throw IoError(fmt::format("{}: field '{}' reaches byte {:.0f} of a storage of {} bytes (edited or truncated)", path, key, static_cast<double>(needed),
-                              t.storage() ? t.storage().nbytes() : 0));
+  const auto record = t.storage() ? file.record_bytes.find(t.storage().data()) : file.record_bytes.end();
+  const std::size_t held = record == file.record_bytes.end() ? 0 : std::min(record->second, t.storage().nbytes());
+  if (needed > static_cast<long double>(held))
+    throw IoError(fmt::format("{}: field '{}' reaches byte {:.0f} of a storage of {} bytes (edited or truncated)", path, key, static_cast<double>(needed), held));
 }
 
-torch::Tensor field(const c10::impl::GenericDict& dict, const std::string& path, const char* key, torch::Dtype dtype,
-                    const std::vector<std::int64_t>& shape) {
+torch::Tensor field(const PickledDict& file, const std::string& path, const char* key, torch::Dtype dtype, const std::vector<std::int64_t>& shape) {
+  const c10::impl::GenericDict dict = file.value.toGenericDict();
   if (!dict.contains(key)) throw IoError(fmt::format("{}: missing field '{}'", path, key));
   const c10::IValue value = dict.at(key);
   if (!value.isTensor()) throw IoError(fmt::format("{}: field '{}' is not a tensor", path, key));
@@ -51,7 +103,7 @@ torch::Tensor field(const c10::impl::GenericDict& dict, const std::string& path,
                               std::string(c10::toString(dtype))));
   if (t.sizes().vec() != shape)
     throw IoError(fmt::format("{}: field '{}' has shape [{}], expected [{}]", path, key, fmt::join(t.sizes().vec(), ", "), fmt::join(shape, ", ")));
-  check_within_storage(t, path, key);
+  check_within_storage(t, file, path, key);
   return t.contiguous();
 }
 
@@ -104,13 +156,9 @@ void save_dataset(const std::string& path, const TransitionDataset& data) {
 
 TransitionDataset load_dataset(const std::string& path) {
   const std::string bytes = read_file(path);
-  check_zip_structure(bytes, path);  // before LibTorch's zip reader, which overruns on some malformed archives
-  c10::IValue value;
-  try {
-    value = torch::pickle_load(std::vector<char>(bytes.begin(), bytes.end()));
-  } catch (const std::exception& e) {
-    throw IoError(fmt::format("{}: not a readable torch pickle file (truncated or not a dataset)", path));
-  }
+  // Our zip reader first: LibTorch's overruns on some malformed archives.
+  const PickledDict file = unpickle(bytes, check_zip_structure(bytes, path), path);
+  const c10::IValue& value = file.value;
   if (!value.isGenericDict()) throw IoError(fmt::format("{}: expected a dict of tensors and a meta string", path));
   const auto dict = value.toGenericDict();
   if (!dict.contains("meta") || !dict.at("meta").isString()) throw IoError(fmt::format("{}: missing field 'meta' (a JSON string)", path));
@@ -136,12 +184,12 @@ TransitionDataset load_dataset(const std::string& path) {
   if (!actions.defined() || actions.dim() != 1) throw IoError(fmt::format("{}: field 'actions' must be a 1-D int64 tensor", path));
   const std::int64_t n = tuple_count(dict, path);
   const std::int64_t m = data.task.num_state_variables();
-  data.states = to_vector<float>(field(dict, path, "states", torch::kFloat32, {n, m}));
-  data.actions = to_vector<std::int64_t>(field(dict, path, "actions", torch::kInt64, {n}));
-  data.rewards = to_vector<float>(field(dict, path, "rewards", torch::kFloat32, {n}));
-  data.next_states = to_vector<float>(field(dict, path, "next_states", torch::kFloat32, {n, m}));
-  data.terminated = to_vector<std::uint8_t>(field(dict, path, "terminated", torch::kBool, {n}).to(torch::kUInt8));
-  data.durations = version >= 2 ? to_vector<std::int64_t>(field(dict, path, "durations", torch::kInt64, {n}))
+  data.states = to_vector<float>(field(file, path, "states", torch::kFloat32, {n, m}));
+  data.actions = to_vector<std::int64_t>(field(file, path, "actions", torch::kInt64, {n}));
+  data.rewards = to_vector<float>(field(file, path, "rewards", torch::kFloat32, {n}));
+  data.next_states = to_vector<float>(field(file, path, "next_states", torch::kFloat32, {n, m}));
+  data.terminated = to_vector<std::uint8_t>(field(file, path, "terminated", torch::kBool, {n}).to(torch::kUInt8));
+  data.durations = version >= 2 ? to_vector<std::int64_t>(field(file, path, "durations", torch::kInt64, {n}))
                                 : std::vector<std::int64_t>(static_cast<std::size_t>(n), 1);
   data.validate(path);
   return data;

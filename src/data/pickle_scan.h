@@ -1,0 +1,17 @@
+#pragma once
+// A dataset's pickle (data.pkl inside its zip) walked opcode by opcode before LibTorch's
+// unpickler sees it: every length the pickle declares (a string's, a byte string's, a frame's)
+// must lie inside the pickle, so a small file cannot make the unpickler allocate gigabytes
+// (a string declared 27 GB long; the fuzzer's "oom"), and the only globals it may name are the
+// ones a file of tensors and strings holds (torch's tensor rebuilding, its storage types,
+// OrderedDict and TorchScript's type tag). Anything else is refused naming the file.
+
+#include <string>
+#include <string_view>
+
+namespace game {
+
+// Throws IoError "PATH: WHAT" when `pickle` is not such a pickle.
+void check_data_pickle(std::string_view pickle, const std::string& path);
+
+}  // namespace game
