@@ -55,6 +55,19 @@ if(GAME_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+# Copies `files` into `dir` whenever they change, as the custom target `target` (built by ALL):
+# the Python package's modules, the report scripts beside the binaries.
+function(game_copy_files target dir)
+  set(outputs)
+  foreach(source ${ARGN})
+    get_filename_component(name ${source} NAME)
+    add_custom_command(OUTPUT ${dir}/${name} COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${dir}/${name} DEPENDS ${source}
+                       COMMENT "${dir}/${name}")
+    list(APPEND outputs ${dir}/${name})
+  endforeach()
+  add_custom_target(${target} ALL DEPENDS ${outputs})
+endfunction()
+
 add_subdirectory(src)
 add_subdirectory(envs)
 add_subdirectory(models)

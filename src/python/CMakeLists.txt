@@ -13,11 +13,5 @@ target_link_libraries(gamerl_mapping PRIVATE game_fitness game_search game_mappi
 set_target_properties(gamerl_mapping PROPERTIES OUTPUT_NAME _mapping LIBRARY_OUTPUT_DIRECTORY ${GAMERL_DIR})
 
 file(GLOB GAMERL_PY CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gamerl/*.py)
-set(GAMERL_PY_OUT)
-foreach(source ${GAMERL_PY})
-  get_filename_component(name ${source} NAME)
-  add_custom_command(OUTPUT ${GAMERL_DIR}/${name} COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${GAMERL_DIR}/${name}
-                     DEPENDS ${source} COMMENT "gamerl/${name}")
-  list(APPEND GAMERL_PY_OUT ${GAMERL_DIR}/${name})
-endforeach()
-add_custom_target(gamerl ALL DEPENDS ${GAMERL_PY_OUT} gamerl_envs gamerl_mapping)
+game_copy_files(gamerl ${GAMERL_DIR} ${GAMERL_PY})
+add_dependencies(gamerl gamerl_envs gamerl_mapping)

@@ -21,14 +21,7 @@ set_target_properties(game game-torch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJ
 # BUILD/share/game/experiments here, and installed to PREFIX/share/game/experiments.
 set(GAME_SCRIPTS_DIR ${PROJECT_BINARY_DIR}/share/game/experiments)
 file(GLOB GAME_REPORT_SCRIPTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/experiments/*.py)
-set(GAME_REPORT_SCRIPTS_OUT)
-foreach(source ${GAME_REPORT_SCRIPTS})
-  get_filename_component(name ${source} NAME)
-  add_custom_command(OUTPUT ${GAME_SCRIPTS_DIR}/${name} COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${GAME_SCRIPTS_DIR}/${name}
-                     DEPENDS ${source} COMMENT "share/game/experiments/${name}")
-  list(APPEND GAME_REPORT_SCRIPTS_OUT ${GAME_SCRIPTS_DIR}/${name})
-endforeach()
-add_custom_target(game_report_scripts ALL DEPENDS ${GAME_REPORT_SCRIPTS_OUT})
+game_copy_files(game_report_scripts ${GAME_SCRIPTS_DIR} ${GAME_REPORT_SCRIPTS})
 add_dependencies(game-torch game_report_scripts)
 
 include(GNUInstallDirs)
