@@ -5,6 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <string>
 
 #include <torch/torch.h>
 
@@ -131,6 +134,60 @@ TEST_F(EveryTarget, ActivationsAreCloseToTheLibraryFunctions) {
         EXPECT_NEAR(y[i], exact, 3e-7) << activation_name(act) << " at " << v;
       }
     }
+  });
+}
+
+// Distance in units in the last place between two floats of one sign (or zeros).
+double ulps(float a, float b) {
+  auto ordered = [](float f) {
+    std::int32_t i;
+    std::memcpy(&i, &f, sizeof(i));
+    return i < 0 ? static_cast<std::int64_t>(INT32_MIN) - i : static_cast<std::int64_t>(i);
+  };
+  return std::fabs(static_cast<double>(ordered(a) - ordered(b)));
+}
+
+// The error bounds models/simd_math.inc states, over a sample of every 997th float in [-40, 40]
+// (dense near zero and its denormals, as floats are) and the special values: tanh within 5
+// ulp of std::tanh with FMA (7 without: x86-64), logistic within 3e-7 absolute and 4 ulp where
+// it is at least 0.25; NaN stays NaN, infinities saturate, -0 stays -0.
+TEST_F(EveryTarget, TanhIsWithinItsStatedUlpsAndSpecialValuesAreStdTanhs) {
+  std::vector<float> x;
+  for (std::uint64_t bits = 0; bits <= 0xFFFFFFFFu; bits += 997) {
+    float f;
+    const auto b = static_cast<std::uint32_t>(bits);
+    std::memcpy(&f, &b, sizeof(f));
+    if (std::fabs(f) <= 40.0f) x.push_back(f);
+  }
+  for (float f : {3.59047842f, -3.59047842f, 1e-40f, -1e-40f}) x.push_back(f);
+  const std::vector<float> specials = {INFINITY, -INFINITY, NAN, -0.0f, 0.0f};
+  on_every_target([&] {
+    const double tanh_ulps = std::string(kernel_target()) == "x86-64" ? 7 : 5;
+    std::vector<float> t = x, l = x;
+    kernel_activate(Activation::Tanh, t.data(), static_cast<std::int64_t>(t.size()));
+    kernel_activate(Activation::Logistic, l.data(), static_cast<std::int64_t>(l.size()));
+    double worst_tanh = 0, worst_logistic = 0, worst_logistic_abs = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      worst_tanh = std::max(worst_tanh, ulps(t[i], static_cast<float>(std::tanh(static_cast<double>(x[i])))));
+      const double logistic = 1 / (1 + std::exp(-static_cast<double>(x[i])));
+      worst_logistic_abs = std::max(worst_logistic_abs, std::fabs(l[i] - logistic));
+      if (logistic >= 0.25) worst_logistic = std::max(worst_logistic, ulps(l[i], static_cast<float>(logistic)));
+    }
+    EXPECT_LE(worst_tanh, tanh_ulps);
+    EXPECT_LE(worst_logistic_abs, 3e-7);
+    EXPECT_LE(worst_logistic, 4);
+    std::vector<float> s = specials, sl = specials;
+    kernel_activate(Activation::Tanh, s.data(), static_cast<std::int64_t>(s.size()));
+    kernel_activate(Activation::Logistic, sl.data(), static_cast<std::int64_t>(sl.size()));
+    EXPECT_EQ(s[0], 1.0f);
+    EXPECT_EQ(s[1], -1.0f);
+    EXPECT_TRUE(std::isnan(s[2]));
+    EXPECT_TRUE(s[3] == 0.0f && std::signbit(s[3]));
+    EXPECT_TRUE(s[4] == 0.0f && !std::signbit(s[4]));
+    EXPECT_NEAR(sl[0], 1.0, 1e-7);
+    EXPECT_NEAR(sl[1], 0.0, 3e-7);
+    EXPECT_TRUE(std::isnan(sl[2]));
+    EXPECT_EQ(sl[3], 0.5f);
   });
 }
 

@@ -8,9 +8,10 @@
 //     in the same run, the LibTorch formulation it replaced (block_errors_torch);
 //   - the roofline: the FLOPs and activations one FE needs (counted per mapping: each target
 //     action's m networks over the tuples of the source action it maps to, the first layer on
-//     the distinct source columns the state genes read), priced at this machine's GEMM rate (a
-//     1024^3 float matmul in LibTorch, measured here) and the kernel's own activation rate
-//     (measured here on an L1-resident buffer); FE / roofline says how far the FE is from it;
+//     the distinct source columns the state genes read), priced at this machine's FMA peak
+//     (register-resident FMAs in the kernel's instruction set, measured here) and at the fastest
+//     activation measured here on an L1-resident buffer, the kernel's or Eigen's packet tanh and
+//     logistic; FE / roofline says how far the FE is from it;
 //   - the one-sample-at-a-time loop (timed on 1,000 tuples, scaled to the full count).
 // Then a whole GAME run of 240 FEs on MC3D at 20,000 tuples with the cache, on 1 thread and
 // through fitness_batch on --threads threads; with --keepaway-search N, GAME with the Keepaway
@@ -26,6 +27,7 @@
 #include <ATen/Parallel.h>
 #include <torch/torch.h>
 
+#include "experiments/bench/eigen_activations.h"
 #include "fitness/mapped_fitness.h"
 #include "fitness/network_kernel.h"
 #include "search/game_search.h"
@@ -69,9 +71,35 @@ TransitionDataset random_source(const TaskSpec& task, std::size_t n, std::uint64
 }
 
 struct MachineRates {
-  double gemm_flops_per_ms = 0;         // float GEMM, LibTorch, the bench's threads
+  double gemm_flops_per_ms = 0;         // float GEMM, LibTorch, the bench's threads (for reference)
+  double fma_flops_per_ms = 0;          // the kernel's instruction set at its FMA peak, one thread
   double activation_ns[3] = {0, 0, 0};  // the kernel's, per element, by Activation
+  double eigen_ns[2] = {0, 0};          // Eigen's packet logistic and tanh, the same way
+  const char* eigen_code = "";
+  // The roofline's price of one activation: the fastest measured (ReLU: the kernel's).
+  double fastest_ns(Activation a) const {
+    const int k = static_cast<int>(a);
+    return a == Activation::Relu ? activation_ns[k] : std::min(activation_ns[k], eigen_ns[k]);
+  }
 };
+
+// ns per element of `activate` in place over an L1-resident buffer, the best of five.
+template <typename Activate>
+double activation_rate(const std::vector<float>& buffer, const Activate& activate) {
+  const int passes = 1000;
+  std::vector<float> x = buffer;
+  activate(x.data(), static_cast<std::int64_t>(x.size()));
+  double best = 1e300;
+  for (int trial = 0; trial < 5; ++trial) {
+    const auto start = Clock::now();
+    for (int p = 0; p < passes; ++p) {
+      if (p % 64 == 0) std::copy(buffer.begin(), buffer.end(), x.begin());  // keep tanh off its fixed point
+      activate(x.data(), static_cast<std::int64_t>(x.size()));
+    }
+    best = std::min(best, ms_since(start) * 1e6 / (static_cast<double>(passes) * static_cast<double>(x.size())));
+  }
+  return best;
+}
 
 MachineRates measure_rates() {
   MachineRates r;
@@ -79,27 +107,23 @@ MachineRates measure_rates() {
   torch::Tensor c = torch::mm(a, b);
   const int reps = 5;
   for (int trial = 0; trial < 5; ++trial) {  // the best of five: a shared machine only slows a run down
-    const auto start = Clock::now();
+    auto start = Clock::now();
     for (int i = 0; i < reps; ++i) c = torch::mm(a, b);
     r.gemm_flops_per_ms = std::max(r.gemm_flops_per_ms, 2.0 * 1024 * 1024 * 1024 * reps / ms_since(start));
+    double flops = 0;
+    start = Clock::now();
+    kernel_fma_peak(20'000'000, &flops);
+    r.fma_flops_per_ms = std::max(r.fma_flops_per_ms, flops / ms_since(start));
   }
   std::vector<float> buffer(8192);
   for (std::size_t i = 0; i < buffer.size(); ++i) buffer[i] = static_cast<float>(i % 97) / 24.0f - 2.0f;
-  for (Activation act : {Activation::Logistic, Activation::Tanh, Activation::Relu}) {
-    const int passes = 1000;
-    std::vector<float> x = buffer;
-    kernel_activate(act, x.data(), static_cast<std::int64_t>(x.size()));
-    double best = 1e300;
-    for (int trial = 0; trial < 5; ++trial) {
-      const auto start = Clock::now();
-      for (int p = 0; p < passes; ++p) {
-        if (p % 64 == 0) std::copy(buffer.begin(), buffer.end(), x.begin());  // keep tanh off its fixed point
-        kernel_activate(act, x.data(), static_cast<std::int64_t>(x.size()));
-      }
-      best = std::min(best, ms_since(start) * 1e6 / (static_cast<double>(passes) * static_cast<double>(x.size())));
-    }
-    r.activation_ns[static_cast<int>(act)] = best;
-  }
+  for (Activation act : {Activation::Logistic, Activation::Tanh, Activation::Relu})
+    r.activation_ns[static_cast<int>(act)] = activation_rate(buffer, [&](float* x, std::int64_t n) { kernel_activate(act, x, n); });
+  // Eigen at the kernel's width where the machine runs it (Eigen's AVX2 packets also on AVX-512).
+  const bool avx2 = std::string(kernel_target()) != "x86-64";
+  r.eigen_code = avx2 ? "AVX2 + FMA" : "x86-64";
+  r.eigen_ns[0] = activation_rate(buffer, avx2 ? bench::eigen_avx2::logistic : bench::eigen_x86_64::logistic);
+  r.eigen_ns[1] = activation_rate(buffer, avx2 ? bench::eigen_avx2::tanh : bench::eigen_x86_64::tanh);
   return r;
 }
 
@@ -179,8 +203,8 @@ void bench_case(const char* label, const TaskSpec& source, const TaskSpec& targe
     for (const auto& mapping : mappings) torch_fe(mapping);
     torch_ms = std::min(torch_ms, ms_since(start) / reps);
   }
-  const double gemm_ms = work.flops / rates.gemm_flops_per_ms;
-  const double act_ms = work.activations * rates.activation_ns[static_cast<int>(activation)] * 1e-6;
+  const double gemm_ms = work.flops / rates.fma_flops_per_ms;
+  const double act_ms = work.activations * rates.fastest_ns(activation) * 1e-6;
   const double roofline_ms = gemm_ms + act_ms;
 
   // One sample at a time, the way a per-tuple loop calls the networks.
@@ -230,9 +254,11 @@ int main(int argc, char** argv) {
   std::printf("offline fitness, %d thread(s), %d repetitions, kernel code: %s\n", threads, reps, kernel_target());
   const MachineRates rates = measure_rates();
   std::printf(
-      "this machine: float GEMM %.1f GFLOP/s (LibTorch, 1024^3); kernel activations %.3f ns (logistic), %.3f ns (tanh), "
-      "%.3f ns (relu) per element\n",
-      rates.gemm_flops_per_ms * 1e-6, rates.activation_ns[0], rates.activation_ns[1], rates.activation_ns[2]);
+      "this machine: FMA peak %.1f GFLOP/s (the kernel's code, one thread; LibTorch's 1024^3 GEMM %.1f); activations per element: "
+      "kernel %.3f ns (logistic), %.3f ns (tanh), %.3f ns (relu); Eigen (%s) %.3f ns (logistic), %.3f ns (tanh)\n"
+      "roofline = FLOPs at the FMA peak + tanh/logistic at the fastest of the kernel's and Eigen's\n",
+      rates.fma_flops_per_ms * 1e-6, rates.gemm_flops_per_ms * 1e-6, rates.activation_ns[0], rates.activation_ns[1], rates.activation_ns[2],
+      rates.eigen_code, rates.eigen_ns[0], rates.eigen_ns[1]);
   const TaskSpec mc2d{"mc2d", {{"x", 0, 1}, {"x_dot", 0, 1}}, {"Left", "Neutral", "Right"}};
   const TaskSpec mc3d{"mc3d", {{"x", 0, 1}, {"x_dot", 0, 1}, {"y", 0, 1}, {"y_dot", 0, 1}}, {"Neutral", "West", "East", "South", "North"}};
   bench_case("MC3D, 20,000 tuples", mc2d, mc3d, 20000, reps, rates);

@@ -21,4 +21,6 @@ void network_errors(const KernelNetwork* networks, int m, const std::vector<int>
 
 void kernel_activate(Activation activation, float* x, std::int64_t n) { GAME_KERNEL_CALL(activate, activation, x, n); }
 
+void kernel_fma_peak(long iterations, double* flops) { GAME_KERNEL_CALL(fma_peak, iterations, flops); }
+
 }  // namespace game

@@ -7,9 +7,9 @@
 // (1) the first-layer weight columns of target variables that map to the same source variable
 // are summed, so the first layer reads the source columns directly (2 for Mountain Car instead
 // of 4); (2) each tile of rows goes through a network's layers while its hidden units stay in
-// L1, with the activation applied in registers as the layer is computed; (3) tanh is a
-// vectorised rational approximation (the one Eigen uses, generic_fast_tanh_float, within a few
-// ulp of tanh), logistic is 0.5 tanh(x / 2) + 0.5; (4) the loops are compiled for AVX-512,
+// L1, with the activation applied in registers as the layer is computed; (3) tanh and logistic
+// are one vectorised rational each (models/simd_math.inc: Eigen's coefficients, within 5 ulp
+// of tanh); (4) the loops are compiled for AVX-512,
 // AVX2 + FMA and plain x86-64, picked at run time (models/simd_target.h); (5) nothing is allocated once the
 // caller's scratch has grown to the largest block.
 //
@@ -63,5 +63,9 @@ void network_errors(const KernelNetwork* networks, int m, const std::vector<int>
 // The activation in place over n floats, with the kernel's own code: what the bench's
 // activation rate measures.
 void kernel_activate(Activation activation, float* x, std::int64_t n);
+
+// `iterations` rounds of independent register-resident vector FMAs in the kernel's instruction
+// set, the FLOPs done in *flops: timed by the bench, the FMA peak its roofline prices FLOPs at.
+void kernel_fma_peak(long iterations, double* flops);
 
 }  // namespace game

@@ -241,3 +241,19 @@ void errors(const KernelNetwork* networks, int m, const std::vector<int>& state,
 }
 
 void activate(Activation activation, float* x, std::int64_t n) { activate_body(activation, x, n); }
+
+void fma_peak(long iterations, double* flops) {
+  constexpr int kChains = 12;  // independent FMAs enough to hide their latency on two FMA pipes
+  vf acc[kChains];
+  for (int i = 0; i < kChains; ++i) acc[i] = splat(1.0f + 0.001f * static_cast<float>(i));
+  const vf a = splat(0.9999999f), b = splat(1e-7f);
+  for (long k = 0; k < iterations; ++k)
+    for (int i = 0; i < kChains; ++i) acc[i] = acc[i] * a + b;
+  vf sum = acc[0];
+  for (int i = 1; i < kChains; ++i) sum += acc[i];
+  float lanes[kW];
+  store(lanes, sum);
+  volatile float sink = lanes[0];  // the loop's result is used
+  (void)sink;
+  *flops = 2.0 * kW * kChains * static_cast<double>(iterations);
+}
