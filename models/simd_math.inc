@@ -72,12 +72,25 @@ GAME_KERNEL_INLINE vf max_keeping_nan(vf a, vf limit) {
 #endif
 }
 
+// p / q for the activations' denominators (positive, away from zero and infinity). With AVX2 a
+// true division: on Zen 3 it measured faster than a reciprocal estimate and its Newton step
+// (0.32 against 0.35 ns a tanh, the division unit running beside the FMA pipes); with AVX-512,
+// whose 16-wide division is slow on Intel's cores, rcp14 and one Newton step (about 2^-22
+// relative, a few float ulp).
+GAME_KERNEL_INLINE vf divide(vf p, vf q) {
+#if GAME_KERNEL_ISA == 512
+  vf r = reinterpret_cast<vf>(_mm512_maskz_rcp14_ps(static_cast<__mmask16>(0xFFFF), reinterpret_cast<__m512>(q)));
+  r = r * (2.0f - q * r);
+  return p * r;
+#else
+  return p / q;
+#endif
+}
+
 // tanh(x) = x P(x^2) / Q(x^2): the 13/6 rational of Eigen's generic_fast_tanh_float
 // (Eigen/src/Core/MathFunctionsImpl.h), its coefficients, evaluated as x * (P / Q) rather than
 // (x P) / Q: the quotient is about 1 near zero, so tiny and denormal x keep their precision
-// without Eigen's compare and select for |x| < 0.0004 (104 ulp at x = 2e-38 without it). A true
-// division: on Zen 3 it measured faster than a reciprocal estimate and its Newton step (0.32
-// against 0.35 ns an element, AVX2), the division unit running beside the FMA pipes.
+// without Eigen's compare and select for |x| < 0.0004 (104 ulp at x = 2e-38 without it).
 // Saturation is exact: the input is clamped at +-9.9375, where the rational exceeds 1 by 6 ulp
 // with and without FMA, and the result at +-1 (one min and one max each, NaN kept), so
 // tanh(+-inf) = +-1 as std::tanh gives it; between 7.9 and 9.9 the rational lies within a few
@@ -104,7 +117,7 @@ GAME_KERNEL_INLINE vf rational_tanh(vf a) {
   vf q = x2 * (1.19825839466702e-06f * s * s * s) + 1.18534705686654e-04f * s * s;
   q = x2 * q + 2.26843463243900e-03f * s;
   q = x2 * q + 4.89352518554385e-03f;
-  const vf r = max_keeping_nan(min_keeping_nan(x * (p / q), splat(limit)), splat(-limit));
+  const vf r = max_keeping_nan(min_keeping_nan(x * divide(p, q), splat(limit)), splat(-limit));
   if constexpr (kLogistic) return r + 0.5f;
   else return r;
 }
