@@ -13,6 +13,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from report_common import hypothesis_lines, plt, rank_sum_lines, save, write_text  # noqa: E402
 from script_files import check_files, read_json, run  # noqa: E402
+import markdown_text as md  # noqa: E402
 
 UNITS = {"mountain-car": {"time_to_threshold": "steps to threshold", "jump_start": "mean steps, first episodes",
                           "area_under_curve": "mean steps per episode"},
@@ -56,7 +57,7 @@ def main(out):
         goal = ("met" if c["goal_met"] else "not met") if c["benefit"] == "time_to_threshold" else ""
         lines.append(f"| {c['objective']} | {c['benefit']} | {c['rho']:.3f} | [{c['low']:.3f}, {c['high']:.3f}] | {c['n']} | {goal} |")
     lines += ["", f"Best predictor of time to threshold: **{summary['best_objective']}** (rho {summary['best_objective_rho']:.3f}); "
-              f"the paper fitness's best mapping is candidate `{summary['paper_fitness_best']}`.", ""]
+              f"the paper fitness's best mapping is candidate {md.code(summary['paper_fitness_best'])}.", ""]
     lines += ["## Searched objectives", "", "| objective | candidate | best predicting |", "|---|---|---|"]
     for s in summary["searched"]:
         lines.append(f"| {s['objective']} | {s['candidate']} | {'yes' if s['best_predicting'] else ''} |")
@@ -75,7 +76,7 @@ def main(out):
                                           " | ".join(summary["benefits"]) + " | reached |",
                                           "|" + "---|" * (4 + len(summary["objectives"]) + len(summary["benefits"]))]
     for r in summary["candidates"]:
-        lines.append(f"| {r['name']} | {'+'.join(r['found_by'])} | `{r['mapping']}` | " +
+        lines.append(f"| {md.text(r['name'])} | {md.text('+'.join(r['found_by']))} | {md.code(r['mapping'], in_table=True)} | " +
                      " | ".join(f"{r['scores'][o]:.6g}" for o in summary["objectives"]) + " | " +
                      " | ".join(f"{r['benefits'][b]:.4g}" for b in summary["benefits"]) + f" | {r['benefits']['reached']}/{len(r['times'])} |")
     lines += ["", "Figures: " + ", ".join(f"`scatter-{o}.png`" for o in summary["objectives"]), ""]

@@ -14,6 +14,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from report_common import hypothesis_lines, map_elites_lines, mean_curve, plt, rank_sum_lines, save, searches_of, write_text  # noqa: E402
 from table1_report import display_name as name, on_paper_fitness  # noqa: E402  (the searchers' names, one list for every report)
 from script_files import check_files, read_json, run  # noqa: E402
+import markdown_text as md  # noqa: E402
 
 
 
@@ -67,7 +68,7 @@ def table2_lines(summary):
     lines += ["", f"Hand-coded mapping: fitness {summary['hand_coded_fitness']:.5f} (paper {summary['paper_hand_coded_fitness']:.5f}). "
               f"MASTER cannot run here: {summary['master_count']:.3g} single action evaluations.", ""]
     for row in summary["table2"]:
-        lines.append(f"- best of {name(row['algorithm'])}: `{row['best_mapping']}`")
+        lines.append(f"- best of {name(row['algorithm'])}: {md.code(row['best_mapping'])}")
     return lines
 
 

@@ -15,6 +15,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from report_common import hypothesis_lines, map_elites_lines, mean_curve, plt, rank_sum_lines, save, searches_of, write_text  # noqa: E402
 from table1_report import display_name, on_paper_fitness, table1_lines  # noqa: E402  (one Table I for both drivers)
 from script_files import check_files, read_json, run  # noqa: E402
+import markdown_text as md  # noqa: E402
 
 
 def moving_average(values, window=10):
@@ -131,7 +132,7 @@ def main(out):
     for row in summary["transfer"]:
         if row["mapping"]:
             found = f", found by {', '.join(display_name(a) for a in row['found_by'])}" if row["found_by"] else ""
-            lines.append(f"- **{row['agent']}** ({row['method']}): `{row['mapping']}`, offline fitness {row['offline_fitness']:.6f}{found}")
+            lines.append(f"- **{md.text(row['agent'])}** ({md.text(row['method'])}): {md.code(row['mapping'])}, offline fitness {row['offline_fitness']:.6f}{found}")
             if row["blend_weights"]:
                 lines.append("  - blend weights (1/MSE of each single action mapping, normalised per target action; "
                              "rows: target actions, columns: source actions): "

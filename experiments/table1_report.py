@@ -10,6 +10,7 @@ from statistics import mean
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from script_files import check_files, read_json, run as run_script, save_figure, write_text  # noqa: E402
+import markdown_text as md  # noqa: E402
 
 PAPER = {  # Table I of the paper: mean comparisons and FEs before the best was found
     "game": {"comparisons": 2150.2, "fes": 145.4, "fitness": 0.999949},
@@ -66,7 +67,7 @@ def table1_lines(runs, hand_fitness):
         for t in run["trials"]:
             seen.setdefault(t["description"], [paper_fitness(t), set()])[1].add(display_name(algo))
     for description, (fitness, algos) in sorted(seen.items(), key=lambda kv: -kv[1][0]):
-        lines.append(f"- `{description}`: fitness {fitness:.6f}, found by {', '.join(sorted(algos))}")
+        lines.append(f"- {md.code(description)}: fitness {fitness:.6f}, found by {', '.join(sorted(algos))}")
     lines += ["", "Comparisons, FEs and network tuples (tuples pushed through a network, what an FE really costs, whatever the "
               "cache holds) are counted up to the FE at which each trial found its final best, as the paper reports them; totals "
               "per trial are in the JSON files.", ""]

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include <caffe2/serialize/inline_container.h>
+#include <ATen/CPUGeneratorImpl.h>
 #include <torch/script.h>
 #include <torch/torch.h>
 
@@ -12,6 +13,7 @@
 #include "rl/task_json.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/json_integer.h"
 #include "util/json_text.h"
 #include "util/zip_structure.h"
 
@@ -97,13 +99,15 @@ TransitionBank described_bank(const nlohmann::json& meta, std::size_t file_bytes
   std::vector<BankGroup> groups;
   long double described_bytes = 0;
   for (const auto& gm : meta.at("groups")) {
-    const Architecture architecture{m, gm.at("hidden").get<std::vector<int>>(), parse_activation(gm.at("activation").get<std::string>())};
+    const Architecture architecture{m, json_integers<int>(gm.at("hidden"), "a hidden layer width", 1, 4096),
+                                    parse_activation(gm.at("activation").get<std::string>())};
     described_bytes += sizeof(float) * parameter_count(architecture, gm.at("outputs").size());
     if (described_bytes > static_cast<long double>(file_bytes))
       throw IoError(fmt::format("{}: bad meta.json: its networks need more bytes of parameters than the file's {} (edited or truncated)", path, file_bytes));
     BankGroup group{{}, {}};
     for (const auto& pair : gm.at("outputs")) {
-      const int action = pair.at(0).get<int>(), variable = pair.at(1).get<int>();
+      if (!pair.is_array() || pair.size() != 2) throw IoError(fmt::format("{}: bad meta.json: an output is not an [action, variable] pair", path));
+      const int action = json_integer<int>(pair.at(0), "an output's action"), variable = json_integer<int>(pair.at(1), "an output's variable");
       if (action < 0 || action >= task.num_actions() || variable < 0 || variable >= m)
         throw IoError(fmt::format("{}: bad meta.json: output [{}, {}] names no (action, variable) of {}", path, action, variable, task.name));
       group.outputs.push_back(action * m + variable);
@@ -177,7 +181,7 @@ void check_exporter_structure(const std::string& bytes, const std::vector<ZipEnt
   }
 }
 
-// Each group's output rows in the module's buffer are meta.json's, and every parameter is finite.
+// Each group's output rows in the module's buffer are meta.json's, and every parameter and prediction is finite.
 void check_loaded_values(const TransitionBank& bank, torch::jit::Module& module, const std::string& path) {
   for (std::size_t g = 0; g < bank.groups().size(); ++g) {
     const torch::Tensor stored = module.attr(fmt::format("g{}_outputs", g)).toTensor();
@@ -188,6 +192,16 @@ void check_loaded_values(const TransitionBank& bank, torch::jit::Module& module,
     if (!torch::isfinite(bank.groups()[g].networks.flat()).all().item<bool>())
       throw IoError(fmt::format("{}: group {} ({}) has a parameter that is NaN or infinite", path, g, bank.groups()[g].networks.architecture().name()));
   }
+  // Finite weights can still overflow (3e38 everywhere): every network must give finite
+  // predictions on states in and around the task's bounds (scaled [-1, 2]), with our own code.
+  torch::NoGradGuard no_grad;
+  const torch::Tensor probe = torch::rand({256, bank.num_state_variables()}, torch::make_generator<at::CPUGeneratorImpl>(7)) * 3 - 1;
+  const torch::Tensor finite = torch::isfinite(bank.predict_by_network(probe)).all(1);
+  for (std::int64_t k = 0; k < finite.size(0); ++k)
+    if (!finite[k].item<bool>())
+      throw IoError(fmt::format("{}: network ({}, {}) predicts non-finite values for states in its task's bounds (weights too large?)", path,
+                                bank.task().actions[static_cast<std::size_t>(k / bank.num_state_variables())],
+                                bank.task().state_variables[static_cast<std::size_t>(k % bank.num_state_variables())].name));
 }
 
 }  // namespace
@@ -237,7 +251,9 @@ LoadedBank load_bank(const std::string& path) {
   } catch (const nlohmann::json::exception& e) {
     throw IoError(fmt::format("{}: bad meta.json: {}", path, e.what()));
   } catch (const InputError& e) {
-    throw IoError(fmt::format("{}: bad meta.json: {}", path, e.what()));
+    // parse_json's messages name their origin (meta.json or report.json) already.
+    const std::string what = e.what();
+    throw IoError(what.rfind(path, 0) == 0 ? what : fmt::format("{}: bad meta.json: {}", path, what));
   }
   return loaded;
 }

@@ -35,7 +35,7 @@ game_test(keepaway_test unit 300 game_rl)
 game_test(keepaway_server_rules_test unit 120 game_rl)
 game_test(tile_coder_test unit 120 game_rl)
 game_test(sarsa_lambda_test unit 120 game_rl)
-game_test(agent_file_test unit 120 game_rl)
+game_test(agent_file_test unit 120 game_rl game_transfer)
 game_test(learning_test unit 300 game_rl)
 game_test(dataset_test unit 120 game_data_torch)
 game_test(decision_process_test unit 120 game_data_torch)
@@ -89,7 +89,8 @@ set_tests_properties(Experiment.TinyRunProducesACompleteReport PROPERTIES FIXTUR
 foreach(case RefusesTheFolderWithoutResumeAndAnotherConfig ResumeAfterKillsInTheModelsSearchAndTransferStagesGivesTheSameResults
              ForceReplacesAnotherRunAndOneThreadGivesTheSameResults ASecondRunBesideARunningOneRefusesNamingItsPid
              KilledAtEachOfTwentyOutputsAndResumedGivesTheSameResults SigintStopsCleanlyAndTheRunResumes
-             AnOutFolderWithQuotesAndACommandInItsNameIsOnlyAName AnEditedSearchFileIsRefusedOnResumeNamingItAndTheField)
+             AnOutFolderWithQuotesAndACommandInItsNameIsOnlyAName AnEditedSearchFileIsRefusedOnResumeNamingItAndTheField
+             AnEditedTrialOrTuningFileIsRunAgainAndASwappedDatasetRefused)
   add_test(NAME Experiment.${case} COMMAND experiment_test --gtest_filter=Experiment.${case})
   set_tests_properties(Experiment.${case} PROPERTIES FIXTURES_REQUIRED tiny_experiment LABELS e2e TIMEOUT 300)
 endforeach()
@@ -149,6 +150,10 @@ if(GAME_BUILD_PYTHON)
                          ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR};GAME_BINARY=$<TARGET_FILE:game>;PYTHONDONTWRITEBYTECODE=1")
   endforeach()
 endif()
+
+# The reports' Markdown escaping (experiments/markdown_text.py).
+add_test(NAME reports.MarkdownText COMMAND /usr/bin/python3 -m unittest -v test_report_text WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(reports.MarkdownText PROPERTIES TIMEOUT 60 LABELS unit ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
 # tools/check-safety over the repository (no shell, no code from a file), and the check's own
 # test that it finds each planted kind of call.

@@ -2,13 +2,16 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "envs/registry.h"
 #include "rl/agent_file.h"
 #include "rl/episode_runner.h"
 #include "rl/learning_defaults.h"
+#include "transfer/transferred_values.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -87,15 +90,43 @@ TEST_F(AgentFileTest, RefusesOtherFilesAndVersions) {
   EXPECT_NE(load_error().find("cannot open"), std::string::npos);
 }
 
-// A Q-value must be a number: an agent file carrying a NaN or an infinity (which the transfer
-// would copy into every target agent) is refused naming the weight.
-TEST_F(AgentFileTest, RefusesNonFiniteWeights) {
+// A Q-value must be a number: an agent whose weights diverged (or a transfer overflowed) is not
+// saved, and a file carrying a NaN or an infinity (which a transfer would copy into every
+// target agent) is refused naming the weight.
+TEST_F(AgentFileTest, NonFiniteWeightsAreNeitherSavedNorLoaded) {
   for (const double bad : {std::nan(""), HUGE_VAL}) {
     agent_->mutable_weights()[17] = bad;
+    const std::string refused = game::testing::message_of<InputError>([&] { save_agent(dir_.file("bad.bin"), *agent_, {env_->spec(), 9, 3}); });
+    EXPECT_NE(refused.find("bad.bin: not saved: weight 17 of set 0 is "), std::string::npos) << refused;
+    EXPECT_FALSE(std::filesystem::exists(dir_.file("bad.bin")));
+    // The same file as another program could write it: the weight's bytes replaced, the
+    // checksum made right again.
+    agent_->mutable_weights()[17] = 1234.5;
     save_agent(path_, *agent_, {env_->spec(), 9, 3});
+    std::string data = bytes();
+    const double marker = 1234.5;
+    const std::size_t at = data.find(std::string(reinterpret_cast<const char*>(&marker), sizeof(marker)));
+    ASSERT_NE(at, std::string::npos);
+    std::memcpy(data.data() + at, &bad, sizeof(bad));
+    const std::uint64_t checksum = agent_file_checksum(data.data(), data.size() - sizeof(std::uint64_t));
+    std::memcpy(data.data() + data.size() - sizeof(checksum), &checksum, sizeof(checksum));
+    write(data);
     const std::string error = load_error();
     EXPECT_NE(error.find(path_ + ": weight 17 of set 0 is "), std::string::npos) << error;
     EXPECT_NE(error.find("(a Q-value must be finite)"), std::string::npos) << error;
+  }
+}
+
+// The values a transfer carries are bounded before any search judges them: a weight scale that
+// is not a finite number >= 0, or one that makes the largest weight overflow, is refused (it
+// ended a search with a raw JSON error over a NaN score).
+TEST_F(AgentFileTest, TransferredValuesRefuseAScaleThatOverflows) {
+  auto loaded = std::make_shared<const LoadedAgent>(load_agent(path_));
+  const TaskSpec mc3d = task_spec("mc3d");
+  EXPECT_NO_THROW(TransferredValues(loaded, mc3d, "q-value reuse", 2.0));
+  for (const double scale : {1e300, std::nan(""), -1.0}) {
+    const std::string e = game::testing::message_of<InputError>([&] { TransferredValues(loaded, mc3d, "q-value reuse", scale); });
+    EXPECT_NE(e.find("transferred values: "), std::string::npos) << scale << ": " << e;
   }
 }
 

@@ -217,6 +217,7 @@ TEST_F(Cli, EndingSignalsLeaveNoTemporaries) {
     EXPECT_FALSE(std::filesystem::exists(trace));
     const std::string err = game::read_file(path("stderr.txt"));
     EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), signal == SIGPIPE ? 0 : 1) << err;
+    EXPECT_EQ(err.find("--resume"), std::string::npos) << "a rollout has no --resume: " << err;
   }
 }
 

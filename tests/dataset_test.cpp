@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -213,6 +214,19 @@ TEST_F(BadDatasetFile, RefusesTasksThatCannotBeOrAreNotTheOnesTheyName) {
   EXPECT_NE(e.find("bad.pt: meta.env does not name a task"), std::string::npos) << e;
   e = with_meta([](nlohmann::json& m) { m["state_variables"][1]["name"] = "p"; });
   EXPECT_NE(e.find("two state variables are named 'p'"), std::string::npos) << e;
+  // Integers are integers (1e300 episodes read as -9.2e18, a seed of -1 as 2^64 - 1, version 2.7
+  // as 2), and a transition is one of the two kinds.
+  for (const auto& [key, value, needle] : std::vector<std::tuple<std::string, nlohmann::json, std::string>>{
+           {"episodes", 1e300, "meta.episodes must be an integer in [0, "},
+           {"seed", -1, "meta.seed must be an integer in [0, "},
+           {"seed", 1.5, "meta.seed must be an integer"},
+           {"version", 2.7, "meta.version must be an integer"},
+           {"transition", "weird", "meta.transition must be \"decision\" or \"cycle\", got 'weird'"}}) {
+    e = with_meta([&](nlohmann::json& m) { m[key] = value; });
+    EXPECT_NE(e.find(needle), std::string::npos) << key << ": " << e;
+  }
+  e = error_after([](auto& d) { d.insert_or_assign("durations", torch::full({10}, std::int64_t{1} << 62, torch::kInt64)); });
+  EXPECT_NE(e.find("durations[0] = 4611686018427387904 (refused: a transition lasts 1 to 1000000000 steps)"), std::string::npos) << e;
 }
 
 TEST_F(BadDatasetFile, RefusesTruncatedAndForeignFiles) {

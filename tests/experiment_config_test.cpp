@@ -148,7 +148,10 @@ TEST(ExperimentConfig, RefusesBadValuesNamingFileAndField) {
            {{{"search_trials", 2.5}}, "search_trials"},
            {{{"transfer_trials", true}}, "transfer_trials"},
            {{{"seed", -1}}, "seed"},
-           {{{"curve_episodes", 2000}}, "curve_episodes"}}) {
+           {{{"curve_episodes", 2000}}, "curve_episodes"},
+           // a window longer than the cap is never full: every agent "never reached"
+           {{{"threshold_window", 1000000}, {"max_episodes", 80}}, "threshold_window"},
+           {{{"tuning", {{"lambda", {0.9, 0.9}}}}}, "tuning.lambda lists 0.9 twice"}}) {
     const std::string message = refusal(j);
     EXPECT_NE(message.find("my.json"), std::string::npos) << j.dump() << ": " << message;
     EXPECT_NE(message.find(field), std::string::npos) << j.dump() << ": " << message;

@@ -341,12 +341,55 @@ TEST(Experiment, AnEditedSearchFileIsRefusedOnResumeNamingItAndTheField) {
   e = edited([](nlohmann::json& j) { j = nullptr; });
   EXPECT_NE(e.find(file + "the search must be a JSON object, got null"), std::string::npos) << e;
   e = edited([](nlohmann::json& j) { j["trials"][1]["state"] = {0, 1, 9, 0}; });  // MC2D has 2 variables
-  EXPECT_NE(e.find(file + "trial 1 'state' must be 4 integers in [0, 1], got [0,1,9,0]"), std::string::npos) << e;
+  EXPECT_NE(e.find(file + "trial 1 'state' must be a list of 4 integers in [0, 1], got [0,1,9,0]"), std::string::npos) << e;
   e = edited([](nlohmann::json& j) { j["trials"][0].erase("fitness"); });
   EXPECT_NE(e.find(file + "trial 0 has no 'fitness'"), std::string::npos) << e;
+  // What Table I shows is re-derived: a fitness of 1e300 (or any other than its mapping's),
+  // counters past their totals, and a description that is not its genes' (the report prints it:
+  // markup in it went into report.md) are refused.
+  e = edited([](nlohmann::json& j) { j["trials"][0]["fitness"] = 0.5; });
+  EXPECT_NE(e.find(file + "trial 0 'fitness' 0.5 is not its mapping's fitness"), std::string::npos) << e;
+  e = edited([](nlohmann::json& j) { j["trials"][0]["fitness"] = 1e300; });
+  EXPECT_NE(e.find(file + "trial 0 'fitness' must be a number in"), std::string::npos) << e;
+  e = edited([](nlohmann::json& j) { j["trials"][0]["fes_to_best"] = 1000000000000000LL; });
+  EXPECT_NE(e.find(file + "trial 0 'fes_to_best' must be an integer in [0, "), std::string::npos) << e;
+  e = edited([](nlohmann::json& j) { j["trials"][0]["description"] = "x` <img src=x onerror=alert(1)>\n\n# Injected heading"; });
+  EXPECT_NE(e.find(file + "trial 0 'description' is not its genes' (edited?)"), std::string::npos) << e;
   game::write_file_atomically(search.string(), good.dump());
   ASSERT_EQ(run("experiment mountain-car --resume --config " + tiny_config() + " --out " + out.string()), 0);
   EXPECT_EQ(results_of(out), results_of(tiny_out()));
+}
+
+// Trial and tuning files are results a resume summarises: one edited into other values (a
+// negative step count, an impossible best setting) is run again, with a note, and the run ends
+// with the fixture's results; a dataset of another task in the folder is refused naming it.
+TEST(Experiment, AnEditedTrialOrTuningFileIsRunAgainAndASwappedDatasetRefused) {
+  ASSERT_TRUE(fs::exists(fs::path(tiny_out()) / "summary.json")) << "needs the fixture Experiment.TinyRunProducesACompleteReport";
+  ScratchDir dir;
+  const fs::path out = dir.path() / "edited";
+  fs::copy(tiny_out(), out, fs::copy_options::recursive);
+  fs::remove(out / "summary.json");
+  const fs::path trial = out / "transfer" / "hand-coded" / "trial-000.json", tuning = out / "tuning" / "hand-coded.json";
+  nlohmann::json t = json_of(trial), u = json_of(tuning);
+  t["steps_to_threshold"] = -5;
+  u["best_sarsa"] = {{"alpha", 10}, {"lambda", 1}, {"epsilon", 1}};
+  game::write_file_atomically(trial.string(), t.dump());
+  game::write_file_atomically(tuning.string(), u.dump());
+  std::string err;
+  ASSERT_EQ(run_capturing(game::testing::command_line(GAME_BINARY, "experiment mountain-car --resume --config " + tiny_config() + " --out " + out.string()),
+                          dir.file("err"), &err),
+            0)
+      << err;
+  EXPECT_NE(err.find(trial.string() + ": 'steps_to_threshold' must be an integer in [1, "), std::string::npos) << err;
+  EXPECT_NE(err.find(tuning.string() + ": its table is not what its scores give (edited?); tuning hand-coded again"), std::string::npos) << err;
+  EXPECT_EQ(results_of(out), results_of(tiny_out()));
+  EXPECT_EQ(json_of(tuning), json_of(fs::path(tiny_out()) / "tuning" / "hand-coded.json"));
+
+  fs::copy_file(out / "d_target.pt", out / "d_source.pt", fs::copy_options::overwrite_existing);
+  EXPECT_EQ(run_capturing(game::testing::command_line(GAME_BINARY, "experiment mountain-car --resume --config " + tiny_config() + " --out " + out.string()),
+                          dir.file("err"), &err),
+            2);
+  EXPECT_NE(err.find((out / "d_source.pt").string() + ": is of task 'mc3d', but this experiment's is 'mc2d'"), std::string::npos) << err;
 }
 
 // A second run in the folder of a running one (fresh, --resume or --force) refuses, naming the

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -148,6 +150,28 @@ TEST(H5Experiment, RefusesBadConfigsAndFoldersWithOneLine) {
   EXPECT_EQ(run("experiment h5 --domain mountain-car --from " + dir.file("nowhere") + " --out " + dir.file("o"), dir.file("err.txt")), 2);
   EXPECT_NE(game::read_file(dir.file("err.txt")).find("nowhere/experiment.json"), std::string::npos);
   EXPECT_EQ(run("experiment h5 --domain keepaway --from " + from_run() + " --out " + dir.file("o"), dir.file("err.txt")), 2);  // another domain's run
+  // A key the reused datasets, models and searches depend on cannot change under them (the study
+  // recorded the new value while it reused the old files); trial keys may.
+  game::write_file_atomically(dir.file("patched.json"), R"({"domain": {"source_episodes": 999}})");
+  EXPECT_EQ(run("experiment h5 --domain mountain-car --from " + from_run() + " --config " + dir.file("patched.json") + " --out " + dir.file("o"),
+                dir.file("err.txt")),
+            2);
+  EXPECT_NE(game::read_file(dir.file("err.txt")).find("domain.source_episodes would be 999 where the run in --from"), std::string::npos)
+      << game::read_file(dir.file("err.txt"));
+  game::write_file_atomically(dir.file("twice.json"), R"({"search": {"objectives": ["discriminative", "discriminative"]}})");
+  EXPECT_EQ(run("experiment h5 --domain mountain-car --config " + dir.file("twice.json") + " --out " + dir.file("o"), dir.file("err.txt")), 2);
+  EXPECT_NE(game::read_file(dir.file("err.txt")).find("lists 'discriminative' twice"), std::string::npos) << game::read_file(dir.file("err.txt"));
+  // A FIFO planted as a file the study imports is refused, not blocked on or half copied.
+  const fs::path planted = dir.path() / "planted";
+  fs::copy(from_run(), planted, fs::copy_options::recursive);
+  fs::remove(planted / "d_source.pt");
+  ASSERT_EQ(::mkfifo((planted / "d_source.pt").c_str(), 0600), 0);
+  EXPECT_EQ(run("experiment h5 --domain mountain-car --from " + planted.string() + " --config " + study_config() + " --out " + dir.file("o2"),
+                dir.file("err.txt")),
+            2);
+  EXPECT_NE(game::read_file(dir.file("err.txt")).find("d_source.pt: is a FIFO (named pipe), not a regular file"), std::string::npos)
+      << game::read_file(dir.file("err.txt"));
+  EXPECT_FALSE(fs::exists(dir.path() / "o"));
 }
 
 TEST(H5Experiment, EvolveSearchesAnotherObjective) {
@@ -167,6 +191,23 @@ TEST(H5Experiment, EvolveSearchesAnotherObjective) {
                 dir.file("err.txt")),
             2);  // not separable
   EXPECT_NE(game::read_file(dir.file("err.txt")).find("not single action"), std::string::npos) << game::read_file(dir.file("err.txt"));
+  // A target dataset or an agent of another task is refused (it corrupted the heap: read with the
+  // models' widths), by both objectives that take them.
+  for (const char* objective : {"transferred-value", "model-rollout"}) {
+    EXPECT_EQ(run(std::string("evolve --algo game --fes 5 --trials 1 --objective ") + objective + " --target " + from_run() + "/d_source.pt --agent " +
+                      from_run() + "/mc2d.agent" + files,
+                  dir.file("err.txt")),
+              2);
+    EXPECT_NE(game::read_file(dir.file("err.txt")).find("the target dataset is not of the models' task (task 'mc2d' vs 'mc3d'"), std::string::npos)
+        << game::read_file(dir.file("err.txt"));
+  }
+  ASSERT_EQ(run("agent train --env mc3d --episodes 2 --out " + dir.file("mc3d.agent")), 0);
+  EXPECT_EQ(run("evolve --algo game --fes 5 --trials 1 --objective transferred-value --target " + from_run() + "/d_target.pt --agent " +
+                    dir.file("mc3d.agent") + files,
+                dir.file("err.txt")),
+            2);
+  EXPECT_NE(game::read_file(dir.file("err.txt")).find("the source agent is not of the source dataset's task (task 'mc3d' vs 'mc2d'"), std::string::npos)
+      << game::read_file(dir.file("err.txt"));
 }
 
 }  // namespace

@@ -39,6 +39,11 @@ TEST(KeepawayConfig, ParsesNamesAndRefusesBadSizes) {
   for (const char* bad : {"keepaway-3v3", "keepaway-2v3", "keepaway-3v1", "keepaway-8v7", "keepaway-3v2-5x5", "keepaway-3v2-80x80",
                           "keepaway-3v2-20x25", "keepaway-x", "keepaway-3v2-20"})
     EXPECT_THROW(parse_keepaway_name(bad), InputError) << bad;
+  // A field of at most two decimals: every file names its task by name(), which must give the
+  // same field back (12.3456789 was written as 12.3457, a task no file could be read back as).
+  EXPECT_EQ(parse_keepaway_name("keepaway-3v2-12.5x12.5").name(), "keepaway-3v2-12.5x12.5");
+  EXPECT_EQ(parse_keepaway_name("keepaway-3v2-12.34x12.34").name(), "keepaway-3v2-12.34x12.34");
+  EXPECT_THROW(parse_keepaway_name("keepaway-3v2-12.3456789x12.3456789"), InputError);
   EXPECT_EQ(task_spec("keepaway-4v3").num_state_variables(), 19);  // 4N + 2M - 3
   EXPECT_THROW(make_environment("keepaway-3v2"), InputError);      // an SMDP, not a step() task
 }
@@ -127,6 +132,9 @@ TEST(KeepawayPolicies, TheHandCodedKeeperRefusesAStateOfAnotherLength) {
     const std::string e = testing::message_of<InputError>([&] { keeper.choose(0, std::vector<double>(length, 1.0), 0); });
     EXPECT_NE(e.find("the hand-coded keeper of 3 vs 2 reads a state of 13 variables, got " + std::to_string(length)), std::string::npos) << e;
   }
+  std::vector<double> not_a_number(13, 1.0);
+  not_a_number[4] = std::nan("");
+  EXPECT_NE(testing::message_of<InputError>([&] { keeper.choose(0, not_a_number, 0); }).find("state variable 4 is nan"), std::string::npos);
   task.reset(1);
   EXPECT_NO_THROW(keeper.choose(0, task.state(), 0));
 }

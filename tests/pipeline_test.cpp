@@ -54,6 +54,10 @@ class ToyDomain : public TransferDomain {
   nlohmann::json config_json() const override { return {{"trials", trials_}}; }
   std::uint64_t seed() const override { return 5; }
   std::string source_agent_file() const override { return "toy.agent"; }
+  std::string source_task_name() const override { return "toy"; }
+  std::string target_task_name() const override { return "toy"; }
+  std::vector<std::string> trial_only_keys() const override { return {"trials"}; }
+  std::string trial_problem(const nlohmann::json& trial) const override { return trial.contains("time") && trial["time"].is_number() ? "" : "no time"; }
   void make_source(const fs::path& dataset, const fs::path& agent, const ExperimentProgress&) override {
     ++made_;
     save_dataset(dataset.string(), testing::linear_dataset(300, 1));

@@ -4,19 +4,24 @@
 
 #include <gtest/gtest.h>
 
+#include <ATen/Parallel.h>
+
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 
 #include "cli_in_process.h"
 #include "experiments/runner/run_folder.h"
 #include "experiments/runner/run_lock.h"
+#include "game/cli.h"
 #include "test_support.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -167,15 +172,18 @@ TEST(FileIdentity, AFailedModelsTrainLeavesNoBundle) {
   fs::create_directory(dir.file("m.report.json"));
   expect_error("models train --data " + dir.file("d.pt") + " --out " + dir.file("m.pt"), "the report (--out's .report.json)");
   EXPECT_FALSE(fs::exists(dir.file("m.pt")));
-  // The bundle fails after the training (a link into a folder that does not exist): the report
-  // written just before it is taken back.
+  // An output in a folder that does not exist (a link into one, or a path): refused before the
+  // training too (it used to fail after it), no report left.
   const std::string data = dir.file("d3.pt"), grid = dir.file("grid.json");
   ASSERT_EQ(game::testing::game("data collect --env mc3d --episodes 2 --random --max-steps 1000 --seed 1 --out " + data).status, 0);
   write_text(grid, R"({"hidden_layers": [[6]], "activations": ["relu"], "learning_rates": [0.01], "epochs": [2], "refit_restarts": 1})");
   fs::create_symlink("nowhere/b.pt", dir.file("b.pt"));
-  const auto failed = game::testing::game("models train --data " + data + " --grid " + grid + " --folds 0 --out " + dir.file("b.pt"));
-  EXPECT_EQ(failed.status, 2);
-  EXPECT_NE(failed.error.find("b.pt: cannot open for writing"), std::string::npos) << failed.err;  // after the progress line
+  for (const std::string& out : {dir.file("b.pt"), dir.file("nodir/c.pt")}) {
+    const auto failed = game::testing::game("models train --data " + data + " --grid " + grid + " --folds 0 --out " + out);
+    EXPECT_EQ(failed.status, 2);
+    EXPECT_NE(failed.error.find("does not exist (or is not a folder)"), std::string::npos) << failed.err;
+    EXPECT_EQ(failed.err.find("models train"), std::string::npos) << "trained first: " << failed.err;  // no progress line
+  }
   EXPECT_FALSE(fs::exists(dir.file("b.report.json")));
 }
 
@@ -250,6 +258,18 @@ TEST(RunLock, ALiveOwnerIsRefusedByPidAndAStaleLockIsTakenOver) {
     EXPECT_NE(note.find("taking over the lock of pid " + stale.substr(0, stale.find(' '))), std::string::npos) << stale << ": " << note;
     EXPECT_FALSE(fs::exists(lock_file));
   }
+
+  // A run killed but not yet reaped by its parent (a zombie; under a pid 1 that never reaps, for
+  // good) holds nothing.
+  const pid_t zombie = ::fork();
+  if (zombie == 0) ::_exit(0);
+  siginfo_t info{};
+  ASSERT_EQ(::waitid(P_PID, static_cast<id_t>(zombie), &info, WEXITED | WNOWAIT), 0);  // it has ended, and is left unreaped
+  write_text(lock_file.string(), RunFolderLock::content_for(zombie));
+  ::testing::internal::CaptureStderr();
+  { const RunFolderLock lock(folder); }
+  EXPECT_NE(::testing::internal::GetCapturedStderr().find("taking over the lock of pid " + std::to_string(zombie)), std::string::npos);
+  ::waitpid(zombie, nullptr, 0);
 }
 
 TEST(RunLock, ExperimentBesideALiveRunRefusesFreshResumeAndForce) {
@@ -263,6 +283,14 @@ TEST(RunLock, ExperimentBesideALiveRunRefusesFreshResumeAndForce) {
     expect_error(std::string("experiment mountain-car --out ") + out + mode, "another game run holds it (pid " + std::to_string(child.pid()) + ")");
   EXPECT_TRUE(fs::exists(lock_file));  // the live run's lock stays
   expect_error("experiment mountain-car --out " + lock_file, "is a file, not a folder");
+  // A lock that is no file (a folder, a symlink) is said as such, not as a lock just taken.
+  fs::remove(lock_file);
+  fs::create_directory(lock_file);
+  expect_error("experiment mountain-car --out " + out, lock_file + ": is not a lock file (a folder); remove it");
+  // No folder, or a file in its way: one line naming it (not the standard library's error).
+  expect_error("experiment mountain-car --out ''", "the run's folder is an empty path; --out names it");
+  write_text(dir.file("plain"), "x");
+  expect_error("experiment mountain-car --out " + dir.file("plain") + "/run", dir.file("plain") + "/run: cannot make this folder");
 }
 
 // ---- Class 6: a resume removes the temporaries of an interrupted run, and says how many.
@@ -312,6 +340,16 @@ TEST(Flags, ThreadsAndCountsAreBounded) {
   expect_error("experiment h5 --domain mountain-car --rerank -1 --out " + dir.file("r"), "--rerank must be >= 0");
   EXPECT_FALSE(fs::exists(dir.file("r")));
   expect_error("evolve --models m.pt --source s.pt --value-tuples -5", "--value-tuples");
+  // LibTorch's intra-op pool at most a thread a core whatever --threads says (1024 cost a
+  // minute of CPU to make), the count itself kept for the trials.
+  EXPECT_EQ(game::cli::configure_threads(1024), 1024);
+  EXPECT_LE(at::get_num_threads(), static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  game::cli::configure_threads(1);
+  // An argument that is not UTF-8 (results record paths in JSON, which refused it after the work).
+  expect_error("data collect --env mc2d --random --episodes 1 --out " + dir.file("run\xff.pt"), "is not valid UTF-8 (results record their paths in JSON");
+  // --init's agent brings its own settings: a flag for them would be ignored without a word.
+  expect_error("agent train --env keepaway-3v2 --hours 0.01 --init a.agent --alpha 0.5 --out " + dir.file("k.agent"),
+               "--alpha: with --init the agent file's own tiling and learning settings apply");
 }
 
 // ---- Class 2: sizes checked before the work, with the estimate in the message.

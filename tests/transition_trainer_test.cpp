@@ -218,6 +218,18 @@ TEST_F(BankFile, RefusesMetadataThatDoesNotDescribeItsNetworks) {
   EXPECT_NO_THROW(load_bank(dir_.file("m.pt")));
 }
 
+// Finite weights can still overflow: a bundle whose networks give non-finite predictions for
+// states in its task's bounds (every weight 3e38) is refused at load, naming a network; it used
+// to give a NaN fitness, which made MASTER keep an empty mapping.
+TEST_F(BankFile, RefusesNetworksThatOverflowOnTheirTasksStates) {
+  std::vector<BankGroup> groups = trained_.bank.groups();
+  groups[0].networks.flat().fill_(3e38f);
+  save_bank(dir_.file("huge.pt"), TransitionBank(trained_.bank.task(), groups), trained_.report);
+  const std::string e = testing::message_of<IoError>([&] { load_bank(dir_.file("huge.pt")); });
+  EXPECT_NE(e.find("huge.pt: network ("), std::string::npos) << e;
+  EXPECT_NE(e.find(") predicts non-finite values for states in its task's bounds"), std::string::npos) << e;
+}
+
 // A bundle is data: one whose TorchScript forward() writes a file when run (the issue's
 // exploit, through torch.from_file), carrying a genuine meta.json, report and parameters, is
 // refused before any of its code runs, and the file is never made. So are an archive with an

@@ -29,12 +29,15 @@ std::string KeepawayConfig::name() const {
 bool is_keepaway_name(const std::string& name) { return name.rfind("keepaway-", 0) == 0; }
 
 KeepawayConfig parse_keepaway_name(const std::string& name) {
-  static const std::regex pattern(R"(keepaway-(\d{1,2})v(\d{1,2})(?:-(\d{1,3}(?:\.\d+)?)x(\d{1,3}(?:\.\d+)?))?)");
+  // Field sizes with at most two decimals: every file names its task by config.name(), which
+  // must give back the same field ({:g} keeps six digits: 12.3456789 made files that named
+  // another task than their bounds').
+  static const std::regex pattern(R"(keepaway-(\d{1,2})v(\d{1,2})(?:-(\d{1,3}(?:\.\d{1,2})?)x(\d{1,3}(?:\.\d{1,2})?))?)");
   std::smatch m;
   if (!std::regex_match(name, m, pattern))
     throw InputError(
         fmt::format("unknown environment '{}' (Keepaway tasks are named keepaway-NvM or keepaway-NvM-LxL, e.g. "
-                    "keepaway-3v2, keepaway-3v2-20x20)",
+                    "keepaway-3v2, keepaway-3v2-20x20, keepaway-3v2-12.5x12.5: a field of at most two decimals)",
                     name));
   KeepawayConfig config;
   config.keepers = std::stoi(m[1].str());

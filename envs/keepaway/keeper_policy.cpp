@@ -1,5 +1,7 @@
 #include "envs/keepaway/keeper_policy.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -11,6 +13,8 @@ int HandCodedKeeper::choose(int, const std::vector<double>& state, long) {
   if (static_cast<int>(state.size()) != layout_.size())
     throw InputError(fmt::format("the hand-coded keeper of {} vs {} reads a state of {} variables, got {}", layout_.keepers, layout_.takers,
                                  layout_.size(), state.size()));
+  for (std::size_t i = 0; i < state.size(); ++i)
+    if (!std::isfinite(state[i])) throw InputError(fmt::format("the hand-coded keeper's state variable {} is {}, not a number", i, state[i]));
   auto at = [&](int index) { return state[static_cast<std::size_t>(index)]; };
   if (at(layout_.dist_k1_taker(1)) > kSafeDistance) return 0;
   int best = 0;

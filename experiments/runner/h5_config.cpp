@@ -65,6 +65,8 @@ H5Config H5Config::from_json(const nlohmann::json& j, const std::string& origin,
       for (const auto& o : objectives) {
         if (!o.is_string() || std::find(objective_names().begin(), objective_names().end(), o.get<std::string>()) == objective_names().end())
           s.fail("objectives", fmt::format("must name objectives among {}, got {}", fmt::join(objective_names(), ", "), brief_json(o)));
+        if (std::find(c.search_objectives.begin(), c.search_objectives.end(), o.get<std::string>()) != c.search_objectives.end())
+          s.fail("objectives", fmt::format("lists '{}' twice", o.get<std::string>()));
         c.search_objectives.push_back(o.get<std::string>());
       }
     }

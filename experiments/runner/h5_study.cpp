@@ -36,10 +36,10 @@ void import_file(const fs::path& from, const fs::path& out, const std::string& n
   const fs::path to = out / name, source = from / name;
   if (fs::exists(to)) return;
   if (!fs::exists(source)) throw IoError(fmt::format("{}: missing (--from needs a finished run folder of the domain's experiment)", source.string()));
-  fs::create_directories(to.parent_path());
-  const fs::path temporary = to.string() + ".importing";
-  fs::copy_file(source, temporary, fs::copy_options::overwrite_existing);
-  fs::rename(temporary, to);
+  create_folder(to.parent_path().string());
+  // Read as any input (a regular file, refused otherwise) and written atomically: a FIFO or a
+  // link to /dev/zero planted in the folder is one error, not a half-imported study.
+  write_file_atomically(to.string(), read_file(source.string()), /*binary=*/true);
 }
 
 double number_or(const nlohmann::json& j, const char* key, double fallback) { return j.contains(key) ? j[key].get<double>() : fallback; }
@@ -103,7 +103,7 @@ std::vector<TransferAgent> H5Study::prepare_agents(const ExperimentData& data, c
       j["objective"] = objective;
       return j;
     });
-    check_search_file(search, config_.search_trials, false, source_task, target_task, file.string());
+    check_search_file(search, {config_.search_trials, true, nullptr}, source_task, target_task, file.string());
     searched.emplace_back(objective, mapping_of(best_trial(search)));
   }
   progress("candidates", 0, 1);

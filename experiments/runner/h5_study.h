@@ -48,6 +48,10 @@ class H5Study final : public TransferDomain {
   int transfer_trials() const override { return config_.trials; }
   std::uint64_t trial_seed(int trial) const override { return domain_->trial_seed(trial); }
   nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const override { return domain_->run_trial(agent, seed); }
+  std::string trial_problem(const nlohmann::json& trial) const override { return domain_->trial_problem(trial); }
+  std::vector<std::string> trial_only_keys() const override { return domain_->trial_only_keys(); }
+  std::string source_task_name() const override { return domain_->source_task_name(); }
+  std::string target_task_name() const override { return domain_->target_task_name(); }
   nlohmann::json summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const override;
 
   TransferDomain& domain() { return *domain_; }

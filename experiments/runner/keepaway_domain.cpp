@@ -9,6 +9,7 @@
 #include "envs/keepaway/keepaway_config.h"
 #include "envs/keepaway/keepaway_smdp.h"
 #include "envs/registry.h"
+#include "experiments/runner/record_fields.h"
 #include "experiments/runner/search_summary.h"
 #include "rl/episode_runner.h"
 #include "rl/learning_defaults.h"
@@ -140,6 +141,19 @@ nlohmann::json KeepawayDomain::run_trial(std::size_t a, std::uint64_t seed) cons
           {"final_window_seconds", r.mean_seconds(n > static_cast<std::size_t>(config_.threshold_window) ? n - config_.threshold_window : 0, n)},
           {"curve_hours", curve_hours},
           {"curve_seconds", curve_seconds}};
+}
+
+std::string KeepawayDomain::trial_problem(const nlohmann::json& trial) const {
+  // As run_trial writes them: simulated hours and episode seconds, none negative, the hours
+  // within the trial's budget, a curve of as many hours as seconds.
+  const double hours = config_.max_hours * 2 + 1;  // the budget, and the last episode begun within it
+  const std::string problem = record::first(
+      record::number(trial, "hours_to_threshold", 0, hours, true), record::number(trial, "hours", 0, hours), record::integer(trial, "episodes", 0, 1e12),
+      record::number(trial, "jump_start_seconds", 0, 1e9), record::number(trial, "final_window_seconds", 0, 1e9),
+      record::numbers(trial, "curve_hours", 0, hours), record::numbers(trial, "curve_seconds", 0, 1e9));
+  if (!problem.empty()) return problem;
+  if (trial.at("curve_hours").size() != trial.at("curve_seconds").size()) return "'curve_hours' and 'curve_seconds' differ in length";
+  return "";
 }
 
 }  // namespace game

@@ -37,6 +37,11 @@ class KeepawayDomain final : public TransferDomain {
   nlohmann::json config_json() const override { return config_.to_json(); }
   std::uint64_t seed() const override { return config_.seed; }
   std::string source_agent_file() const override { return "source.agent"; }
+  std::string source_task_name() const override { return config_.source_env; }
+  std::string target_task_name() const override { return config_.target_env; }
+  std::vector<std::string> trial_only_keys() const override {
+    return {"transfer_trials", "threshold_seconds", "threshold_window", "max_hours", "weight_scale", "curve_step_hours"};
+  }
   ValueTransfer value_transfer() const override { return {keepaway_methods::kCmacWeights, config_.weight_scale}; }
   void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) override;
   TransitionDataset make_target(const ExperimentProgress& progress) override;
@@ -46,6 +51,7 @@ class KeepawayDomain final : public TransferDomain {
                                             const ExperimentProgress& progress) override;
   int transfer_trials() const override { return config_.transfer_trials; }
   nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const override;
+  std::string trial_problem(const nlohmann::json& trial) const override;
   nlohmann::json summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const override;
   // CMAC weight transfer through each candidate.
   std::vector<TransferAgent> prepare_mapping_agents(const ExperimentData& data, std::vector<TransferAgent> candidates) override;

@@ -69,6 +69,10 @@ MountainCarExperimentConfig MountainCarExperimentConfig::from_json(const nlohman
   r.read("threshold_steps", c.threshold_steps, 1.0, 1e9);
   r.read("threshold_window", c.threshold_window, 1, 1'000'000);
   r.read("max_episodes", c.max_episodes, 1, 10'000'000);
+  // The threshold is the mean of a window of episodes: a window longer than the cap is never
+  // full, so every agent would "never reach" it.
+  if (c.threshold_window > c.max_episodes)
+    r.fail("threshold_window", fmt::format("{} is more than max_episodes {}: no window is ever full", c.threshold_window, c.max_episodes));
   r.read("curve_episodes", c.curve_episodes, 0, c.max_episodes);
   if (const auto& sarsa = r.raw("transfer_sarsa"); !sarsa.is_null()) read_transfer_sarsa(sarsa, origin, c.transfer_sarsa);
   if (const auto& tuning = r.raw("tuning"); j.contains("tuning")) {

@@ -1,7 +1,10 @@
 #include "experiments/runner/mountain_car_domain.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <numeric>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -10,6 +13,7 @@
 #include "data/dataset_file.h"
 #include "distributed/cluster.h"
 #include "envs/registry.h"
+#include "experiments/runner/record_fields.h"
 #include "experiments/runner/search_summary.h"
 #include "experiments/runner/transfer_tests.h"
 #include "rl/agent_file.h"
@@ -20,6 +24,7 @@
 #include "transfer/blended_q_value_reuse.h"
 #include "transfer/q_value_reuse.h"
 #include "transfer/sarsa_tuning.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/seed_streams.h"
 
@@ -56,6 +61,50 @@ QPrior prior_of(const TransferAgent& agent, const std::vector<std::vector<double
   return BlendedQValueReuse::as_prior(std::make_shared<const BlendedQValueReuse>(source, source_task, target_task, agent.mapping->state, blend));
 }
 
+// A tuning file's record: its identity, the grid's table of mean steps per setting (and per
+// seed) from `scores` (setting-major, then seed) and the best setting as tune_sarsa picks it.
+nlohmann::json tuning_record(const nlohmann::json& identity, const SarsaGrid& grid, const std::vector<SarsaSettings>& settings,
+                             const std::vector<std::uint64_t>& seeds, const SarsaSettings& base, const std::vector<double>& scores) {
+  // The grid's scores, looked up by setting and seed (tune_sarsa asks for each once).
+  const SettingScore score = [&](const SarsaSettings& s, std::uint64_t seed) {
+    for (std::size_t k = 0; k < settings.size(); ++k)
+      if (sarsa_json(settings[k]) == sarsa_json(s))
+        for (std::size_t i = 0; i < seeds.size(); ++i)
+          if (seeds[i] == seed) return scores[k * seeds.size() + i];
+    throw ProgrammingError("tune_agent: tune_sarsa asked for a setting or seed outside its grid");
+  };
+  const TuningResult result = tune_sarsa(base, grid, seeds, score);
+  nlohmann::json table = nlohmann::json::array();
+  for (const GridPoint& p : result.points) {
+    nlohmann::json row = sarsa_json(p.settings);
+    row.update({{"mean_steps", p.mean}, {"per_seed", p.scores}});
+    table.push_back(row);
+  }
+  return {{"identity", identity}, {"table", table}, {"best", result.best}, {"best_sarsa", sarsa_json(result.points[result.best].settings)}};
+}
+
+// A tuning file read back: its per-seed scores, when the file is exactly the record they make
+// (an edited best, setting or mean is not; the run then tunes again), else nullopt.
+std::optional<std::vector<double>> known_scores(const nlohmann::json& file, const nlohmann::json& identity, const SarsaGrid& grid,
+                                                const std::vector<SarsaSettings>& settings, const std::vector<std::uint64_t>& seeds,
+                                                const SarsaSettings& base) {
+  std::vector<double> scores;
+  try {
+    if (file.at("identity") != identity || file.at("table").size() != settings.size()) return std::nullopt;
+    for (const auto& row : file.at("table")) {
+      if (row.at("per_seed").size() != seeds.size()) return std::nullopt;
+      for (const auto& v : row.at("per_seed")) {
+        if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0) return std::nullopt;
+        scores.push_back(v.get<double>());
+      }
+    }
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (tuning_record(identity, grid, settings, seeds, base, scores) != file) return std::nullopt;
+  return scores;
+}
+
 // The grid of one agent, on the tuning seeds, around `base.sarsa` (the agent's untuned settings:
 // an empty epsilon list keeps theirs); read back when a run resumes.
 nlohmann::json tune_agent(const fs::path& file, const nlohmann::json& agent_identity, const std::string& agent_name, const SarsaGrid& grid,
@@ -66,21 +115,27 @@ nlohmann::json tune_agent(const fs::path& file, const nlohmann::json& agent_iden
                    {"episodes", grid.episodes},
                    {"base", sarsa_json(base.sarsa)},
                    {"grid", {{"alpha", grid.alpha}, {"lambda", grid.lambda}, {"epsilon", grid.epsilon}}}});
+  const std::vector<SarsaSettings> settings = grid_settings(base.sarsa, grid);
   // Every rank takes part: the root's file when it holds this grid, else the grid's runs over
   // every rank's threads; the root writes the file and every rank gets the same table.
   Cluster& ranks = world();
   nlohmann::json known;
   if (ranks.is_root() && fs::exists(file)) {
+    nlohmann::json j;
     try {
-      const nlohmann::json j = read_json(file);
-      if (j.at("identity") == identity) known = j;
+      j = read_json(file);
     } catch (const std::exception&) {
+    }
+    if (known_scores(j, identity, grid, settings, seeds, base.sarsa)) {
+      known = j;
+    } else if (!j.is_null() && j.contains("identity") && j.at("identity") == identity) {
+      std::fprintf(stderr, "game: note: %s: its table is not what its scores give (edited?); tuning %s again\n", file.string().c_str(),
+                   agent_name.c_str());
     }
   }
   const std::string shared = ranks.broadcast(known.is_null() ? "" : known.dump());
   if (!shared.empty()) return nlohmann::json::parse(shared);
   // Each (setting, seed): `episodes` episodes of learning, no stop at the threshold.
-  const std::vector<SarsaSettings> settings = grid_settings(base.sarsa, grid);
   std::vector<std::size_t> runs(settings.size() * seeds.size());
   std::iota(runs.begin(), runs.end(), std::size_t{0});
   std::vector<double> scores(runs.size());
@@ -102,23 +157,7 @@ nlohmann::json tune_agent(const fs::path& file, const nlohmann::json& agent_iden
         if (report) report("tuning: " + agent_name, ++done, static_cast<long>(runs.size()));
       });
   scores = nlohmann::json::parse(ranks.broadcast(nlohmann::json(scores).dump())).get<std::vector<double>>();
-  // The grid's scores, looked up by setting and seed (tune_sarsa asks for each once).
-  const SettingScore score = [&](const SarsaSettings& s, std::uint64_t seed) {
-    for (std::size_t k = 0; k < settings.size(); ++k)
-      if (sarsa_json(settings[k]) == sarsa_json(s))
-        for (std::size_t i = 0; i < seeds.size(); ++i)
-          if (seeds[i] == seed) return scores[k * seeds.size() + i];
-    throw ProgrammingError("tune_agent: tune_sarsa asked for a setting or seed outside its grid");
-  };
-  const TuningResult result = tune_sarsa(base.sarsa, grid, seeds, score);
-  nlohmann::json table = nlohmann::json::array();
-  for (const GridPoint& p : result.points) {
-    nlohmann::json row = sarsa_json(p.settings);
-    row.update({{"mean_steps", p.mean}, {"per_seed", p.scores}});
-    table.push_back(row);
-  }
-  const nlohmann::json j = {
-      {"identity", identity}, {"table", table}, {"best", result.best}, {"best_sarsa", sarsa_json(result.points[result.best].settings)}};
+  const nlohmann::json j = tuning_record(identity, grid, settings, seeds, base.sarsa, scores);
   if (ranks.is_root()) write_json(file, j);
   return j;
 }
@@ -212,7 +251,7 @@ void MountainCarDomain::tune(const ExperimentData& data, const std::vector<Trans
   std::vector<std::uint64_t> trial_seeds;
   for (int t = 0; t < config_.transfer_trials; ++t) trial_seeds.push_back(trial_seed(t));
   const std::vector<std::uint64_t> seeds = tuning_seeds(config_.seed, config_.tuning->seeds, trial_seeds);
-  if (world().is_root()) fs::create_directories(data.out / "tuning");
+  if (world().is_root()) create_folder((data.out / "tuning").string());
   for (std::size_t a = 0; a < agents.size(); ++a) {
     Learner& learner = learners_[a];
     progress("tuning: " + agents[a].name, 0, 1);
@@ -232,6 +271,21 @@ nlohmann::json MountainCarDomain::run_trial(std::size_t agent, std::uint64_t see
   return {{"episodes_to_threshold", r.episodes_to_threshold ? nlohmann::json(*r.episodes_to_threshold) : nlohmann::json(nullptr)},
           {"steps_to_threshold", r.steps_to_threshold},
           {"steps", r.steps}};
+}
+
+std::string MountainCarDomain::trial_problem(const nlohmann::json& trial) const {
+  // As run_trial writes them: the steps of each episode (each within the episode cap), and the
+  // episodes and steps to the threshold (none when it was never reached: then all its steps).
+  const std::string problem = record::first(record::integers(trial, "steps", 1, EnvironmentOptions{}.max_steps, 1),
+                                            record::integer(trial, "episodes_to_threshold", 1, 1e9, true),
+                                            record::integer(trial, "steps_to_threshold", 1, 1e15));
+  if (!problem.empty()) return problem;
+  long double total = 0;
+  for (const auto& s : trial.at("steps")) total += s.get<long double>();
+  if (trial.at("steps_to_threshold").get<long double>() > total) return "'steps_to_threshold' exceeds the steps of its episodes";
+  if (!trial.at("episodes_to_threshold").is_null() && trial.at("episodes_to_threshold").get<std::size_t>() > trial.at("steps").size())
+    return "'episodes_to_threshold' exceeds its episodes";
+  return "";
 }
 
 }  // namespace game

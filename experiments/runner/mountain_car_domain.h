@@ -32,6 +32,11 @@ class MountainCarDomain final : public TransferDomain {
   nlohmann::json config_json() const override { return config_.to_json(); }
   std::uint64_t seed() const override { return config_.seed; }
   std::string source_agent_file() const override { return "mc2d.agent"; }
+  std::string source_task_name() const override { return "mc2d"; }
+  std::string target_task_name() const override { return "mc3d"; }
+  std::vector<std::string> trial_only_keys() const override {
+    return {"transfer_trials", "threshold_steps", "threshold_window", "max_episodes", "curve_episodes", "transfer_sarsa", "tuning"};
+  }
   ValueTransfer value_transfer() const override { return {"q-value reuse", 1.0}; }
   long double dataset_bytes_bound() const override;
   void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) override;
@@ -42,6 +47,7 @@ class MountainCarDomain final : public TransferDomain {
                                             const ExperimentProgress& progress) override;
   int transfer_trials() const override { return config_.transfer_trials; }
   nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const override;
+  std::string trial_problem(const nlohmann::json& trial) const override;
   nlohmann::json summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const override;
   // Q-value reuse through each candidate at transfer_sarsa (no tuning: one setting for all).
   std::vector<TransferAgent> prepare_mapping_agents(const ExperimentData& data, std::vector<TransferAgent> candidates) override;

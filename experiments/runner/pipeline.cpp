@@ -1,18 +1,22 @@
 #include "experiments/runner/pipeline.h"
 
 #include <chrono>
+#include <cstdio>
 #include <optional>
+#include <tuple>
 
 #include <fmt/format.h>
 
 #include "data/dataset_file.h"
 #include "distributed/cluster.h"
+#include "envs/registry.h"
 #include "experiments/runner/report_script.h"
 #include "experiments/runner/search_file.h"
 #include "experiments/runner/search_objectives.h"
 #include "experiments/runner/run_lock.h"
 #include "fitness/search_trials.h"
 #include "search/searcher_factory.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/memory_budget.h"
 #include "util/random.h"
@@ -100,21 +104,30 @@ std::map<std::string, nlohmann::json> search_stage(Cluster& ranks, const std::ve
       });
     }
     searches[plan.name] = read_json(file);
-    check_search_file(searches[plan.name], plan.trials, plan.objective != kPaperFitness, inputs.source.task, inputs.models.task(), file.string());
+    check_search_file(searches[plan.name], {plan.trials, plan.objective != kPaperFitness, &inputs.fitness}, inputs.source.task, inputs.models.task(),
+                      file.string());
   }
   return searches;
 }
 
-bool trial_done(const fs::path& file, const nlohmann::json& identity, int trial, std::uint64_t seed) {
+// Whether the trial's file holds its results: this agent's identity, trial and seed, and results
+// as the domain writes them. Anything else (unreadable, another agent's, edited values) is run
+// again; edited values are said, as the user may want to know why a resume redid work.
+bool trial_done(const TransferDomain& domain, const fs::path& file, const nlohmann::json& identity, int trial, std::uint64_t seed) {
   if (!fs::exists(file)) return false;
+  nlohmann::json j;
   try {
-    const nlohmann::json j = read_json(file);
+    j = read_json(file);
     for (const auto& [key, value] : identity.items())
       if (j.at(key) != value) return false;
-    return j.at("trial") == trial && j.at("seed") == seed;
+    if (j.at("trial") != trial || j.at("seed") != seed) return false;
   } catch (const std::exception&) {
     return false;  // unreadable: run it again
   }
+  const std::string problem = domain.trial_problem(j);
+  if (problem.empty()) return true;
+  std::fprintf(stderr, "game: note: %s: %s; running that trial again\n", file.string().c_str(), problem.c_str());
+  return false;
 }
 
 fs::path trial_file(const fs::path& out, const TransferAgent& agent, int trial) {
@@ -132,10 +145,10 @@ TrialFiles transfer_stage(Cluster& ranks, const TransferDomain& domain, const st
   std::vector<std::size_t> missing;
   long finished = 0;
   if (ranks.is_root()) {
-    for (const auto& agent : agents) fs::create_directories(out / "transfer" / agent.name);
+    for (const auto& agent : agents) create_folder((out / "transfer" / agent.name).string());
     for (std::size_t index = 0; index < jobs; ++index) {
       const TransferAgent& agent = agents[agent_of(index)];
-      if (!trial_done(trial_file(out, agent, trial_of(index)), agent.identity(), trial_of(index), domain.trial_seed(trial_of(index))))
+      if (!trial_done(domain, trial_file(out, agent, trial_of(index)), agent.identity(), trial_of(index), domain.trial_seed(trial_of(index))))
         missing.push_back(index);
     }
     finished = static_cast<long>(jobs - missing.size());
@@ -202,6 +215,16 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
   const TransitionDataset source_data = load_dataset((out / "d_source.pt").string());
   const TransitionDataset target_data = load_dataset((out / "d_target.pt").string());
   const LoadedBank models = load_bank((out / "models.pt").string());
+  // The run folder's files of the tasks this experiment runs (a swapped file was blamed on a
+  // later stage's file, or misread).
+  // A registered task by the name its files carry (keepaway-3v2-25x25 is keepaway-3v2); a user's own by its own.
+  auto canonical = [](const std::string& name) { return find_task_family(name) ? task_spec(name).name : name; };
+  const std::string source_task = canonical(domain.source_task_name()), target_task = canonical(domain.target_task_name());
+  for (const auto& [file, task, expected] : {std::tuple<const char*, const TaskSpec*, std::string>{"d_source.pt", &source_data.task, source_task},
+                                             {"d_target.pt", &target_data.task, target_task},
+                                             {"models.pt", &models.bank.task(), target_task}})
+    if (task->name != expected)
+      throw IoError(fmt::format("{}: is of task '{}', but this experiment's is '{}' (a file of another run?)", (out / file).string(), task->name, expected));
   MappedFitness fitness(models.bank, source_data);
   auto searches = search_stage(ranks, plans, domain, {models.bank, source_data, target_data, fitness, out, options.threads}, report);
   clock.lap("search");

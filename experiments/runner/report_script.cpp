@@ -23,8 +23,8 @@ std::string find_report_script(const std::string& name) {
 void draw_report(const std::string& script, const fs::path& out) {
   const ChildResult drawn = run_child({"/usr/bin/python3", script, out.string()});
   if (drawn.status != 0)
-    throw IoError(fmt::format("{}: the report could not be drawn (/usr/bin/python3 {} exited with {}; is python3-matplotlib installed?)",
-                              out.string(), script, drawn.status));
+    throw IoError(fmt::format("{}: the report could not be drawn (/usr/bin/python3 {} exited with {}; its own message is above)", out.string(),
+                              script, drawn.status));
 }
 
 }  // namespace game

@@ -73,9 +73,9 @@ void claim_run_folder(const fs::path& out, const nlohmann::json& identity, const
   } else if (fs::exists(out)) {
     remove_temporaries(out);
   }
-  fs::create_directories(out);
+  create_folder(out.string());
   write_json(marker, identity);  // first: a run killed before it leaves the folder as it found it (but temporaries)
-  for (const auto& folder : subfolders) fs::create_directories(out / folder);
+  for (const auto& folder : subfolders) create_folder((out / folder).string());
 }
 
 nlohmann::json stage_json(const fs::path& file, const std::function<nlohmann::json()>& make) {

@@ -29,9 +29,8 @@ std::string host_name() {
   return name;
 }
 
-// The start time of process `pid` in clock ticks after boot (field 22 of /proc/PID/stat), or
-// "" when it does not run.
-std::string process_start(long pid) {
+// Field `k` (from 3, the state) of /proc/PID/stat, or "" when the process does not exist.
+std::string stat_field(long pid, int k) {
   std::string stat;
   try {
     stat = read_file(fmt::format("/proc/{}/stat", pid));
@@ -43,10 +42,13 @@ std::string process_start(long pid) {
   if (name_end == std::string::npos) return "";
   std::istringstream fields(stat.substr(name_end + 1));
   std::string field;
-  for (int k = 3; k <= 22 && (fields >> field); ++k)
-    if (k == 22) return field;
+  for (int i = 3; i <= k && (fields >> field); ++i)
+    if (i == k) return field;
   return "";
 }
+
+// The start time of process `pid` in clock ticks after boot (field 22), or "" when it does not run.
+std::string process_start(long pid) { return stat_field(pid, 22); }
 
 std::string boot_id() {
   try {
@@ -88,7 +90,13 @@ bool try_create(const fs::path& file) {
   return true;
 }
 
-bool process_alive(long pid) { return ::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM; }
+// Whether `pid` runs: it exists and is not a zombie (a killed run its parent has not reaped yet,
+// which kill(pid, 0) still finds, held the folder until it was).
+bool process_alive(long pid) {
+  if (!(::kill(static_cast<pid_t>(pid), 0) == 0 || errno == EPERM)) return false;
+  const std::string state = stat_field(pid, 3);
+  return state != "Z" && state != "X";
+}
 
 // The lock file's content, or "" once it is gone.
 std::string content_of(const fs::path& file) {
@@ -107,13 +115,19 @@ RunFolderLock::RunFolderLock(const fs::path& folder) : file_(folder / kFileName)
   std::error_code error;
   if (fs::exists(folder, error) && !fs::is_directory(folder, error))
     throw InputError(fmt::format("{}: is a file, not a folder; --out names the run's folder", folder.string()));
-  fs::create_directories(folder);
+  if (folder.empty()) throw InputError("the run's folder is an empty path; --out names it");
+  create_folder(folder.string());
   // Two tries: the second after taking a stale lock away.
   for (int attempt = 0; attempt < 2; ++attempt) {
     if (try_create(file_)) {
       interrupt_slot_ = remove_on_interrupt(file_.c_str());  // Ctrl-C leaves no lock behind
       return;
     }
+    std::error_code status_error;
+    const fs::file_status what = fs::symlink_status(file_, status_error);
+    if (!status_error && what.type() != fs::file_type::regular && what.type() != fs::file_type::not_found)
+      throw InputError(fmt::format("{}: is not a lock file (a {}); remove it", file_.string(),
+                                   what.type() == fs::file_type::directory ? "folder" : what.type() == fs::file_type::symlink ? "symlink" : "special file"));
     const std::string content = content_of(file_);
     if (content.empty()) continue;  // removed between our try and the read (its owner ended), or just being written
     std::istringstream fields(content);

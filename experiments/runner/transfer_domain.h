@@ -84,6 +84,9 @@ class TransferDomain {
   virtual std::uint64_t seed() const = 0;
 
   virtual std::string source_agent_file() const = 0;  // in OUT
+  // The registered names of its source and target tasks: what the run folder's datasets must be of.
+  virtual std::string source_task_name() const = 0;
+  virtual std::string target_task_name() const = 0;
   virtual void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) = 0;
   virtual TransitionDataset make_target(const ExperimentProgress& progress) = 0;
   virtual TrainerOptions models_options() const = 0;
@@ -99,6 +102,10 @@ class TransferDomain {
   // Runs agent `agent` (an index into prepare_agents' list) from `seed`: the trial's results,
   // which the pipeline files with the agent's identity. Called from several threads at once.
   virtual nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const = 0;
+  // What is wrong with a trial's results read back from its file on --resume ("" when they are
+  // what run_trial writes): a trial file edited into other values is run again rather than
+  // summarised (record_fields.h).
+  virtual std::string trial_problem(const nlohmann::json& trial) const = 0;
 
   virtual nlohmann::json summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const = 0;
 
@@ -113,6 +120,10 @@ class TransferDomain {
   // An upper bound on what the datasets will hold in memory, in bytes (0: not estimated), so a
   // config whose counts cannot fit is refused before any work (util/memory_budget.h).
   virtual long double dataset_bytes_bound() const { return 0; }
+  // The keys of config_json() that shape only the transfer trials (their count, threshold, cap,
+  // learning settings): what a study over this domain's finished run (h5 --from) may change
+  // while it reuses the run's datasets, models and searches.
+  virtual std::vector<std::string> trial_only_keys() const = 0;
 };
 
 }  // namespace game

@@ -20,6 +20,7 @@
 #include "rl/task_json.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/json_integer.h"
 #include "util/json_text.h"
 #include "util/zip_structure.h"
 
@@ -168,11 +169,13 @@ TransitionDataset load_dataset(const std::string& path) {
   try {
     const auto meta = parse_json(dict.at("meta").toStringRef(), path + ": meta");
     data.task = task_from_file_meta(meta, "game.transitions", kDatasetFormatVersion, path, kOldestDatasetFormatVersion);
-    version = meta.at("version").get<int>();
+    version = json_integer<int>(meta.at("version"), "meta.version");
     data.transition = meta.value("transition", std::string("decision"));
-    data.seed = meta.at("seed").get<std::uint64_t>();
+    if (data.transition != "decision" && data.transition != "cycle")
+      throw InputError(fmt::format("meta.transition must be \"decision\" or \"cycle\", got '{}'", data.transition));
+    data.seed = json_integer<std::uint64_t>(meta.at("seed"), "meta.seed");
     data.collection = meta.at("collection").get<std::string>();
-    data.episodes = meta.at("episodes").get<long>();
+    data.episodes = json_integer<long>(meta.at("episodes"), "meta.episodes", 0);
   } catch (const nlohmann::json::exception& e) {
     throw IoError(fmt::format("{}: bad meta: {}", path, e.what()));
   } catch (const InputError& e) {  // a task no learner can use, or JSON refused

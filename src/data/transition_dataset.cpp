@@ -41,8 +41,8 @@ void TransitionDataset::validate(const std::string& origin) const {
   for (std::size_t i = 0; i < n; ++i) {
     if (actions[i] < 0 || actions[i] >= task.num_actions())
       throw IoError(fmt::format("{}: actions[{}] = {} is out of range 0..{}", origin, i, actions[i], task.num_actions() - 1));
-    if (durations[i] < 1)
-      throw IoError(fmt::format("{}: durations[{}] = {} (refused: a transition lasts at least one step)", origin, i, durations[i]));
+    if (durations[i] < 1 || durations[i] > kMaxDuration)  // a base step count summed over a dataset must not overflow
+      throw IoError(fmt::format("{}: durations[{}] = {} (refused: a transition lasts 1 to {} steps)", origin, i, durations[i], kMaxDuration));
     if (!std::isfinite(rewards[i])) throw IoError(fmt::format("{}: rewards[{}] is {} (refused)", origin, i, rewards[i]));
     for (std::size_t j = 0; j < m; ++j) {
       const auto& variable = task.state_variables[j];

@@ -13,6 +13,10 @@
 
 namespace game {
 
+// The longest one transition may last, in base steps (a Keepaway decision lasts a few cycles; a
+// billion steps is no task's): sums of durations stay far from overflow.
+inline constexpr std::int64_t kMaxDuration = 1'000'000'000;
+
 struct TransitionDataset {
   TaskSpec task;
   std::uint64_t seed = 0;

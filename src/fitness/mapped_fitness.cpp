@@ -1,6 +1,7 @@
 #include "fitness/mapped_fitness.h"
 
 #include <atomic>
+#include <cmath>
 #include <exception>
 #include <thread>
 
@@ -92,6 +93,14 @@ void MappedFitness::block_errors_into(const std::vector<int>& state, int target_
   const auto b = static_cast<std::size_t>(source_action);
   network_errors(networks_.data() + static_cast<std::ptrdiff_t>(target_action) * m, m, state, columns_[b].data(), next_columns_[b].data(), count,
                  kernel_padded(count), sums, scratch);
+  // A network whose finite but huge weights overflow on these tuples gives no fitness at all
+  // (a NaN would pass through the searchers and make MASTER keep an empty mapping).
+  for (int j = 0; j < m; ++j)
+    if (!std::isfinite(sums[j]))
+      throw InputError(fmt::format("fitness: network ({}, {}) of the models predicts a non-finite value for the source tuples of action '{}' "
+                                   "(weights too large?)",
+                                   bank_.task().actions[static_cast<std::size_t>(target_action)],
+                                   bank_.task().state_variables[static_cast<std::size_t>(j)].name, source_task_.actions[b]));
 }
 
 std::vector<double> MappedFitness::block_errors(const std::vector<int>& state, int target_action, int source_action) const {

@@ -35,6 +35,14 @@ std::unique_ptr<MappingFitness> make_objective(const std::string& name, const Ob
   if (!objective_needs_transfer(name))
     throw InputError(fmt::format("unknown objective '{}' (known: {})", name, fmt::join(objective_names(), ", ")));
   if (!in.target || !in.transfer) throw InputError(fmt::format("objective '{}' needs the target dataset and the source agent", name));
+  // The files must be of the tasks the models and the source data are of: a target dataset or
+  // an agent of another task was read with the wrong widths (heap corruption).
+  if (const std::string d = in.target->task.difference(in.models.task()); !d.empty())
+    throw InputError(fmt::format("objective '{}': the target dataset is not of the models' task ({}, dataset vs models)", name, d));
+  if (const std::string d = in.transfer->source_task().difference(in.source.task); !d.empty())
+    throw InputError(fmt::format("objective '{}': the source agent is not of the source dataset's task ({}, agent vs dataset)", name, d));
+  if (const std::string d = in.transfer->target_task().difference(in.models.task()); !d.empty())
+    throw InputError(fmt::format("objective '{}': the transfer is made for another target task ({}, transfer vs models)", name, d));
   const MappingSpace space = MappingSpace::between(in.source.task, in.models.task());
   std::shared_ptr<const TransferredValues> transfer = in.transfer;
   MappingValues values = [transfer](const IntertaskMapping& m) { return transfer->values(m); };

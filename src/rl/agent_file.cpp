@@ -98,6 +98,15 @@ void save_agents(const std::string& path, const std::vector<const SarsaLambda*>&
   for (const SarsaLambda* other : agents)
     if (!(other->coder().spec() == agent.coder().spec()) || other->weights().size() != agent.weights().size())
       throw InputError(fmt::format("{}: the agents to save differ in tile coding", path));
+  // What the loader would refuse is not written: a diverged learner or an overflowing transfer.
+  for (std::size_t k = 0; k < agents.size(); ++k) {
+    const std::vector<double>& weights = agents[k]->weights();
+    for (std::size_t i = 0; i < weights.size(); ++i)
+      if (!std::isfinite(weights[i]))
+        throw InputError(fmt::format("{}: not saved: weight {} of set {} is {} (learning diverged, or a transfer overflowed: lower alpha or "
+                                     "the weight scale)",
+                                     path, i, k, weights[i]));
+  }
   const TileCodingSpec& coding = agent.coder().spec();
   const SarsaSettings& s = agent.settings();
   const nlohmann::json header = {

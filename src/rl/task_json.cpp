@@ -7,6 +7,7 @@
 
 #include "envs/registry.h"
 #include "util/errors.h"
+#include "util/json_integer.h"
 
 namespace game {
 
@@ -64,7 +65,7 @@ nlohmann::json file_meta(const TaskSpec& task, const std::string& format, int ve
 
 TaskSpec task_from_file_meta(const nlohmann::json& meta, const std::string& format, int version, const std::string& path, int oldest) {
   if (meta.value("format", "") != format) throw IoError(fmt::format("{}: meta.format is not '{}'", path, format));
-  const int found = meta.at("version").get<int>();
+  const int found = json_integer<int>(meta.at("version"), "meta.version");
   if (oldest <= 0) oldest = version;
   if (found < oldest || found > version)
     throw IoError(oldest == version ? fmt::format("{}: meta.version {} is not supported (this build reads {})", path, found, version)

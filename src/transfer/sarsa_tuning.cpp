@@ -30,6 +30,14 @@ void SarsaGrid::validate(const std::string& origin, const SarsaSettings& base) c
                                  "{:.0f} runs a tuning grid may take; list fewer values or seeds",
                                  origin, static_cast<double>(settings), seeds, static_cast<double>(runs), episodes,
                                  static_cast<double>(runs * episodes), kMaxTuningRuns));
+  // A value listed twice runs its settings twice and ties with itself.
+  for (const auto& [name, values] :
+       {std::pair<const char*, const std::vector<double>*>{"alpha", &alpha}, {"lambda", &lambda}, {"epsilon", &epsilon}}) {
+    std::vector<double> sorted = *values;
+    std::sort(sorted.begin(), sorted.end());
+    if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end())
+      throw InputError(fmt::format("{}: tuning.{} lists {} twice", origin, name, *twice));
+  }
   for (const SarsaSettings& s : grid_settings(base, *this)) {
     try {
       s.validate();

@@ -1,5 +1,8 @@
 #include "transfer/transferred_values.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "rl/learning_defaults.h"
@@ -16,6 +19,13 @@ TransferredValues::TransferredValues(std::shared_ptr<const LoadedAgent> source, 
     throw InputError(fmt::format("transferred values: unknown transfer method '{}' (q-value reuse, cmac weights)", method_));
   // An aliasing pointer: the first weight set lives as long as source_ does.
   first_ = std::shared_ptr<const SarsaLambda>(source_, source_->agent.get());
+  if (!std::isfinite(scale_) || scale_ < 0)
+    throw InputError(fmt::format("transferred values: the weight scale must be a finite number >= 0, got {}", scale_));
+  double largest = 0;
+  for (double w : first_->weights()) largest = std::max(largest, std::fabs(w));
+  // Values summed over tilings and mapped variables must stay far from overflow.
+  if (largest * scale_ > 1e30)
+    throw InputError(fmt::format("transferred values: source weights up to {:.3g} times the weight scale {:.3g} overflow; lower the scale", largest, scale_));
 }
 
 QPrior TransferredValues::values(const IntertaskMapping& mapping) const {

@@ -70,6 +70,11 @@ std::string output_target(const std::string& path) {
                               fs::path(path).filename().string().size(), kMaxFileNameBytes));
   const fs::path target = file_behind(path);
   std::error_code error;
+  // The temporary goes beside the target: its folder must be there (else the command would
+  // fail only when it writes, after its work).
+  const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+  if (!fs::is_directory(folder, error))
+    throw IoError(fmt::format("{}: its folder {} does not exist (or is not a folder)", path, folder.string()));
   const fs::file_type type = fs::status(target, error).type();
   if (type != fs::file_type::regular && type != fs::file_type::not_found && type != fs::file_type::none) {
     const std::string through = target.string() == path ? "" : " (through the symlink to " + target.string() + ")";
@@ -116,6 +121,14 @@ void write_file_atomically(const std::string& path, const std::function<void(std
 void write_file_atomically(const std::string& path, const std::string& content, bool binary) {
   write_file_atomically(
       path, [&](std::ostream& out) { out.write(content.data(), static_cast<std::streamsize>(content.size())); }, binary);
+}
+
+void create_folder(const std::string& folder) {
+  if (folder.empty()) throw IoError("an empty path names no folder");
+  std::error_code error;
+  fs::create_directories(folder, error);
+  if (error) throw IoError(fmt::format("{}: cannot make this folder ({})", folder, error.message()));
+  if (!fs::is_directory(folder, error)) throw IoError(fmt::format("{}: cannot make this folder (a file is in the way)", folder));
 }
 
 std::string read_file(const std::string& path) {

@@ -31,6 +31,11 @@ void check_output_file(const std::string& path);
 // left behind only by a process killed while writing.
 bool is_temporary_file_name(const std::string& name);
 
+// Creates `folder` and its parents where missing; throws IoError "FOLDER: cannot make this
+// folder (WHY)" (a file in the way, no permission, a symlink loop) instead of the standard
+// library's filesystem_error.
+void create_folder(const std::string& folder);
+
 // Reads a whole file; throws IoError naming the file if it is not a regular file (a folder, a
 // FIFO, a device such as /dev/zero: refused before anything is read or waited for), is larger
 // than the machine's memory, cannot be opened or the read fails.

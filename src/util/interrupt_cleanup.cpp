@@ -25,24 +25,30 @@ struct Ending {
   const char* line;
 };
 constexpr Ending kEndings[] = {
-    {SIGINT, "game: interrupted (SIGINT): finished outputs are kept; run again with --resume to go on\n"},
-    {SIGTERM, "game: terminated (SIGTERM): finished outputs are kept; run again with --resume to go on\n"},
-    {SIGHUP, "game: hung up (SIGHUP: the terminal closed): finished outputs are kept; run again with --resume to go on\n"},
+    {SIGINT, "game: interrupted (SIGINT): finished outputs are kept"},
+    {SIGTERM, "game: terminated (SIGTERM): finished outputs are kept"},
+    {SIGHUP, "game: hung up (SIGHUP: the terminal closed): finished outputs are kept"},
     {SIGPIPE, nullptr},  // `game ... | head`: ending quietly, as by default, is what a pipeline expects
-    {SIGXCPU, "game: stopped (SIGXCPU: the CPU time limit): finished outputs are kept; run again with --resume to go on\n"},
-    {SIGXFSZ, "game: stopped (SIGXFSZ: the file size limit): finished outputs are kept\n"},
-    {SIGUSR1, "game: stopped (SIGUSR1): finished outputs are kept; run again with --resume to go on\n"},
-    {SIGUSR2, "game: stopped (SIGUSR2): finished outputs are kept; run again with --resume to go on\n"},
-    {SIGALRM, "game: stopped (SIGALRM): finished outputs are kept; run again with --resume to go on\n"},
-    {SIGVTALRM, "game: stopped (SIGVTALRM): finished outputs are kept; run again with --resume to go on\n"},
-    {SIGPROF, "game: stopped (SIGPROF): finished outputs are kept; run again with --resume to go on\n"},
+    {SIGXCPU, "game: stopped (SIGXCPU: the CPU time limit): finished outputs are kept"},
+    {SIGXFSZ, "game: stopped (SIGXFSZ: the file size limit): finished outputs are kept"},
+    {SIGUSR1, "game: stopped (SIGUSR1): finished outputs are kept"},
+    {SIGUSR2, "game: stopped (SIGUSR2): finished outputs are kept"},
+    {SIGALRM, "game: stopped (SIGALRM): finished outputs are kept"},
+    {SIGVTALRM, "game: stopped (SIGVTALRM): finished outputs are kept"},
+    {SIGPROF, "game: stopped (SIGPROF): finished outputs are kept"},
 };
+
+// Whether the command goes on from its finished outputs with --resume (the experiments).
+std::atomic<bool> resumable{false};
 
 void on_interrupt(int signal) {
   for (auto& slot : slots)
     if (const char* path = slot.load()) ::unlink(path);
   for (const Ending& ending : kEndings)
-    if (ending.signal == signal && ending.line) write_stderr(ending.line);
+    if (ending.signal == signal && ending.line) {
+      write_stderr(ending.line);
+      write_stderr(resumable.load() ? "; run again with --resume to go on\n" : "\n");
+    }
   ::_exit(128 + signal);
 }
 
@@ -59,6 +65,8 @@ void install_interrupt_cleanup() {
     sigaction(ending.signal, &action, nullptr);
   }
 }
+
+void say_resumable_on_interrupt() { resumable.store(true); }
 
 int remove_on_interrupt(const char* path) {
   for (int i = 0; i < kSlots; ++i) {

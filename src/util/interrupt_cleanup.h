@@ -14,6 +14,9 @@ namespace game {
 // Installs the handler for those signals (main() does, once); one ignored at start stays ignored.
 void install_interrupt_cleanup();
 
+// From now on the line a signal prints says to run again with --resume (for commands that can).
+void say_resumable_on_interrupt();
+
 // Marks `path` for removal if the process is interrupted, until the returned slot is released;
 // `path` must stay alive until then. Returns -1 (no cleanup, still correct) when every slot is
 // taken.

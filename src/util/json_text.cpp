@@ -1,5 +1,6 @@
 #include "util/json_text.h"
 
+#include <cstdint>
 #include <set>
 #include <vector>
 
@@ -53,6 +54,26 @@ nlohmann::json parse_json(const std::string& text, const std::string& origin) {
 }
 
 nlohmann::json read_json_file(const std::string& path) { return parse_json(read_file(path), path); }
+
+bool is_valid_utf8(std::string_view text) {
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    // The sequence's length, and the smallest code point it may encode (overlong forms refused).
+    const int length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (length == 0 || i + static_cast<std::size_t>(length) > text.size()) return false;
+    std::uint32_t code = length == 1 ? c : c & (0x7F >> length);
+    for (int k = 1; k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]);
+      if ((next >> 6) != 0x2) return false;
+      code = (code << 6) | (next & 0x3F);
+    }
+    static constexpr std::uint32_t kSmallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (code < kSmallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    i += static_cast<std::size_t>(length);
+  }
+  return true;
+}
 
 std::string brief_json(const nlohmann::json& value, std::size_t limit) {
   std::string text = value.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +20,9 @@ nlohmann::json parse_json(const std::string& text, const std::string& origin);
 
 // read_file(path) then parse_json, the path as origin.
 nlohmann::json read_json_file(const std::string& path);
+
+// Whether `text` is valid UTF-8 (what JSON holds: nlohmann::json refuses to write anything else).
+bool is_valid_utf8(std::string_view text);
 
 // `value` as compact JSON for a message, cut to about `limit` characters ("..." and the size
 // after): a 100 MB value must not become a 100 MB error line.

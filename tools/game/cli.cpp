@@ -16,6 +16,7 @@
 #include "distributed/cluster.h"
 #include "util/comma_list.h"
 #include "util/errors.h"
+#include "util/json_text.h"
 
 namespace game::cli {
 
@@ -35,7 +36,8 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
     char* end = nullptr;
     errno = 0;
     const double value = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(value))
+    // ERANGE on underflow still gives the nearest (denormal or zero) value: a number, so kept.
+    if (item.empty() || *end != '\0' || (errno == ERANGE && std::fabs(value) > 1) || !std::isfinite(value))
       throw InputError(fmt::format("{}: '{}' is not a finite number", option, item));
     values.push_back(value);
   }
@@ -103,6 +105,10 @@ int run_command_line(int argc, const char* const* argv, const std::vector<Comman
   CommandTable table;
   for (const CommandRegistrar add_commands : registrars) add_commands(app, global, table);
 
+  // Results record their arguments and paths in JSON, which holds only UTF-8: a name that is
+  // not would make the command fail after its work, when its results are written.
+  for (int i = 1; i < argc; ++i)
+    if (!is_valid_utf8(argv[i])) return fail(fmt::format("argument {} is not valid UTF-8 (results record their paths in JSON, which holds only UTF-8)", i), error);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

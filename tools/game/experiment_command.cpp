@@ -1,10 +1,12 @@
 // `game experiment mountain-car | keepaway`: a domain's whole chain, resumable; `game experiment h5`: the H5 study over one.
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -20,6 +22,7 @@
 #include "util/errors.h"
 #include "util/json_text.h"
 #include "util/file_identity.h"
+#include "util/interrupt_cleanup.h"
 
 namespace game::cli {
 
@@ -103,8 +106,20 @@ std::unique_ptr<H5Study> make_study(const H5CliOptions& o, const GlobalOptions& 
     domain_config = run.at("config");
     domain_origin = marker + " patched by " + domain_origin;
   }
+  const nlohmann::json reused = domain_config;
   domain_config.merge_patch(config.domain);
   auto domain = domain_of(o.domain, domain_config, domain_origin, global);
+  // The study reuses the run's datasets, models and searches: their keys must stay the run's.
+  const nlohmann::json studied = domain->config_json();
+  const std::vector<std::string> free = domain->trial_only_keys();
+  if (!o.from.empty())
+    for (const auto& [key, value] : studied.items()) {
+      if (std::find(free.begin(), free.end(), key) != free.end() || (reused.contains(key) && reused.at(key) == value)) continue;
+      throw InputError(fmt::format("{}: domain.{} would be {} where the run in --from {} has {}: the study reuses that run's datasets, models "
+                                   "and searches, so only its trial keys may change ({})",
+                                   config_origin, key, brief_json(value), o.from, brief_json(reused.value(key, nlohmann::json(nullptr))),
+                                   fmt::join(free, ", ")));
+    }
   return std::make_unique<H5Study>(std::move(domain), std::move(config), o.from);
 }
 
@@ -128,6 +143,7 @@ void run_domain(const std::string& name, const std::string& report_script, const
   options.force = o.force;
   options.threads = configure_threads(global.threads);
   options.report_script = find_report_script(report_script);  // before any work: a missing script is said now
+  say_resumable_on_interrupt();
   Progress progress("experiment " + name);
   double transfer_start = -1;
   const nlohmann::json summary = run_experiment(*domain, options, [&](const std::string& stage, long done, long total) {

@@ -86,6 +86,13 @@ void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
   if (o.max_steps) throw InputError("--max-steps is for Mountain Car; Keepaway episodes end by the referee");
   if (o.threshold) throw InputError("--threshold (steps to the goal) is for Mountain Car");
   if (!o.init.empty() && o.independent) throw InputError("--init keeps the weight sets of its file; it excludes --independent");
+  // The file's agents bring their own tiling and learning settings; a flag for them would be
+  // ignored without a word.
+  if (!o.init.empty())
+    for (const auto& [given, flag] : {std::pair<bool, const char*>{o.alpha.has_value(), "--alpha"}, {o.lambda.has_value(), "--lambda"},
+                                      {o.gamma.has_value(), "--gamma"}, {o.epsilon.has_value(), "--epsilon"},
+                                      {o.trace_cutoff.has_value(), "--trace-cutoff"}, {o.tilings.has_value(), "--tilings"}, {!o.tiles.empty(), "--tiles"}})
+      if (given) throw InputError(fmt::format("{}: with --init the agent file's own tiling and learning settings apply; leave it out", flag));
   const double hours = o.hours.value_or(4.0);
   check_simulated_hours(hours, "--hours");
   if (o.episodes && *o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", *o.episodes));

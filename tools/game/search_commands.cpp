@@ -162,13 +162,13 @@ void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
   Problem p = load_mapping_problem(o.models, o.source);
   Progress progress("evolve " + searcher->name());
   const bool root = world().is_root();  // under MPI the trials spread over the ranks; the root prints and writes
-  if (root)
-    fmt::print("{:>5} {:>20} {:>12} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8}  mapping\n", "trial", "seed", "fitness", "FEs", "FEs to best",
-               "comparisons", "cmp to best", "net tuples", "to best", "seconds");
   int finished = 0;
   std::unique_ptr<TransitionDataset> target_data;
   std::shared_ptr<const TransferredValues> transfer;
-  const FitnessFactory make_fitness = objective_factory(o, p, target_data, transfer);
+  const FitnessFactory make_fitness = objective_factory(o, p, target_data, transfer);  // refuses a bad objective before any output
+  if (root)
+    fmt::print("{:>5} {:>20} {:>12} {:>6} {:>11} {:>11} {:>11} {:>12} {:>12} {:>8}  mapping\n", "trial", "seed", "fitness", "FEs", "FEs to best",
+               "comparisons", "cmp to best", "net tuples", "to best", "seconds");
   nlohmann::json result = run_search_trials(
       *searcher, make_fitness, p.source.task, p.models.bank.task(), o.trials, o.fes, global.seed,
       [&](int t, const nlohmann::json& r) {

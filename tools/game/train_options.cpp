@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include "game/cli.h"
+#include "rl/tile_coder.h"
 #include "util/errors.h"
+#include "util/memory_budget.h"
 
 namespace game::cli {
 
@@ -25,6 +27,12 @@ LearningDefaults learning_settings(const TrainOptions& o, const TaskSpec& task) 
   }
   d.sarsa.validate();
   d.tile_coding.validate();
+  // The weights and traces a learner holds, and the file's copy when it is saved: a tiling typed
+  // too fine is refused now, not with bad_alloc after the training.
+  const long double features = static_cast<long double>(make_tile_coder(d.tile_coding)->num_features());
+  refuse_beyond_memory(3.0L * features * task.num_actions() * sizeof(double), "agent train",
+                       fmt::format("{:.3g} features x {} actions of weights, traces and the saved copy", static_cast<double>(features), task.num_actions()),
+                       "lower --tiles or --tilings");
   return d;
 }
 
