@@ -140,10 +140,17 @@ foreach(case TinyRunHasEveryStageTableTwoBothFiguresAndAllHypothesesAndResumesAf
   set_tests_properties(KeepawayExperiment.${case} PROPERTIES LABELS e2e TIMEOUT 400)
 endforeach()
 
-# The gamerl Python package, through Debian's /usr/bin/python3: one ctest per test class.
+# The gamerl Python package, through Debian's /usr/bin/python3: one ctest gamerl.<Class> per test
+# class (test_ecosystems: Gymnasium's and PettingZoo's own checkers, from ../shared/realclients
+# where they are not installed).
 if(GAME_BUILD_PYTHON)
-  foreach(case GymnasiumStyle SameAsTheCli KeepawayAec MappingTools EnvRobustness ScriptFileRules KeepawayViewerPage)
-    add_test(NAME gamerl.${case} COMMAND /usr/bin/python3 -m unittest -v test_gamerl.${case}
+  set(GAMERL_TEST_CLASSES
+      test_gamerl.GymnasiumStyle test_gamerl.SameAsTheCli test_gamerl.KeepawayAec test_gamerl.MappingTools test_gamerl.EnvRobustness
+      test_gamerl.ScriptFileRules test_gamerl.KeepawayViewerPage
+      test_ecosystems.GymnasiumChecker test_ecosystems.PettingZooChecker test_ecosystems.Pickling test_ecosystems.OwnBases)
+  foreach(module_class ${GAMERL_TEST_CLASSES})
+    string(REGEX REPLACE "^[a-z_]+\\." "" case ${module_class})
+    add_test(NAME gamerl.${case} COMMAND /usr/bin/python3 -m unittest -v ${module_class}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(gamerl.${case} PROPERTIES TIMEOUT 300 LABELS e2e
                          ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR};GAME_BINARY=$<TARGET_FILE:game>;PYTHONDONTWRITEBYTECODE=1")

@@ -14,6 +14,7 @@
 
 #include "envs/keepaway/keepaway_config.h"
 #include "envs/keepaway/keeper_policy.h"
+#include "envs/keepaway/state_features.h"
 #include "envs/registry.h"
 #include "python/errors.h"
 #include "python/one_thread_at_a_time.h"
@@ -165,6 +166,18 @@ class Keepaway {
     const auto claim = in_use_.claim();
     return to_array(task_.state());
   }
+  // The state from keeper `keeper`'s view now, as if it had the ball: what PettingZoo's
+  // observe(agent) gives any keeper at any time, and each keeper's final observation once the
+  // episode is over. For the decider it is state().
+  py::array_t<double> state_of(int keeper) const {
+    const auto claim = in_use_.claim();
+    if (!ever_reset_) throw std::runtime_error("observe() called before reset(): call env.reset() to start an episode");
+    if (keeper < 0 || keeper >= task_.config().keepers)
+      throw InputError(fmt::format("{}: keeper {} out of range 0..{}", task_.spec().name, keeper, task_.config().keepers - 1));
+    std::vector<double> view;
+    keepaway::compute_state(task_.world(), keeper, view);
+    return to_array(view);
+  }
   std::vector<int> teammates() const {
     const auto claim = in_use_.claim();
     return task_.teammates();
@@ -256,6 +269,7 @@ PYBIND11_MODULE(_envs, m) {
       .def_property_readonly("end", &Keepaway::end)
       .def_property_readonly("decider", &Keepaway::decider)
       .def("state", &Keepaway::state)
+      .def("state_of", &Keepaway::state_of, py::arg("keeper"))
       .def("teammates", &Keepaway::teammates)
       .def_property_readonly("cycle", &Keepaway::cycle)
       .def_property_readonly("seconds", &Keepaway::seconds)

@@ -21,11 +21,13 @@ PLANTED = {
     "tools/h.py": 'import torch\nm = torch.jit.load("models.pt")\n',
     "tools/i.py": 'import torch\nd = torch.load("d.pt")\n',
     "tools/j.py": 'import pickle\nd = pickle.load(open("x", "rb"))\n',
+    "tests/python/k.py": 'import pickle\ntwin = pickle.loads(pickle.dumps(env))\n',
 }
 CLEAN = {
     "src/ok.cpp": '// system("ls") in a comment is not a call\nstd::system_error e; auto z = net.forward(x);\n',
     "tools/ok.py": 'import torch\nd = torch.load("d.pt", weights_only=True)  # os.system("no")\n',
     "tests/python/check_interop.py": 'import torch\nm = torch.jit.load("models.pt")\n',
+    "tests/python/test_ecosystems.py": 'import pickle\ntwin = pickle.loads(pickle.dumps(env))\n',
 }
 
 

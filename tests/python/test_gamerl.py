@@ -45,8 +45,9 @@ class GymnasiumStyle(unittest.TestCase):
             self.assertEqual(obs.dtype, env.observation_space.dtype)
             self.assertTrue(env.observation_space.contains(obs), name)
             self.assertEqual(env.action_space.n, 3 if name == "mc2d" else 5)
+            env.action_space.seed(3)  # Gymnasium's seeding: sample() draws from the space's own generator
             for t in range(200):
-                obs, reward, terminated, truncated, info = env.step(env.action_space.sample(np.random.default_rng(t)))
+                obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
                 self.assertTrue(env.observation_space.contains(obs))
                 self.assertIsInstance(reward, float)
                 self.assertIsInstance(terminated, bool)

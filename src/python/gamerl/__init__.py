@@ -1,22 +1,23 @@
 """gamerl: GAME's environments and mapping tools in Python.
 
     import gamerl
-    env = gamerl.make("mc3d")                    # Gymnasium API
+    env = gamerl.make("mc3d")                    # a Gymnasium env (gymnasium.Env where installed)
     obs, info = env.reset(seed=1)
-    aec = gamerl.make("keepaway-3v2")            # PettingZoo AEC API
+    aec = gamerl.make("keepaway-3v2")            # a PettingZoo AEC env (pettingzoo.AECEnv where installed)
     problem = gamerl.load_mapping_problem("models.pt", "d_source.pt")   # loads LibTorch
 """
 from . import _envs
-from .keepaway import KeepawayEnv
+from .ecosystem import Box, Discrete
+from .keepaway import KeepawayEnv, parallel_env
 from .mountain_car import MountainCarEnv
-from .spaces import Box, Discrete
+from .registration import GYMNASIUM_IDS, with_spec
 
 derive_seed = _envs.derive_seed
 EPISODE_STREAM = _envs.EPISODE_STREAM
 AGENT_STREAM = _envs.AGENT_STREAM
 
-__all__ = ["make", "MountainCarEnv", "KeepawayEnv", "Box", "Discrete", "load_mapping_problem", "derive_seed",
-           "EPISODE_STREAM", "AGENT_STREAM", "environment_names"]
+__all__ = ["make", "MountainCarEnv", "KeepawayEnv", "parallel_env", "Box", "Discrete", "load_mapping_problem", "derive_seed",
+           "EPISODE_STREAM", "AGENT_STREAM", "environment_names", "GYMNASIUM_IDS"]
 
 
 def environment_names():
@@ -24,25 +25,12 @@ def environment_names():
 
 
 def make(name, **kwargs):
-    """mc2d / mc3d: a Gymnasium-style env; keepaway-NvM[-LxL]: a PettingZoo AEC-style env."""
+    """mc2d / mc3d: a Gymnasium env; keepaway-NvM[-LxL]: a PettingZoo AEC env."""
     if isinstance(name, str) and name.startswith("keepaway-"):
         return KeepawayEnv(name, **kwargs)
-    return MountainCarEnv(name, **kwargs)
+    return with_spec(MountainCarEnv(name, **kwargs), kwargs)
 
 
 def load_mapping_problem(models, source):
     from .mapping import load
     return load(models, source)
-
-
-def _register_with_gymnasium():
-    try:
-        import gymnasium
-    except ImportError:
-        return
-    for env_id, task in (("gamerl/MountainCar2D-v0", "mc2d"), ("gamerl/MountainCar3D-v0", "mc3d")):
-        if env_id not in gymnasium.registry:
-            gymnasium.register(id=env_id, entry_point="gamerl.mountain_car:MountainCarEnv", kwargs={"name": task})
-
-
-_register_with_gymnasium()

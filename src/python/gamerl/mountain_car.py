@@ -1,43 +1,57 @@
-"""Mountain Car (mc2d = gym 0.26 MountainCar-v0, mc3d = its two-axis version) in Gymnasium's
-API: reset(seed=None, options=None) -> (obs, info), step(action) -> (obs, reward, terminated,
-truncated, info). The same seed gives the episode `game env rollout --seed` runs."""
+"""Mountain Car (mc2d = gym 0.26 MountainCar-v0, mc3d = its two-axis version) as a Gymnasium env
+(gymnasium.Env where Gymnasium is importable, ecosystem.py): reset(seed=None, options=None) ->
+(obs, info), step(action) -> (obs, reward, terminated, truncated, info). The same seed gives the
+episode `game env rollout --seed` runs; Gymnasium's np_random is seeded by it too (the env's own
+draws come from the C++ env, seeded as the CLI seeds it)."""
 import numpy as np
 
 from . import _envs
+from .ecosystem import Box, Discrete, Env
+from .replayed_state import ReplayedState
 from .seeding import EpisodeSeeds
-from .spaces import Box, Discrete, as_action
+from .spaces import as_action
 
 
-class MountainCarEnv:
+class MountainCarEnv(ReplayedState, Env):
     metadata = {"render_modes": []}
 
-    def __init__(self, name="mc3d", max_episode_steps=5000):
+    def __init__(self, name="mc3d", max_episode_steps=5000, render_mode=None):
+        if render_mode is not None:
+            raise ValueError(f"render_mode: Mountain Car does not render, got {render_mode!r} (render_modes: none)")
+        self._arguments = {"name": name, "max_episode_steps": max_episode_steps}
         self._env = _envs.StepEnv(name, max_episode_steps)
         spec = self._env.spec()
         self.name = spec["name"]
         self.variable_names = [v[0] for v in spec["variables"]]
         self.action_names = list(spec["actions"])
-        self.observation_space = Box([v[1] for v in spec["variables"]], [v[2] for v in spec["variables"]])
+        self.observation_space = Box(np.array([v[1] for v in spec["variables"]]), np.array([v[2] for v in spec["variables"]]), dtype=np.float64)
         self.action_space = Discrete(len(self.action_names))
         self.render_mode = None
         self._seeds = EpisodeSeeds()
+        self._episode = None  # [start, actions since], for copies (replayed_state.py)
 
-    def reset(self, seed=None, options=None):
+    def reset(self, *, seed=None, options=None):
         """Starts an episode. `seed` fixes the start draw; without one, the episodes go on
         from the last seed given (or 0). options={"start": [...]} starts from that state."""
         episode_seed = self._seeds.next(seed)
+        super().reset(seed=seed)
         options = options or {}
         unknown = set(options) - {"start"}
         if unknown:
             raise ValueError(f"reset: unknown option(s) {sorted(unknown)} (known: start)")
-        if "start" in options:
-            obs = self._env.reset_to([float(x) for x in options["start"]])
-        else:
-            obs = self._env.reset(episode_seed)
-        return obs, {}
+        start = ("state", [float(x) for x in options["start"]]) if "start" in options else ("seed", episode_seed)
+        return self._start(start), {}
+
+    def _start(self, start):
+        kind, value = start
+        obs = self._env.reset_to(value) if kind == "state" else self._env.reset(value)
+        self._episode = [start, []]
+        return obs
 
     def step(self, action):
-        obs, reward, terminated, truncated = self._env.step(as_action(action))
+        action = as_action(action)
+        obs, reward, terminated, truncated = self._env.step(action)
+        self._episode[1].append(action)
         return obs, reward, terminated, truncated, {}
 
     def step_many(self, actions, autoreset=False):
@@ -49,11 +63,20 @@ class MountainCarEnv:
         actions = np.asarray(actions)
         if actions.size and not np.can_cast(actions.dtype, np.int64, "safe"):  # floats, NaN, strings, uint64 past int64
             raise TypeError(f"step_many: actions are integers, got an array of {actions.dtype}")
-        obs, rewards, terminated, truncated = self._env.step_many(np.ascontiguousarray(actions, dtype=np.int64), autoreset,
-                                                                  self._seeds.base or 0, self._seeds.episode)
-        if autoreset:
-            self._seeds.started_elsewhere(int(np.count_nonzero(terminated | truncated)))
+        actions = np.ascontiguousarray(actions, dtype=np.int64).reshape(-1)
+        obs, rewards, terminated, truncated = self._env.step_many(actions, autoreset, self._seeds.base or 0, self._seeds.episode)
+        ends = np.flatnonzero(terminated | truncated)
+        if autoreset and len(ends):
+            self._seeds.started_elsewhere(len(ends))
+            self._episode = [("seed", self._seeds.seed_of(self._seeds.episode)), actions[ends[-1] + 1:len(obs)].tolist()]
+        else:
+            self._episode[1].extend(actions[:len(obs)].tolist())
         return obs, rewards, terminated, truncated
+
+    def _replay(self, start, actions):
+        self._start(start)
+        self._env.step_many(np.array(actions, dtype=np.int64))
+        self._episode[1] = list(actions)
 
     def render(self):
         return None

@@ -19,7 +19,11 @@ class EpisodeSeeds:
             self.base = 0
         else:
             self._episode += 1
-        return self.base if self._episode == 0 else _envs.derive_seed(self.base, _envs.EPISODE_STREAM, self._episode)
+        return self.seed_of(self._episode)
+
+    def seed_of(self, episode):
+        """The seed episode `episode` after the last seed given starts from."""
+        return self.base if episode == 0 else _envs.derive_seed(self.base, _envs.EPISODE_STREAM, episode)
 
     @property
     def episode(self):
@@ -30,3 +34,10 @@ class EpisodeSeeds:
         """Counts episodes an env restarted itself (step_many's autoreset), so the next reset()
         goes on after them instead of replaying their starts."""
         self._episode += episodes
+
+    def state(self):
+        """Where the sequence stands, for pickling: (base, episode)."""
+        return self.base, self._episode
+
+    def restore(self, state):
+        self.base, self._episode = state
