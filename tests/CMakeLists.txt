@@ -3,10 +3,10 @@ include(GoogleTest)
 # One test binary per unit keeps rebuilds small; all run under ctest. Every test carries a
 # label, `unit` (in-process) or `e2e` (drives the `game` binary or Python), and a TIMEOUT in
 # seconds: `ctest -L unit` is the quick run. game_test(name label timeout libraries...)
-# The tests of the torch-free libraries (envs, rl, search, stats, transfer) are labelled
+# The tests of the torch-free libraries (envs, rl, search, stats, transfer, data's array readers) are labelled
 # `unit-torch-free` (so `ctest -L unit` still runs them) and build as the target
 # `torch_free_tests`: the sanitizer run CI affords (tools/test --sanitize, `ctest -L torch-free`).
-set(GAME_TORCH_FREE_LIBRARIES game_envs game_rl game_search game_stats game_transfer game_mapping)
+set(GAME_TORCH_FREE_LIBRARIES game_envs game_rl game_search game_stats game_transfer game_mapping game_data)
 add_custom_target(torch_free_tests)
 # Sets `out` TRUE when every library named after it is torch-free (nlohmann_json, header-only, is).
 function(game_is_torch_free out)
@@ -38,6 +38,8 @@ game_test(sarsa_lambda_test unit 120 game_rl)
 game_test(agent_file_test unit 120 game_rl)
 game_test(learning_test unit 300 game_rl)
 game_test(dataset_test unit 120 game_data_torch)
+game_test(npy_file_test unit 60 game_data)
+game_test(dataset_arrays_test unit 60 game_data)
 game_test(decision_process_test unit 120 game_data_torch)
 game_test(search_test unit 120 game_search)
 game_test(island_game_test unit 120 game_search)
@@ -142,12 +144,14 @@ endforeach()
 
 # The gamerl Python package, through Debian's /usr/bin/python3: one ctest gamerl.<Class> per test
 # class (test_ecosystems: Gymnasium's and PettingZoo's own checkers, from ../shared/realclients
-# where they are not installed).
+# where they are not installed; test_user_tasks: GAME on any pair of tasks, and `game data import`).
 if(GAME_BUILD_PYTHON)
   set(GAMERL_TEST_CLASSES
       test_gamerl.GymnasiumStyle test_gamerl.SameAsTheCli test_gamerl.KeepawayAec test_gamerl.MappingTools test_gamerl.EnvRobustness
       test_gamerl.ScriptFileRules test_gamerl.KeepawayViewerPage
-      test_ecosystems.GymnasiumChecker test_ecosystems.PettingZooChecker test_ecosystems.Pickling test_ecosystems.OwnBases)
+      test_ecosystems.GymnasiumChecker test_ecosystems.PettingZooChecker test_ecosystems.Pickling test_ecosystems.OwnBases
+      test_user_tasks.DatasetsFromArrays test_user_tasks.CollectFromGymnasium test_user_tasks.TrainAndSearch test_user_tasks.Interrupts
+      test_user_tasks.BadInput test_user_tasks.DataImportFiles)
   foreach(module_class ${GAMERL_TEST_CLASSES})
     string(REGEX REPLACE "^[a-z_]+\\." "" case ${module_class})
     add_test(NAME gamerl.${case} COMMAND /usr/bin/python3 -m unittest -v ${module_class}

@@ -18,7 +18,7 @@ constexpr std::size_t kEndSize = 22, kZip64EndSize = 56, kLocatorSize = 20, kEnt
 // Little-endian fields at checked offsets of the archive.
 class Archive {
  public:
-  Archive(const std::string& bytes, const std::string& path) : bytes_(bytes), path_(path) {}
+  Archive(const std::string& bytes, const std::string& path, const char* kind) : bytes_(bytes), path_(path), kind_(kind) {}
   std::size_t size() const { return bytes_.size(); }
   template <typename T>
   T at(std::uint64_t offset) const {
@@ -31,12 +31,13 @@ class Archive {
     if (offset > bytes_.size() || length > bytes_.size() - offset) fail(fmt::format("a record at byte {} runs past the end", offset));
   }
   [[noreturn]] void fail(const std::string& what) const {
-    throw IoError(fmt::format("{}: not a well-formed torch archive ({}; truncated or edited?)", path_, what));
+    throw IoError(fmt::format("{}: not a well-formed {} ({}; truncated or edited?)", path_, kind_, what));
   }
 
  private:
   const std::string& bytes_;
   const std::string& path_;
+  const char* kind_;
 };
 
 struct Directory {
@@ -85,8 +86,8 @@ ZipEntry check_entry(const Archive& zip, const std::string& bytes, std::uint64_t
 
 }  // namespace
 
-std::vector<ZipEntry> check_zip_structure(const std::string& bytes, const std::string& path) {
-  const Archive zip(bytes, path);
+std::vector<ZipEntry> check_zip_structure(const std::string& bytes, const std::string& path, const char* kind) {
+  const Archive zip(bytes, path, kind);
   const Directory d = find_directory(zip);
   std::vector<ZipEntry> entries;
   std::uint64_t entry = d.offset;

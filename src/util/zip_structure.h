@@ -21,9 +21,9 @@ struct ZipEntry {
 };
 
 // Throws IoError naming `path` and what is wrong when `bytes` is not a well-formed archive of
-// the kind LibTorch writes (no spanning, no encryption, entries under 4 GB); else its entries
-// in directory order.
-std::vector<ZipEntry> check_zip_structure(const std::string& bytes, const std::string& path);
+// the kind LibTorch (or numpy.savez) writes (no spanning, no encryption, entries under 4 GB);
+// else its entries in directory order. `kind` names the archive in messages.
+std::vector<ZipEntry> check_zip_structure(const std::string& bytes, const std::string& path, const char* kind = "torch archive");
 
 // The bytes of a stored entry of `bytes` (checked by check_zip_structure).
 inline std::string_view entry_bytes(const std::string& bytes, const ZipEntry& entry) {

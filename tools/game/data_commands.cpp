@@ -1,4 +1,4 @@
-// `game data collect` and `game data info`: transition datasets.
+// `game data collect`, `game data import` and `game data info`: transition datasets.
 
 #include <iostream>
 #include <memory>
@@ -10,6 +10,7 @@
 
 #include "data/collect.h"
 #include "data/dataset_file.h"
+#include "data/npz_dataset.h"
 #include "envs/registry.h"
 #include "game/cli.h"
 #include "game/file_options.h"
@@ -20,7 +21,9 @@
 #include "rl/learning_defaults.h"
 #include "rl/sarsa_keepers.h"
 #include "rl/task_json.h"
+#include "util/atomic_file.h"
 #include "util/errors.h"
+#include "util/json_text.h"
 #include "util/memory_budget.h"
 #include "util/random.h"
 
@@ -156,6 +159,34 @@ void run_collect(const CollectOptions& o, const GlobalOptions& global) {
   std::cout << summary.dump(2) << std::endl;
 }
 
+struct ImportOptions {
+  std::string task;
+  std::string arrays;
+  std::string out;
+};
+
+// A user's own transitions: the task as `game env info` prints one (a name no registered family
+// knows is the user's own task), the arrays as numpy.savez writes them (data/npz_dataset.h).
+void run_import(const ImportOptions& o) {
+  check_file_options({{"--task", o.task}, {"--arrays", o.arrays}}, {{"--out", o.out}});
+  const nlohmann::json task_json = read_json_file(o.task);
+  TaskSpec task;
+  try {
+    task = task_from_json(task_json);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(
+        fmt::format("{}: not a task ({}); a task is {{\"name\", \"state_variables\": [{{\"name\", \"low\", \"high\"}}, ...], \"actions\": [...]}}",
+                    o.task, e.what()));
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: {}", o.task, e.what()));
+  }
+  const TransitionDataset data = dataset_from_npz(task, read_file(o.arrays), o.arrays);
+  save_dataset(o.out, data);
+  nlohmann::json summary = dataset_summary(data);
+  summary["out"] = o.out;
+  std::cout << summary.dump(2) << std::endl;
+}
+
 }  // namespace
 
 void register_data_commands(CLI::App& app, const GlobalOptions& global, CommandTable& table) {
@@ -180,6 +211,17 @@ void register_data_commands(CLI::App& app, const GlobalOptions& global, CommandT
   collect->add_option("--max-steps", o->max_steps, "Episode cap")->capture_default_str();
   collect->add_option("--out", o->out, "Dataset file to write (.pt)")->required();
   table.add(collect, [o, &global] { run_collect(*o, global); });
+
+  auto im = std::make_shared<ImportOptions>();
+  auto* import = data->add_subcommand("import", "Make a dataset file from your own task's transitions (NumPy arrays in an .npz)");
+  import->add_option("--task", im->task, "Task JSON: {\"name\", \"state_variables\": [{\"name\", \"low\", \"high\"}], \"actions\": [names]}")
+      ->required();
+  import
+      ->add_option("--arrays", im->arrays,
+                   ".npz (numpy.savez) of states [N, m], actions [N] int64, next_states [N, m]; optional rewards [N], terminated [N] bool")
+      ->required();
+  import->add_option("--out", im->out, "Dataset file to write (.pt)")->required();
+  table.add(import, [im] { run_import(*im); });
 
   auto path = std::make_shared<std::string>();
   auto* info = data->add_subcommand("info", "Print a dataset's metadata and counts as JSON");
