@@ -9,10 +9,14 @@ namespace game {
 
 MappingProblem load_mapping_problem(const std::string& models_path, const std::string& source_path) {
   MappingProblem p{load_bank(models_path), load_dataset(source_path)};
-  if (p.source.task.name == p.models.bank.task().name)
-    throw InputError(fmt::format("{} and {} are both for '{}': the source dataset must come from the source task and the models from the target task",
-                                 source_path, models_path, p.source.task.name));
+  check_mapping_pair(p.source.task, p.models.bank.task(), source_path, models_path);
   return p;
+}
+
+void check_mapping_pair(const TaskSpec& source, const TaskSpec& target, const std::string& source_label, const std::string& models_label) {
+  if (source.name == target.name)
+    throw InputError(fmt::format("{} and {} are both for '{}': the source dataset must come from the source task and the models from the target task",
+                                 source_label, models_label, source.name));
 }
 
 nlohmann::json pairs_json(MappedFitness& fitness, const IntertaskMapping& mapping) {

@@ -16,7 +16,7 @@
 #include "distributed/cluster.h"
 #include "game/cli.h"
 #include "game/file_options.h"
-#include "game/progress.h"
+#include "game/training_progress.h"
 #include "models/bank_file.h"
 #include "models/transition_trainer.h"
 #include "rl/task_json.h"
@@ -51,21 +51,15 @@ void run_train(const TrainOptions& o, const GlobalOptions& global) {
   options.test_fraction = o.test_fraction;
   options.seed = global.seed;
   const TransitionDataset data = load_dataset(o.data);
-  Progress progress("models train " + data.task.name);
+  TrainingProgress progress(data.task.name);
   TrainedBank trained;
   try {
-    trained = train_transition_bank(data, options, [&](const std::string& stage, double done) {
-      progress.update([&] {
-        const double elapsed = progress.elapsed_seconds();
-        const double left = done > 0.01 ? elapsed * (1 - done) / done : 0;
-        return fmt::format("{}  {:.0f}%  {:.0f}s elapsed, about {:.0f}s left", stage, 100 * done, elapsed, left);
-      });
-    });
+    trained = train_transition_bank(data, options, [&](const std::string& stage, double done) { progress.update(stage, done); });
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", o.data, e.what()));
   }
   if (!world().is_root()) return;  // under MPI the root refits and writes
-  progress.finish(fmt::format("{} networks trained, {:.1f}s", trained.networks.size(), progress.elapsed_seconds()));
+  progress.finish(trained.networks.size());
   trained.report["data"] = o.data;
   // The report first: when the bundle then fails to be written, the report is taken back, so a
   // failed training leaves neither (each file is written atomically on its own).
