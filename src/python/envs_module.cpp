@@ -284,4 +284,7 @@ PYBIND11_MODULE(_envs, m) {
   m.attr("EPISODE_STREAM") = game::kEpisodeStream;
   m.attr("AGENT_STREAM") = game::kAgentStream;
   m.def("environment_names", &game::environment_names);
+  m.def(
+      "check_task", [](const py::dict& task) { return task_dict(task_from_dict(task)); }, py::arg("task"),
+      "The task {name, variables, actions} as a file would carry it, checked as a file's is (ValueError if no learner can use it)");
 }

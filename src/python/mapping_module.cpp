@@ -1,5 +1,6 @@
 // gamerl._mapping: the mapping tools for Python (LibTorch inside, so it loads only when asked
-// for): a source dataset and a target models bundle, the fitness of a mapping, its per-pair
+// for): datasets and models bundles (dataset_bindings.cpp, models_bindings.cpp), and a mapping
+// problem of a source dataset and a target models bundle: the fitness of a mapping, its per-pair
 // breakdown, and the searches, returning what `game fitness` and `game evolve` print and write.
 // The GIL is released while the C++ works; a search stops at Ctrl-C (python/interruptible.h).
 
@@ -19,7 +20,11 @@
 #include "fitness/search_trials.h"
 #include "mapping/intertask_mapping.h"
 #include "python/errors.h"
+#include "python/handles.h"
 #include "python/interruptible.h"
+#include "python/json_bridge.h"
+#include "python/module_parts.h"
+#include "python/numpy_views.h"
 #include "python/one_thread_at_a_time.h"
 #include "python/task_dict.h"
 #include "search/searcher_factory.h"
@@ -30,33 +35,15 @@ namespace game::python {
 
 namespace {
 
-// JSON to Python through its text: the dicts are small next to the work that made them.
-py::object to_python(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
-
-// allow_nan=False: NaN and inf are no JSON (Python's dumps would write them, nlohmann refuse them).
-nlohmann::json from_python(const py::object& o) {
-  return nlohmann::json::parse(py::module_::import("json").attr("dumps")(o, py::arg("allow_nan") = false).cast<std::string>());
-}
-
-// A read-only view of `shape` at `data`, alive with `owner`: a write through a view would
-// change the dataset under the fitness and its cache.
-template <class T>
-py::array read_only_view(std::vector<py::ssize_t> shape, const T* data, const py::object& owner) {
-  py::array_t<T> view(std::move(shape), data, owner);
-  view.attr("setflags")(py::arg("write") = false);
-  return std::move(view);
-}
-
 class Problem {
  public:
-  Problem(const std::string& models_path, const std::string& source_path)
-      : problem_(std::make_unique<MappingProblem>(load_mapping_problem(models_path, source_path))),
-        fitness_(std::make_unique<MappedFitness>(problem_->models.bank, problem_->source)),
-        models_path_(models_path),
-        source_path_(source_path) {}
+  Problem(const BundleHandle& models, const DatasetHandle& source)
+      : models_(models), source_(source), fitness_(std::make_unique<MappedFitness>(models_.models->bank, *source_.data)) {
+    check_mapping_pair(source_.data->task, models_.models->bank.task(), source_.origin, models_.origin);
+  }
 
-  const TaskSpec& source_task() const { return problem_->source.task; }
-  const TaskSpec& target_task() const { return problem_->models.bank.task(); }
+  const TaskSpec& source_task() const { return source_.data->task; }
+  const TaskSpec& target_task() const { return models_.models->bank.task(); }
   IntertaskMapping parse(const std::string& text) const { return parse_mapping(text, source_task(), target_task()); }
 
   double fitness(const std::string& mapping, bool cached) {
@@ -92,14 +79,14 @@ class Problem {
     if (fes < 1) throw InputError(fmt::format("fes must be >= 1, got {}", fes));
     if (trials < 1) throw InputError(fmt::format("trials must be >= 1, got {}", trials));
     const auto searcher = make_searcher(algorithm, settings.is_none() ? nlohmann::json::object() : from_python(settings));
-    const TransitionBank& bank = problem_->models.bank;
-    const TransitionDataset& source = problem_->source;
+    const TransitionBank& bank = models_.models->bank;
+    const TransitionDataset& source = *source_.data;
     nlohmann::json result = run_interruptibly<nlohmann::json>([&](const StopFlag& stop) {
       const FitnessFactory make_fitness = [&] { return std::make_unique<StoppableFitness>(std::make_unique<MappedFitness>(bank, source), stop); };
       return run_search_trials(*searcher, make_fitness, source.task, bank.task(), trials, fes, seed);
     });
-    result["models"] = models_path_;
-    result["source"] = source_path_;
+    result["models"] = models_.origin;
+    result["source"] = source_.origin;
     return to_python(result);
   }
 
@@ -115,23 +102,13 @@ class Problem {
     return sink > -1 ? took.count() / repeats : 0.0;
   }
 
-  // The dataset's arrays as read-only NumPy views on its memory (no copies), alive with this object.
-  py::array source_array(const std::string& which, const py::object& self) {
-    const TransitionDataset& d = problem_->source;
-    const auto rows = static_cast<py::ssize_t>(d.size());
-    const auto cols = static_cast<py::ssize_t>(d.num_state_variables());
-    if (which == "states") return read_only_view({rows, cols}, d.states.data(), self);
-    if (which == "next_states") return read_only_view({rows, cols}, d.next_states.data(), self);
-    if (which == "actions") return read_only_view({rows}, d.actions.data(), self);
-    if (which == "rewards") return read_only_view({rows}, d.rewards.data(), self);
-    if (which == "durations") return read_only_view({rows}, d.durations.data(), self);
-    return read_only_view({rows}, d.terminated.data(), self);
-  }
+  // The source dataset's arrays as read-only NumPy views on its memory (no copies), alive with this object.
+  py::array source_array(const std::string& which, const py::object& self) { return dataset_array(*source_.data, which, self); }
 
  private:
-  std::unique_ptr<MappingProblem> problem_;
+  BundleHandle models_;
+  DatasetHandle source_;
   std::unique_ptr<MappedFitness> fitness_;  // one cache, used by one thread at a time (evolve makes its own)
-  std::string models_path_, source_path_;
   OneThreadAtATime in_use_{"this mapping problem is being used by another thread; its fitness cache is not thread-safe: give each thread its own"};
 };
 
@@ -143,8 +120,11 @@ PYBIND11_MODULE(_mapping, m) {
   using namespace game::python;
   m.doc() = "GAME's mapping tools (fitness, searches) for the gamerl package";
   register_error_translators();
+  bind_datasets(m);
+  bind_models(m);
   py::class_<Problem>(m, "Problem")
-      .def(py::init<const std::string&, const std::string&>(), py::arg("models"), py::arg("source"), py::call_guard<py::gil_scoped_release>())
+      .def(py::init<const BundleHandle&, const DatasetHandle&>(), py::arg("models"), py::arg("source"), py::keep_alive<1, 2>(),
+           py::keep_alive<1, 3>())
       .def_property_readonly("source_task", [](const Problem& p) { return task_dict(p.source_task()); })
       .def_property_readonly("target_task", [](const Problem& p) { return task_dict(p.target_task()); })
       .def("fitness", &Problem::fitness, py::arg("mapping"), py::arg("cached") = true)

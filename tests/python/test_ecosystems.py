@@ -7,7 +7,6 @@ repository (their released sources); the tests that need them skip, naming both 
 neither is there. Run by ctest as /usr/bin/python3 -m unittest test_ecosystems.<Class>."""
 import contextlib
 import copy
-import importlib.util
 import io
 import json
 import os
@@ -20,27 +19,16 @@ import warnings
 
 import numpy as np
 
-REPO = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
-REALCLIENTS = os.path.normpath(os.path.join(REPO, "..", "shared", "realclients"))
-if importlib.util.find_spec("gymnasium") is None and os.path.isdir(REALCLIENTS):
-    sys.path.insert(0, REALCLIENTS)
+from real_clients import NO_GYMNASIUM, NO_PETTINGZOO, gymnasium, pettingzoo  # before gamerl: its bases are whichever import
 
-try:
-    import gymnasium
+if gymnasium is not None:
     from gymnasium.utils.env_checker import check_env
-except ImportError:
-    gymnasium = None
-try:
-    import pettingzoo
+if pettingzoo is not None:
     from pettingzoo.test import api_test, parallel_api_test, render_test, seed_test
     from pettingzoo.test.seed_test import parallel_seed_test
-except ImportError:
-    pettingzoo = None
 
-import gamerl  # after the path: its envs stand on Gymnasium's and PettingZoo's bases where they import
+import gamerl  # noqa: E402
 
-NO_GYMNASIUM = f"gymnasium is neither installed nor in {REALCLIENTS}"
-NO_PETTINGZOO = f"pettingzoo is neither installed nor in {REALCLIENTS}"
 KEEPAWAY = ("keepaway-3v2", "keepaway-4v3")
 
 

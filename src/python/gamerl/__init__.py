@@ -5,19 +5,38 @@
     obs, info = env.reset(seed=1)
     aec = gamerl.make("keepaway-3v2")            # a PettingZoo AEC env (pettingzoo.AECEnv where installed)
     problem = gamerl.load_mapping_problem("models.pt", "d_source.pt")   # loads LibTorch
+
+Any pair of tasks (these load LibTorch on first use; `import gamerl` alone does not):
+    task = gamerl.Task(states=[("x", -1.2, 0.6), ...], actions=["Left", ...], name="my-task")
+    source = gamerl.Dataset.from_arrays(task, states, actions, next_states)   # or gamerl.collect(env, episodes)
+    models = gamerl.train_models(gamerl.collect(gamerl.make("mc3d"), 50))
+    best = gamerl.MappingProblem(models, source).evolve("game", fes=240, trials=10)["best"]
 """
 from . import _envs
 from .ecosystem import Box, Discrete
 from .keepaway import KeepawayEnv, parallel_env
 from .mountain_car import MountainCarEnv
 from .registration import GYMNASIUM_IDS, with_spec
+from .task import Task
 
 derive_seed = _envs.derive_seed
 EPISODE_STREAM = _envs.EPISODE_STREAM
 AGENT_STREAM = _envs.AGENT_STREAM
 
-__all__ = ["make", "MountainCarEnv", "KeepawayEnv", "parallel_env", "Box", "Discrete", "load_mapping_problem", "derive_seed",
-           "EPISODE_STREAM", "AGENT_STREAM", "environment_names", "GYMNASIUM_IDS"]
+# Names whose modules bring LibTorch in, imported on first use (PEP 562).
+_LAZY = {"Dataset": "dataset", "collect": "collection", "ModelBundle": "models", "train_models": "models", "load_models": "models",
+         "MappingProblem": "mapping"}
+
+__all__ = ["make", "MountainCarEnv", "KeepawayEnv", "parallel_env", "Box", "Discrete", "Task", "load_mapping_problem", "derive_seed",
+           "EPISODE_STREAM", "AGENT_STREAM", "environment_names", "GYMNASIUM_IDS", *_LAZY]
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        import importlib
+        value = globals()[name] = getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+        return value
+    raise AttributeError(f"module 'gamerl' has no attribute {name!r}")
 
 
 def environment_names():
