@@ -239,6 +239,9 @@ class Pickling(unittest.TestCase):
         ended = copy.deepcopy(env)
         with self.assertRaisesRegex(RuntimeError, "ended"):
             ended.step(0)
+        env.reset(options={"start": [-0.3, 0.02]})  # an episode from a given state copies from it
+        env.step(2)
+        np.testing.assert_array_equal(copy.deepcopy(env).step(0)[0], env.step(0)[0])
 
     def test_a_keepaway_env_copied_mid_episode_goes_on_as_the_original(self):
         for copier in (lambda e: pickle.loads(pickle.dumps(e)), copy.deepcopy):

@@ -3,6 +3,8 @@
 (obs, info), step(action) -> (obs, reward, terminated, truncated, info). The same seed gives the
 episode `game env rollout --seed` runs; Gymnasium's np_random is seeded by it too (the env's own
 draws come from the C++ env, seeded as the CLI seeds it)."""
+from array import array
+
 import numpy as np
 
 from . import _envs
@@ -28,7 +30,7 @@ class MountainCarEnv(ReplayedState, Env):
         self.action_space = Discrete(len(self.action_names))
         self.render_mode = None
         self._seeds = EpisodeSeeds()
-        self._episode = None  # [start, actions since], for copies (replayed_state.py)
+        self._episode = None  # [start, actions since (int64s, 8 bytes each)], for copies (replayed_state.py)
 
     def reset(self, *, seed=None, options=None):
         """Starts an episode. `seed` fixes the start draw; without one, the episodes go on
@@ -45,7 +47,7 @@ class MountainCarEnv(ReplayedState, Env):
     def _start(self, start):
         kind, value = start
         obs = self._env.reset_to(value) if kind == "state" else self._env.reset(value)
-        self._episode = [start, []]
+        self._episode = [start, array("q")]
         return obs
 
     def step(self, action):
@@ -68,15 +70,15 @@ class MountainCarEnv(ReplayedState, Env):
         ends = np.flatnonzero(terminated | truncated)
         if autoreset and len(ends):
             self._seeds.started_elsewhere(len(ends))
-            self._episode = [("seed", self._seeds.seed_of(self._seeds.episode)), actions[ends[-1] + 1:len(obs)].tolist()]
+            self._episode = [("seed", self._seeds.seed_of(self._seeds.episode)), array("q", actions[ends[-1] + 1:len(obs)].tobytes())]
         else:
-            self._episode[1].extend(actions[:len(obs)].tolist())
+            self._episode[1].frombytes(actions[:len(obs)].tobytes())
         return obs, rewards, terminated, truncated
 
     def _replay(self, start, actions):
         self._start(start)
         self._env.step_many(np.array(actions, dtype=np.int64))
-        self._episode[1] = list(actions)
+        self._episode[1] = array("q", actions)
 
     def render(self):
         return None

@@ -32,10 +32,10 @@ class AECEnv:
         pass
 
     def observation_space(self, agent):
-        return self.observation_spaces[agent]
+        raise NotImplementedError("an AEC env gives each agent's observation space (the same object each time)")
 
     def action_space(self, agent):
-        return self.action_spaces[agent]
+        raise NotImplementedError("an AEC env gives each agent's action space (the same object each time)")
 
     @property
     def num_agents(self):

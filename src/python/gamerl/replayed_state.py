@@ -14,7 +14,7 @@ _PYTHON_STATE = ("_np_random", "_np_random_seed", "spec")  # what Gymnasium's En
 
 class ReplayedState:
     def __getstate__(self):
-        episode = None if self._episode is None else (self._episode[0], list(self._episode[1]))
+        episode = None if self._episode is None else (self._episode[0], self._episode[1][:])  # a copy, of whatever sequence the env keeps
         extra = {k: self.__dict__[k] for k in _PYTHON_STATE if k in self.__dict__}
         return {"arguments": dict(self._arguments), "seeds": self._seeds.state(), "episode": episode, "python": extra}
 
