@@ -117,12 +117,15 @@ class DatasetsFromArrays(Workspace):
         self.assertEqual(info["task"], task.to_json())
 
 
-@unittest.skipIf(gymnasium is None, NO_GYMNASIUM)
 class CollectFromGymnasium(Workspace):
+    """gamerl.collect on gamerl's own envs (Gymnasium's API, with or without Gymnasium) and on
+    Gymnasium's envs (where it imports)."""
+
     def test_collect_records_the_episodes_a_loop_of_seeded_random_actions_plays(self):
         data = gamerl.collect(gamerl.make("mc3d", max_episode_steps=150), 3, seed=4)
         self.assertEqual((len(data), data.episodes, data.collection, data.task), (450, 3, "random", MC3D))
-        env, space = gamerl.make("mc3d", max_episode_steps=150), gymnasium.spaces.Discrete(5)
+        env = gamerl.make("mc3d", max_episode_steps=150)
+        space = type(env.action_space)(5)  # Gymnasium's Discrete, or gamerl's own without Gymnasium
         space.seed(4)
         rows = []
         for episode in range(3):
@@ -137,6 +140,7 @@ class CollectFromGymnasium(Workspace):
         np.testing.assert_array_equal(data.next_states, np.array([r[2] for r in rows], dtype=np.float32))
         np.testing.assert_array_equal(data.rewards, [r[3] for r in rows])
 
+    @unittest.skipIf(gymnasium is None, NO_GYMNASIUM)
     def test_gymnasiums_own_mountain_car_gives_its_bounds_and_a_policy_decides(self):
         env = gymnasium.make("MountainCar-v0")
         data = gamerl.collect(env, 2, policy=lambda obs: 2 if obs[1] >= 0 else 0, seed=1)
@@ -148,6 +152,7 @@ class CollectFromGymnasium(Workspace):
         named = gamerl.collect(env, 1, seed=1, task=mountain_car_task(env.observation_space))
         self.assertEqual(named.task.variable_names, ["x", "x_dot"])
 
+    @unittest.skipIf(gymnasium is None, NO_GYMNASIUM)
     def test_a_policy_outside_the_action_space_and_an_unbounded_space_are_refused(self):
         env = gymnasium.make("MountainCar-v0")
         for action in (3, -1, 1.5, "1"):
