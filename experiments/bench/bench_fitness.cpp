@@ -27,6 +27,7 @@
 #include <ATen/Parallel.h>
 #include <torch/torch.h>
 
+#include "experiments/bench/bench_options.h"
 #include "experiments/bench/eigen_activations.h"
 #include "fitness/mapped_fitness.h"
 #include "fitness/network_kernel.h"
@@ -37,6 +38,13 @@
 namespace {
 
 using namespace game;
+
+const char* const kUsage =
+    "usage: bench_fitness [--threads 1] [--reps 20] [--kernel x86-64|avx2|avx512] [--keepaway-search TUPLES]\n"
+    "  The offline fitness's FE against this machine's roofline (FLOPs at the measured FMA peak,\n"
+    "  tanh/logistic at the fastest of the kernel's and Eigen's), beside the LibTorch formulation\n"
+    "  and a one-sample loop; then a GAME run of 240 FEs on MC3D (and with --keepaway-search N, the\n"
+    "  Keepaway settings' 2000 FEs on N tuples), on 1 thread and on --threads.\n";
 using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
@@ -230,25 +238,15 @@ void bench_case(const char* label, const TaskSpec& source, const TaskSpec& targe
 int main(int argc, char** argv) {
   int threads = 1, reps = 20;
   long keepaway_tuples = 0;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i];
-    if (flag == "--threads")
-      threads = std::atoi(argv[i + 1]);
-    else if (flag == "--reps")
-      reps = std::atoi(argv[i + 1]);
-    else if (flag == "--keepaway-search")
-      keepaway_tuples = std::atol(argv[i + 1]);
-    else if (flag == "--kernel") {
-      if (!set_kernel_target(argv[i + 1])) {
-        std::fprintf(stderr, "bench_fitness: kernel code '%s' does not run here\n", argv[i + 1]);
-        return 2;
-      }
-    } else {
-      std::fprintf(stderr, "bench_fitness: unknown option %s (--threads, --reps, --keepaway-search TUPLES, --kernel x86-64|avx2|avx512)\n",
-                   flag.c_str());
-      return 2;
-    }
-  }
+  const char* program = "bench_fitness";
+  bench::parse_options(program, kUsage, argc, argv,
+                       {{"--threads", [&](const std::string& v) { threads = static_cast<int>(bench::count_option(program, "--threads", v, 1, 256)); }},
+                        {"--reps", [&](const std::string& v) { reps = static_cast<int>(bench::count_option(program, "--reps", v, 1, 100000)); }},
+                        {"--keepaway-search",
+                         [&](const std::string& v) { keepaway_tuples = bench::count_option(program, "--keepaway-search", v, 1, 100'000'000); }},
+                        {"--kernel", [&](const std::string& v) {
+                           if (!set_kernel_target(v.c_str())) bench::refuse_option(program, "kernel code '" + v + "' does not run here");
+                         }}});
   keep_freed_memory();
   at::set_num_threads(threads);
   std::printf("offline fitness, %d thread(s), %d repetitions, kernel code: %s\n", threads, reps, kernel_target());

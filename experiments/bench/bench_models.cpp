@@ -25,6 +25,7 @@
 #include <ATen/Parallel.h>
 
 #include "data/collect.h"
+#include "experiments/bench/bench_options.h"
 #include "data/dataset_file.h"
 #include "envs/registry.h"
 #include "models/grid.h"
@@ -33,6 +34,14 @@
 #include "util/allocator.h"
 
 namespace {
+
+const char* const kUsage =
+    "usage: bench_models [--data FILE | --episodes 50] [--grid FILE] [--epochs N] [--threads 2]\n"
+    "                    [--max-tuples 10000] [--engines kernel,torch]\n"
+    "  The transition networks' grid search trained by each engine on the same data, grid, folds\n"
+    "  and seeds. --data: a dataset from `game data collect` (default: MC3D, --episodes random\n"
+    "  episodes); --grid: a grid file (default: the authors' MC grid; --epochs N keeps one epoch\n"
+    "  count); --engines: kernel, kernel:x86-64|avx2|avx512, torch, separate (the first is the base).\n";
 
 struct Run {
   std::string engine;
@@ -81,29 +90,16 @@ int main(int argc, char** argv) {
   int epochs = 0, episodes = 50, threads = 2;
   long max_tuples = 10000;
   std::string data_path, grid_path, engines = "kernel,torch";
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i], value = argv[i + 1];
-    if (flag == "--epochs")
-      epochs = std::atoi(value.c_str());
-    else if (flag == "--episodes")
-      episodes = std::atoi(value.c_str());
-    else if (flag == "--threads")
-      threads = std::atoi(value.c_str());
-    else if (flag == "--max-tuples")
-      max_tuples = std::atol(value.c_str());
-    else if (flag == "--data")
-      data_path = value;
-    else if (flag == "--grid")
-      grid_path = value;
-    else if (flag == "--engines")
-      engines = value;
-    else {
-      std::fprintf(stderr,
-                   "bench_models: unknown option %s (--data, --episodes, --grid, --epochs, --threads, --max-tuples, --engines)\n",
-                   flag.c_str());
-      return 2;
-    }
-  }
+  const char* program = "bench_models";
+  auto count = [&](const char* flag, const std::string& v, long high) { return game::bench::count_option(program, flag, v, 1, high); };
+  game::bench::parse_options(program, kUsage, argc, argv,
+                       {{"--epochs", [&](const std::string& v) { epochs = static_cast<int>(count("--epochs", v, 100000)); }},
+                        {"--episodes", [&](const std::string& v) { episodes = static_cast<int>(count("--episodes", v, 1000000)); }},
+                        {"--threads", [&](const std::string& v) { threads = static_cast<int>(count("--threads", v, 256)); }},
+                        {"--max-tuples", [&](const std::string& v) { max_tuples = count("--max-tuples", v, 100'000'000); }},
+                        {"--data", [&](const std::string& v) { data_path = v; }},
+                        {"--grid", [&](const std::string& v) { grid_path = v; }},
+                        {"--engines", [&](const std::string& v) { engines = v; }}});
   // Every engine checked before any work, so a typo in the last one costs nothing.
   struct Engine {
     std::string kind, target;  // "kernel:avx2" -> kernel, avx2

@@ -243,17 +243,21 @@ void errors(const KernelNetwork* networks, int m, const std::vector<int>& state,
 void activate(Activation activation, float* x, std::int64_t n) { activate_body(activation, x, n); }
 
 void fma_peak(long iterations, double* flops) {
-  constexpr int kChains = 12;  // independent FMAs enough to hide their latency on two FMA pipes
-  vf acc[kChains];
-  for (int i = 0; i < kChains; ++i) acc[i] = splat(1.0f + 0.001f * static_cast<float>(i));
+  // Twelve independent FMA chains, enough to hide their latency on two FMA pipes, named one by
+  // one: in an array GCC keeps them in memory (a store-forward round trip per FMA), and the
+  // empty asm makes each a register the compiler cannot see through (without it GCC 12 folded
+  // the whole loop away, as the chains converge).
+  vf c0 = splat(1.000f), c1 = splat(1.001f), c2 = splat(1.002f), c3 = splat(1.003f), c4 = splat(1.004f), c5 = splat(1.005f);
+  vf c6 = splat(1.006f), c7 = splat(1.007f), c8 = splat(1.008f), c9 = splat(1.009f), c10 = splat(1.010f), c11 = splat(1.011f);
   const vf a = splat(0.9999999f), b = splat(1e-7f);
-  for (long k = 0; k < iterations; ++k)
-    for (int i = 0; i < kChains; ++i) acc[i] = acc[i] * a + b;
-  vf sum = acc[0];
-  for (int i = 1; i < kChains; ++i) sum += acc[i];
+  for (long k = 0; k < iterations; ++k) {
+    c0 = c0 * a + b, c1 = c1 * a + b, c2 = c2 * a + b, c3 = c3 * a + b, c4 = c4 * a + b, c5 = c5 * a + b;
+    c6 = c6 * a + b, c7 = c7 * a + b, c8 = c8 * a + b, c9 = c9 * a + b, c10 = c10 * a + b, c11 = c11 * a + b;
+    asm volatile("" : "+v"(c0), "+v"(c1), "+v"(c2), "+v"(c3), "+v"(c4), "+v"(c5), "+v"(c6), "+v"(c7), "+v"(c8), "+v"(c9), "+v"(c10), "+v"(c11));
+  }
   float lanes[kW];
-  store(lanes, sum);
+  store(lanes, ((c0 + c1) + (c2 + c3)) + ((c4 + c5) + (c6 + c7)) + ((c8 + c9) + (c10 + c11)));
   volatile float sink = lanes[0];  // the loop's result is used
   (void)sink;
-  *flops = 2.0 * kW * kChains * static_cast<double>(iterations);
+  *flops = 2.0 * kW * 12 * static_cast<double>(iterations);
 }
