@@ -91,10 +91,11 @@ GAME_KERNEL_INLINE vf divide(vf p, vf q) {
 // (Eigen/src/Core/MathFunctionsImpl.h), its coefficients, evaluated as x * (P / Q) rather than
 // (x P) / Q: the quotient is about 1 near zero, so tiny and denormal x keep their precision
 // without Eigen's compare and select for |x| < 0.0004 (104 ulp at x = 2e-38 without it).
-// Saturation is exact: the input is clamped at +-9.9375, where the rational exceeds 1 by 6 ulp
-// with and without FMA, and the result at +-1 (one min and one max each, NaN kept), so
-// tanh(+-inf) = +-1 as std::tanh gives it; between 7.9 and 9.9 the rational lies within a few
-// ulp of 1, as tanh does.
+// Saturation is exact: x^2 is clamped at 9.9375^2 (one min, as x^2 is even: the same as
+// clamping x, one instruction less), where the rational exceeds 1 by 6 ulp with and without
+// FMA, so beyond it x * P / Q only grows past 1, and the result is clamped at +-1 (one min and
+// one max, NaN kept): tanh(+-inf) = +-1 as std::tanh gives it; between 7.9 and 9.9 the rational
+// lies within a few ulp of 1, as tanh does.
 // Error against std::tanh over every float in [-40, 40]: at most 5 ulp with FMA (x = 3.59), 7
 // without, 3e-7 absolute; NaN gives NaN, -0 gives -0.
 // The logistic is 0.5 + 0.5 tanh(x / 2) with the halvings folded into the coefficients (exact:
@@ -105,8 +106,8 @@ GAME_KERNEL_INLINE vf rational_tanh(vf a) {
   constexpr float s = kLogistic ? 0.25f : 1.0f;  // x^2 -> (x / 2)^2 = x^2 / 4
   constexpr float half = kLogistic ? 0.5f : 1.0f;
   constexpr float clamp = 9.9375f / (kLogistic ? 0.5f : 1.0f), limit = half;
-  const vf x = max_keeping_nan(min_keeping_nan(a, splat(clamp)), splat(-clamp));
-  const vf x2 = x * x;
+  const vf x = a;
+  const vf x2 = min_keeping_nan(x * x, splat(clamp * clamp));  // exact: 159/16 and 159/8 squared
   // P(x^2) times 0.5 * 0.5 for the logistic (its tanh's argument and its result halved)
   vf p = x2 * (-2.76076847742355e-16f * s * s * s * s * s * s * half * half) + 2.00018790482477e-13f * s * s * s * s * s * half * half;
   p = x2 * p + -8.60467152213735e-11f * s * s * s * s * half * half;
