@@ -36,7 +36,8 @@ target_link_libraries(game_data_torch PUBLIC game_data ${TORCH_LIBRARIES} nlohma
 add_library(game_mapping STATIC mapping/intertask_mapping.cpp)
 target_link_libraries(game_mapping PUBLIC game_envs game_util fmt::fmt nlohmann_json::nlohmann_json)
 
-# Mapping searches: GAME, GAME-RMHC, MASTER against the MappingFitness interface. Plain C++.
+# Mapping searches against the MappingFitness interface: GAME (and island GAME), GAME-RMHC, MASTER,
+# exact-actions and MAP-Elites (the registry: search/searcher_factory.cpp). Plain C++.
 add_library(game_search STATIC
   search/search_log.cpp search/genetic_operators.cpp search/game_population.cpp search/game_search.cpp search/island_game.cpp search/rmhc_search.cpp search/master_search.cpp search/searcher_factory.cpp
   search/exact_actions_search.cpp search/map_elites_search.cpp)

@@ -1,7 +1,7 @@
 # Experiment drivers that run the whole chain in one process.
 add_library(game_experiments STATIC
   run_folder.cpp run_lock.cpp report_script.cpp record_fields.cpp pipeline.cpp search_file.cpp search_summary.cpp search_objectives.cpp searcher_config.cpp transfer_tests.cpp
-  mountain_car_config.cpp mountain_car_domain.cpp mountain_car_summary.cpp mountain_car_experiment.cpp
+  mountain_car_config.cpp mountain_car_domain.cpp mountain_car_summary.cpp
   keepaway_config.cpp keepaway_domain.cpp keepaway_summary.cpp
   h5_config.cpp h5_candidates.cpp h5_benefits.cpp h5_study.cpp)
 target_include_directories(game_experiments PUBLIC ${PROJECT_SOURCE_DIR})

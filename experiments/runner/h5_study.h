@@ -4,7 +4,9 @@
 //   source, target, models, search   the domain's own stages, or with `from` (a finished run
 //            folder of `game experiment D`) its files copied in: d_source.pt, the source agent,
 //            d_target.pt, models.pt (and models.report.json), search/NAME.json;
-//   agents   the candidates (h5_candidates.h, OUT/candidates.json) through the domain's own
+//   agents   first each of `search_objectives` searched by `search_searcher`
+//            (OUT/search/objective-NAME.json), its best mapping a candidate; then the
+//            candidates (h5_candidates.h, OUT/candidates.json) through the domain's own
 //            transfer method (TransferDomain::prepare_mapping_agents), and every offline score
 //            of every candidate (objectives/objective_factory.h, OUT/scores.json);
 //   trials   `trials` transfer trials per candidate, common random numbers across candidates
@@ -12,8 +14,9 @@
 //   summary  per candidate its scores and benefits (h5_benefits.h), OUT/h5.csv; per (score,
 //            benefit) Spearman's rho with a bootstrap 95% interval (stats/bootstrap.h); the
 //            score that best predicts time to threshold; with "rerank", online re-ranking of
-//            each score's top k, simulated on the candidates' trials (h5_config.h).
-// After the summary, h5_search.h may search that score and test its mapping.
+//            each score's top k, simulated on the candidates' trials (h5_config.h); the
+//            searched objectives' mappings tested against the hand-coded one and the paper
+//            fitness's (rank-sum on time to threshold).
 
 #include <memory>
 #include <string>
@@ -56,7 +59,6 @@ class H5Study final : public TransferDomain {
 
   TransferDomain& domain() { return *domain_; }
   const H5Config& config() const { return config_; }
-  const BenefitSpec& benefit_spec() const { return benefits_; }
 
  private:
   // The summary's parts: one row per candidate (scores, benefits, times) written to OUT/h5.csv

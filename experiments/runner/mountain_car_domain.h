@@ -8,11 +8,14 @@
 //            GAME-RMHC's best mappings (one agent where they found the same mapping); MASTER's
 //            blended agent (blended_q_value_reuse.h: its best state mapping, every source
 //            action weighted by 1/MSE of its single action mapping); with `tuning`, each
-//            agent's Sarsa settings from the grid on tuning seeds, written to tuning/AGENT.json;
+//            agent's Sarsa settings from the grid on tuning seeds (never trial seeds;
+//            mountain_car_config.h), written to tuning/AGENT.json;
 //   trials   every agent trained to the threshold (moving average of steps over
-//            threshold_window episodes <= threshold_steps);
+//            threshold_window episodes <= threshold_steps), `transfer_trials` trials each;
+//            trial k of every agent uses seed + k (common random numbers across agents);
 //   summary  Table I with MASTER's score as the paper reports it, the chosen settings and
-//            tuning grids, time to threshold, curve shapes, rank-sum tests and H1-H5.
+//            tuning grids, time to threshold, curve shapes, rank-sum tests and H1-H5; then
+//            experiments/mountain_car_report.py draws report.md with Figures 1 and 3.
 
 #include <memory>
 #include <vector>

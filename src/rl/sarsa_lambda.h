@@ -66,7 +66,6 @@ class SarsaLambda {
 
   const SarsaSettings& settings() const { return settings_; }
   const TileCoder& coder() const { return *coder_; }
-  std::shared_ptr<const TileCoder> coder_ptr() const { return coder_; }
   int num_actions() const { return num_actions_; }
   const std::vector<double>& weights() const { return *weights_; }
   // For loading and for transfer that initialises weights; the size must stay the same.

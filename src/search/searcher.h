@@ -1,6 +1,7 @@
 #pragma once
-// One interface for the mapping searches (GAME, GAME-RMHC, MASTER): settings are validated
-// by the constructor; run() takes the fitness, a budget in FEs and a seed, and the same seed
+// One interface for the mapping searches (the registered ones are listed by searcher_names()
+// in searcher_factory.cpp: GAME, GAME-RMHC, MASTER, exact-actions, MAP-Elites): settings are
+// validated by the constructor; run() takes the fitness, a budget in FEs and a seed, and the same seed
 // gives the same result.
 
 #include <cstdint>

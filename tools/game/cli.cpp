@@ -90,7 +90,7 @@ constexpr int kInternalErrorStatus = 70;  // EX_SOFTWARE
 
 int run_command_line(int argc, const char* const* argv, const std::vector<CommandRegistrar>& registrars, int (*set_threads)(int),
                      std::string* error) {
-  CLI::App app{"GAME: evolve intertask mappings for transfer in reinforcement learning (Mountain Car 2D -> 3D)", "game"};
+  CLI::App app{"GAME: evolve intertask mappings for transfer in reinforcement learning", "game"};
   app.set_help_all_flag("--help-all", "Show the help of every subcommand");
   app.require_subcommand(1);
   app.fallthrough();  // global options may follow the subcommand
