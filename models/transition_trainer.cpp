@@ -1,15 +1,12 @@
 #include "models/transition_trainer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <map>
 #include <mutex>
 #include <numeric>
-#include <thread>
 
 #include <ATen/Parallel.h>
 #include <torch/torch.h>
@@ -22,6 +19,7 @@
 #include "models/batched_fit.h"
 #include "rl/task_json.h"
 #include "util/errors.h"
+#include "util/parallel_jobs.h"
 #include "util/random.h"
 #include "util/seed_streams.h"
 
@@ -58,26 +56,16 @@ void for_each_parallel(std::size_t count, int workers, const std::vector<double>
     return;
   }
   const int caller_threads = at::get_num_threads();
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto work = [&] {
-    at::set_num_threads(1);
-    for (std::size_t k; !failed && (k = next.fetch_add(1)) < count;) {
-      try {
-        task(order[k]);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failed.exchange(true)) failure = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 0; w < workers; ++w) pool.emplace_back(work);
-  for (auto& t : pool) t.join();
+  try {
+    run_parallel_jobs(count, workers, [&](std::size_t k) {
+      at::set_num_threads(1);  // this worker's LibTorch ops: one thread, the fits side by side
+      task(order[k]);
+    });
+  } catch (...) {
+    at::set_num_threads(caller_threads);
+    throw;
+  }
   at::set_num_threads(caller_threads);
-  if (failure) std::rethrow_exception(failure);
 }
 
 // Parameters of one network of an architecture: what a fit's steps cost, roughly.

@@ -1,9 +1,6 @@
 #include "fitness/mapped_fitness.h"
 
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <thread>
 
 #include <torch/torch.h>
 
@@ -11,6 +8,7 @@
 
 #include "data/dataset_tensors.h"
 #include "util/errors.h"
+#include "util/parallel_jobs.h"
 
 namespace game {
 
@@ -205,26 +203,15 @@ std::vector<double> MappedFitness::fitness_batch(const std::vector<IntertaskMapp
   }
   if (!jobs.empty()) {
     // Tables are nodes of an unordered_map: their addresses outlive the rehashing above.
-    std::atomic<std::size_t> next{0};
-    std::exception_ptr failure;
-    std::atomic<bool> failed{false};
-    auto work = [&](KernelScratch& scratch) {
-      try {
-        for (std::size_t i; (i = next.fetch_add(1)) < jobs.size();)
-          block_errors_into(*jobs[i].state, jobs[i].target_action, jobs[i].source_action, jobs[i].sums, scratch);
-      } catch (...) {
-        if (!failed.exchange(true)) failure = std::current_exception();
-      }
-    };
-    const int workers = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads_), jobs.size()));
-    if (static_cast<int>(scratch_.size()) < workers) scratch_.resize(static_cast<std::size_t>(workers));
-    std::vector<std::thread> pool;
-    for (int w = 1; w < workers; ++w) pool.emplace_back(work, std::ref(scratch_[static_cast<std::size_t>(w)]));
-    work(scratch_[0]);
-    for (auto& t : pool) t.join();
-    if (failed) {
+    const std::size_t workers = parallel_worker_count(jobs.size(), threads_);
+    if (scratch_.size() < workers) scratch_.resize(workers);
+    try {
+      run_parallel_jobs(jobs.size(), threads_, [&](std::size_t i, std::size_t worker) {
+        block_errors_into(*jobs[i].state, jobs[i].target_action, jobs[i].source_action, jobs[i].sums, scratch_[worker]);
+      });
+    } catch (...) {
       for (const auto& [table, block] : marks) table->computed[block] = 0;
-      std::rethrow_exception(failure);
+      throw;
     }
     for (const auto& [table, block] : marks) table->computed[block] = 1;
     misses_ += static_cast<long>(jobs.size());
