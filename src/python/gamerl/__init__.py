@@ -12,14 +12,21 @@ Any pair of tasks (these load LibTorch on first use; `import gamerl` alone does 
     models = gamerl.train_models(gamerl.collect(gamerl.make("mc3d"), 50))
     best = gamerl.MappingProblem(models, source).evolve("game", fes=240, trials=10)["best"]
 """
-from . import _envs
+from . import _envs, arguments
 from .ecosystem import Box, Discrete
 from .keepaway import KeepawayEnv, parallel_env
 from .mountain_car import MountainCarEnv
 from .registration import GYMNASIUM_IDS, with_spec
 from .task import Task
 
-derive_seed = _envs.derive_seed
+
+
+def derive_seed(base, stream, index=0):
+    """The project's seed derivation, as the CLI derives episode and agent seeds (each argument a
+    seed: an integer in [0, 2^64 - 1])."""
+    return _envs.derive_seed(*(arguments.seed(value, "derive_seed", name) for name, value in (("base", base), ("stream", stream), ("index", index))))
+
+
 EPISODE_STREAM = _envs.EPISODE_STREAM
 AGENT_STREAM = _envs.AGENT_STREAM
 
@@ -45,7 +52,7 @@ def environment_names():
 
 def make(name, **kwargs):
     """mc2d / mc3d: a Gymnasium env; keepaway-NvM[-LxL]: a PettingZoo AEC env."""
-    if isinstance(name, str) and name.startswith("keepaway-"):
+    if arguments.name(name, "name", "make").startswith("keepaway-"):
         return KeepawayEnv(name, **kwargs)
     return with_spec(MountainCarEnv(name, **kwargs), kwargs)
 

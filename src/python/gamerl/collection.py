@@ -4,10 +4,9 @@ or a policy's. The task is the env's own where gamerl knows it (gamerl.make's en
 by the env's id with variables s0.. and actions a0..; the bounds are the observation space's, or
 `task`'s where the space is unbounded (or to give names). The first reset takes `seed`, the
 next go on from it, as Gymnasium's convention has it."""
-import operator
-
 import numpy as np
 
+from . import arguments
 from .dataset import Dataset
 from .task import Task
 
@@ -42,11 +41,8 @@ def collect(env, episodes, policy=None, seed=None, task=None):
     """`episodes` whole episodes of `env` (until terminated or truncated), policy(obs) -> action
     deciding (random actions without one). A policy's action outside the action space raises
     ValueError; so does an observation outside the task's bounds (Dataset.from_arrays's check)."""
-    episodes = operator.index(episodes)
-    if episodes < 1:
-        raise ValueError(f"collect: episodes must be >= 1, got {episodes}")
-    if seed is not None and (operator.index(seed) < 0):
-        raise ValueError(f"collect: seed must be a non-negative integer, got {seed}")
+    episodes = arguments.integer(episodes, "episodes", "collect", 1)
+    seed = arguments.seed(seed, "collect", optional=True)
     if task is None:
         task = _default_task(env)
     _check_spaces(env, task)

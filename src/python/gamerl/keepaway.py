@@ -15,7 +15,7 @@ every keeper for an action every cycle, which the others, on their fixed skills,
 PettingZoo's turn-based conversion is its parallel form: parallel_env() below."""
 import numpy as np
 
-from . import _envs
+from . import _envs, arguments
 from .ecosystem import PETTINGZOO, AECEnv, Box, Discrete
 from .replayed_state import ReplayedState
 from .seeding import EpisodeSeeds
@@ -37,7 +37,10 @@ class KeepawayEnv(ReplayedState, AECEnv):
             raise ValueError(f"render_mode must be None or one of {self.metadata['render_modes']}, got {render_mode!r}")
         self._arguments = {"name": name, "render_mode": render_mode, "noise": noise, "max_episode_seconds": max_episode_seconds,
                            "pixels_per_metre": pixels_per_metre}
-        self._task = _envs.Keepaway(name, noise, max_episode_seconds)
+        self._task = _envs.Keepaway(arguments.name(name, "name", "make"), arguments.flag(noise, "noise", "make"),
+                                    arguments.number(max_episode_seconds, "max_episode_seconds", "make"))
+        if not arguments.number(pixels_per_metre, "pixels_per_metre", "make") > 0:
+            raise ValueError(f"make: pixels_per_metre must be > 0, got {pixels_per_metre!r}")
         spec = self._task.spec()
         self.name = spec["name"]
         self.metadata = dict(self.metadata, name=self.name)
@@ -157,7 +160,7 @@ class KeepawayEnv(ReplayedState, AECEnv):
         """The CLI's fixed keepers ('random', 'hold', 'handcoded') as a function of the
         observation, seeded as `game env rollout --policy NAME --seed S` seeds them with
         derive_seed(S, AGENT_STREAM)."""
-        keeper = _envs.FixedKeeper(name, self._task, int(seed))
+        keeper = _envs.FixedKeeper(arguments.name(name, "name", "fixed_policy"), self._task, arguments.seed(seed, "fixed_policy"))
         return lambda observation: keeper.choose(self._task.decider, observation, self._task.cycle)
 
     def play_episode(self, policy, seed=None):

@@ -5,10 +5,10 @@ bundle file. `save(path)` writes the TorchScript bundle `game models train` writ
 `torch.jit.load` reads; gamerl and the CLI load one as data, never running its code."""
 import math
 import numbers
-import operator
 
 import numpy as np
 
+from . import arguments
 from .dataset import Dataset, _mapping
 from .paths import checked_path
 from .task import task_of
@@ -61,10 +61,11 @@ def train_models(dataset, grid=None, folds=5, threads=0, seed=0, progress=True):
         if not isinstance(grid, dict):
             raise TypeError(f"train_models: grid is a dict of models/grid.h's keys, got {type(grid).__name__}")
         check_finite(grid, "train_models")
-    seed = operator.index(seed)
-    if not 0 <= seed < 2 ** 64:
-        raise ValueError(f"train_models: seed must be in [0, 2^64 - 1], got {seed}")
-    return ModelBundle(_mapping().ModelBundle.train(dataset._handle, grid, operator.index(folds), operator.index(threads), seed, bool(progress)))
+    folds = arguments.integer(folds, "folds", "train_models", None)  # its range is the trainer's to judge, with the CLI's message
+    threads = arguments.integer(threads, "threads", "train_models", None)
+    seed = arguments.seed(seed, "train_models")
+    progress = arguments.flag(progress, "progress", "train_models")
+    return ModelBundle(_mapping().ModelBundle.train(dataset._handle, grid, folds, threads, seed, progress))
 
 
 def load_models(path):

@@ -7,7 +7,7 @@ from array import array
 
 import numpy as np
 
-from . import _envs
+from . import _envs, arguments
 from .ecosystem import Box, Discrete, Env
 from .replayed_state import ReplayedState
 from .seeding import EpisodeSeeds
@@ -21,7 +21,7 @@ class MountainCarEnv(ReplayedState, Env):
         if render_mode is not None:
             raise ValueError(f"render_mode: Mountain Car does not render, got {render_mode!r} (render_modes: none)")
         self._arguments = {"name": name, "max_episode_steps": max_episode_steps}
-        self._env = _envs.StepEnv(name, max_episode_steps)
+        self._env = _envs.StepEnv(arguments.name(name, "name", "make"), arguments.integer(max_episode_steps, "max_episode_steps", "make", 1))
         spec = self._env.spec()
         self.name = spec["name"]
         self.variable_names = [v[0] for v in spec["variables"]]
@@ -35,14 +35,24 @@ class MountainCarEnv(ReplayedState, Env):
     def reset(self, *, seed=None, options=None):
         """Starts an episode. `seed` fixes the start draw; without one, the episodes go on
         from the last seed given (or 0). options={"start": [...]} starts from that state."""
-        episode_seed = self._seeds.next(seed)
-        super().reset(seed=seed)
+        # Everything is checked before the env moves: a refused reset leaves it as it was.
+        seed = arguments.seed(seed, "reset", optional=True)
+        if options is not None and not isinstance(options, dict):
+            raise ValueError(f"reset: options is a dict or None, got {options!r}")
         options = options or {}
         unknown = set(options) - {"start"}
         if unknown:
             raise ValueError(f"reset: unknown option(s) {sorted(unknown)} (known: start)")
-        start = ("state", [float(x) for x in options["start"]]) if "start" in options else ("seed", episode_seed)
-        return self._start(start), {}
+        state = [arguments.number(x, "options['start'] values", "reset") for x in options["start"]] if "start" in options else None
+        before = self._seeds.state()
+        episode_seed = self._seeds.next(seed)
+        try:
+            obs = self._start(("seed", episode_seed) if state is None else ("state", state))
+        except BaseException:
+            self._seeds.restore(before)  # the start state was refused (outside the bounds)
+            raise
+        super().reset(seed=seed)
+        return obs, {}
 
     def _start(self, start):
         kind, value = start
@@ -60,12 +70,17 @@ class MountainCarEnv(ReplayedState, Env):
         """Runs many actions in one call (no Python per step): arrays of observations [k, n],
         rewards, terminated and truncated for the k steps taken. Stops at the end of an episode
         unless `autoreset`, which restarts as reset() would (the next episodes of the seed's
-        sequence, going on across calls) and goes on. Actions are integers, each checked as
-        step() checks it, before any is taken."""
+        sequence, going on across calls) and goes on. Actions are a one-dimensional sequence of
+        integers (any other shape is refused, not flattened), each checked as step() checks it,
+        before any is taken."""
         actions = np.asarray(actions)
-        if actions.size and not np.can_cast(actions.dtype, np.int64, "safe"):  # floats, NaN, strings, uint64 past int64
+        if actions.ndim != 1:  # a [k, 1] or [1, k] batch, or one action: flattening would guess what was meant
+            raise ValueError(f"step_many: actions is a one-dimensional sequence of actions, got an array of shape {list(actions.shape)}")
+        # floats, NaN, strings, uint64 past int64, and bools (True is not an action index)
+        if actions.size and (actions.dtype == np.bool_ or not np.can_cast(actions.dtype, np.int64, "safe")):
             raise TypeError(f"step_many: actions are integers, got an array of {actions.dtype}")
-        actions = np.ascontiguousarray(actions, dtype=np.int64).reshape(-1)
+        actions = np.ascontiguousarray(actions, dtype=np.int64)
+        autoreset = arguments.flag(autoreset, "autoreset", "step_many")
         obs, rewards, terminated, truncated = self._env.step_many(actions, autoreset, self._seeds.base or 0, self._seeds.episode)
         ends = np.flatnonzero(terminated | truncated)
         if autoreset and len(ends):

@@ -1,7 +1,7 @@
 """Gymnasium's reset(seed=None) convention, shared by the environments: a seed fixes the
 episode's draw; without one, episodes go on from the last seed given (or 0), episode k after
 it starting from derive_seed(seed, EPISODE_STREAM, k), as the CLI numbers episodes."""
-from . import _envs
+from . import _envs, arguments
 
 
 class EpisodeSeeds:
@@ -10,11 +10,11 @@ class EpisodeSeeds:
         self._episode = 0
 
     def next(self, seed=None):
-        """The seed of the episode a reset(seed) starts."""
+        """The seed of the episode a reset(seed) starts; a seed that is not one (a float, a
+        bool, past 2^64) is refused before the sequence moves."""
+        seed = arguments.seed(seed, "reset", optional=True)
         if seed is not None:
-            if int(seed) != seed or seed < 0:
-                raise ValueError(f"reset: seed must be a non-negative integer, got {seed!r}")
-            self.base, self._episode = int(seed), 0
+            self.base, self._episode = seed, 0
         elif self.base is None:
             self.base = 0
         else:

@@ -10,8 +10,10 @@ from .own_env import seeded_generator
 
 def as_action(action, where="step"):
     """An action as an int: Python and NumPy integers pass; anything else (a string, a float,
-    NaN, None) raises TypeError, as Gymnasium's Discrete does not contain it."""
+    NaN, None, a bool) raises TypeError, as Gymnasium's Discrete does not contain it."""
     try:
+        if isinstance(action, bool):  # True would be action 1
+            raise TypeError
         return operator.index(action)
     except TypeError:
         raise TypeError(f"{where}: an action is an integer, got {action!r} ({type(action).__name__})") from None
