@@ -3,15 +3,20 @@
 
 - an input is a regular file: a FIFO, a device or a folder is refused before anything is read
   from it (a FIFO would block forever, /dev/zero would fill the memory);
-- an output is a regular file or a new path; a symlink is written through to its target; a
-  device, FIFO, socket or folder is refused (a rename would replace it with a regular file);
+- an output is a regular file or a new path; a device, FIFO, socket or folder is refused (a
+  rename would replace it with a regular file), through symlinks too; a symlink is replaced by
+  the new file, never written through (a link planted in a shared run folder must not make a
+  report land on its target);
 - an output is never one of the script's inputs, nor another of its outputs (the same file by
   device and inode, or the same normalised path for files not there yet);
 - an output is written to a temporary file beside it and renamed into place, so an error or
   Ctrl-C leaves the old file (or nothing), never half a file.
 
 Refusals raise FileRuleError(path, what); run(script, main, ...) prints one line
-"SCRIPT: error: PATH: what is wrong" and exits 2, as `game` does.
+"SCRIPT: error: PATH: what is wrong" and exits 2, as `game` does. A malformed input (a run
+folder's summary.json without a field, or with a string where a number belongs) is said the
+same way, naming the file and the field: read_json's objects name a missing field themselves,
+and any other error reading them is put on the last field read (run() below).
 """
 import json
 import os
@@ -53,15 +58,66 @@ def open_input(path, binary=False):
         raise FileRuleError(path, f"is {_kind(info.st_mode)}, not a regular file; an input must be a regular file")
     os.set_blocking(fd, True)
     _inputs_read[(info.st_dev, info.st_ino)] = path
+    _last_read[:] = [path, None]
     return os.fdopen(fd, "rb") if binary else os.fdopen(fd, "r", encoding="utf-8")
+
+
+# (file, field) of the last input read (field None for a file read as a whole), for the message
+# of an error that a malformed input causes in a script's own code.
+_last_read = [None, None]
+
+
+def _field_name(where, key):
+    return f"{where}[{key}]" if isinstance(key, int) else f"{where}.{key}" if where else str(key)
+
+
+class _Object(dict):
+    """A JSON object of an input: a missing field is a FileRuleError naming the file and the
+    field; each field read is remembered (_last_read)."""
+
+    def __getitem__(self, key):
+        where = _field_name(self._where, key)
+        try:
+            value = dict.__getitem__(self, key)
+        except KeyError:
+            raise FileRuleError(self._file, f"field '{where}' is missing") from None
+        _last_read[:] = [self._file, where]
+        return value
+
+
+class _Array(list):
+    """A JSON array of objects or arrays of an input, its items named as _Object's fields are."""
+
+    def __getitem__(self, index):
+        if not isinstance(index, int):
+            return list.__getitem__(self, index)
+        where = _field_name(self._where, index)
+        try:
+            value = list.__getitem__(self, index)
+        except IndexError:
+            raise FileRuleError(self._file, f"field '{where}' is missing (the array has {len(self)} items)") from None
+        _last_read[:] = [self._file, where]
+        return value
+
+
+def _named(value, path, where):
+    if isinstance(value, dict):
+        named = _Object((k, _named(v, path, _field_name(where, k))) for k, v in value.items())
+    elif isinstance(value, list) and any(isinstance(v, (dict, list)) for v in value):
+        named = _Array(_named(v, path, _field_name(where, i)) for i, v in enumerate(value))
+    else:
+        return value  # a number, a string, an array of them
+    named._file, named._where = path, where
+    return named
 
 
 def read_json(path):
     with open_input(path) as f:
         try:
-            return json.load(f)
+            value = json.load(f)
         except (json.JSONDecodeError, UnicodeDecodeError) as e:
             raise FileRuleError(path, f"not JSON ({e})") from None
+    return _named(value, path, "")
 
 
 def _identity(path):
@@ -108,19 +164,20 @@ def check_files(inputs=(), outputs=()):
 
 
 def write_atomically(path, write, binary=False):
-    """Calls write(f) with a file open on a temporary beside `path`'s target, then renames it onto
-    the target; on any error (Ctrl-C included) the temporary is removed and `path` is untouched."""
+    """Calls write(f) with a file open on a temporary beside `path`, then renames it onto `path`
+    (a symlink there is replaced, its target left alone); on any error (Ctrl-C included) the
+    temporary is removed and `path` is untouched."""
     target = output_target(path)
     read_as = _inputs_read.get(_identity(target))
     if read_as is not None:
         raise FileRuleError(path, f"is the same file as the input {read_as}: the output would overwrite it")
     # The name the C++ writers use (NAME.tmp.PID.HEX), so a leftover of a killed process is known as one.
-    temporary = f"{target}.tmp.{os.getpid()}.{secrets.token_hex(4)}"
+    temporary = f"{path}.tmp.{os.getpid()}.{secrets.token_hex(4)}"
     try:
         fd = os.open(temporary, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
         with (os.fdopen(fd, "wb") if binary else os.fdopen(fd, "w", encoding="utf-8")) as f:
             write(f)
-        os.replace(temporary, target)
+        os.replace(temporary, path)
     except BaseException as e:
         try:
             os.unlink(temporary)
@@ -141,10 +198,23 @@ def save_figure(fig, path, dpi, file_format="png"):
     write_atomically(path, lambda f: fig.savefig(f, dpi=dpi, format=file_format), binary=True)
 
 
+# What a script's own code raises on an input of the wrong shape (a string formatted as a
+# number, a number indexed as an object, an empty list averaged).
+_MALFORMED_INPUT = (KeyError, IndexError, TypeError, ValueError, AttributeError, ZeroDivisionError)
+
+
 def run(script, main, *args):
-    """main(*args), with a refused file reported as the one line "SCRIPT: error: ..." and exit 2."""
+    """main(*args), with a refused file reported as the one line "SCRIPT: error: ..." and exit 2;
+    an error from a malformed input, as the one line naming the file and the last field read."""
     try:
         return main(*args)
     except FileRuleError as e:
-        print(f"{script}: error: {e}", file=sys.stderr)
-        sys.exit(2)
+        message = str(e)
+    except _MALFORMED_INPUT as e:
+        path, field = _last_read
+        if path is None:
+            raise  # no input read yet: a bug of the script, not a file's fault
+        what = " ".join(f"{type(e).__name__}: {e}".split())  # one line
+        message = f"{path}: " + (f"field '{field}' is malformed ({what})" if field else f"malformed ({what})")
+    print(f"{script}: error: {message}", file=sys.stderr)
+    sys.exit(2)

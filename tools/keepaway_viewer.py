@@ -87,7 +87,15 @@ def read_trace(path):
         raise FileRuleError(path, f"not a Keepaway trace (format {header.get('format') if isinstance(header, dict) else None!r})")
     if header.get("version") != 1:
         raise FileRuleError(path, f"trace version {header.get('version')} (this viewer reads 1)")
+    for number, row in enumerate(rows, start=2):
+        if not isinstance(row, dict):
+            raise FileRuleError(path, f"line {number} is not a JSON object (a trace's steps are objects)")
     return header, rows
+
+
+def cycles_of(rows):
+    """The rows that are cycles of play (the field drawn at one time), not decisions or ends."""
+    return [r for r in rows if "ball" in r]
 
 
 # JSON inside <script> must not close it or open markup: these become \u escapes, which JSON
@@ -111,7 +119,7 @@ def write_png(header, rows, path, episode, trace):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    cycles = [r for r in rows if r.get("episode") == episode and "ball" in r]
+    cycles = [r for r in cycles_of(rows) if r.get("episode") == episode]
     if not cycles:
         raise FileRuleError(trace, f"no cycles of episode {episode} (--episode) to draw")
     size = header["field_size"]
@@ -148,7 +156,11 @@ def main():
     out = args.out or os.path.splitext(args.trace)[0] + ".html"
     check_files(inputs=[("TRACE", args.trace)], outputs=[("-o", out), ("--png", args.png)])
     header, rows = read_trace(args.trace)
+    if not cycles_of(rows):  # a page of no cycles would show nothing (its script fails on the first frame)
+        raise FileRuleError(args.trace, "a header and no steps: the trace holds no cycle to show")
     rows = [r for r in rows if r.get("episode", 0) < args.max_episodes]
+    if not cycles_of(rows):
+        raise FileRuleError(args.trace, f"no cycle in the first {args.max_episodes} episodes (--max-episodes)")
     write_text(out, page(header, rows))
     print(out)
     if args.png:
