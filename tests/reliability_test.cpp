@@ -46,7 +46,7 @@ std::string host() {
 
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
-// ---- Class 1: an output must be a regular file or a new path; symlinks are written through.
+// ---- Class 1: an output must be a regular file or a new path; a symlink is replaced, never written through.
 
 TEST(OutputFiles, AFifoOrAFolderIsRefusedWithWhatItIsAndLeftAsItWas) {
   ScratchDir dir;
@@ -63,19 +63,25 @@ TEST(OutputFiles, AFifoOrAFolderIsRefusedWithWhatItIsAndLeftAsItWas) {
   EXPECT_NE(message_of<IoError>([] { game::check_output_file("/dev/null"); }).find("/dev/null: is a character device"), std::string::npos);
 }
 
-TEST(OutputFiles, ASymlinkIsWrittenThroughToItsTarget) {
+// A shared run folder whose report.md is a link to the user's own file (~/.bashrc) must not
+// make the report land there: the link is replaced by the new file, its target left alone.
+TEST(OutputFiles, ASymlinkIsReplacedAndItsTargetLeftAlone) {
   ScratchDir dir;
-  const std::string target = dir.file("target.txt"), link = dir.file("link.txt"), dangling = dir.file("dangling.txt");
+  fs::create_directory(dir.file("elsewhere"));
+  const std::string target = dir.file("elsewhere/target.txt"), link = dir.file("link.txt"), dangling = dir.file("dangling.txt");
   write_text(target, "old");
-  fs::create_symlink("target.txt", link);
+  fs::create_symlink("elsewhere/target.txt", link);
   game::write_file_atomically(link, std::string("new"));
-  EXPECT_TRUE(fs::is_symlink(link));
-  EXPECT_EQ(game::read_file(target), "new");
-  // A link to a file not there yet: the file is made, the link kept.
+  EXPECT_FALSE(fs::is_symlink(link));
+  EXPECT_EQ(game::read_file(link), "new");
+  EXPECT_EQ(game::read_file(target), "old");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.file("elsewhere")), fs::directory_iterator()), 1);  // no temporary beside the target
+  // A link to a file not there yet: the link becomes the file, nothing is made where it pointed.
   fs::create_symlink("made.txt", dangling);
   game::write_file_atomically(dangling, std::string("made"));
-  EXPECT_TRUE(fs::is_symlink(dangling));
-  EXPECT_EQ(game::read_file(dir.file("made.txt")), "made");
+  EXPECT_FALSE(fs::is_symlink(dangling));
+  EXPECT_EQ(game::read_file(dangling), "made");
+  EXPECT_FALSE(fs::exists(dir.file("made.txt")));
   // A link to a folder is refused, naming both.
   fs::create_directory(dir.file("sub"));
   fs::create_symlink("sub", dir.file("to_sub"));

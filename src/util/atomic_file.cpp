@@ -62,16 +62,16 @@ const char* kind_of(fs::file_type type) {
   }
 }
 
-// The file the content lands on: `path`, or its symlink's target; refuses what is not a
-// regular file or a new path, and a name longer than a file system takes.
+// The file `path` names, through symlinks: refuses what is not a regular file or a new path in
+// an existing folder (a link to a FIFO, a folder or into no folder too: the user meant what it
+// names, which a write would not reach), and a name longer than a file system takes.
 std::string output_target(const std::string& path) {
   if (fs::path(path).filename().string().size() > kMaxFileNameBytes)
     throw IoError(fmt::format("{}...: a file name of {} bytes, more than the {} a file system takes", path.substr(0, 80),
                               fs::path(path).filename().string().size(), kMaxFileNameBytes));
   const fs::path target = file_behind(path);
   std::error_code error;
-  // The temporary goes beside the target: its folder must be there (else the command would
-  // fail only when it writes, after its work).
+  // The folder must be there (else the command would fail only when it writes, after its work).
   const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
   if (!fs::is_directory(folder, error))
     throw IoError(fmt::format("{}: its folder {} does not exist (or is not a folder)", path, folder.string()));
@@ -93,8 +93,11 @@ bool is_temporary_file_name(const std::string& name) {
 }
 
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write, bool binary) {
-  const std::string target = output_target(path);
-  const std::string temporary = temporary_name_for(target);
+  output_target(path);  // refuses what is not a regular file or a new path, through symlinks
+  // The temporary goes beside the name and is renamed onto it: a symlink there is replaced,
+  // never written through (a link planted in a shared run folder, report.md -> ~/.bashrc,
+  // must not let a write land on its target).
+  const std::string temporary = temporary_name_for(path);
   const int cleanup = remove_on_interrupt(temporary.c_str());
   const WriteFault fault = next_write_fault();
   try {
@@ -109,7 +112,7 @@ void write_file_atomically(const std::string& path, const std::function<void(std
     if (!out) throw IoError(path + ": write failed: " + std::strerror(errno));
     out.close();
     if (fault == WriteFault::kill) ::kill(::getpid(), SIGKILL);
-    if (std::rename(temporary.c_str(), target.c_str()) != 0) throw IoError(path + ": cannot rename the temporary file into place: " + std::strerror(errno));
+    if (std::rename(temporary.c_str(), path.c_str()) != 0) throw IoError(path + ": cannot rename the temporary file into place: " + std::strerror(errno));
   } catch (...) {
     std::remove(temporary.c_str());
     release_interrupt_slot(cleanup);

@@ -4,9 +4,10 @@
 // once it is complete and flushed (rename is atomic within one filesystem).
 //
 // An output is a regular file or a new path. A device, FIFO, socket or folder named as an
-// output is refused (a rename would replace it with a regular file). A symlink is written
-// through: the temporary goes beside the link's target and is renamed onto the target, so the
-// link stays and points at the new content.
+// output is refused (a rename would replace it with a regular file), through symlinks too. A
+// symlink is never written through: the temporary goes beside the link and is renamed onto
+// it, so the link is replaced by the new file and its target is left as it was (a link
+// planted in a shared run folder cannot make a write land on another file).
 
 #include <functional>
 #include <iosfwd>
