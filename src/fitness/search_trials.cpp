@@ -2,12 +2,20 @@
 
 #include <numeric>
 
+#include <fmt/format.h>
+
 #include "distributed/cluster.h"
 #include "fitness/mapped_fitness.h"
+#include "util/memory_budget.h"
 #include "util/random.h"
 #include "util/seed_streams.h"
 
 namespace game {
+
+void refuse_oversized_search(long trials, long fes, const std::string& what, const std::string& remedy) {
+  refuse_beyond_memory(search_record_bytes(static_cast<long double>(trials), static_cast<long double>(fes)), what, fmt::format("{} trials' records with a trace value per FE, {} FEs each", trials, fes),
+                       remedy);
+}
 
 namespace {
 

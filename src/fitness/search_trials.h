@@ -31,6 +31,10 @@ using TrialDone = std::function<void(int trial, const nlohmann::json& record)>;
 // bytes per trace value (one an FE) and 4 KB per trial for the rest of its record; for the
 // size checks made before a search starts (util/memory_budget.h).
 inline long double search_record_bytes(long double trials, long double fes) { return trials * (64.0L * fes + 4096.0L); }
+// Refuses (InputError "WHAT: about X GiB (...), more than this machine's ...; REMEDY") a search
+// whose records would not fit in memory, before it starts: the CLI's `evolve` and Python's
+// MappingProblem.evolve alike, `remedy` naming the settings to lower in each one's words.
+void refuse_oversized_search(long trials, long fes, const std::string& what, const std::string& remedy);
 // A fresh objective for one trial (objectives/objective_factory.h): each trial its own cache.
 using FitnessFactory = std::function<std::unique_ptr<MappingFitness>()>;
 

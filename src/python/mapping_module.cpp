@@ -78,6 +78,7 @@ class Problem {
   py::object evolve(const std::string& algorithm, const py::object& settings, long fes, int trials, std::uint64_t seed) {
     if (fes < 1) throw InputError(fmt::format("fes must be >= 1, got {}", fes));
     if (trials < 1) throw InputError(fmt::format("trials must be >= 1, got {}", trials));
+    refuse_oversized_search(trials, fes, "evolve", "lower fes or trials");  // before the searcher is made
     const auto searcher = make_searcher(algorithm, settings.is_none() ? nlohmann::json::object() : from_python(settings));
     const TransitionBank& bank = models_.models->bank;
     const TransitionDataset& source = *source_.data;

@@ -25,7 +25,6 @@
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/json_text.h"
-#include "util/memory_budget.h"
 #include "util/random.h"
 #include "util/seed_streams.h"
 
@@ -155,8 +154,7 @@ void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
   if (o.trials < 1) throw InputError(fmt::format("--trials must be >= 1, got {}", o.trials));
   if (o.fes < 1) throw InputError(fmt::format("--fes must be >= 1, got {}", o.fes));
   check_file_options({{"--models", o.models}, {"--source", o.source}, {"--target", o.target}, {"--agent", o.agent}}, {{"--out", o.out}});
-  refuse_beyond_memory(search_record_bytes(o.trials, static_cast<long double>(o.fes)), "evolve",
-                       fmt::format("{} trials' records with a trace value per FE, {} FEs each", o.trials, o.fes), "lower --fes or --trials");
+  refuse_oversized_search(o.trials, o.fes, "evolve", "lower --fes or --trials");
   if (o.islands.islands > 0) return run_island_evolve(o, global);
   const auto searcher = searcher_from(o);
   Problem p = load_mapping_problem(o.models, o.source);
