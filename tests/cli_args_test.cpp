@@ -114,6 +114,28 @@ TEST(RunCli, DataModelsAndSearchBadInput) {
   expect_error("stats ranksum --a 1,2,x --b 3,4", "'x' is not a finite number");
 }
 
+// Every numeric flag reads plain decimals (CLI11 alone reads them with strtoll/strtold, base 0:
+// "0x10" was 16, "010" 8, and "nan" or "inf" a threshold), and a count is not negative.
+TEST(RunCli, NumbersOnEveryFlagAreFiniteDecimalsNamedWhenNot) {
+  expect_error("agent train --env mc2d --episodes 1 --threshold nan", "--threshold: 'nan' is not a finite decimal number");
+  expect_error("agent train --env mc2d --episodes 1 --threshold inf", "--threshold: 'inf' is not a finite decimal number");
+  expect_error("agent train --env mc2d --episodes 1 --threshold 1e999", "--threshold: '1e999' is not a finite decimal number");
+  expect_error("agent train --env mc2d --episodes 1 --alpha 0x1p-3", "--alpha: '0x1p-3' is not a finite decimal number");
+  expect_error("env rollout --env mc2d --steps -1", "--steps must be >= 0, got -1");
+  expect_error("env rollout --env mc2d --steps 0x10", "--steps: '0x10' is not a decimal integer");
+  expect_error("env rollout --env mc2d --max-steps 1e3", "--max-steps: '1e3' is not a decimal integer");
+  expect_error("env rollout --env mc2d --max-steps +5", "--max-steps: '+5' is not a decimal integer");
+  expect_error("--threads 0x2 env info --env mc2d", "--threads: '0x2' is not a decimal integer");
+  expect_error("evolve --fes 0b101 --models m.pt --source d.pt", "--fes: '0b101' is not a decimal integer");
+  expect_error("stats ranksum --a 0x10,2 --b 3,4", "--a: '0x10' is not a finite number");
+  expect_error("agent train --env mc2d --episodes 1 --tiles 0x8", "--tiles: '0x8' is not an integer");
+  // Leading zeros are decimal (not octal), and a decimal real with an exponent is a number.
+  const Ran ten = game("env rollout --env mc2d --seed 1 --policy random --steps 010");
+  ASSERT_EQ(ten.status, 0) << ten.err;
+  EXPECT_EQ(std::count(ten.out.begin(), ten.out.end(), '\n'), 12);  // the header, the start and 10 steps
+  EXPECT_EQ(game("agent train --env mc2d --episodes 1 --threshold 2.5e2 --alpha .5").status, 0);
+}
+
 TEST(RunCli, ExperimentRefusesConfigErrors) {
   ScratchDir dir;
   game::write_file_atomically(dir.file("typo.json"), std::string(R"({"transfer_trails": 3})"));

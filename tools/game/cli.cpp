@@ -1,5 +1,6 @@
 #include "game/cli.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -7,6 +8,7 @@
 #include <cstdlib>
 #include <exception>
 #include <limits>
+#include <regex>
 #include <sstream>
 #include <thread>
 
@@ -30,16 +32,58 @@ bool CommandTable::run_parsed() const {
   return false;
 }
 
+namespace {
+
+// The forms a number on the command line takes: decimal digits, a '-' where negatives mean
+// something, a decimal point and an exponent for reals. strtol/strtod (and CLI11, which reads
+// every numeric option with them, base 0) also take "0x10" (16), "010" (8), " 7", "+7", "1e3"
+// for an integer, "0x1p4", "nan" and "inf": each would be a typo read as another number.
+bool is_decimal_integer(const std::string& text, bool negative_allowed) {
+  static const std::regex signed_integer("-?[0-9]+"), unsigned_integer("[0-9]+");
+  return std::regex_match(text, negative_allowed ? signed_integer : unsigned_integer);
+}
+
+// A finite decimal real: ERANGE on underflow still gives the nearest (denormal or zero) value,
+// a number, so kept; overflow (1e999) is not finite.
+bool is_finite_decimal(const std::string& text) {
+  static const std::regex decimal(R"(-?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?)");
+  if (!std::regex_match(text, decimal)) return false;
+  errno = 0;
+  const double value = std::strtod(text.c_str(), nullptr);
+  return std::isfinite(value) && !(errno == ERANGE && std::fabs(value) > 1);
+}
+
+// Adds to every numeric option of `app` and its subcommands, before CLI11 converts the text,
+// the check that it has one of the forms above: "--threshold nan" or "--fes 0x10" is refused
+// with the flag and the text ("--fes: '0x10' is not a decimal integer").
+void require_decimal_numbers(CLI::App& app) {
+  for (CLI::Option* option : app.get_options()) {
+    const std::string type = option->get_type_name();
+    const bool is_unsigned = type.rfind("UINT", 0) == 0, is_integer = is_unsigned || type.rfind("INT", 0) == 0;
+    if (is_integer)
+      option->check(CLI::Validator(
+          [is_unsigned](std::string& text) {
+            if (!is_decimal_integer(text, !is_unsigned)) return fmt::format("'{}' is not a decimal integer", text);
+            // Leading zeros go (CLI11 would read "010" as octal 8), keeping the sign and one digit.
+            const std::size_t digits = text[0] == '-' ? 1 : 0, first = std::min(text.find_first_not_of('0', digits), text.size() - 1);
+            text.erase(digits, first - digits);
+            return std::string();
+          },
+          ""));
+    else if (type.rfind("FLOAT", 0) == 0)
+      option->check(CLI::Validator(
+          [](std::string& text) { return is_finite_decimal(text) ? std::string() : fmt::format("'{}' is not a finite decimal number", text); }, ""));
+  }
+  for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) require_decimal_numbers(*command);
+}
+
+}  // namespace
+
 std::vector<double> parse_number_list(const std::string& text, const std::string& option) {
   std::vector<double> values;
   for (const auto& item : split_comma_list(text)) {
-    char* end = nullptr;
-    errno = 0;
-    const double value = std::strtod(item.c_str(), &end);
-    // ERANGE on underflow still gives the nearest (denormal or zero) value: a number, so kept.
-    if (item.empty() || *end != '\0' || (errno == ERANGE && std::fabs(value) > 1) || !std::isfinite(value))
-      throw InputError(fmt::format("{}: '{}' is not a finite number", option, item));
-    values.push_back(value);
+    if (!is_finite_decimal(item)) throw InputError(fmt::format("{}: '{}' is not a finite number", option, item));
+    values.push_back(std::strtod(item.c_str(), nullptr));
   }
   if (values.empty()) throw InputError(fmt::format("{}: expected a comma-separated list of numbers", option));
   return values;
@@ -48,10 +92,9 @@ std::vector<double> parse_number_list(const std::string& text, const std::string
 std::vector<int> parse_int_list(const std::string& text, const std::string& option) {
   std::vector<int> values;
   for (const auto& item : split_comma_list(text)) {
-    char* end = nullptr;
     errno = 0;
-    const long value = std::strtol(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0' || errno == ERANGE || value < INT32_MIN || value > INT32_MAX)
+    const long value = is_decimal_integer(item, true) ? std::strtol(item.c_str(), nullptr, 10) : 0;
+    if (!is_decimal_integer(item, true) || errno == ERANGE || value < INT32_MIN || value > INT32_MAX)
       throw InputError(fmt::format("{}: '{}' is not an integer", option, item));
     values.push_back(static_cast<int>(value));
   }
@@ -61,7 +104,7 @@ std::vector<int> parse_int_list(const std::string& text, const std::string& opti
 
 std::uint64_t parse_unsigned(const std::string& text, const std::string& option) {
   // Decimal digits only: strtoull alone takes "-5" as 2^64 - 5, and " 7" or "0x10" too.
-  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  const bool digits = is_decimal_integer(text, false);
   errno = 0;
   const unsigned long long value = digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
   if (!digits || errno == ERANGE)
@@ -104,6 +147,7 @@ int run_command_line(int argc, const char* const* argv, const std::vector<Comman
 
   CommandTable table;
   for (const CommandRegistrar add_commands : registrars) add_commands(app, global, table);
+  require_decimal_numbers(app);
 
   // Results record their arguments and paths in JSON, which holds only UTF-8: a name that is
   // not would make the command fail after its work, when its results are written.

@@ -82,6 +82,7 @@ void run_rollout(const RolloutOptions& o, CLI::App& command, const GlobalOptions
   if (!o.actions.empty() && !o.policy.empty()) throw InputError("--actions and --policy exclude each other");
   if (!o.policy.empty() && o.policy != "random") throw InputError(fmt::format("--policy: unknown policy '{}' (known: random)", o.policy));
   if (o.max_steps < 1) throw InputError(fmt::format("--max-steps must be >= 1, got {}", o.max_steps));
+  if (command.count("--steps") > 0 && o.steps < 0) throw InputError(fmt::format("--steps must be >= 0, got {}", o.steps));  // -1 is "unset"
   auto env = make_environment(o.env, {o.max_steps});
   const TaskSpec& task = env->spec();
   const std::vector<int> scripted = o.actions.empty() ? std::vector<int>{} : parse_actions(o.actions, task);
