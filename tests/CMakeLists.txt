@@ -71,6 +71,7 @@ target_compile_definitions(experiment_config_test PRIVATE GAME_SOURCE_DIR="${PRO
 # The command line in-process through run_cli(): argument and error cases without a process
 # (and LibTorch's start-up) per case.
 game_test(cli_args_test unit 120 game_cli)
+game_test(fuzz_scratch_test unit 60 game_util)
 
 # Reliability under hostile input and faults (issue 15): output files, file clashes, run-folder
 # locks, leftovers of interrupted runs, flag ranges; commands in-process through run_cli().

@@ -35,10 +35,19 @@ inline void expect_only_project_errors(const char* target, const std::function<v
   }
 }
 
-// A scratch file of this process for readers that take a path, rewritten per input.
+// A scratch file of this process for readers that take a path, rewritten per input: in $TMPDIR
+// (else /tmp), and removed when the process exits (a fuzz run or a replay leaves nothing behind;
+// a crash leaves it, beside the crash's own input).
 inline const std::string& scratch_path() {
-  static const std::string path = "/tmp/game-fuzz-" + std::to_string(::getpid()) + ".bin";
-  return path;
+  struct ScratchFile {
+    std::string path;
+    ~ScratchFile() { std::remove(path.c_str()); }
+  };
+  static const ScratchFile file{[] {
+    const char* folder = std::getenv("TMPDIR");
+    return std::string(folder != nullptr && *folder != '\0' ? folder : "/tmp") + "/game-fuzz-" + std::to_string(::getpid()) + ".bin";
+  }()};
+  return file.path;
 }
 
 inline const std::string& write_scratch(const std::string& bytes) {
