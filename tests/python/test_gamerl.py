@@ -10,6 +10,7 @@ import csv
 import io
 import json
 import os
+import re
 import resource
 import signal
 import socket
@@ -93,6 +94,15 @@ class GymnasiumStyle(unittest.TestCase):
             env.reset(options={"start": [5.0, 0.0, 0.0, 0.0]})
         with self.assertRaisesRegex(ValueError, "non-negative integer"):
             env.reset(seed=-3)
+
+
+def experiments_module(name):
+    """One of experiments/*.py, imported as the scripts import each other."""
+    sys.path.insert(0, os.path.join(REPO, "experiments"))
+    try:
+        return __import__(name)
+    finally:
+        sys.path.pop(0)
 
 
 def python_child(code, timeout=120):
@@ -227,6 +237,73 @@ class EnvRobustness(unittest.TestCase):
         for action in (0, None):
             with self.assertRaisesRegex(RuntimeError, "ended.*reset"):
                 keepaway.step(action)
+
+    def test_a_seed_that_is_not_a_64_bit_integer_is_refused_and_the_env_goes_on_as_before(self):
+        for name in ("mc3d", "keepaway-3v2"):
+            env, fresh = gamerl.make(name), gamerl.make(name)
+            env.reset(seed=1)
+            fresh.reset(seed=1)
+            for seed in (2 ** 64, -1, 1.5, 1.0, np.float64(2), True, "3"):
+                with self.assertRaisesRegex((TypeError, ValueError), r"^reset: seed must be a non-negative integer below 2\^64", msg=f"{name} {seed!r}"):
+                    env.reset(seed=seed)
+            if name == "mc3d":  # a refused start state leaves the episode sequence alone too
+                with self.assertRaisesRegex(ValueError, "outside"):
+                    env.reset(options={"start": [5.0, 0.0, 0.0, 0.0]})
+            started, expected = env.reset(), fresh.reset()  # episode 1 of seed 1, as if nothing had been refused
+            if name == "mc3d":
+                np.testing.assert_array_equal(started[0], expected[0])
+            else:
+                np.testing.assert_array_equal(env.observe("keeper_0"), fresh.observe("keeper_0"))
+            env.reset(seed=2 ** 64 - 1)  # the largest seed is one
+
+    def test_a_count_or_seed_that_is_not_an_integer_is_refused_naming_it_not_truncated(self):
+        keepaway = gamerl.make("keepaway-3v2")
+        mc = gamerl.make("mc2d")
+        mc.reset(seed=1)
+        for call, message in ((lambda: gamerl.make("mc2d", max_episode_steps=2.5), "make: max_episode_steps must be an integer, got 2.5"),
+                              (lambda: gamerl.make("mc2d", max_episode_steps=True), "make: max_episode_steps must be an integer, got True"),
+                              (lambda: keepaway.fixed_policy("random", 1.9), "fixed_policy: seed must be"),
+                              (lambda: keepaway.fixed_policy("random", 2 ** 64), "fixed_policy: seed must be"),
+                              (lambda: keepaway.play_episode(lambda obs: 0, seed=2.5), "reset: seed must be"),
+                              (lambda: gamerl.derive_seed(1.5, gamerl.EPISODE_STREAM), "derive_seed: base must be"),
+                              (lambda: gamerl.derive_seed(1, gamerl.EPISODE_STREAM, -1), "derive_seed: index must be"),
+                              (lambda: gamerl.collect(gamerl.make("mc2d"), 2.7), "collect: episodes must be an integer, got 2.7"),
+                              (lambda: gamerl.collect(gamerl.make("mc2d"), True), "collect: episodes must be an integer, got True"),
+                              (lambda: gamerl.collect(gamerl.make("mc2d"), 1, seed=2 ** 64), "collect: seed must be"),
+                              (lambda: gamerl.collect(gamerl.make("mc2d"), 1, seed=-2), "collect: seed must be"),
+                              (lambda: mc.step(True), "step: an action is an integer, got True")):
+            with self.assertRaisesRegex((TypeError, ValueError), "^" + re.escape(message), msg=message):
+                call()
+        self.assertEqual(gamerl.derive_seed(np.uint64(2 ** 64 - 1), gamerl.EPISODE_STREAM, np.int32(3)),
+                         gamerl.derive_seed(2 ** 64 - 1, gamerl.EPISODE_STREAM, 3))  # NumPy integers are integers
+
+    def test_a_wrong_typed_argument_is_one_line_naming_it_not_pybinds_listing(self):
+        for call, name in ((lambda: gamerl.make(5), "name"), (lambda: gamerl.make("keepaway-3v2", noise="yes"), "noise"),
+                           (lambda: gamerl.make("keepaway-3v2", max_episode_seconds="600"), "max_episode_seconds"),
+                           (lambda: gamerl.make("keepaway-3v2", pixels_per_metre=None), "pixels_per_metre"),
+                           (lambda: gamerl.make("keepaway-3v2").fixed_policy(3, 1), "name"),
+                           (lambda: gamerl.derive_seed("1", 2), "base"), (lambda: gamerl.load_models(5), "models path"),
+                           (lambda: gamerl.Dataset.load(None), "dataset path"), (lambda: gamerl.make("mc2d").reset(seed="1"), "seed")):
+            with self.assertRaises((TypeError, ValueError), msg=name) as raised:
+                call()
+            message = str(raised.exception)
+            self.assertNotIn("incompatible function arguments", message)
+            self.assertEqual(len(message.splitlines()), 1, message)
+            self.assertIn(name, message)
+
+    def test_step_many_refuses_an_array_of_any_other_shape_than_one_dimension(self):
+        env, fresh = gamerl.make("mc3d"), gamerl.make("mc3d")
+        env.reset(seed=4)
+        fresh.reset(seed=4)
+        for actions in (np.zeros((2, 3), dtype=np.int64), np.array([[1], [2]]), [[1, 2]], np.int64(2), 3):
+            with self.assertRaisesRegex(ValueError, r"step_many: actions is a one-dimensional sequence of actions, got an array of shape \[",
+                                        msg=str(actions)):
+                env.step_many(actions)
+        with self.assertRaisesRegex(TypeError, "actions are integers, got an array of bool"):
+            env.step_many(np.array([True, False]))
+        with self.assertRaisesRegex(TypeError, "step_many: autoreset must be True or False"):
+            env.step_many([1], autoreset="no")
+        np.testing.assert_array_equal(env.step_many([1, 2])[0], fresh.step_many([1, 2])[0])  # nothing was taken
 
     def test_max_episode_seconds_must_be_finite_and_positive(self):
         for seconds in (float("inf"), float("nan"), 0.0, -1.0, 1e300):
@@ -439,6 +516,33 @@ class MappingTools(unittest.TestCase):
         self.assertTrue(result["busy"], result)
         self.assertIn("another thread", result["busy"][0])
 
+    def test_evolve_runs_from_several_threads_at_once_beside_fitness_calls(self):
+        """What the docstring promises: evolve makes its own fitness per trial, so searches on one
+        problem run side by side (and beside a fitness call) and give what each alone gives."""
+        run = python_child(f"""
+            import json, threading, gamerl
+            problem = gamerl.load_mapping_problem({self.models!r}, {self.source!r})
+            alone = [problem.evolve("game", {{"population": 6}}, fes=120, trials=2, seed=s)["trials"] for s in (1, 2)]
+            together, errors = [None, None], []
+            def search(k):
+                try:
+                    together[k] = problem.evolve("game", {{"population": 6}}, fes=120, trials=2, seed=k + 1)["trials"]
+                except Exception as e:
+                    errors.append(repr(e))
+            threads = [threading.Thread(target=search, args=(k,)) for k in (0, 1)]
+            for t in threads: t.start()
+            fitness = problem.fitness("x,x_dot,x,x_dot|Neutral,Left,Right,Left,Right", cached=False)
+            for t in threads: t.join()
+            same = [[(a["fitness"], a["state"], a["action"]) for a in x] == [(b["fitness"], b["state"], b["action"]) for b in y]
+                    for x, y in zip(alone, together)]
+            print(json.dumps({{"errors": errors, "same": same, "fitness": fitness}}))
+        """)
+        self.assertEqual(run.returncode, 0, run.stderr[-2000:])
+        result = json.loads(run.stdout)
+        self.assertEqual(result["errors"], [])
+        self.assertEqual(result["same"], [True, True])
+        self.assertGreater(result["fitness"], 0)
+
     def test_a_non_finite_setting_raises_value_error_naming_it(self):
         for value in (float("nan"), float("inf")):
             with self.assertRaisesRegex(ValueError, "mutation_rate"):
@@ -564,13 +668,28 @@ class ScriptFileRules(unittest.TestCase):
         self.assert_refused(script(HEATMAP, self.search, self.search), "map_elites_heatmap", self.search, "name the same file")
         self.assertEqual(self.content(self.search), search)
 
-    def test_a_symlinked_output_is_written_through_to_its_target(self):
-        os.symlink("page.html", self.path("link.html"))
+    def test_a_symlinked_output_is_replaced_and_its_target_left_alone(self):
+        os.symlink(os.path.join("folder", "page.html"), self.path("link.html"))
+        with open(self.path("folder/page.html"), "w") as f:
+            f.write("mine")
         run = script(VIEWER, self.trace, "-o", self.path("link.html"))
         self.assertEqual(run.returncode, 0, run.stderr)
-        self.assertTrue(os.path.islink(self.path("link.html")))
-        self.assertIn(b"<canvas", self.content(self.path("page.html")))
-        self.assertEqual(sorted(os.listdir(self.dir)), ["fifo", "folder", "link.html", "page.html", "search.json", "socket", "trace.jsonl"])
+        self.assertFalse(os.path.islink(self.path("link.html")))
+        self.assertIn(b"<canvas", self.content(self.path("link.html")))
+        self.assertEqual(self.content(self.path("folder/page.html")), b"mine")
+        self.assertEqual(os.listdir(self.path("folder")), ["page.html"])
+        self.assertEqual(sorted(os.listdir(self.dir)), ["fifo", "folder", "link.html", "search.json", "socket", "trace.jsonl"])
+
+    def test_a_report_over_a_symlink_in_a_run_folder_replaces_the_link(self):
+        out = self.path("run")
+        os.mkdir(out)
+        os.symlink(self.search, os.path.join(out, "report.md"))
+        search = self.content(self.search)
+        script_files = experiments_module("script_files")
+        script_files.write_text(os.path.join(out, "report.md"), "# report\n")
+        self.assertFalse(os.path.islink(os.path.join(out, "report.md")))
+        self.assertEqual(self.content(os.path.join(out, "report.md")), b"# report\n")
+        self.assertEqual(self.content(self.search), search)
 
     def test_an_input_that_is_not_a_regular_file_is_refused_at_once(self):
         for source, kind in ((self.path("fifo"), "FIFO"), ("/dev/zero", "character device"), (self.path("folder"), "folder")):
@@ -591,12 +710,45 @@ class ScriptFileRules(unittest.TestCase):
             self.assertEqual(os.listdir(out), [report])
             self.assertTrue(stat.S_ISFIFO(os.stat(os.path.join(out, report)).st_mode))
 
+    # (script, the file of its run folder made malformed, its content, the field the one line names)
+    MALFORMED = (("h5_report", "summary.json", {}, "field 'objectives' is missing"),
+                 ("h5_report", "summary.json", {"objectives": 5}, "field 'objectives' is malformed (TypeError"),
+                 ("mountain_car_report", "summary.json", {"table1": 7}, "field 'table1' is malformed (TypeError"),
+                 ("keepaway_experiment_report", "summary.json", {"config": {}}, "field 'table2' is missing"),
+                 ("combined_report", "mc/summary.json", {"hypotheses": [{"claim": "x"}]}, "field 'hypotheses[0].id' is missing"),
+                 ("table1_report", "hand_coded.json", {"fitness": []}, "field 'trials[0].fitness' is missing"),
+                 ("keepaway_report", "rollout_keepaway-3v2_random.json", {"mean_seconds": "long", "stderr_seconds": 1},
+                  "field 'mean_seconds' is malformed (ValueError"))
+
+    def test_a_malformed_run_folder_file_is_one_line_naming_the_file_and_the_field(self):
+        for k, (name, relative, content, what) in enumerate(self.MALFORMED):
+            out = self.path(f"run{k}")
+            file = os.path.join(out, relative)
+            os.makedirs(os.path.dirname(file), exist_ok=True)
+            if name == "table1_report":  # its three searches, each without a field
+                for algorithm in ("game", "rmhc", "master"):
+                    with open(os.path.join(out, f"{algorithm}.json"), "w") as f:
+                        json.dump({"trials": [{}]}, f)
+            with open(file, "w") as f:
+                json.dump(content, f)
+            run = script(os.path.join(REPO, "experiments", f"{name}.py"), out)
+            self.assertNotIn("Traceback", run.stderr, name)
+            self.assert_refused(run, name, os.path.join(out, "game.json") if name == "table1_report" else file, what)
+            self.assertIn("field '", run.stderr, name)
+
+    def test_a_trace_of_only_a_header_is_refused_in_one_line(self):
+        with open(self.trace) as f:
+            header = f.readline()
+        with open(self.path("header.jsonl"), "w") as f:
+            f.write(header)
+        self.assert_refused(script(VIEWER, self.path("header.jsonl"), "-o", self.path("page.html")), "keepaway_viewer", self.path("header.jsonl"),
+                            "a header and no steps")
+        self.assert_refused(script(VIEWER, self.trace, "-o", self.path("page.html"), "--max-episodes", "0"), "keepaway_viewer", self.trace,
+                            "no cycle in the first 0 episodes")
+        self.assertFalse(os.path.exists(self.path("page.html")))
+
     def test_a_failed_or_interrupted_write_leaves_the_old_file_and_no_temporary(self):
-        sys.path.insert(0, os.path.join(REPO, "experiments"))
-        try:
-            import script_files
-        finally:
-            sys.path.pop(0)
+        script_files = experiments_module("script_files")
         out = self.path("out.txt")
         with open(out, "w") as f:
             f.write("old")

@@ -343,6 +343,45 @@ class BadInput(Workspace):
             models.predict(np.zeros((3, 2)))
 
 
+    def test_a_count_or_seed_that_is_not_an_integer_is_refused_naming_it_before_any_work(self):
+        data = gamerl.Dataset.load(self.target)
+        for arguments, message in ((dict(threads=1.9), "train_models: threads must be an integer, got 1.9 (float)"),
+                                   (dict(threads=2 ** 40), "train_models: threads must be an integer in [-inf, 2147483647]"),
+                                   (dict(folds=2.7), "train_models: folds must be an integer, got 2.7"),
+                                   (dict(folds=True), "train_models: folds must be an integer, got True"),
+                                   (dict(seed=2 ** 64), "train_models: seed must be a non-negative integer below 2^64"),
+                                   (dict(seed=-1), "train_models: seed must be a non-negative integer below 2^64"),
+                                   (dict(seed=3.0), "train_models: seed must be a non-negative integer below 2^64"),
+                                   (dict(progress="no"), "train_models: progress must be True or False")):
+            with self.assertRaisesRegex((TypeError, ValueError), "^" + re.escape(message), msg=str(arguments)):
+                gamerl.train_models(data, grid=SMALL_GRID, **arguments)
+        models = gamerl.train_models(data, grid={**SMALL_GRID, "learning_rates": [0.01], "epochs": [2]}, folds=0, threads=1, progress=False)
+        source = gamerl.collect(gamerl.make("mc2d", max_episode_steps=100), 2, seed=1)
+        problem = gamerl.MappingProblem(models, source)
+        for arguments, message in ((dict(fes=2.7), "evolve: fes must be an integer, got 2.7"),
+                                   (dict(trials=True), "evolve: trials must be an integer, got True"),
+                                   (dict(trials=2 ** 31), "evolve: trials must be an integer in [1, 2147483647]"),
+                                   (dict(seed=2 ** 64), "evolve: seed must be a non-negative integer below 2^64"),
+                                   (dict(algorithm=5), "evolve: algorithm must be a str, got 5"),
+                                   (dict(settings=[1]), "evolve: settings is a dict")):
+            with self.assertRaisesRegex((TypeError, ValueError), "^" + re.escape(message), msg=str(arguments)):
+                problem.evolve(**arguments)
+        with self.assertRaisesRegex(TypeError, "^fitness: cached must be True or False"):
+            problem.fitness(HAND_CODED, cached="yes")
+
+    def test_a_search_whose_records_exceed_the_memory_is_refused_before_it_starts(self):
+        data = gamerl.Dataset.load(self.target)
+        models = gamerl.train_models(data, grid={**SMALL_GRID, "learning_rates": [0.01], "epochs": [2]}, folds=0, threads=1, progress=False)
+        problem = gamerl.MappingProblem(models, gamerl.collect(gamerl.make("mc2d", max_episode_steps=100), 2, seed=1))
+        with self.assertRaisesRegex(ValueError, r"^evolve: about \S+ GiB \(1000 trials' records with a trace value per FE, "
+                                                r"4611686018427387904 FEs each\), more than this machine's .*; lower fes or trials$"):
+            problem.evolve(fes=2 ** 62, trials=1000)
+        message = cli_error("evolve", "--models", self.target, "--source", self.target, "--fes", str(2 ** 62), "--trials", "1000")
+        self.assertTrue(message.startswith("evolve: about "), message)  # the CLI's refusal, in its words
+        self.assertTrue(message.endswith("; lower --fes or --trials"), message)
+        self.assertEqual(len(problem.evolve(fes=20, trials=1)["trials"]), 1)  # a search that fits runs
+
+
 class DataImportFiles(Workspace):
     """`game data import` reads .npz files strictly and as data: each bad file one line, exit 2."""
 
