@@ -271,7 +271,8 @@ class EnvRobustness(unittest.TestCase):
                               (lambda: gamerl.collect(gamerl.make("mc2d"), True), "collect: episodes must be an integer, got True"),
                               (lambda: gamerl.collect(gamerl.make("mc2d"), 1, seed=2 ** 64), "collect: seed must be"),
                               (lambda: gamerl.collect(gamerl.make("mc2d"), 1, seed=-2), "collect: seed must be"),
-                              (lambda: mc.step(True), "step: an action is an integer, got True")):
+                              (lambda: mc.step(True), "step: an action is an integer, got True"),
+                              (lambda: mc.step(2 ** 70), f"mc2d: action {2 ** 70} out of range 0..2")):
             with self.assertRaisesRegex((TypeError, ValueError), "^" + re.escape(message), msg=message):
                 call()
         self.assertEqual(gamerl.derive_seed(np.uint64(2 ** 64 - 1), gamerl.EPISODE_STREAM, np.int32(3)),
@@ -283,7 +284,8 @@ class EnvRobustness(unittest.TestCase):
                            (lambda: gamerl.make("keepaway-3v2", pixels_per_metre=None), "pixels_per_metre"),
                            (lambda: gamerl.make("keepaway-3v2").fixed_policy(3, 1), "name"),
                            (lambda: gamerl.derive_seed("1", 2), "base"), (lambda: gamerl.load_models(5), "models path"),
-                           (lambda: gamerl.Dataset.load(None), "dataset path"), (lambda: gamerl.make("mc2d").reset(seed="1"), "seed")):
+                           (lambda: gamerl.Dataset.load(None), "dataset path"), (lambda: gamerl.make("mc2d").reset(seed="1"), "seed"),
+                           (lambda: gamerl.collect("mc2d", 1), "env"), (lambda: gamerl.collect(gamerl.make("mc2d"), 1, task="mc2d"), "task")):
             with self.assertRaises((TypeError, ValueError), msg=name) as raised:
                 call()
             message = str(raised.exception)

@@ -41,8 +41,12 @@ def collect(env, episodes, policy=None, seed=None, task=None):
     """`episodes` whole episodes of `env` (until terminated or truncated), policy(obs) -> action
     deciding (random actions without one). A policy's action outside the action space raises
     ValueError; so does an observation outside the task's bounds (Dataset.from_arrays's check)."""
+    if not all(hasattr(env, a) for a in ("reset", "step", "observation_space", "action_space", "unwrapped")):
+        raise TypeError(f"collect: env is a Gymnasium env (reset, step, observation_space, action_space), got {type(env).__name__}")
     episodes = arguments.integer(episodes, "episodes", "collect", 1)
     seed = arguments.seed(seed, "collect", optional=True)
+    if task is not None and not isinstance(task, Task):
+        raise TypeError(f"collect: task is a gamerl.Task or None, got {type(task).__name__}")
     if task is None:
         task = _default_task(env)
     _check_spaces(env, task)

@@ -161,7 +161,7 @@ class KeepawayEnv(ReplayedState, AECEnv):
         observation, seeded as `game env rollout --policy NAME --seed S` seeds them with
         derive_seed(S, AGENT_STREAM)."""
         keeper = _envs.FixedKeeper(arguments.name(name, "name", "fixed_policy"), self._task, arguments.seed(seed, "fixed_policy"))
-        return lambda observation: keeper.choose(self._task.decider, observation, self._task.cycle)
+        return lambda observation: keeper.choose(self._task.decider, np.asarray(observation, dtype=np.float64).reshape(-1), self._task.cycle)
 
     def play_episode(self, policy, seed=None):
         """One whole episode through the AEC protocol, `policy(observation) -> action` deciding

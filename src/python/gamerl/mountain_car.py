@@ -62,6 +62,8 @@ class MountainCarEnv(ReplayedState, Env):
 
     def step(self, action):
         action = as_action(action)
+        if not 0 <= action < self.action_space.n:  # C++'s words, for an action past int64 too
+            raise ValueError(f"{self.name}: action {action} out of range 0..{self.action_space.n - 1}")
         obs, reward, terminated, truncated = self._env.step(action)
         self._episode[1].append(action)
         return obs, reward, terminated, truncated, {}
