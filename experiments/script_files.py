@@ -71,33 +71,32 @@ def _field_name(where, key):
     return f"{where}[{key}]" if isinstance(key, int) else f"{where}.{key}" if where else str(key)
 
 
-class _Object(dict):
-    """A JSON object of an input: a missing field is a FileRuleError naming the file and the
-    field; each field read is remembered (_last_read)."""
+class _Named:
+    """A JSON object or array of an input that knows its file and field: a missing field is a
+    FileRuleError naming both; each field read is remembered (_last_read)."""
 
-    def __getitem__(self, key):
+    def _read(self, key, read, missing=""):
         where = _field_name(self._where, key)
         try:
-            value = dict.__getitem__(self, key)
-        except KeyError:
-            raise FileRuleError(self._file, f"field '{where}' is missing") from None
+            value = read(self, key)
+        except (KeyError, IndexError):
+            raise FileRuleError(self._file, f"field '{where}' is missing{missing}") from None
         _last_read[:] = [self._file, where]
         return value
 
 
-class _Array(list):
-    """A JSON array of objects or arrays of an input, its items named as _Object's fields are."""
+class _Object(_Named, dict):
+    def __getitem__(self, key):
+        return self._read(key, dict.__getitem__)
+
+
+class _Array(_Named, list):
+    """An array of objects or arrays (one of numbers or strings stays a plain list)."""
 
     def __getitem__(self, index):
         if not isinstance(index, int):
-            return list.__getitem__(self, index)
-        where = _field_name(self._where, index)
-        try:
-            value = list.__getitem__(self, index)
-        except IndexError:
-            raise FileRuleError(self._file, f"field '{where}' is missing (the array has {len(self)} items)") from None
-        _last_read[:] = [self._file, where]
-        return value
+            return list.__getitem__(self, index)  # a slice
+        return self._read(index, list.__getitem__, f" (the array has {len(self)} items)")
 
 
 def _named(value, path, where):
