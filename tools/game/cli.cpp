@@ -53,15 +53,16 @@ bool is_finite_decimal(const std::string& text) {
   return std::isfinite(value) && !(errno == ERANGE && std::fabs(value) > 1);
 }
 
-// Adds to every numeric option of `app` and its subcommands, before CLI11 converts the text,
-// the check that it has one of the forms above: "--threshold nan" or "--fes 0x10" is refused
+// Adds to every numeric option of `app` and its subcommands, before CLI11 converts the text
+// and before the option's own checks (a transform runs first and may rewrite the text), the
+// check that it has one of the forms above: "--threshold nan" or "--fes 0x10" is refused
 // with the flag and the text ("--fes: '0x10' is not a decimal integer").
 void require_decimal_numbers(CLI::App& app) {
   for (CLI::Option* option : app.get_options()) {
     const std::string type = option->get_type_name();
     const bool is_unsigned = type.rfind("UINT", 0) == 0, is_integer = is_unsigned || type.rfind("INT", 0) == 0;
     if (is_integer)
-      option->check(CLI::Validator(
+      option->transform(CLI::Validator(
           [is_unsigned](std::string& text) {
             if (!is_decimal_integer(text, !is_unsigned)) return fmt::format("'{}' is not a decimal integer", text);
             // Leading zeros go (CLI11 would read "010" as octal 8), keeping the sign and one digit.
@@ -71,7 +72,7 @@ void require_decimal_numbers(CLI::App& app) {
           },
           ""));
     else if (type.rfind("FLOAT", 0) == 0)
-      option->check(CLI::Validator(
+      option->transform(CLI::Validator(
           [](std::string& text) { return is_finite_decimal(text) ? std::string() : fmt::format("'{}' is not a finite decimal number", text); }, ""));
   }
   for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) require_decimal_numbers(*command);
