@@ -127,6 +127,7 @@ TEST(RunCli, NumbersOnEveryFlagAreFiniteDecimalsNamedWhenNot) {
   expect_error("env rollout --env mc2d --max-steps +5", "--max-steps: '+5' is not a decimal integer");
   expect_error("--threads 0x2 env info --env mc2d", "--threads: '0x2' is not a decimal integer");
   expect_error("evolve --fes 0b101 --models m.pt --source d.pt", "--fes: '0b101' is not a decimal integer");
+  expect_error("evolve --islands -1 --models m.pt --source d.pt", "--islands must be >= 0 (0: one population per trial), got -1");
   expect_error("stats ranksum --a 0x10,2 --b 3,4", "--a: '0x10' is not a finite number");
   expect_error("agent train --env mc2d --episodes 1 --tiles 0x8", "--tiles: '0x8' is not an integer");
   // Leading zeros are decimal (not octal), and a decimal real with an exponent is a number.

@@ -367,7 +367,7 @@ TEST(Sizes, CountsThatCannotFitInMemoryOrEndAreRefusedUpFront) {
   if (game::machine_memory_bytes() < 89ULL << 30)  // a bigger machine holds this curve
     expect_error("agent train --env mc2d --episodes 2000000000 --out " + dir.file("a.agent"),
                  "agent train: about 89.4 GiB (the learning curve of 2000000000 episodes, twice)");
-  expect_error("agent train --env keepaway-3v2 --hours inf --out " + dir.file("k.agent"), "--hours must be a number of simulated hours in (0, 100000], got inf");
+  expect_error("agent train --env keepaway-3v2 --hours inf --out " + dir.file("k.agent"), "--hours: 'inf' is not a finite decimal number");
   expect_error("data collect --env keepaway-3v2 --random --hours 1e9 --out " + out, "--hours must be a number of simulated hours in (0, 100000]");
   EXPECT_FALSE(fs::exists(out));
   // An experiment whose datasets or search traces cannot fit is refused before it makes a folder.

@@ -346,7 +346,7 @@ class BadInput(Workspace):
     def test_a_count_or_seed_that_is_not_an_integer_is_refused_naming_it_before_any_work(self):
         data = gamerl.Dataset.load(self.target)
         for arguments, message in ((dict(threads=1.9), "train_models: threads must be an integer, got 1.9 (float)"),
-                                   (dict(threads=2 ** 40), "train_models: threads must be an integer in [-inf, 2147483647]"),
+                                   (dict(threads=2 ** 40), "train_models: threads must be <= 2147483647, got 1099511627776"),
                                    (dict(folds=2.7), "train_models: folds must be an integer, got 2.7"),
                                    (dict(folds=True), "train_models: folds must be an integer, got True"),
                                    (dict(seed=2 ** 64), "train_models: seed must be a non-negative integer below 2^64"),
@@ -360,7 +360,7 @@ class BadInput(Workspace):
         problem = gamerl.MappingProblem(models, source)
         for arguments, message in ((dict(fes=2.7), "evolve: fes must be an integer, got 2.7"),
                                    (dict(trials=True), "evolve: trials must be an integer, got True"),
-                                   (dict(trials=2 ** 31), "evolve: trials must be an integer in [1, 2147483647]"),
+                                   (dict(trials=2 ** 31), "evolve: trials must be <= 2147483647, got 2147483648"),
                                    (dict(seed=2 ** 64), "evolve: seed must be a non-negative integer below 2^64"),
                                    (dict(algorithm=5), "evolve: algorithm must be a str, got 5"),
                                    (dict(settings=[1]), "evolve: settings is a dict")):

@@ -153,6 +153,8 @@ void run_island_evolve(const EvolveOptions& o, const GlobalOptions& global) {
 void run_evolve(const EvolveOptions& o, const GlobalOptions& global) {
   if (o.trials < 1) throw InputError(fmt::format("--trials must be >= 1, got {}", o.trials));
   if (o.fes < 1) throw InputError(fmt::format("--fes must be >= 1, got {}", o.fes));
+  // (CLI11's own range check printed its bound, 1.8e308, in 300 digits.)
+  if (o.islands.islands < 0) throw InputError(fmt::format("--islands must be >= 0 (0: one population per trial), got {}", o.islands.islands));
   check_file_options({{"--models", o.models}, {"--source", o.source}, {"--target", o.target}, {"--agent", o.agent}}, {{"--out", o.out}});
   refuse_oversized_search(o.trials, o.fes, "evolve", "lower --fes or --trials");
   if (o.islands.islands > 0) return run_island_evolve(o, global);
@@ -251,8 +253,7 @@ void register_search_commands(CLI::App& app, const GlobalOptions& global, Comman
   evolve
       ->add_option("--islands", e->islands.islands,
                    "GAME as an island model: this many populations of --pop in a ring, --fes counted over all of them (under mpirun, "
-                   "island i runs on rank i mod K; the result does not depend on K); JSON: every island's trace and the migrations")
-      ->check(CLI::PositiveNumber);
+                   "island i runs on rank i mod K; the result does not depend on K); JSON: every island's trace and the migrations");
   evolve->add_option("--migration-interval", e->islands.interval, "Island model: generations between migrations of each island's best")
       ->capture_default_str();
   table.add(evolve, [e, &global] { run_evolve(*e, global); });

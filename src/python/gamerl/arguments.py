@@ -27,9 +27,10 @@ def integer(value, name, where, low=None, high=INT_MAX):
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
         raise _type_error(where, name, "an integer", value)
     value = operator.index(value)
-    if (low is not None and value < low) or (high is not None and value > high):
-        bounds = f"[{'-inf' if low is None else low}, {'inf' if high is None else high}]"
-        raise ValueError(f"{where}: {name} must be an integer in {bounds}, got {value}")
+    if low is not None and value < low:
+        raise ValueError(f"{where}: {name} must be >= {low}, got {value}")
+    if high is not None and value > high:
+        raise ValueError(f"{where}: {name} must be <= {high}, got {value}")
     return value
 
 
