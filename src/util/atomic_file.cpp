@@ -4,8 +4,9 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <ext/stdio_filebuf.h>  // an ostream on the temporary's descriptor
 #include <filesystem>
-#include <fstream>
+#include <ostream>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -101,16 +102,19 @@ void write_file_atomically(const std::string& path, const std::function<void(std
   const int cleanup = remove_on_interrupt(temporary.c_str());
   const WriteFault fault = next_write_fault();
   try {
-    std::ofstream out(temporary, binary ? std::ios::binary | std::ios::trunc : std::ios::trunc);
-    if (!out) throw IoError(path + ": cannot open for writing: " + std::strerror(errno));
+    // Made new (O_EXCL) and never through a link (O_NOFOLLOW): something planted at the
+    // temporary's name is refused, not written through.
+    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+    if (fd < 0) throw IoError(path + ": cannot open for writing: " + std::strerror(errno));
+    __gnu_cxx::stdio_filebuf<char> file(fd, std::ios::out | (binary ? std::ios::binary : std::ios::openmode{}));
+    std::ostream out(&file);
     write(out);
     out.flush();
     if (fault == WriteFault::full_disk) {
       errno = ENOSPC;
       out.setstate(std::ios::badbit);
     }
-    if (!out) throw IoError(path + ": write failed: " + std::strerror(errno));
-    out.close();
+    if (!out || file.close() == nullptr) throw IoError(path + ": write failed: " + std::strerror(errno));
     if (fault == WriteFault::kill) ::kill(::getpid(), SIGKILL);
     if (std::rename(temporary.c_str(), path.c_str()) != 0) throw IoError(path + ": cannot rename the temporary file into place: " + std::strerror(errno));
   } catch (...) {
