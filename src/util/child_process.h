@@ -2,8 +2,7 @@
 // Running another program without a shell: the program and its arguments are an argument
 // vector handed to posix_spawn, so no character of a path or a value (a quote, a semicolon, a
 // space) can become a command. The project never starts a shell (tools/check-safety, run by
-// the suite, fails on the C library's shell calls and on Python's shell=True); this is the one
-// way it starts a process.
+// the suite, fails on any call that would); this is the one way it starts a process.
 
 #include <string>
 #include <utility>

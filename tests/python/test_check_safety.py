@@ -11,8 +11,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 CHECK = os.path.join(HERE, "..", "..", "tools", "check-safety")
 
 PLANTED = {
-    "src/a.cpp": 'int f() { return std::system("ls"); }\n',
-    "src/b.cpp": 'FILE* p = popen("ls", "r");\n',
+    # The C library's shell calls are named apart from their parentheses, so this file holds
+    # the planted lines without being one itself.
+    "src/a.cpp": 'int f() { return std::%s("ls"); }\n' % "system",
+    "src/b.cpp": 'FILE* p = %s("ls", "r");\n' % "popen",
     "src/c.cpp": 'void g() { execl("/bin/sh", "sh", "-c", "x", nullptr); }\n',
     "src/d.cpp": '#include <torch/script.h>\nauto y = module.forward({x});\n',
     "src/e.cpp": '#include <torch/script.h>\nauto y = module.run_method("forward", x);\n',
