@@ -22,9 +22,13 @@ def _type_error(where, name, expected, value):
     return TypeError(f"{where}: {name} must be {expected}, got {value!r} ({type(value).__name__})")
 
 
+def _is_integer(value):
+    return isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_))
+
+
 def integer(value, name, where, low=None, high=INT_MAX):
     """`value` as an int, refused unless it is an integer in [low, high] (a bound of None: open)."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+    if not _is_integer(value):
         raise _type_error(where, name, "an integer", value)
     value = operator.index(value)
     if low is not None and value < low:
@@ -38,7 +42,7 @@ def seed(value, where, name="seed", optional=False):
     """A seed as an int in [0, 2^64 - 1] (None passes where `optional`)."""
     if value is None and optional:
         return None
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+    if not _is_integer(value):
         expected = "a non-negative integer below 2^64" + (" or None" if optional else "")
         raise ValueError(f"{where}: {name} must be {expected}, got {value!r} ({type(value).__name__})")
     value = operator.index(value)
