@@ -58,11 +58,21 @@ void check_run_memory(const TransferDomain& domain, const std::vector<SearchPlan
                        "lower the episode counts, search_fes or search_trials");
 }
 
-// The datasets: each made by the domain unless its file is there.
-void dataset_stages(TransferDomain& domain, const fs::path& out, const ExperimentProgress& report) {
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The datasets: each made by the domain unless its file is there. Returns the wall seconds of
+// each ({"source": ..., "target": ...}; 0 for a file already there): they grow with different
+// settings (source hours, target episodes), which a projection of the run's cost tells apart.
+nlohmann::json dataset_stages(TransferDomain& domain, const fs::path& out, const ExperimentProgress& report) {
   const fs::path source_file = out / "d_source.pt", agent_file = out / domain.source_agent_file(), target_file = out / "d_target.pt";
+  auto start = std::chrono::steady_clock::now();
   if (!fs::exists(source_file) || !fs::exists(agent_file)) domain.make_source(source_file, agent_file, report);
+  const double source = seconds_since(start);
+  start = std::chrono::steady_clock::now();
   if (!fs::exists(target_file)) save_dataset(target_file.string(), domain.make_target(report));
+  return {{"source", source}, {"target", seconds_since(start)}};
 }
 
 // Every rank takes part in the grid search (its cross-validation spreads over the ranks); the
@@ -187,9 +197,8 @@ TrialFiles transfer_stage(Cluster& ranks, const TransferDomain& domain, const st
 class StageClock {
  public:
   void lap(const std::string& stage) {
-    const auto now = std::chrono::steady_clock::now();
-    seconds_[stage] = std::chrono::duration<double>(now - last_).count();
-    last_ = now;
+    seconds_[stage] = seconds_since(last_);
+    last_ = std::chrono::steady_clock::now();
   }
   const nlohmann::json& seconds() const { return seconds_; }
 
@@ -211,10 +220,11 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
   check_run_memory(domain, plans);
   StageClock clock;
   std::optional<RunFolderLock> lock;  // held by the root until the run ends or fails
+  nlohmann::json dataset_seconds = {{"source", 0.0}, {"target", 0.0}};
   on_root(ranks, [&] {
     lock.emplace(out);
     claim_run_folder(out, {{"experiment", domain.name()}, {"config", domain.config_json()}}, options, {"search", "transfer"});
-    dataset_stages(domain, out, report);
+    dataset_seconds = dataset_stages(domain, out, report);
   });
   clock.lap("datasets");
   models_stage(ranks, domain, out, report);
@@ -254,7 +264,7 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
   }
   // The stages the root runs alone (datasets, summary, report) beside the whole: the serial
   // fraction that bounds what more ranks can give (Amdahl), measured.
-  nlohmann::json timings = {{"seconds", clock.seconds()}, {"threads", options.threads}};
+  nlohmann::json timings = {{"seconds", clock.seconds()}, {"dataset_seconds", dataset_seconds}, {"threads", options.threads}};
   double total = 0, serial = 0;
   for (const auto& [stage, seconds] : clock.seconds().items()) {
     total += seconds.get<double>();
