@@ -182,6 +182,10 @@ endif()
 add_test(NAME reports.MarkdownText COMMAND /usr/bin/python3 -m unittest -v test_report_text WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
 set_tests_properties(reports.MarkdownText PROPERTIES TIMEOUT 60 LABELS unit ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
+# The scaling benchmark's work units and K-rank projection (experiments/bench/scaling.py).
+add_test(NAME bench.ScalingProjection COMMAND /usr/bin/python3 -m unittest -v test_scaling_projection WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+set_tests_properties(bench.ScalingProjection PROPERTIES TIMEOUT 60 LABELS unit ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
 # tools/check-safety over the repository (no shell, no code from a file), and the check's own
 # test that it finds each planted kind of call.
 add_test(NAME safety.CheckSafety COMMAND /usr/bin/python3 -m unittest -v test_check_safety WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
