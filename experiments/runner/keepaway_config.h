@@ -18,8 +18,9 @@
 //              "fes": 667}, "map-elites": {}} (registered names, search/searcher_factory.h, and
 //              a searcher's own "fes"/"trials", searcher_config.h; MASTER is refused: 4 x 3 x
 //              13^19 single action evaluations);
-//   transfer_trials 30, threshold_seconds 9, threshold_window 1000 (episodes), max_hours 30
-//              (a trial that has not reached the threshold by then is "never reached");
+//   transfer_trials 30, threshold_seconds 9, threshold_window 1000 (episodes), max_hours 40
+//              (a trial that has not reached the threshold by then is "never reached"; 9 s and
+//              40 h by the paper's rule on 4v3-full per-keeper learners, docs/results.md);
 //   weight_scale 1 (the transferred weights' factor; 1 = the paper's copy);
 //   cmac_transfer "jmlr2007" (Taylor, Stone & Liu's rho_CMAC, transfer/cmac_weight_transfer.h)
 //              or "copy" (the tile-by-tile copy this project ran before);
@@ -55,7 +56,7 @@ struct KeepawayExperimentConfig {
   int transfer_trials = 30;
   double threshold_seconds = 9.0;
   int threshold_window = 1000;
-  double max_hours = 30.0;
+  double max_hours = 40.0;
   double weight_scale = 1.0;
   std::string cmac_transfer = "jmlr2007";
   double curve_step_hours = 0.25;
