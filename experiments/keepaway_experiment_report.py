@@ -65,7 +65,8 @@ def table2_lines(summary):
                      f"| {row['best_fitness_mean']:.5f} | {paper_range} | {row['mean_fes_to_best']:.1f}{paper_fes} "
                      f"| {row['mean_comparisons_to_best']:.1f}{paper_cmp} | {row['mean_network_tuples_to_best']:.3g} "
                      f"| {row['found_best']} | {row['distinct_source_actions']} |")
-    lines += ["", f"Hand-coded mapping: fitness {summary['hand_coded_fitness']:.5f} (paper {summary['paper_hand_coded_fitness']:.5f}). "
+    paper_hand = summary["paper_hand_coded_fitness"]  # null beside any pair but the paper's 3v2 -> 4v3
+    lines += ["", f"Hand-coded mapping: fitness {summary['hand_coded_fitness']:.5f}" + (f" (paper {paper_hand:.5f})" if paper_hand is not None else "") + ". "
               f"MASTER cannot run here: {summary['master_count']:.3g} single action evaluations.", ""]
     for row in summary["table2"]:
         lines.append(f"- best of {name(row['algorithm'])}: {md.code(row['best_mapping'])}")

@@ -78,8 +78,12 @@ TEST_F(KeepawayExperiment, TinyRunHasEveryStageTableTwoBothFiguresAndAllHypothes
                            "report.md", "figure2.png", "figure4.png"})
     EXPECT_TRUE(fs::exists(out / file)) << file;
   const nlohmann::json summary = json_of(out / "summary.json");
+  // The paper's pair (3v2 -> 4v3) stands beside the paper's figures; another pair's summary
+  // holds none (null), as its report shows.
+  EXPECT_EQ(summary["paper_hand_coded_fitness"], 0.99427);
   // Table II from the search files: best fitness range and mean FEs to the best.
   for (const auto& row : summary["table2"]) {
+    EXPECT_EQ(row["paper"].is_object(), row["algorithm"] == "game" || row["algorithm"] == "rmhc") << row["algorithm"];
     const nlohmann::json search = json_of(out / "search" / (row["algorithm"].get<std::string>() + ".json"));
     double lo = 2, hi = -1, fes = 0;
     for (const auto& t : search["trials"]) {

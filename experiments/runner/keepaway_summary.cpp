@@ -1,4 +1,4 @@
-// The Keepaway summary (KeepawayDomain::summarize): Table II beside the paper's, the transfer
+// The Keepaway summary (KeepawayDomain::summarize): Table II beside the paper's (3v2 -> 4v3 only), the transfer
 // agents' times to threshold in simulated hours with jump starts and mean curves (Figure 4),
 // the rank-sum tests and H1-H5 in the paper's words. MASTER cannot run here, so the parts of
 // H1, H2 and H4 that name it compare with its count instead, or are said to be untestable.
@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "envs/keepaway/keepaway_config.h"
 #include "experiments/runner/keepaway_domain.h"
 #include "experiments/runner/search_objectives.h"
 #include "experiments/runner/search_summary.h"
@@ -30,11 +31,18 @@ const nlohmann::json& paper_table2() {
 }
 constexpr double kPaperHandCodedFitness = 0.99427;
 
+// Whether the run is the paper's 3 vs 2 -> 4 vs 3 (any field or perception): the paper's
+// figures stand beside no other pair's (a 5v4 -> 7v6 run would be read against 4v3's).
+bool is_paper_pair(const std::string& source_env, const std::string& target_env) {
+  const keepaway::KeepawayConfig from = keepaway::parse_keepaway_name(source_env), to = keepaway::parse_keepaway_name(target_env);
+  return from.keepers == 3 && from.takers == 2 && to.keepers == 4 && to.takers == 3;
+}
+
 int distinct_source_actions(const IntertaskMapping& m) { return static_cast<int>(std::set<int>(m.action.begin(), m.action.end()).size()); }
 
 // Table II: the generic rows with each searcher's range, network-tuple cost, best mapping by
 // name and its number of distinct source actions, beside the paper's figures.
-nlohmann::json table2(const ExperimentData& data) {
+nlohmann::json table2(const ExperimentData& data, bool paper_pair) {
   nlohmann::json table = search_table(data);
   for (auto& row : table) {
     const std::string name = row["algorithm"];
@@ -53,7 +61,7 @@ nlohmann::json table2(const ExperimentData& data) {
                 {"best_mapping", top["description"]},
                 {"best_genes", mapping.id()},
                 {"distinct_source_actions", distinct_source_actions(mapping)},
-                {"paper", paper_table2().contains(name) ? paper_table2()[name] : nlohmann::json(nullptr)}});
+                {"paper", paper_pair && paper_table2().contains(name) ? paper_table2()[name] : nlohmann::json(nullptr)}});
   }
   return table;
 }
@@ -180,7 +188,8 @@ Hypotheses hypotheses(const ExperimentData& data, const nlohmann::json& table, c
 }  // namespace
 
 nlohmann::json KeepawayDomain::summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const {
-  const nlohmann::json table = table2(data);
+  const bool paper_pair = is_paper_pair(config_.source_env, config_.target_env);
+  const nlohmann::json table = table2(data, paper_pair);
   const Hypotheses h = hypotheses(data, table, agents, hours_to_threshold(agents, trials));
   return {{"experiment", name()},
           {"config", config_.to_json()},
@@ -188,7 +197,7 @@ nlohmann::json KeepawayDomain::summarize(const ExperimentData& data, const std::
           {"source_tuples", data.source.size()},
           {"target_tuples", data.target.size()},
           {"hand_coded_fitness", agents[1].fitness},
-          {"paper_hand_coded_fitness", kPaperHandCodedFitness},
+          {"paper_hand_coded_fitness", paper_pair ? nlohmann::json(kPaperHandCodedFitness) : nlohmann::json(nullptr)},
           {"hand_coded_mapping", describe(*agents[1].mapping, data.source.task, data.models.bank.task())},
           {"master_count", MasterSearch::count(data.fitness.space())},
           {"table2", table},
