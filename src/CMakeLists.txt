@@ -27,7 +27,7 @@ target_link_libraries(game_rl PUBLIC game_envs game_util fmt::fmt nlohmann_json:
 
 # Transition datasets: collecting and splitting are plain C++; the file format and the
 # tensor view are the torch side.
-add_library(game_data STATIC data/transition_dataset.cpp data/collect.cpp data/split.cpp data/dataset_arrays.cpp data/npy_file.cpp data/npz_dataset.cpp)
+add_library(game_data STATIC data/transition_dataset.cpp data/collect.cpp data/dataset_bytes.cpp data/split.cpp data/dataset_arrays.cpp data/npy_file.cpp data/npz_dataset.cpp)
 target_link_libraries(game_data PUBLIC game_rl game_envs game_util fmt::fmt)
 add_library(game_data_torch STATIC data/dataset_file.cpp data/dataset_tensors.cpp data/plain_pickle.cpp data/pickle_scan.cpp)
 target_link_libraries(game_data_torch PUBLIC game_data ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)

@@ -12,6 +12,7 @@
 #include <torch/torch.h>
 
 #include "data/collect.h"
+#include "data/dataset_bytes.h"
 #include "data/dataset_file.h"
 #include "data/dataset_tensors.h"
 #include "data/split.h"
@@ -44,6 +45,48 @@ TEST(Collect, RandomTuplesFollowTheEnvironment) {
   const auto counts = data.action_counts();
   for (long c : counts) EXPECT_NEAR(c, 120, 40);
   EXPECT_EQ(collect_random(*env, 3, 5).states, data.states);
+}
+
+void expect_same_rows(const TransitionDataset& a, const TransitionDataset& b) {
+  EXPECT_EQ(a.task, b.task);
+  EXPECT_EQ(std::tie(a.seed, a.collection, a.episodes, a.transition), std::tie(b.seed, b.collection, b.episodes, b.transition));
+  EXPECT_EQ(a.states, b.states);
+  EXPECT_EQ(a.actions, b.actions);
+  EXPECT_EQ(a.rewards, b.rewards);
+  EXPECT_EQ(a.next_states, b.next_states);
+  EXPECT_EQ(a.terminated, b.terminated);
+  EXPECT_EQ(a.durations, b.durations);
+}
+
+// A random exploration's episodes are independent work (each draws its own actions): collected
+// in parts of any size, on any process, and joined in order, they give the rows of one run,
+// which is what lets the pipeline spread D_target over the ranks.
+TEST(Collect, AnExplorationInPartsGivesTheRowsOfOneRun) {
+  for (const auto& [task, transition] : {std::pair<std::string, TransitionKind>{"mc3d", TransitionKind::Decision},
+                                         {"keepaway-3v2", TransitionKind::Decision},
+                                         {"keepaway-4v3-full", TransitionKind::Cycle}}) {
+    SCOPED_TRACE(task);
+    const CollectionPlan plan{7, 0.0, 11, transition, "random"};
+    auto process = make_decision_process(task, {300});
+    RandomDecisions random(process->spec().num_actions(), plan.seed);
+    const TransitionDataset whole = collect(*process, random, plan);
+    ASSERT_GT(whole.size(), 7u);
+    for (long per_part : {1L, 3L, 7L, 50L}) {
+      SCOPED_TRACE(per_part);
+      std::vector<TransitionDataset> parts;
+      for (long k = 0; k < exploration_parts(plan, per_part); ++k) {
+        auto own = make_decision_process(task, {300});  // a part runs on its own copy of the task, as on another rank
+        parts.push_back(rows_from_bytes(rows_to_bytes(collect_part(*own, plan, per_part, k)), dataset_of(own->spec(), plan)));
+      }
+      EXPECT_EQ(static_cast<long>(parts.size()), (7 + per_part - 1) / per_part);
+      expect_same_rows(join_parts(parts), whole);
+    }
+  }
+  // Each episode's actions are its own: episode 1 alone is not episode 0's actions again.
+  auto process = make_decision_process("mc3d", {300});
+  const CollectionPlan plan{2, 0.0, 11, TransitionKind::Decision, "random"};
+  const TransitionDataset first = collect_part(*process, plan, 1, 0), second = collect_part(*process, plan, 1, 1);
+  EXPECT_NE(first.actions, second.actions);
 }
 
 TEST(Collect, TrainingWhileRecordingLearns) {

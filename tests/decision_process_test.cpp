@@ -45,14 +45,14 @@ TEST(DecisionProcess, EveryRegisteredTaskMakesOne) {
 }
 
 TEST(Collect, MountainCarThroughTheDecisionProcessIsTheStepLoop) {
-  // The loop every earlier dataset was recorded with: random actions from their own stream,
-  // one tuple a step.
+  // The plain step loop: episode i from its own start seed, its random actions from its own
+  // stream (so episodes are independent work), one tuple a step.
   const std::uint64_t seed = 11;
   auto env = make_environment("mc2d", {300});
   TransitionDataset expected;
-  Rng actions(derive_seed(seed, RandomDecisions::kRandomActionStream));
   StepResult step;
   for (int i = 0; i < 3; ++i) {
+    Rng actions(derive_seed(seed, RandomDecisions::kRandomActionStream, static_cast<std::uint64_t>(i)));
     std::vector<double> state = env->reset(derive_seed(seed, kEpisodeStream, static_cast<std::uint64_t>(i)));
     while (true) {
       const int a = static_cast<int>(actions.below(3));

@@ -1,5 +1,7 @@
 #include "data/collect.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "envs/mdp_decision_process.h"
@@ -51,15 +53,20 @@ void record_decisions(DecisionProcess& process, DecisionPolicy& policy, Transiti
 
 }  // namespace
 
+TransitionDataset dataset_of(const TaskSpec& task, const CollectionPlan& plan) {
+  TransitionDataset data;
+  data.task = task;
+  data.seed = plan.seed;
+  data.collection = plan.collection;
+  data.transition = transition_kind_name(plan.transition);
+  return data;
+}
+
 TransitionDataset collect(DecisionProcess& process, DecisionPolicy& policy, const CollectionPlan& plan, const EpisodeProgress& progress) {
   if (plan.episodes <= 0 && plan.simulated_hours <= 0) throw InputError("a collection needs a number of episodes or of simulated hours");
   if (plan.simulated_hours > 0 && process.seconds_per_step() <= 0)
     throw InputError(fmt::format("{} counts no simulated time: give a number of episodes", process.spec().name));
-  TransitionDataset data;
-  data.task = process.spec();
-  data.seed = plan.seed;
-  data.collection = plan.collection;
-  data.transition = transition_kind_name(plan.transition);
+  TransitionDataset data = dataset_of(process.spec(), plan);
   if (plan.transition == TransitionKind::Cycle) {
     const double rate = process.reward_per_step();
     process.set_base_step_observer([&](const BaseStepTransition& t) { data.add(*t.state, t.action, rate, *t.next_state, t.terminated, 1); });
@@ -70,7 +77,7 @@ TransitionDataset collect(DecisionProcess& process, DecisionPolicy& policy, cons
   for (long i = 0; plan.episodes <= 0 || i < plan.episodes; ++i) {
     if (budget_steps > 0 && steps >= budget_steps) break;
     policy.begin_episode();
-    process.reset(derive_seed(plan.seed, kEpisodeStream, static_cast<std::uint64_t>(i)));
+    process.reset(derive_seed(plan.seed, kEpisodeStream, static_cast<std::uint64_t>(plan.first_episode + i)));
     if (plan.transition == TransitionKind::Decision) {
       for (auto& p : pending) p.open = false;
       record_decisions(process, policy, data, pending);
@@ -84,6 +91,39 @@ TransitionDataset collect(DecisionProcess& process, DecisionPolicy& policy, cons
   }
   process.set_base_step_observer({});
   return data;
+}
+
+long exploration_parts(const CollectionPlan& plan, long per_part) {
+  if (plan.episodes <= 0 || plan.simulated_hours > 0) throw ProgrammingError("an exploration in parts needs a number of episodes and no hours");
+  if (per_part < 1) throw ProgrammingError(fmt::format("an exploration part needs at least one episode, got {}", per_part));
+  return (plan.episodes + per_part - 1) / per_part;
+}
+
+TransitionDataset collect_part(DecisionProcess& process, const CollectionPlan& plan, long per_part, long part) {
+  if (part < 0 || part >= exploration_parts(plan, per_part)) throw ProgrammingError(fmt::format("exploration part {} out of range", part));
+  CollectionPlan mine = plan;
+  mine.first_episode = plan.first_episode + part * per_part;
+  mine.episodes = std::min(per_part, plan.episodes - part * per_part);
+  RandomDecisions policy(process.spec().num_actions(), plan.seed, mine.first_episode);
+  return collect(process, policy, mine);
+}
+
+TransitionDataset join_parts(const std::vector<TransitionDataset>& parts) {
+  if (parts.empty()) throw ProgrammingError("join_parts: no parts");
+  TransitionDataset all = parts.front();
+  all.episodes = 0;
+  for (const TransitionDataset* p = parts.data(); p != parts.data() + parts.size(); ++p) {
+    if (p != parts.data()) {
+      all.states.insert(all.states.end(), p->states.begin(), p->states.end());
+      all.actions.insert(all.actions.end(), p->actions.begin(), p->actions.end());
+      all.rewards.insert(all.rewards.end(), p->rewards.begin(), p->rewards.end());
+      all.next_states.insert(all.next_states.end(), p->next_states.begin(), p->next_states.end());
+      all.terminated.insert(all.terminated.end(), p->terminated.begin(), p->terminated.end());
+      all.durations.insert(all.durations.end(), p->durations.begin(), p->durations.end());
+    }
+    all.episodes += p->episodes;
+  }
+  return all;
 }
 
 TransitionDataset collect_random(Environment& env, int episodes, std::uint64_t seed, const EpisodeProgress& progress) {

@@ -33,23 +33,42 @@ struct CollectionPlan {
   std::uint64_t seed = 0;      // episode i starts from derive_seed(seed, kEpisodeStream, i)
   TransitionKind transition = TransitionKind::Decision;
   std::string collection = "random";  // recorded in the file: "random", "train", "agent"
+  long first_episode = 0;             // the index of the first episode run (a part of a larger plan)
 };
+
+// An empty dataset of `task` with the plan's metadata (seed, collection, transition kind): what
+// collect() fills.
+TransitionDataset dataset_of(const TaskSpec& task, const CollectionPlan& plan);
 
 // Runs `policy` on `process` by the plan and records every transition. Throws InputError for
 // a plan without a limit, or simulated hours on a task without simulated time.
 TransitionDataset collect(DecisionProcess& process, DecisionPolicy& policy, const CollectionPlan& plan, const EpisodeProgress& progress = {});
 
-// Uniformly random actions, drawn from their own stream.
+// Uniformly random actions. Episode k (counted by begin_episode from `first_episode`) draws
+// them from its own stream, derive_seed(seed, kRandomActionStream, k), so the episodes of a
+// random exploration are independent work: any split of them, collected apart and joined in
+// order, gives the same rows (collect_in_parts).
 class RandomDecisions final : public DecisionPolicy {
  public:
-  RandomDecisions(int num_actions, std::uint64_t seed) : num_actions_(num_actions), rng_(derive_seed(seed, kRandomActionStream)) {}
+  RandomDecisions(int num_actions, std::uint64_t seed, long first_episode = 0)
+      : num_actions_(num_actions), seed_(seed), next_episode_(first_episode), rng_(derive_seed(seed, kRandomActionStream)) {}
+  void begin_episode() override { rng_ = Rng(derive_seed(seed_, kRandomActionStream, static_cast<std::uint64_t>(next_episode_++))); }
   int choose(int, const std::vector<double>&, long) override { return static_cast<int>(rng_.below(static_cast<std::uint64_t>(num_actions_))); }
   static constexpr std::uint64_t kRandomActionStream = seed_streams::kRandomAction;
 
  private:
   int num_actions_;
+  std::uint64_t seed_;
+  long next_episode_;
   Rng rng_;
 };
+
+// A random exploration of `plan.episodes` episodes (no hours budget) as parts of at most
+// `per_part` episodes: what part k collects (collect_part) on any thread or rank, joined in
+// order (join_parts), equals collect() of the whole plan with RandomDecisions, row for row.
+long exploration_parts(const CollectionPlan& plan, long per_part);
+TransitionDataset collect_part(DecisionProcess& process, const CollectionPlan& plan, long per_part, long part);
+TransitionDataset join_parts(const std::vector<TransitionDataset>& parts);
 
 // Episode i starts from derive_seed(seed, kEpisodeStream, i); actions from their own stream.
 TransitionDataset collect_random(Environment& env, int episodes, std::uint64_t seed, const EpisodeProgress& progress = {});
