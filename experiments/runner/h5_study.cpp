@@ -75,6 +75,11 @@ void H5Study::make_source(const fs::path& dataset, const fs::path& agent, const 
   import_file(from_, out, dataset.filename().string());
 }
 
+// The domain's own exploration, or none where the study reuses a finished run's D_target.
+std::optional<TargetExploration> H5Study::target_exploration() const {
+  return from_.empty() ? domain_->target_exploration() : std::nullopt;
+}
+
 TransitionDataset H5Study::make_target(const ExperimentProgress& progress) {
   if (from_.empty()) return domain_->make_target(progress);
   return load_dataset((fs::path(from_) / "d_target.pt").string());

@@ -44,6 +44,7 @@ class H5Study final : public TransferDomain {
   std::string source_agent_file() const override { return domain_->source_agent_file(); }
   ValueTransfer value_transfer() const override { return domain_->value_transfer(); }
   void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) override;
+  std::optional<TargetExploration> target_exploration() const override;
   TransitionDataset make_target(const ExperimentProgress& progress) override;
   TrainerOptions models_options() const override { return domain_->models_options(); }
   std::vector<SearchPlan> searches() const override { return domain_->searches(); }

@@ -69,12 +69,11 @@ void KeepawayDomain::make_source(const fs::path& dataset, const fs::path& agent_
   save_dataset(dataset.string(), data);
 }
 
-TransitionDataset KeepawayDomain::make_target(const ExperimentProgress& progress) {
-  progress(fmt::format("target: {} random episodes of {}", config_.target_episodes, config_.target_env), 0, 1);
-  auto process = make_decision_process(config_.target_env);
-  const std::uint64_t seed = derive_seed(config_.seed, seed_streams::kTargetExploration);
-  RandomDecisions random(process->spec().num_actions(), seed);
-  return collect(*process, random, {config_.target_episodes, 0, seed, parse_transition_kind(config_.transition), "random"});
+std::optional<TargetExploration> KeepawayDomain::target_exploration() const {
+  const CollectionPlan plan{config_.target_episodes, 0.0, derive_seed(config_.seed, seed_streams::kTargetExploration),
+                            parse_transition_kind(config_.transition), "random"};
+  return TargetExploration{[env = config_.target_env] { return make_decision_process(env); }, plan,
+                           fmt::format("target: {} random episodes of {}", config_.target_episodes, config_.target_env)};
 }
 
 TrainerOptions KeepawayDomain::models_options() const {

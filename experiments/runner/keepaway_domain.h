@@ -44,7 +44,7 @@ class KeepawayDomain final : public TransferDomain {
   }
   ValueTransfer value_transfer() const override { return {keepaway_methods::kCmacWeights, config_.weight_scale}; }
   void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) override;
-  TransitionDataset make_target(const ExperimentProgress& progress) override;
+  std::optional<TargetExploration> target_exploration() const override;
   TrainerOptions models_options() const override;
   std::vector<SearchPlan> searches() const override;
   std::vector<TransferAgent> prepare_agents(const ExperimentData& data, const ExperimentOptions& options,

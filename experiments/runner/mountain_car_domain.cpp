@@ -12,6 +12,7 @@
 #include "data/collect.h"
 #include "data/dataset_file.h"
 #include "distributed/cluster.h"
+#include "envs/mdp_decision_process.h"
 #include "envs/registry.h"
 #include "experiments/runner/record_fields.h"
 #include "experiments/runner/search_summary.h"
@@ -188,10 +189,10 @@ void MountainCarDomain::make_source(const fs::path& dataset, const fs::path& age
   save_dataset(dataset.string(), data);
 }
 
-TransitionDataset MountainCarDomain::make_target(const ExperimentProgress& progress) {
-  progress("target: exploring MC3D", 0, 1);
-  auto env = make_environment(kTarget);
-  return collect_random(*env, config_.target_exploration_episodes, derive_seed(config_.seed, seed_streams::kTargetExploration));
+std::optional<TargetExploration> MountainCarDomain::target_exploration() const {
+  const CollectionPlan plan{config_.target_exploration_episodes, 0.0, derive_seed(config_.seed, seed_streams::kTargetExploration),
+                            TransitionKind::Decision, "random"};
+  return TargetExploration{[] { return std::make_unique<MdpDecisionProcess>(make_environment(kTarget)); }, plan, "target: exploring MC3D"};
 }
 
 TrainerOptions MountainCarDomain::models_options() const {

@@ -43,7 +43,7 @@ class MountainCarDomain final : public TransferDomain {
   ValueTransfer value_transfer() const override { return {"q-value reuse", 1.0}; }
   long double dataset_bytes_bound() const override;
   void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) override;
-  TransitionDataset make_target(const ExperimentProgress& progress) override;
+  std::optional<TargetExploration> target_exploration() const override;
   TrainerOptions models_options() const override;
   std::vector<SearchPlan> searches() const override;
   std::vector<TransferAgent> prepare_agents(const ExperimentData& data, const ExperimentOptions& options,

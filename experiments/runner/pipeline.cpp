@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "data/dataset_bytes.h"
 #include "data/dataset_file.h"
 #include "distributed/cluster.h"
 #include "envs/registry.h"
@@ -37,6 +38,10 @@ std::vector<TransferAgent> TransferDomain::prepare_mapping_agents(const Experime
   throw ProgrammingError(fmt::format("domain {} cannot transfer through candidate mappings", name()));
 }
 
+TransitionDataset TransferDomain::make_target(const ExperimentProgress&) {
+  throw ProgrammingError(fmt::format("domain {} has neither a target exploration nor its own D_target", name()));
+}
+
 ValueTransfer TransferDomain::value_transfer() const {
   throw InputError(fmt::format("domain {} has no transfer method that offline objectives can judge", name()));
 }
@@ -62,17 +67,52 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// The datasets: each made by the domain unless its file is there. Returns the wall seconds of
-// each ({"source": ..., "target": ...}; 0 for a file already there): they grow with different
-// settings (source hours, target episodes), which a projection of the run's cost tells apart.
-nlohmann::json dataset_stages(TransferDomain& domain, const fs::path& out, const ExperimentProgress& report) {
-  const fs::path source_file = out / "d_source.pt", agent_file = out / domain.source_agent_file(), target_file = out / "d_target.pt";
-  auto start = std::chrono::steady_clock::now();
+// D_source and the source agent, made by the domain on the root unless their files are there
+// (the source agent learns while it is recorded: one run, serial work).
+void source_stage(TransferDomain& domain, const fs::path& out, const ExperimentProgress& report) {
+  const fs::path source_file = out / "d_source.pt", agent_file = out / domain.source_agent_file();
   if (!fs::exists(source_file) || !fs::exists(agent_file)) domain.make_source(source_file, agent_file, report);
-  const double source = seconds_since(start);
+}
+
+// Episodes per part of a target exploration: small enough that the parts fill every thread of
+// a few dozen ranks, large enough that a part's start-up is nothing beside it. Any size gives
+// the same rows (data/collect.h).
+constexpr long kEpisodesPerPart = 4;
+
+// D_target unless its file is there: a random exploration in parts over the threads of every
+// rank (each part's rows come back to the root as bytes), joined in episode order on the root;
+// or the domain's own make_target on the root. Returns the seconds of it the root worked
+// alone: the whole of a make_target, the joining and saving of an exploration.
+double target_stage(Cluster& ranks, TransferDomain& domain, const fs::path& out, int threads, const ExperimentProgress& report) {
+  const fs::path target_file = out / "d_target.pt";
+  if (ranks.broadcast(ranks.is_root() && !fs::exists(target_file) ? "explore" : "").empty()) return 0;
+  const std::optional<TargetExploration> exploration = domain.target_exploration();
+  auto start = std::chrono::steady_clock::now();
+  if (!exploration) {
+    on_root(ranks, [&] { save_dataset(target_file.string(), domain.make_target(report)); });
+    return seconds_since(start);
+  }
+  const CollectionPlan& plan = exploration->plan;
+  const long parts = exploration_parts(plan, kEpisodesPerPart);
+  std::vector<std::size_t> indices(static_cast<std::size_t>(parts));
+  for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = i;
+  std::vector<TransitionDataset> rows(indices.size());
+  const TransitionDataset metadata = dataset_of(exploration->make_process()->spec(), plan);  // what every part shares
+  long done = 0;
+  report(exploration->stage, 0, parts);
+  ranks.run_jobs(
+      indices, threads,
+      [&](std::size_t part) {
+        const std::unique_ptr<DecisionProcess> process = exploration->make_process();
+        return rows_to_bytes(collect_part(*process, plan, kEpisodesPerPart, static_cast<long>(part)));
+      },
+      [&](std::size_t part, const std::string& bytes) {
+        rows[part] = rows_from_bytes(bytes, metadata);
+        report(exploration->stage, ++done, parts);
+      });
   start = std::chrono::steady_clock::now();
-  if (!fs::exists(target_file)) save_dataset(target_file.string(), domain.make_target(report));
-  return {{"source", source}, {"target", seconds_since(start)}};
+  on_root(ranks, [&] { save_dataset(target_file.string(), join_parts(rows)); });
+  return seconds_since(start);
 }
 
 // Every rank takes part in the grid search (its cross-validation spreads over the ranks); the
@@ -196,6 +236,7 @@ TrialFiles transfer_stage(Cluster& ranks, const TransferDomain& domain, const st
 // written to OUT/timings.json: a record for the user, never an input.
 class StageClock {
  public:
+  double since_lap() const { return seconds_since(last_); }
   void lap(const std::string& stage) {
     seconds_[stage] = seconds_since(last_);
     last_ = std::chrono::steady_clock::now();
@@ -220,13 +261,18 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
   check_run_memory(domain, plans);
   StageClock clock;
   std::optional<RunFolderLock> lock;  // held by the root until the run ends or fails
-  nlohmann::json dataset_seconds = {{"source", 0.0}, {"target", 0.0}};
   on_root(ranks, [&] {
     lock.emplace(out);
     claim_run_folder(out, {{"experiment", domain.name()}, {"config", domain.config_json()}}, options, {"search", "transfer"});
-    dataset_seconds = dataset_stages(domain, out, report);
+    source_stage(domain, out, report);
   });
+  const double source_seconds = clock.since_lap();
+  const double target_root_seconds = target_stage(ranks, domain, out, options.threads, report);
   clock.lap("datasets");
+  // The two datasets grow with different settings (source hours, target episodes), which a
+  // projection of the run's cost tells apart.
+  const double target_seconds = clock.seconds().at("datasets").get<double>() - source_seconds;
+  const nlohmann::json dataset_seconds = {{"source", source_seconds}, {"target", target_seconds}};
   models_stage(ranks, domain, out, report);
   clock.lap("models");
   const TransitionDataset source_data = load_dataset((out / "d_source.pt").string());
@@ -262,13 +308,14 @@ nlohmann::json run_experiment(TransferDomain& domain, const ExperimentOptions& o
     draw_report(options.report_script, out);
     clock.lap("report");
   }
-  // The stages the root runs alone (datasets, summary, report) beside the whole: the serial
-  // fraction that bounds what more ranks can give (Amdahl), measured.
+  // The work the root does alone (D_source, D_target's joining and saving or all of it, the
+  // summary and the report) beside the whole: the serial fraction that bounds what more ranks
+  // can give (Amdahl), measured.
   nlohmann::json timings = {{"seconds", clock.seconds()}, {"dataset_seconds", dataset_seconds}, {"threads", options.threads}};
-  double total = 0, serial = 0;
+  double total = 0, serial = source_seconds + target_root_seconds;
   for (const auto& [stage, seconds] : clock.seconds().items()) {
     total += seconds.get<double>();
-    if (stage == "datasets" || stage == "summary" || stage == "report") serial += seconds.get<double>();
+    if (stage == "summary" || stage == "report") serial += seconds.get<double>();
   }
   timings["root_only_seconds"] = serial;
   timings["serial_fraction"] = total > 0 ? serial / total : 0.0;

@@ -7,7 +7,7 @@
 //
 // The stages, in order, each skipped on resume when its file exists:
 //   source   make_source: D_source (OUT/d_source.pt) and the source agent (OUT/source_agent_file())
-//   target   make_target: D_target (OUT/d_target.pt)
+//   target   target_exploration, collected over the ranks' threads, or make_target: D_target (OUT/d_target.pt)
 //   models   the target's transition networks, trained on D_target (OUT/models.pt)
 //   search   every SearchPlan, `trials` trials of `fes` FEs (OUT/search/NAME.json)
 //   agents   prepare_agents: the target agents (a domain may tune them, writing its own files)
@@ -16,6 +16,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <map>
 #include <optional>
 #include <string>
@@ -23,7 +25,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "data/collect.h"
 #include "data/transition_dataset.h"
+#include "envs/decision_process.h"
 #include "experiments/runner/run_folder.h"
 #include "fitness/mapped_fitness.h"
 #include "mapping/intertask_mapping.h"
@@ -61,6 +65,14 @@ struct ValueTransfer {
   double scale = 1.0;  // the transferred weights' factor
 };
 
+// D_target as a random exploration (data/collect.h): episodes that are independent work, which
+// the pipeline collects in parts over the threads of every rank.
+struct TargetExploration {
+  std::function<std::unique_ptr<DecisionProcess>()> make_process;  // the target task, one per part
+  CollectionPlan plan;                                              // episodes, seed, transition kind
+  std::string stage;                                                // its progress line
+};
+
 // What the stages made, for the domain's later steps.
 struct ExperimentData {
   std::filesystem::path out;
@@ -88,7 +100,9 @@ class TransferDomain {
   virtual std::string source_task_name() const = 0;
   virtual std::string target_task_name() const = 0;
   virtual void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) = 0;
-  virtual TransitionDataset make_target(const ExperimentProgress& progress) = 0;
+  // D_target: a random exploration (collected in parts), or when there is none, the root's make_target.
+  virtual std::optional<TargetExploration> target_exploration() const { return std::nullopt; }
+  virtual TransitionDataset make_target(const ExperimentProgress& progress);
   virtual TrainerOptions models_options() const = 0;
   virtual std::vector<SearchPlan> searches() const = 0;
 
