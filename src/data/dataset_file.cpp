@@ -152,7 +152,7 @@ void save_dataset(const std::string& path, const TransitionDataset& data) {
   dict.insert("durations", to_tensor(data.durations, {n}, torch::kInt64));
   dict.insert("meta", meta.dump());
   const std::vector<char> bytes = plain_pickle_save(c10::IValue(dict));  // Python's torch.load(weights_only=True) reads it
-  write_file_atomically(path, std::string(bytes.begin(), bytes.end()), /*binary=*/true);
+  write_file_atomically(path, [&](std::ostream& file) { file.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); }, /*binary=*/true);
 }
 
 TransitionDataset load_dataset(const std::string& path) {

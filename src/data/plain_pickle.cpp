@@ -16,7 +16,12 @@ std::vector<char> plain_pickle_save(const c10::IValue& value) {
   pickler.pushIValue(value);
   pickler.stop();
 
+  // The archive holds the tensors' bytes and the pickle, each record padded to 64 bytes, plus a
+  // few headers: reserved once, as growing a large dataset's archive copies it over and over.
+  std::size_t bytes = pickle.size() + (std::size_t{1} << 16);
+  for (const at::Tensor& t : pickler.tensorData()) bytes += t.nbytes() + 4096;
   std::vector<char> archive;
+  archive.reserve(bytes);
   caffe2::serialize::PyTorchStreamWriter writer([&](const void* data, size_t size) {
     const char* bytes = static_cast<const char*>(data);
     archive.insert(archive.end(), bytes, bytes + size);
