@@ -76,6 +76,7 @@ std::map<std::string, std::string> results_of(const fs::path& out) {
     files[std::string("search/") + algorithm] = search.dump();
   }
   files["summary.json"] = game::read_file((out / "summary.json").string());
+  files["d_target.pt"] = game::read_file((out / "d_target.pt").string());  // explored in parts over the ranks
   return files;
 }
 

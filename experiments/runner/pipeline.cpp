@@ -74,10 +74,10 @@ void source_stage(TransferDomain& domain, const fs::path& out, const ExperimentP
   if (!fs::exists(source_file) || !fs::exists(agent_file)) domain.make_source(source_file, agent_file, report);
 }
 
-// Episodes per part of a target exploration: small enough that the parts fill every thread of
-// a few dozen ranks, large enough that a part's start-up is nothing beside it. Any size gives
-// the same rows (data/collect.h).
-constexpr long kEpisodesPerPart = 4;
+// Episodes per part of a target exploration: one, so that the parts fill every thread of as
+// many ranks as there are episodes (a part's start-up, a fresh task and its rows' bytes, is
+// nothing beside an episode). Any size gives the same rows (data/collect.h).
+constexpr long kEpisodesPerPart = 1;
 
 // D_target unless its file is there: a random exploration in parts over the threads of every
 // rank (each part's rows come back to the root as bytes), joined in episode order on the root;
