@@ -138,7 +138,7 @@ class BankTraining {
       for (auto activation : grid_.activations) architectures_.push_back({m_, hidden, activation});
     make_fold_pools();
     plan_cross_validation();
-    progress_.emplace(progress, std::max(units_.size(), architectures_.size()));
+    progress_.emplace(progress, std::max(units_.size(), architectures_.size() * static_cast<std::size_t>(grid_.refit_restarts)));
     for (const CvUnit& unit : units_) progress_->add_to_total(fit_steps(fold_train_, unit.jobs, grid_.batch_size));
     // The refit trains every network once more (in a few batches) on the larger pools: about
     // 1.25 of one architecture's cross-validation, a refit step costing an action's fit's v.
@@ -174,7 +174,12 @@ class BankTraining {
     BankGroup group;
     std::vector<double> test_mse;  // of group.outputs, in order
   };
-  Refit refit_architecture(std::size_t slot, std::size_t arch, const std::vector<int>& outputs);
+  struct RestartFit {
+    StackedMlp networks;           // one restart of an architecture's networks, in its outputs' order
+    std::vector<double> train_mse;  // of each
+  };
+  RestartFit refit_restart(std::size_t slot, std::size_t arch, const std::vector<int>& outputs, int restart);
+  Refit keep_best(std::size_t arch, const std::vector<int>& outputs, const std::vector<RestartFit>& fits) const;
 
   const TransitionDataset& data_;
   const TrainerOptions& options_;
@@ -338,89 +343,102 @@ void BankTraining::take_settings(const std::vector<std::size_t>& best) {
   }
 }
 
-// The refit trains `refit_restarts` initialisations of each network side by side and keeps
-// the one with the lowest MSE on its training data: a single unlucky start (dead ReLUs in a
-// small net) otherwise spoils a setting that cross-validation found good.
-BankTraining::Refit BankTraining::refit_architecture(std::size_t slot, std::size_t arch, const std::vector<int>& outputs) {
+// The refit trains `refit_restarts` initialisations of each network and keeps the one with the
+// lowest MSE on its training data: a single unlucky start (dead ReLUs in a small net) otherwise
+// spoils a setting that cross-validation found good. Each restart of an architecture's networks
+// is a fit of its own (a job for any thread or rank): a network's arithmetic does not depend on
+// the networks fitted beside it, so the bundle is the one that fitting the restarts side by side
+// gave, bit for bit (checked on the MC and Keepaway main jobs' models).
+BankTraining::RestartFit BankTraining::refit_restart(std::size_t slot, std::size_t arch, const std::vector<int>& outputs, int restart) {
   const int restarts = grid_.refit_restarts;
   std::vector<FitJob> jobs;
-  for (int out : outputs)
-    for (int r = 0; r < restarts; ++r) {
-      const auto& chosen = reports_[static_cast<std::size_t>(out)].chosen;
-      jobs.push_back({out / m_, out % m_, chosen.learning_rate, chosen.epochs,
-                      derive_seed(options_.seed, kRefitInitStream, static_cast<std::uint64_t>(out * restarts + r))});
-    }
-  const std::string stage = "refit " + architectures_[arch].name();
-  const FitResult fit = fit_jobs_(architectures_[arch], refit_train_, {}, jobs, {grid_.batch_size, {}, options_.engine},
-                                  [&](long step, long) { progress_->advance(slot, step * refit_step_weight_, stage, 0.999); });
   std::vector<int> pool_of, target_of;
-  for (const auto& job : jobs) {
-    pool_of.push_back(job.pool);
-    target_of.push_back(job.target);
+  for (int out : outputs) {
+    const auto& chosen = reports_[static_cast<std::size_t>(out)].chosen;
+    jobs.push_back({out / m_, out % m_, chosen.learning_rate, chosen.epochs,
+                    derive_seed(options_.seed, kRefitInitStream, static_cast<std::uint64_t>(out * restarts + restart))});
+    pool_of.push_back(out / m_);
+    target_of.push_back(out % m_);
   }
-  const auto train_mse = networks_mse(fit.networks, refit_train_, pool_of, target_of);
-  std::vector<std::int64_t> kept;
+  const std::string stage = "refit " + architectures_[arch].name();
+  FitResult fit = fit_jobs_(architectures_[arch], refit_train_, {}, jobs, {grid_.batch_size, {}, options_.engine},
+                            [&](long step, long) { progress_->advance(slot, step * refit_step_weight_ / restarts, stage, 0.999); });
+  std::vector<double> train_mse = networks_mse(fit.networks, refit_train_, pool_of, target_of);
+  return {std::move(fit.networks), std::move(train_mse)};
+}
+
+// Of each network, the restart with the lowest training MSE (the first of equals; a finite MSE
+// beats a diverged one), and its test MSE.
+BankTraining::Refit BankTraining::keep_best(std::size_t arch, const std::vector<int>& outputs, const std::vector<RestartFit>& fits) const {
+  StackedMlp networks(architectures_[arch], static_cast<std::int64_t>(outputs.size()));
+  std::vector<int> pool_of, target_of;
   for (std::size_t i = 0; i < outputs.size(); ++i) {
-    std::size_t best = i * static_cast<std::size_t>(restarts);
-    for (std::size_t k = best + 1; k < (i + 1) * static_cast<std::size_t>(restarts); ++k)
-      if (std::isfinite(train_mse[k]) && !(train_mse[best] <= train_mse[k])) best = k;  // a finite MSE beats a diverged one
-    if (!std::isfinite(train_mse[best])) throw_diverged(data_.task, outputs[i] / m_, outputs[i] % m_, reports_[static_cast<std::size_t>(outputs[i])].chosen);
-    kept.push_back(static_cast<std::int64_t>(best));
+    std::size_t best = 0;
+    for (std::size_t r = 1; r < fits.size(); ++r)
+      if (std::isfinite(fits[r].train_mse[i]) && !(fits[best].train_mse[i] <= fits[r].train_mse[i])) best = r;
+    if (!std::isfinite(fits[best].train_mse[i])) throw_diverged(data_.task, outputs[i] / m_, outputs[i] % m_, reports_[static_cast<std::size_t>(outputs[i])].chosen);
+    networks.flat()[static_cast<std::int64_t>(i)].copy_(fits[best].networks.flat()[static_cast<std::int64_t>(i)]);
+    pool_of.push_back(outputs[i] / m_);
+    target_of.push_back(outputs[i] % m_);
   }
-  StackedMlp networks = fit.networks.select(torch::tensor(kept, torch::kInt64));
-  std::vector<int> kept_pool, kept_target;
-  for (auto k : kept) {
-    kept_pool.push_back(pool_of[static_cast<std::size_t>(k)]);
-    kept_target.push_back(target_of[static_cast<std::size_t>(k)]);
-  }
-  std::vector<double> test_mse = networks_mse(networks, test_, kept_pool, kept_target);
+  std::vector<double> test_mse = networks_mse(networks, test_, pool_of, target_of);
   return {{std::move(networks), outputs}, std::move(test_mse)};
 }
 
-// A refit as text for the root: the networks' parameters and test MSEs (a float or double
-// goes through JSON exactly; a NaN MSE, of an empty test part, as null).
-std::string refit_text(const StackedMlp& networks, const std::vector<double>& test_mse) {
+// A refit restart as text for the root: the networks' parameters and training MSEs (a float or
+// double goes through JSON exactly; a diverged MSE as null).
+std::string restart_text(const StackedMlp& networks, const std::vector<double>& train_mse) {
   const torch::Tensor flat = networks.flat().to(torch::kFloat).contiguous();
   nlohmann::json mse = nlohmann::json::array();
-  for (double e : test_mse) mse.push_back(std::isnan(e) ? nlohmann::json(nullptr) : nlohmann::json(e));
-  return nlohmann::json{{"flat", std::vector<float>(flat.data_ptr<float>(), flat.data_ptr<float>() + flat.numel())}, {"test_mse", mse}}.dump();
+  for (double e : train_mse) mse.push_back(std::isfinite(e) ? nlohmann::json(e) : nlohmann::json(nullptr));
+  return nlohmann::json{{"flat", std::vector<float>(flat.data_ptr<float>(), flat.data_ptr<float>() + flat.numel())}, {"train_mse", mse}}.dump();
 }
 
-// One refit per chosen architecture, side by side like the cross-validation; the groups keep
-// the architectures' order.
+// Every (chosen architecture, restart) fit side by side like the cross-validation, over the
+// threads of every rank; then, on the root, each network's best restart. The groups keep the
+// architectures' order.
 std::vector<BankGroup> BankTraining::refit() {
-  std::vector<std::pair<std::size_t, std::vector<int>>> refits(outputs_by_arch_.begin(), outputs_by_arch_.end());
-  std::vector<BankGroup> groups(refits.size());
-  std::vector<double> refit_cost;
-  for (const auto& [arch, outputs] : refits) refit_cost.push_back(architecture_cost(architectures_[arch]) * static_cast<double>(outputs.size()));
-  auto keep = [&](std::size_t slot, Refit refit) {  // slots hold disjoint outputs: safe from several threads
-    for (std::size_t i = 0; i < refit.test_mse.size(); ++i) reports_[static_cast<std::size_t>(refit.group.outputs[i])].test_mse = refit.test_mse[i];
-    groups[slot] = std::move(refit.group);
+  const std::vector<std::pair<std::size_t, std::vector<int>>> refits(outputs_by_arch_.begin(), outputs_by_arch_.end());
+  const auto restarts = static_cast<std::size_t>(grid_.refit_restarts);
+  std::vector<std::vector<RestartFit>> fits(refits.size(), std::vector<RestartFit>(restarts));
+  std::vector<double> cost;  // of job slot * restarts + r
+  for (const auto& [arch, outputs] : refits)
+    for (std::size_t r = 0; r < restarts; ++r) cost.push_back(architecture_cost(architectures_[arch]) * static_cast<double>(outputs.size()));
+  auto fit_job = [&](std::size_t job) {
+    return refit_restart(job, refits[job / restarts].first, refits[job / restarts].second, static_cast<int>(job % restarts));
   };
   Cluster& ranks = world();
   if (ranks.size() == 1) {
-    for_each_parallel(refits.size(), workers_, refit_cost, [&](std::size_t slot) { keep(slot, refit_architecture(slot, refits[slot].first, refits[slot].second)); });
-    return groups;
+    for_each_parallel(cost.size(), workers_, cost, [&](std::size_t job) { fits[job / restarts][job % restarts] = fit_job(job); });
+  } else {
+    // Over the ranks, as the cross-validation: the same fits, so the same networks.
+    const int caller_threads = at::get_num_threads();
+    at::set_num_threads(1);
+    ranks.run_jobs(
+        largest_first(cost), workers_,
+        [&](std::size_t job) {
+          const RestartFit fit = fit_job(job);
+          return restart_text(fit.networks, fit.train_mse);
+        },
+        [&](std::size_t job, const std::string& text) {
+          const auto j = nlohmann::json::parse(text);
+          const auto& outputs = refits[job / restarts].second;
+          RestartFit fit{StackedMlp(architectures_[refits[job / restarts].first], static_cast<std::int64_t>(outputs.size())), {}};
+          fit.networks.flat().copy_(torch::tensor(j.at("flat").get<std::vector<float>>()).view_as(fit.networks.flat()));
+          for (const auto& e : j.at("train_mse")) fit.train_mse.push_back(e.is_null() ? std::numeric_limits<double>::quiet_NaN() : e.get<double>());
+          fits[job / restarts][job % restarts] = std::move(fit);
+        });
+    at::set_num_threads(caller_threads);
+    if (!ranks.is_root()) return {};
   }
-  // Over the ranks, as the cross-validation: the same fits, so the same networks.
-  const int caller_threads = at::get_num_threads();
-  at::set_num_threads(1);
-  ranks.run_jobs(
-      largest_first(refit_cost), workers_,
-      [&](std::size_t slot) {
-        const Refit refit = refit_architecture(slot, refits[slot].first, refits[slot].second);
-        return refit_text(refit.group.networks, refit.test_mse);
-      },
-      [&](std::size_t slot, const std::string& text) {
-        const auto j = nlohmann::json::parse(text);
-        StackedMlp networks(architectures_[refits[slot].first], static_cast<std::int64_t>(refits[slot].second.size()));
-        networks.flat().copy_(torch::tensor(j.at("flat").get<std::vector<float>>()).view_as(networks.flat()));
-        std::vector<double> test_mse;
-        for (const auto& e : j.at("test_mse")) test_mse.push_back(e.is_null() ? std::numeric_limits<double>::quiet_NaN() : e.get<double>());
-        keep(slot, {{std::move(networks), refits[slot].second}, std::move(test_mse)});
-      });
-  at::set_num_threads(caller_threads);
-  if (!ranks.is_root()) groups.clear();
+  std::vector<BankGroup> groups(refits.size());
+  std::vector<double> group_cost;
+  for (std::size_t slot = 0; slot < refits.size(); ++slot) group_cost.push_back(cost[slot * restarts]);
+  for_each_parallel(refits.size(), workers_, group_cost, [&](std::size_t slot) {  // slots hold disjoint outputs: safe from several threads
+    Refit refit = keep_best(refits[slot].first, refits[slot].second, fits[slot]);
+    for (std::size_t i = 0; i < refit.test_mse.size(); ++i) reports_[static_cast<std::size_t>(refit.group.outputs[i])].test_mse = refit.test_mse[i];
+    groups[slot] = std::move(refit.group);
+  });
   return groups;
 }
 
