@@ -25,8 +25,9 @@ config's work is the paper-size projection:
   agents, summary, report  fixed
 
 The projection to K ranks (each with the threads measured here) is Amdahl's: the root-only
-stages (datasets, summary, report) stay, every other stage divides by K until it has fewer jobs
-(trials; the grid's fits) than threads. Writes OUT/scaling.json, .csv, .md and .png; an existing
+stages (D_source, summary, report) stay, every other stage divides by K until it has fewer jobs
+(target episodes, the grid's fits, trials) than threads (D_target's joining and saving on the
+root, a fraction of a second, counted with its episodes). Writes OUT/scaling.json, .csv, .md and .png; an existing
 pair's run folder is resumed with --resume (its finished stages are not timed again, so give a
 fresh OUT for timings).
 """
@@ -65,7 +66,8 @@ REDUCED = {
     "curve_step_hours": 0.25,
 }
 STAGES = ["datasets (source)", "datasets (target)", "models", "search", "agents", "transfer", "summary", "report"]
-ROOT_ONLY = {"datasets (source)", "datasets (target)", "summary", "report"}
+# D_target's episodes go over the ranks (one job each; the root only joins and saves them).
+ROOT_ONLY = {"datasets (source)", "summary", "report"}
 DEFAULT_REFIT_RESTARTS, DEFAULT_MAX_TUPLES_PER_ACTION = 3, 10000  # models/grid.h's defaults, for a grid that does not name them
 
 
@@ -123,8 +125,8 @@ def parallel_jobs(config, agents, networks):
     """Jobs each stage spreads over the threads of all ranks (the grid's: networks x settings x folds)."""
     grid = config["grid"]
     settings = len(grid["hidden_layers"]) * len(grid["activations"]) * len(grid["learning_rates"]) * len(grid["epochs"])
-    return {"models": networks * settings * config["folds"], "search": config["search_trials"] * len(config["searchers"]),
-            "agents": 1, "transfer": agents * config["transfer_trials"]}
+    return {"datasets (target)": config["target_episodes"], "models": networks * settings * config["folds"],
+            "search": config["search_trials"] * len(config["searchers"]), "agents": 1, "transfer": agents * config["transfer_trials"]}
 
 
 def projected_seconds(stage_seconds, jobs, threads, ranks):
@@ -184,7 +186,8 @@ def measure_pair(args, paper, source, target):
         "pair": f"{source} -> {target}", "source_task": config["source_env"], "target_task": config["target_env"],
         "networks": v * m, "target_actions": v, "target_variables": m, "threads": threads,
         "d_source_tuples": d_source["tuples"], "d_target_tuples": d_target["tuples"],
-        "reduced": {"seconds": seconds, "total": sum(seconds.values()), "serial_fraction": sum(seconds[s] for s in ROOT_ONLY) / sum(seconds.values()),
+        # the run's own measure: the root's share, D_target's joining and saving included
+        "reduced": {"seconds": seconds, "total": sum(seconds.values()), "serial_fraction": timings["serial_fraction"],
                     "fes": fes, "seconds_per_fe": search_seconds / fes if fes else None,
                     "network_tuples_per_second": tuples / search_seconds if search_seconds else None},
         "paper": {"seconds": paper_seconds, "total": paper_total,
