@@ -28,7 +28,8 @@ DomainEntry keepaway_entry() {
                     "experiments/keepaway.json",
                     "results/keepaway",
                     "keepaway_experiment_report.py",
-                    domain_from_config<KeepawayExperimentConfig, KeepawayDomain>()};
+                    domain_from_config<KeepawayExperimentConfig, KeepawayDomain>(),
+                    {}};  // its benefit, below
   // Its trials are hours long: fewer of them, candidates around the searched mappings, a
   // longer rollout and the searchers' full budget.
   entry.h5_defaults = [](H5Config& c) {

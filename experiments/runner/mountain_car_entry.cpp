@@ -22,7 +22,8 @@ DomainEntry mountain_car_entry() {
                     "experiments/mountain_car.json",
                     "results/mc",
                     "mountain_car_report.py",
-                    domain_from_config<MountainCarExperimentConfig, MountainCarDomain>()};
+                    domain_from_config<MountainCarExperimentConfig, MountainCarDomain>(),
+                    {}};  // its benefit, below
   DomainBenefit& benefit = entry.benefit;
   benefit.of_trial = [](const BenefitSpec& spec, const nlohmann::json& trial) {
     return TrialBenefit{trial.at("steps_to_threshold").get<double>(), !trial.at("episodes_to_threshold").is_null(),
