@@ -109,12 +109,7 @@ TEST(DatasetFile, RoundTripsExactly) {
   const TransitionDataset data = collect_random(*env, 2, 9);
   save_dataset(dir.file("d.pt"), data);
   const TransitionDataset back = load_dataset(dir.file("d.pt"));
-  EXPECT_EQ(back.task, data.task);
-  EXPECT_EQ(back.states, data.states);
-  EXPECT_EQ(back.next_states, data.next_states);
-  EXPECT_EQ(back.actions, data.actions);
-  EXPECT_EQ(back.rewards, data.rewards);
-  EXPECT_EQ(back.terminated, data.terminated);
+  expect_same_rows(back, data);
   EXPECT_EQ(back.seed, 9u);
   EXPECT_EQ(back.episodes, 2);
 }
