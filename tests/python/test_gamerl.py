@@ -148,9 +148,16 @@ class EnvRobustness(unittest.TestCase):
             env.reset(seed=1)
             busy, done = [], threading.Event()
             def batch():
-                for _ in range(5):
-                    env.step_many(np.zeros(2_000_000, dtype=np.int64), autoreset=True)
-                done.set()
+                try:
+                    calls = 0
+                    while calls < 5:
+                        try:
+                            env.step_many(np.zeros(2_000_000, dtype=np.int64), autoreset=True)
+                            calls += 1
+                        except RuntimeError:
+                            pass  # the other thread's reset was inside the env first: the same refusal, the other way
+                finally:
+                    done.set()  # or the other thread would reset forever
             def meddle():
                 while not done.is_set() and not busy:
                     try:
