@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <numeric>
 #include <optional>
 #include <tuple>
 
@@ -95,7 +96,7 @@ double target_stage(Cluster& ranks, TransferDomain& domain, const fs::path& out,
   const CollectionPlan& plan = exploration->plan;
   const long parts = exploration_parts(plan, kEpisodesPerPart);
   std::vector<std::size_t> indices(static_cast<std::size_t>(parts));
-  for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = i;
+  std::iota(indices.begin(), indices.end(), std::size_t{0});
   std::vector<TransitionDataset> rows(indices.size());
   const TransitionDataset metadata = dataset_of(exploration->make_process()->spec(), plan);  // what every part shares
   long done = 0;

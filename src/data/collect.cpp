@@ -111,17 +111,15 @@ TransitionDataset collect_part(DecisionProcess& process, const CollectionPlan& p
 TransitionDataset join_parts(const std::vector<TransitionDataset>& parts) {
   if (parts.empty()) throw ProgrammingError("join_parts: no parts");
   TransitionDataset all = parts.front();
-  all.episodes = 0;
-  for (const TransitionDataset* p = parts.data(); p != parts.data() + parts.size(); ++p) {
-    if (p != parts.data()) {
-      all.states.insert(all.states.end(), p->states.begin(), p->states.end());
-      all.actions.insert(all.actions.end(), p->actions.begin(), p->actions.end());
-      all.rewards.insert(all.rewards.end(), p->rewards.begin(), p->rewards.end());
-      all.next_states.insert(all.next_states.end(), p->next_states.begin(), p->next_states.end());
-      all.terminated.insert(all.terminated.end(), p->terminated.begin(), p->terminated.end());
-      all.durations.insert(all.durations.end(), p->durations.begin(), p->durations.end());
-    }
-    all.episodes += p->episodes;
+  for (std::size_t k = 1; k < parts.size(); ++k) {
+    const TransitionDataset& p = parts[k];
+    all.states.insert(all.states.end(), p.states.begin(), p.states.end());
+    all.actions.insert(all.actions.end(), p.actions.begin(), p.actions.end());
+    all.rewards.insert(all.rewards.end(), p.rewards.begin(), p.rewards.end());
+    all.next_states.insert(all.next_states.end(), p.next_states.begin(), p.next_states.end());
+    all.terminated.insert(all.terminated.end(), p.terminated.begin(), p.terminated.end());
+    all.durations.insert(all.durations.end(), p.durations.begin(), p.durations.end());
+    all.episodes += p.episodes;
   }
   return all;
 }
