@@ -72,53 +72,42 @@ GAME_KERNEL_INLINE vf max_keeping_nan(vf a, vf limit) {
 #endif
 }
 
-// p / q for the activations' denominators (positive, away from zero and infinity). With AVX2 a
-// true division: on Zen 3 it measured faster than a reciprocal estimate and its Newton step
-// (0.32 against 0.35 ns a tanh, the division unit running beside the FMA pipes); with AVX-512,
-// whose 16-wide division is slow on Intel's cores, rcp14 and one Newton step (about 2^-22
-// relative, a few float ulp).
-GAME_KERNEL_INLINE vf divide(vf p, vf q) {
-#if GAME_KERNEL_ISA == 512
-  vf r = reinterpret_cast<vf>(_mm512_maskz_rcp14_ps(static_cast<__mmask16>(0xFFFF), reinterpret_cast<__m512>(q)));
-  r = r * (2.0f - q * r);
-  return p * r;
-#else
-  return p / q;
-#endif
-}
-
-// tanh(x) = x P(x^2) / Q(x^2): the 13/6 rational of Eigen's generic_fast_tanh_float
-// (Eigen/src/Core/MathFunctionsImpl.h), its coefficients, evaluated as x * (P / Q) rather than
-// (x P) / Q: the quotient is about 1 near zero, so tiny and denormal x keep their precision
-// without Eigen's compare and select for |x| < 0.0004 (104 ulp at x = 2e-38 without it).
-// Saturation is exact: x^2 is clamped at 9.9375^2 (one min, as x^2 is even: the same as
-// clamping x, one instruction less), where the rational exceeds 1 by 6 ulp with and without
-// FMA, so beyond it x * P / Q only grows past 1, and the result is clamped at +-1 (one min and
-// one max, NaN kept): tanh(+-inf) = +-1 as std::tanh gives it; between 7.9 and 9.9 the rational
-// lies within a few ulp of 1, as tanh does.
-// Error against std::tanh over every float in [-40, 40]: at most 5 ulp with FMA (x = 3.59), 7
-// without, 3e-7 absolute; NaN gives NaN, -0 gives -0.
-// The logistic is 0.5 + 0.5 tanh(x / 2) with the halvings folded into the coefficients (exact:
-// powers of two): 0.5 + clamp(x P~(x^2) / Q~(x^2), +-0.5), the same work as tanh; error at most
-// 3e-7 absolute, 3 ulp where it is at least 0.25 (4 without FMA); exactly 0 and 1 beyond +-19.9.
+// tanh(x) = x P(x^2) / Q(x^2) on |x| <= c: a 9/8 rational of our own fit (tools/fit_tanh.py: a
+// Lawson-weighted least-squares fit of the error in ulps on [0, 8.3], 0.09 ulp in exact
+// arithmetic, then each float coefficient moved by a few ulp to lower the worst error of the
+// float evaluation). Four FMAs a polynomial where Eigen's 13/6 takes six and three, and the
+// input clamped where that rational's output was: 11 vector operations and a division, where
+// it took 14. A true division on every instruction set: on Zen 3 (AVX2) and Zen 4 (AVX-512)
+// it measured faster than a reciprocal estimate and its Newton step (bench_fitness: AVX-512
+// tanh 0.105 against 0.121 ns), the division unit running beside the FMA pipes, and only the
+// true quotient gives exactly 1 at the clamp. Evaluated as x * (P / Q): P(0) = Q(0) = 1, so tiny and denormal x keep their
+// precision. x is clamped at c = 8.140625, the largest float where the float evaluation gives
+// exactly 1 (with and without FMA) and no smaller x gives more: tanh(+-inf) = +-1 as std::tanh
+// gives it, and between c and 9.01 (where tanh rounds to 1) the result stays 1, a few ulp from
+// tanh. The min and max keep NaN.
+// Error against std::tanh over every float in [-40, 40]: at most 5 ulp with FMA (x = 3.971),
+// 6 without, 3e-7 absolute; NaN gives NaN, -0 gives -0 (bench_fitness --activation-ulps).
+// The logistic is 0.5 + 0.5 tanh(x / 2) with the halvings folded into the coefficients (powers
+// of two: every rounding is the tanh's, scaled): 0.5 + x P~(x^2) / Q~(x^2), clamped at 2c, the
+// same work as tanh and one addition; at most 3 ulp where it is at least 0.25, 2e-7 absolute
+// (x86-64 too); beyond +2c exactly 1, beyond -2c 1.4e-8 where the addition is fused with the
+// product before it (FMA: 0.5 - 0.5 c P / Q unrounded), 0 without FMA.
 template <bool kLogistic>
 GAME_KERNEL_INLINE vf rational_tanh(vf a) {
   constexpr float s = kLogistic ? 0.25f : 1.0f;  // x^2 -> (x / 2)^2 = x^2 / 4
-  constexpr float half = kLogistic ? 0.5f : 1.0f;
-  constexpr float clamp = 9.9375f / (kLogistic ? 0.5f : 1.0f), limit = half;
-  const vf x = a;
-  const vf x2 = min_keeping_nan(x * x, splat(clamp * clamp));  // exact: 159/16 and 159/8 squared
-  // P(x^2) times 0.5 * 0.5 for the logistic (its tanh's argument and its result halved)
-  vf p = x2 * (-2.76076847742355e-16f * s * s * s * s * s * s * half * half) + 2.00018790482477e-13f * s * s * s * s * s * half * half;
-  p = x2 * p + -8.60467152213735e-11f * s * s * s * s * half * half;
-  p = x2 * p + 5.12229709037114e-08f * s * s * s * half * half;
-  p = x2 * p + 1.48572235717979e-05f * s * s * half * half;
-  p = x2 * p + 6.37261928875436e-04f * s * half * half;
-  p = x2 * p + 4.89352455891786e-03f * half * half;
-  vf q = x2 * (1.19825839466702e-06f * s * s * s) + 1.18534705686654e-04f * s * s;
-  q = x2 * q + 2.26843463243900e-03f * s;
-  q = x2 * q + 4.89352518554385e-03f;
-  const vf r = max_keeping_nan(min_keeping_nan(x * divide(p, q), splat(limit)), splat(-limit));
+  constexpr float half = kLogistic ? 0.25f : 1.0f;  // 0.5 tanh(x / 2) = x (P / 4) / Q
+  constexpr float clamp = 8.140625f * (kLogistic ? 2.0f : 1.0f);
+  const vf x = max_keeping_nan(min_keeping_nan(a, splat(clamp)), splat(-clamp));
+  const vf x2 = x * x;
+  vf p = x2 * (1.45988777e-08f * s * s * s * s * half) + 2.14720385e-05f * s * s * s * half;
+  p = x2 * p + 0.00354690617f * s * s * half;
+  p = x2 * p + 0.134239465f * s * half;
+  p = x2 * p + 1.0f * half;
+  vf q = x2 * (8.27467886e-07f * s * s * s * s) + 0.000337028498f * s * s * s;
+  q = x2 * q + 0.026071284f * s * s;
+  q = x2 * q + 0.467572719f * s;
+  q = x2 * q + 1.0f;
+  const vf r = x * (p / q);
   if constexpr (kLogistic) return r + 0.5f;
   else return r;
 }

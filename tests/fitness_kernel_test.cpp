@@ -147,10 +147,12 @@ double ulps(float a, float b) {
   return std::fabs(static_cast<double>(ordered(a) - ordered(b)));
 }
 
-// The error bounds models/simd_math.inc states, over a sample of every 997th float in [-40, 40]
-// (dense near zero and its denormals, as floats are) and the special values: tanh within 5
-// ulp of std::tanh with FMA (7 without: x86-64), logistic within 3e-7 absolute and 4 ulp where
-// it is at least 0.25; NaN stays NaN, infinities saturate, -0 stays -0.
+// The error bounds models/simd_math.inc states (bench_fitness --activation-ulps 40 measures them
+// over every float), here over every 997th float in [-40, 40] (dense near zero and its
+// denormals, as floats are), the worst points that scan found, and the special values: tanh
+// within 5 ulp of std::tanh with FMA (6 without: x86-64), logistic within 3e-7 absolute and 3
+// ulp where it is at least 0.25; NaN stays NaN, infinities saturate (tanh exactly +-1, logistic
+// exactly 1 and within 2e-8 of 0), -0 stays -0.
 TEST_F(EveryTarget, TanhIsWithinItsStatedUlpsAndSpecialValuesAreStdTanhs) {
   std::vector<float> x;
   for (std::uint64_t bits = 0; bits <= 0xFFFFFFFFu; bits += 997) {
@@ -159,10 +161,10 @@ TEST_F(EveryTarget, TanhIsWithinItsStatedUlpsAndSpecialValuesAreStdTanhs) {
     std::memcpy(&f, &b, sizeof(f));
     if (std::fabs(f) <= 40.0f) x.push_back(f);
   }
-  for (float f : {3.59047842f, -3.59047842f, 1e-40f, -1e-40f}) x.push_back(f);
+  for (float f : {3.9710288f, -3.9710288f, 3.97817087f, 7.93042994f, 3.37064004f, 8.140625f, 9.0f, 1e-40f, -1e-40f}) x.push_back(f);
   const std::vector<float> specials = {INFINITY, -INFINITY, NAN, -0.0f, 0.0f};
   on_every_target([&] {
-    const double tanh_ulps = std::string(kernel_target()) == "x86-64" ? 7 : 5;
+    const double tanh_ulps = std::string(kernel_target()) == "x86-64" ? 6 : 5;
     std::vector<float> t = x, l = x;
     kernel_activate(Activation::Tanh, t.data(), static_cast<std::int64_t>(t.size()));
     kernel_activate(Activation::Logistic, l.data(), static_cast<std::int64_t>(l.size()));
@@ -175,7 +177,7 @@ TEST_F(EveryTarget, TanhIsWithinItsStatedUlpsAndSpecialValuesAreStdTanhs) {
     }
     EXPECT_LE(worst_tanh, tanh_ulps);
     EXPECT_LE(worst_logistic_abs, 3e-7);
-    EXPECT_LE(worst_logistic, 4);
+    EXPECT_LE(worst_logistic, 3);
     std::vector<float> s = specials, sl = specials;
     kernel_activate(Activation::Tanh, s.data(), static_cast<std::int64_t>(s.size()));
     kernel_activate(Activation::Logistic, sl.data(), static_cast<std::int64_t>(sl.size()));
@@ -184,8 +186,9 @@ TEST_F(EveryTarget, TanhIsWithinItsStatedUlpsAndSpecialValuesAreStdTanhs) {
     EXPECT_TRUE(std::isnan(s[2]));
     EXPECT_TRUE(s[3] == 0.0f && std::signbit(s[3]));
     EXPECT_TRUE(s[4] == 0.0f && !std::signbit(s[4]));
-    EXPECT_NEAR(sl[0], 1.0, 1e-7);
-    EXPECT_NEAR(sl[1], 0.0, 3e-7);
+    EXPECT_EQ(sl[0], 1.0f);
+    EXPECT_GE(sl[1], 0.0f);  // the final addition fused with the product: 1.4e-8, not 0
+    EXPECT_LE(sl[1], 2e-8f);
     EXPECT_TRUE(std::isnan(sl[2]));
     EXPECT_EQ(sl[3], 0.5f);
   });

@@ -18,7 +18,7 @@ foreach(eigen bench_eigen_x86_64 bench_eigen_avx2)
   target_include_directories(${eigen} PRIVATE ${PROJECT_SOURCE_DIR})
 endforeach()
 
-add_executable(bench_fitness bench_fitness.cpp $<TARGET_OBJECTS:bench_eigen_x86_64> $<TARGET_OBJECTS:bench_eigen_avx2>)
+add_executable(bench_fitness bench_fitness.cpp activation_ulps.cpp $<TARGET_OBJECTS:bench_eigen_x86_64> $<TARGET_OBJECTS:bench_eigen_avx2>)
 target_link_libraries(bench_fitness PRIVATE game_fitness game_search)
 set_target_properties(bench_fitness PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 

@@ -1,6 +1,8 @@
 // Offline fitness speed against this machine's own limit, side by side in one run (one thread
 // unless --threads N):
 //   build/bench_fitness [--threads 1] [--reps 20] [--kernel x86-64|avx2|avx512] [--keepaway-search TUPLES]
+//   build/bench_fitness --activation-ulps 40 [--kernel ...]: the tanh's and logistic's worst
+//   errors over every float in [-40, 40] (about a minute), nothing else.
 // Cases: MC3D (20 networks 4-20-1, tanh, and ReLU) at 20,000 and 100,000 source tuples, and a
 // Keepaway-sized task (19 target variables, 4 actions, 76 networks 19-20-1; 13 source
 // variables, 3 actions; 100,000 tuples). Per case:
@@ -27,6 +29,7 @@
 #include <ATen/Parallel.h>
 #include <torch/torch.h>
 
+#include "experiments/bench/activation_ulps.h"
 #include "experiments/bench/bench_options.h"
 #include "experiments/bench/eigen_activations.h"
 #include "fitness/mapped_fitness.h"
@@ -41,10 +44,13 @@ using namespace game;
 
 const char* const kUsage =
     "usage: bench_fitness [--threads 1] [--reps 20] [--kernel x86-64|avx2|avx512] [--keepaway-search TUPLES]\n"
+    "       bench_fitness --activation-ulps LIMIT [--kernel ...]\n"
     "  The offline fitness's FE against this machine's roofline (FLOPs at the measured FMA peak,\n"
     "  tanh/logistic at the fastest of the kernel's and Eigen's), beside the LibTorch formulation\n"
     "  and a one-sample loop; then a GAME run of 240 FEs on MC3D (and with --keepaway-search N, the\n"
-    "  Keepaway settings' 2000 FEs on N tuples), on 1 thread and on --threads.\n";
+    "  Keepaway settings' 2000 FEs on N tuples), on 1 thread and on --threads.\n"
+    "  --activation-ulps LIMIT: only the kernel's tanh and logistic against std::tanh and the exact\n"
+    "  logistic over every float in [-LIMIT, LIMIT] (LIMIT 40: about a minute).\n";
 using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point start) { return std::chrono::duration<double, std::milli>(Clock::now() - start).count(); }
@@ -237,16 +243,26 @@ void bench_case(const char* label, const TaskSpec& source, const TaskSpec& targe
 
 int main(int argc, char** argv) {
   int threads = 1, reps = 20;
-  long keepaway_tuples = 0;
+  long keepaway_tuples = 0, ulps_limit = 0;
   const char* program = "bench_fitness";
   bench::parse_options(program, kUsage, argc, argv,
                        {{"--threads", [&](const std::string& v) { threads = static_cast<int>(bench::count_option(program, "--threads", v, 1, 256)); }},
                         {"--reps", [&](const std::string& v) { reps = static_cast<int>(bench::count_option(program, "--reps", v, 1, 100000)); }},
                         {"--keepaway-search",
                          [&](const std::string& v) { keepaway_tuples = bench::count_option(program, "--keepaway-search", v, 1, 100'000'000); }},
+                        {"--activation-ulps",
+                         [&](const std::string& v) { ulps_limit = bench::count_option(program, "--activation-ulps", v, 1, 1000); }},
                         {"--kernel", [&](const std::string& v) {
                            if (!set_kernel_target(v.c_str())) bench::refuse_option(program, "kernel code '" + v + "' does not run here");
                          }}});
+  if (ulps_limit > 0) {
+    const bench::ActivationErrors e = bench::measure_activation_errors(static_cast<float>(ulps_limit));
+    std::printf(
+        "kernel code %s, every float in [-%ld, %ld] (%.0f): tanh at most %.0f ulp from std::tanh (x = %.9g), %.2g absolute; "
+        "logistic at most %.0f ulp where it is at least 0.25 (x = %.9g), %.2g absolute\n",
+        kernel_target(), ulps_limit, ulps_limit, e.floats, e.tanh_ulps, e.tanh_at, e.tanh_abs, e.logistic_ulps, e.logistic_at, e.logistic_abs);
+    return 0;
+  }
   keep_freed_memory();
   at::set_num_threads(threads);
   std::printf("offline fitness, %d thread(s), %d repetitions, kernel code: %s\n", threads, reps, kernel_target());

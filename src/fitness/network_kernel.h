@@ -8,7 +8,7 @@
 // are summed, so the first layer reads the source columns directly (2 for Mountain Car instead
 // of 4); (2) each tile of rows goes through a network's layers while its hidden units stay in
 // L1, with the activation applied in registers as the layer is computed; (3) tanh and logistic
-// are one vectorised rational each (models/simd_math.inc: Eigen's coefficients, within 5 ulp
+// are one vectorised rational each (models/simd_math.inc: a 9/8 rational of our own fit, within 5 ulp
 // of tanh); (4) the loops are compiled for AVX-512,
 // AVX2 + FMA and plain x86-64, picked at run time (models/simd_target.h); (5) nothing is allocated once the
 // caller's scratch has grown to the largest block.
