@@ -128,6 +128,12 @@ def transfer_lines(summary):
     lines += ["", f"Time to threshold: simulated hours of 4v3 learning until the mean episode over {cfg['threshold_window']} episodes "
               f"exceeds {cfg['threshold_seconds']:g} s; a trial that does not within {cfg['max_hours']:g} hours counts with all of them "
               "(a lower bound) and is listed as never reached. Trial k of every agent uses the same seed."]
+    by_trial = [row for row in summary["transfer"] if row.get("trial_genes")]
+    if by_trial:
+        lines += ["", f"Beside each searcher's agent on its best mapping (the paper's), {md.code(by_trial[0]['agent'])} and the other "
+                  "NAME-trials agents transfer trial k through the best mapping of search trial k mod "
+                  f"{len(by_trial[0]['trial_genes'])}: a searcher judged on the mappings it finds, not on one of them "
+                  "(their mapping fitness is the mean over its trials)."]
     return lines
 
 

@@ -5,10 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <set>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
 #include "run_and_kill.h"
@@ -104,11 +107,30 @@ TEST_F(KeepawayExperiment, TinyRunHasEveryStageTableTwoBothFiguresAndAllHypothes
     EXPECT_GE(row["mean_hours"].get<double>(), 0.0);
   }
   EXPECT_EQ(methods, (std::set<std::string>{"none", "cmac weights", "random weights"}));
+  // Beside each searcher's agent on its best mapping, one over its trials' mappings: transfer
+  // trial k through search trial k mod 2's best, its fitness their mean.
+  for (const std::string searcher : {"game", "rmhc"}) {
+    const nlohmann::json search = json_of(out / "search" / (searcher + ".json"));
+    const auto row = std::find_if(summary["transfer"].begin(), summary["transfer"].end(), [&](const auto& r) { return r["agent"] == searcher + "-trials"; });
+    ASSERT_NE(row, summary["transfer"].end()) << searcher;
+    ASSERT_EQ((*row)["trial_genes"].size(), 2u);
+    double mean = 0;
+    for (int t = 0; t < 2; ++t) {
+      const auto& trial = search["trials"][t];
+      const std::string genes = fmt::format("{}|{}", fmt::join(trial["state"].get<std::vector<int>>(), ","), fmt::join(trial["action"].get<std::vector<int>>(), ","));
+      EXPECT_EQ((*row)["trial_genes"][t], genes);
+      mean += trial["fitness"].get<double>() / 2;
+    }
+    EXPECT_NEAR((*row)["offline_fitness"].get<double>(), mean, 1e-12);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(json_of(out / "transfer" / (searcher + "-trials") / ("trial-00" + std::to_string(k) + ".json"))["trial_mapping"], (*row)["trial_genes"][k % 2]);
+  }
+  EXPECT_EQ(summary["transfer"].back()["agent"], "random-weights");
   EXPECT_EQ(summary["transfer"][1]["agent"], "hand-coded");
   EXPECT_EQ(summary["transfer"][1]["genes"], "0,1,2,2,3,4,4,5,6,6,7,8,8,9,10,10,11,12,12|0,1,2,2");
   std::set<std::string> ids;
   for (const auto& h : summary["hypotheses"]) ids.insert(h["id"].get<std::string>());
-  EXPECT_EQ(ids, (std::set<std::string>{"H1", "H2", "H3", "H4", "H5"}));
+  EXPECT_EQ(ids, (std::set<std::string>{"H1", "H2", "H3", "H4", "H5", "H3 (trials)", "H4 (trials)"}));
   const std::string report = game::read_file((out / "report.md").string());
   for (const char* part :
        {"## Table II", "## The target's transition networks", "figure2.png", "figure4.png", "**H1**", "**H5**", "cut by **cycle**",

@@ -91,7 +91,7 @@ class ToyDomain : public TransferDomain {
   }
   int transfer_trials() const override { return trials_; }
   // Time: 100 x (1 - fitness) for a mapping, 100 without, plus the seed's share.
-  nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const override {
+  nlohmann::json run_trial(std::size_t agent, int, std::uint64_t seed) const override {
     ++trials_run_;
     const TransferAgent& a = agents_[agent];
     return {{"time", 100.0 * (a.mapping ? 1.0 - a.fitness : 1.0) + static_cast<double>(seed % 7)}};

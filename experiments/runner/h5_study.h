@@ -52,7 +52,7 @@ class H5Study final : public TransferDomain {
                                             const ExperimentProgress& progress) override;
   int transfer_trials() const override { return config_.trials; }
   std::uint64_t trial_seed(int trial) const override { return domain_->trial_seed(trial); }
-  nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const override { return domain_->run_trial(agent, seed); }
+  nlohmann::json run_trial(std::size_t agent, int trial, std::uint64_t seed) const override { return domain_->run_trial(agent, trial, seed); }
   std::string trial_problem(const nlohmann::json& trial) const override { return domain_->trial_problem(trial); }
   std::vector<std::string> trial_only_keys() const override { return domain_->trial_only_keys(); }
   std::string source_task_name() const override { return domain_->source_task_name(); }

@@ -60,6 +60,7 @@ KeepawayExperimentConfig KeepawayExperimentConfig::from_json(const nlohmann::jso
   r.read("shared_weights", c.shared_weights);
   r.read("target_episodes", c.target_episodes, 1, 10'000'000);
   read_shared_keys(r, c, {"game", "rmhc"});
+  r.read("trial_agents", c.trial_agents);
   r.read("transfer_trials", c.transfer_trials, 1, 100'000);
   r.read("threshold_seconds", c.threshold_seconds, 0.0, 1e6);
   r.read("threshold_window", c.threshold_window, 1, 10'000'000);
@@ -89,6 +90,7 @@ nlohmann::json KeepawayExperimentConfig::to_json() const {
           {"search_trials", search_trials},
           {"search_fes", search_fes},
           {"searchers", searchers_json(searchers)},
+          {"trial_agents", trial_agents},
           {"transfer_trials", transfer_trials},
           {"threshold_seconds", threshold_seconds},
           {"threshold_window", threshold_window},

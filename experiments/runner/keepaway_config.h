@@ -18,6 +18,8 @@
 //              "fes": 667}, "map-elites": {}} (registered names, search/searcher_factory.h, and
 //              a searcher's own "fes"/"trials", searcher_config.h; MASTER is refused: 4 x 3 x
 //              13^19 single action evaluations);
+//   trial_agents true   beside each searcher's agent on its best mapping (the paper's), one over
+//              its trials' mappings ("NAME-trials": transfer trial k uses search trial k's);
 //   transfer_trials 30, threshold_seconds 9, threshold_window 1000 (episodes), max_hours 40
 //              (a trial that has not reached the threshold by then is "never reached"; 9 s and
 //              40 h by the paper's rule on 4v3-full per-keeper learners, docs/results.md);
@@ -53,6 +55,7 @@ struct KeepawayExperimentConfig {
   int search_trials = 10;
   long search_fes = 2000;
   SearcherSettings searchers;  // in the registry's order (searcher_config.h)
+  bool trial_agents = true;
   int transfer_trials = 30;
   double threshold_seconds = 9.0;
   int threshold_window = 1000;

@@ -91,6 +91,7 @@ std::vector<TransferAgent> KeepawayDomain::prepare_agents(const ExperimentData& 
   std::vector<std::string> searchers;
   for (const auto& plan : data.plans) searchers.push_back(plan.name);
   add_search_agents(agents_, 2, data, searchers, kCmacWeights, settings);
+  if (config_.trial_agents) add_trial_mapping_agents(agents_, data, searchers, kCmacWeights, settings);
   agents_.push_back({"random-weights", kRandomWeights, std::nullopt, {}, 0, settings});
   load_source(data);
   return agents_;
@@ -117,14 +118,14 @@ std::vector<TransferAgent> KeepawayDomain::prepare_mapping_agents(const Experime
   return candidates;
 }
 
-nlohmann::json KeepawayDomain::run_trial(std::size_t a, std::uint64_t seed) const {
+nlohmann::json KeepawayDomain::run_trial(std::size_t a, int trial, std::uint64_t seed) const {
   const TransferAgent& agent = agents_[a];
   keepaway::KeepawaySmdp task(keepaway::parse_keepaway_name(config_.target_env));
   const LearningDefaults d = learning_defaults(task.spec());
   SarsaKeepers keepers(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, config_.shared_weights, derive_seed(seed, kAgentStream));
   const CmacTransferRule rule = parse_cmac_transfer(config_.cmac_transfer);
   if (agent.method == kCmacWeights)
-    transfer_cmac_weights(source_agent_->weight_sets(), *agent.mapping, keepers.mutable_weight_sets(), rule, config_.weight_scale);
+    transfer_cmac_weights(source_agent_->weight_sets(), *agent.mapping_for(trial), keepers.mutable_weight_sets(), rule, config_.weight_scale);
   if (agent.method == kRandomWeights)
     sample_source_weights(source_agent_->weight_sets(), keepers.mutable_weight_sets(), rule, derive_seed(seed, seed_streams::kRandomWeights),
                           config_.weight_scale);
@@ -135,7 +136,7 @@ nlohmann::json KeepawayDomain::run_trial(std::size_t a, std::uint64_t seed) cons
   const KeeperLearningResult r = learn_keepers(task, keepers, spec, seed);
   const auto [curve_hours, curve_seconds] = sampled_curve(r, config_.threshold_window, config_.curve_step_hours);
   const std::size_t n = r.seconds.size();
-  return {{"hours_to_threshold", r.hours_to_threshold ? nlohmann::json(*r.hours_to_threshold) : nlohmann::json(nullptr)},
+  nlohmann::json results = {{"hours_to_threshold", r.hours_to_threshold ? nlohmann::json(*r.hours_to_threshold) : nlohmann::json(nullptr)},
           // Never reached: all the hours it ran (a lower bound), as Mountain Car counts steps.
           {"hours", r.hours_to_threshold.value_or(r.simulated_hours())},
           {"episodes", n},
@@ -143,6 +144,8 @@ nlohmann::json KeepawayDomain::run_trial(std::size_t a, std::uint64_t seed) cons
           {"final_window_seconds", r.mean_seconds(n > static_cast<std::size_t>(config_.threshold_window) ? n - config_.threshold_window : 0, n)},
           {"curve_hours", curve_hours},
           {"curve_seconds", curve_seconds}};
+  if (!agent.trial_mappings.empty()) results["trial_mapping"] = agent.mapping_for(trial)->id();  // which of its trials' mappings
+  return results;
 }
 
 std::string KeepawayDomain::trial_problem(const nlohmann::json& trial) const {

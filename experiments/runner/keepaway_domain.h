@@ -50,7 +50,7 @@ class KeepawayDomain final : public TransferDomain {
   std::vector<TransferAgent> prepare_agents(const ExperimentData& data, const ExperimentOptions& options,
                                             const ExperimentProgress& progress) override;
   int transfer_trials() const override { return config_.transfer_trials; }
-  nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const override;
+  nlohmann::json run_trial(std::size_t agent, int trial, std::uint64_t seed) const override;
   std::string trial_problem(const nlohmann::json& trial) const override;
   nlohmann::json summarize(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const override;
   // CMAC weight transfer through each candidate.

@@ -4,6 +4,7 @@
 // H1, H2 and H4 that name it compare with its count instead, or are said to be untestable.
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -103,13 +104,17 @@ nlohmann::json transfer_rows(const ExperimentData& data, const std::vector<Trans
       jump.push_back(j["jump_start_seconds"].get<double>());
       final_window.push_back(j["final_window_seconds"].get<double>());
     }
+    nlohmann::json trial_genes = nlohmann::json::array();
+    for (const IntertaskMapping& m : agent.trial_mappings) trial_genes.push_back(m.id());
+    const bool by_trial = !agent.trial_mappings.empty();
     nlohmann::json row = {
         {"agent", agent.name},
         {"method", agent.method},
         {"mapping", agent.mapping ? nlohmann::json(describe(*agent.mapping, source, target)) : nlohmann::json(nullptr)},
         {"genes", agent.mapping ? nlohmann::json(agent.mapping->id()) : nlohmann::json(nullptr)},
+        {"trial_genes", by_trial ? trial_genes : nlohmann::json(nullptr)},  // transfer trial k: trial_genes[k mod size]
         {"distinct_source_actions", agent.mapping ? nlohmann::json(distinct_source_actions(*agent.mapping)) : nlohmann::json(nullptr)},
-        {"offline_fitness", agent.mapping ? nlohmann::json(agent.fitness) : nlohmann::json(nullptr)},
+        {"offline_fitness", agent.mapping || by_trial ? nlohmann::json(agent.fitness) : nlohmann::json(nullptr)},
         {"found_by", agent.found_by},
         {"trials", trials[a].size()},
         {"never_reached", never},
@@ -120,6 +125,35 @@ nlohmann::json transfer_rows(const ExperimentData& data, const std::vector<Trans
     rows.push_back(row);
   }
   return rows;
+}
+
+// H3 and H4 judged on the searchers' agents over their trials' mappings ("NAME-trials", trial k
+// through search trial k's best), when the run has them; `faster` holds each agent's H3 test.
+void add_trial_agent_hypotheses(nlohmann::json& rows, TransferTests& tests, const std::vector<TransferAgent>& agents,
+                                const std::map<std::string, bool>& faster) {
+  bool h3 = true, any = false, game = false, rmhc = false;
+  for (const TransferAgent& a : agents) {
+    if (a.trial_mappings.empty()) continue;
+    any = true;
+    h3 &= faster.at(a.name);
+    game |= a.name == "game-trials";
+    rmhc |= a.name == "rmhc-trials";
+  }
+  if (!any) return;
+  std::vector<std::string> h4_evidence;
+  const bool h4 = !(game && rmhc) || tests.claim("H4", "rmhc-trials", "game-trials", "GAME-RMHC's trials' mappings take at least as long as GAME's",
+                                                 "a_faster_significantly", "hours", h4_evidence);
+  rows.push_back({{"id", "H3 (trials)"},
+                  {"claim", "every searcher's agent over its trials' mappings (transfer trial k: search trial k's best) reaches the threshold "
+                            "sooner than no transfer (rank-sum p < 0.05)"},
+                  {"supported", h3},
+                  {"evidence", "see the H3 rows of the NAME-trials agents"}});
+  rows.push_back({{"id", "H4 (trials)"},
+                  {"claim", "over their trials' mappings, GAME-RMHC's agent takes at least as long as GAME's (no significant difference "
+                            "the other way, rank-sum p < 0.05)"},
+                  {"supported", h4},
+                  {"evidence", h4_evidence.empty() ? std::string("GAME's or GAME-RMHC's trials agent is not in this run")
+                                                   : fmt::format("{}", fmt::join(h4_evidence, "; "))}});
 }
 
 Hypotheses hypotheses(const ExperimentData& data, const nlohmann::json& table, const std::vector<TransferAgent>& agents, const TimesByAgent& times) {
@@ -142,11 +176,13 @@ Hypotheses hypotheses(const ExperimentData& data, const nlohmann::json& table, c
     h2 &= (*r)["mean_fes_to_best"].get<double>() < master_count;
     h2_evidence.push_back(fmt::format("{} {:.1f}", (*r)["algorithm"].get<std::string>(), (*r)["mean_fes_to_best"].get<double>()));
   }
-  // H3: every mapping agent sooner than no transfer; the random-weights control is tested too.
+  // H3: every mapping agent sooner than no transfer (the paper's agents, one best mapping
+  // each; the trials' agents are judged apart); the random-weights control is tested too.
   bool h3 = true;
+  std::map<std::string, bool> faster;
   for (std::size_t a = 1; a < agents.size(); ++a) {
-    const bool faster = tests.test("H3", agents[a].name, "no-transfer", "faster than no transfer")["a_faster_significantly"].get<bool>();
-    if (agents[a].mapping) h3 &= faster;
+    faster[agents[a].name] = tests.test("H3", agents[a].name, "no-transfer", "faster than no transfer")["a_faster_significantly"].get<bool>();
+    if (agents[a].mapping) h3 &= faster[agents[a].name];
   }
   for (std::size_t a = 1; a + 1 < agents.size(); ++a)
     tests.test("vs random weights", agents[a].name, "random-weights", "beside the paper: the mapping, not the weights' scale, helps");
@@ -179,9 +215,10 @@ Hypotheses hypotheses(const ExperimentData& data, const nlohmann::json& table, c
         "GAME's agent takes at most as long as MASTER's, and GAME-RMHC's at least as long as GAME's "
         "(no significant difference the other way, rank-sum p < 0.05)"},
        {"supported", h4},
-       {"evidence", fmt::format("{}", fmt::join(h4_evidence, "; "))}},
-      // H5: does the offline fitness order the mappings as their transfer benefit does?
-      h5_row(agents, times, keepaway_methods::kCmacWeights, "mappings")};
+       {"evidence", fmt::format("{}", fmt::join(h4_evidence, "; "))}}};
+  // H5: does the offline fitness order the mappings as their transfer benefit does?
+  rows.push_back(h5_row(agents, times, keepaway_methods::kCmacWeights, "mappings"));
+  add_trial_agent_hypotheses(rows, tests, agents, faster);
   return {rows, tests.rows()};
 }
 

@@ -264,7 +264,7 @@ void MountainCarDomain::tune(const ExperimentData& data, const std::vector<Trans
   }
 }
 
-nlohmann::json MountainCarDomain::run_trial(std::size_t agent, std::uint64_t seed) const {
+nlohmann::json MountainCarDomain::run_trial(std::size_t agent, int, std::uint64_t seed) const {
   TargetLearningSpec learning = base_learning_;
   learning.sarsa = learners_[agent].sarsa;
   auto env = make_environment(kTarget);

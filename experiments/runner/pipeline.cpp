@@ -29,8 +29,18 @@ namespace game {
 
 namespace fs = std::filesystem;
 
+const IntertaskMapping* TransferAgent::mapping_for(int trial) const {
+  if (!trial_mappings.empty()) return &trial_mappings[static_cast<std::size_t>(trial) % trial_mappings.size()];
+  return mapping ? &*mapping : nullptr;
+}
+
 nlohmann::json TransferAgent::identity() const {
   nlohmann::json j = {{"agent", name}, {"method", method}, {"mapping", mapping ? nlohmann::json(mapping->id()) : nlohmann::json(nullptr)}};
+  if (!trial_mappings.empty()) {
+    nlohmann::json ids = nlohmann::json::array();
+    for (const IntertaskMapping& m : trial_mappings) ids.push_back(m.id());
+    j["trial_mappings"] = ids;
+  }
   if (settings.is_object()) j.update(settings);
   return j;
 }
@@ -218,7 +228,7 @@ TrialFiles transfer_stage(Cluster& ranks, const TransferDomain& domain, const st
         const std::uint64_t seed = domain.trial_seed(trial_of(index));
         nlohmann::json j = agents[agent_of(index)].identity();
         j.update({{"trial", trial_of(index)}, {"seed", seed}});
-        j.update(domain.run_trial(agent_of(index), seed));
+        j.update(domain.run_trial(agent_of(index), trial_of(index), seed));
         return j.dump();
       },
       [&](std::size_t index, const std::string& result) {

@@ -86,4 +86,17 @@ void add_search_agents(std::vector<TransferAgent>& agents, std::size_t first, co
   }
 }
 
+void add_trial_mapping_agents(std::vector<TransferAgent>& agents, const ExperimentData& data, const std::vector<std::string>& searchers,
+                              const std::string& method, const nlohmann::json& settings) {
+  for (const std::string& searcher : searchers) {
+    TransferAgent agent{searcher + "-trials", method, std::nullopt, {searcher}, 0, settings};
+    const nlohmann::json& trials = data.searches.at(searcher)["trials"];
+    for (const auto& trial : trials) {
+      agent.trial_mappings.push_back(mapping_of(trial));
+      agent.fitness += paper_fitness(trial) / static_cast<double>(trials.size());
+    }
+    agents.push_back(std::move(agent));
+  }
+}
+
 }  // namespace game

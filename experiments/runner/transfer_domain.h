@@ -45,8 +45,13 @@ struct TransferAgent {
   std::vector<std::string> found_by;                   // searchers whose best mapping it is
   double fitness = 0;                                  // the mapping's offline fitness
   nlohmann::json settings = nlohmann::json::object();  // what else identifies its trials
+  // A searcher's agent over its trials (set in place of `mapping`): transfer trial k uses
+  // trial_mappings[k mod size], the best mapping of search trial k mod size.
+  std::vector<IntertaskMapping> trial_mappings = {};
 
-  // What a trial file must hold to count as this agent's: name, method, mapping, settings.
+  // The mapping transfer trial `trial` uses (nullptr: none).
+  const IntertaskMapping* mapping_for(int trial) const;
+  // What a trial file must hold to count as this agent's: name, method, mapping(s), settings.
   nlohmann::json identity() const;
 };
 
@@ -113,9 +118,10 @@ class TransferDomain {
   virtual int transfer_trials() const = 0;
   // Trial k of every agent uses the same seed (common random numbers across agents).
   virtual std::uint64_t trial_seed(int trial) const { return seed() + static_cast<std::uint64_t>(trial); }
-  // Runs agent `agent` (an index into prepare_agents' list) from `seed`: the trial's results,
-  // which the pipeline files with the agent's identity. Called from several threads at once.
-  virtual nlohmann::json run_trial(std::size_t agent, std::uint64_t seed) const = 0;
+  // Runs trial `trial` of agent `agent` (an index into prepare_agents' list) from `seed`: the
+  // trial's results, which the pipeline files with the agent's identity. Called from several
+  // threads at once.
+  virtual nlohmann::json run_trial(std::size_t agent, int trial, std::uint64_t seed) const = 0;
   // What is wrong with a trial's results read back from its file on --resume ("" when they are
   // what run_trial writes): a trial file edited into other values is run again rather than
   // summarised (record_fields.h).

@@ -46,8 +46,9 @@ struct Hypotheses {
 };
 
 // H5 in the paper's words: Spearman's rho between the offline fitness of the mappings of the
-// agents whose method is `method` and minus their mean time to threshold ("supported" when
-// rho > 0); `mappings` names them in the evidence.
+// agents whose method is `method` (one mapping each: an agent over a searcher's trials is left
+// out) and minus their mean time to threshold ("supported" when rho > 0); `mappings` names them
+// in the evidence.
 nlohmann::json h5_row(const std::vector<TransferAgent>& agents, const TimesByAgent& times, const std::string& method, const std::string& mappings);
 
 }  // namespace game
