@@ -239,6 +239,16 @@ void bench_case(const char* label, const TaskSpec& source, const TaskSpec& targe
       loop_ms, loop_ms / fe_ms, largest_gap, sink == 12345.0 ? " " : "");
 }
 
+// --activation-ulps: the kernel's tanh and logistic over every float in [-limit, limit].
+int print_activation_errors(long limit) {
+  const bench::ActivationErrors e = bench::measure_activation_errors(static_cast<float>(limit));
+  std::printf(
+      "kernel code %s, every float in [-%ld, %ld] (%.0f): tanh at most %.0f ulp from std::tanh (x = %.9g), %.2g absolute; "
+      "logistic at most %.0f ulp where it is at least 0.25 (x = %.9g), %.2g absolute\n",
+      kernel_target(), limit, limit, e.floats, e.tanh_ulps, e.tanh_at, e.tanh_abs, e.logistic_ulps, e.logistic_at, e.logistic_abs);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -255,14 +265,7 @@ int main(int argc, char** argv) {
                         {"--kernel", [&](const std::string& v) {
                            if (!set_kernel_target(v.c_str())) bench::refuse_option(program, "kernel code '" + v + "' does not run here");
                          }}});
-  if (ulps_limit > 0) {
-    const bench::ActivationErrors e = bench::measure_activation_errors(static_cast<float>(ulps_limit));
-    std::printf(
-        "kernel code %s, every float in [-%ld, %ld] (%.0f): tanh at most %.0f ulp from std::tanh (x = %.9g), %.2g absolute; "
-        "logistic at most %.0f ulp where it is at least 0.25 (x = %.9g), %.2g absolute\n",
-        kernel_target(), ulps_limit, ulps_limit, e.floats, e.tanh_ulps, e.tanh_at, e.tanh_abs, e.logistic_ulps, e.logistic_at, e.logistic_abs);
-    return 0;
-  }
+  if (ulps_limit > 0) return print_activation_errors(ulps_limit);
   keep_freed_memory();
   at::set_num_threads(threads);
   std::printf("offline fitness, %d thread(s), %d repetitions, kernel code: %s\n", threads, reps, kernel_target());
