@@ -15,6 +15,7 @@
 #include "fitness/network_kernel.h"
 #include "search/genetic_operators.h"
 #include "util/errors.h"
+#include "util/float_ulps.h"
 #include "util/random.h"
 
 namespace game {
@@ -137,16 +138,6 @@ TEST_F(EveryTarget, ActivationsAreCloseToTheLibraryFunctions) {
   });
 }
 
-// Distance in units in the last place between two floats of one sign (or zeros).
-double ulps(float a, float b) {
-  auto ordered = [](float f) {
-    std::int32_t i;
-    std::memcpy(&i, &f, sizeof(i));
-    return i < 0 ? static_cast<std::int64_t>(INT32_MIN) - i : static_cast<std::int64_t>(i);
-  };
-  return std::fabs(static_cast<double>(ordered(a) - ordered(b)));
-}
-
 // The error bounds models/simd_math.inc states (bench_fitness --activation-ulps 40 measures them
 // over every float), here over every 997th float in [-40, 40] (dense near zero and its
 // denormals, as floats are), the worst points that scan found, and the special values: tanh
@@ -170,10 +161,10 @@ TEST_F(EveryTarget, TanhIsWithinItsStatedUlpsAndSpecialValuesAreStdTanhs) {
     kernel_activate(Activation::Logistic, l.data(), static_cast<std::int64_t>(l.size()));
     double worst_tanh = 0, worst_logistic = 0, worst_logistic_abs = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      worst_tanh = std::max(worst_tanh, ulps(t[i], static_cast<float>(std::tanh(static_cast<double>(x[i])))));
+      worst_tanh = std::max(worst_tanh, ulps_between(t[i], static_cast<float>(std::tanh(static_cast<double>(x[i])))));
       const double logistic = 1 / (1 + std::exp(-static_cast<double>(x[i])));
       worst_logistic_abs = std::max(worst_logistic_abs, std::fabs(l[i] - logistic));
-      if (logistic >= 0.25) worst_logistic = std::max(worst_logistic, ulps(l[i], static_cast<float>(logistic)));
+      if (logistic >= 0.25) worst_logistic = std::max(worst_logistic, ulps_between(l[i], static_cast<float>(logistic)));
     }
     EXPECT_LE(worst_tanh, tanh_ulps);
     EXPECT_LE(worst_logistic_abs, 3e-7);

@@ -6,19 +6,10 @@
 #include <vector>
 
 #include "fitness/network_kernel.h"
+#include "util/float_ulps.h"
 
 namespace game::bench {
 namespace {
-
-// Distance in units in the last place between two floats, across zero too.
-double ulps(float a, float b) {
-  auto ordered = [](float f) {
-    std::int32_t i;
-    std::memcpy(&i, &f, sizeof(i));
-    return i < 0 ? static_cast<std::int64_t>(INT32_MIN) - i : static_cast<std::int64_t>(i);
-  };
-  return std::fabs(static_cast<double>(ordered(a) - ordered(b)));
-}
 
 void record(double error, double x, double& worst, double& at) {
   if (error > worst) {
@@ -53,8 +44,8 @@ ActivationErrors measure_activation_errors(float limit) {
       kernel_activate(Activation::Logistic, l.data(), n);
       for (std::int64_t i = 0; i < n; ++i) {
         const double v = x[i], tanh = std::tanh(v), logistic = 1 / (1 + std::exp(-v));
-        record(ulps(t[i], static_cast<float>(tanh)), v, e.tanh_ulps, e.tanh_at);
-        if (logistic >= 0.25) record(ulps(l[i], static_cast<float>(logistic)), v, e.logistic_ulps, e.logistic_at);
+        record(ulps_between(t[i], static_cast<float>(tanh)), v, e.tanh_ulps, e.tanh_at);
+        if (logistic >= 0.25) record(ulps_between(l[i], static_cast<float>(logistic)), v, e.logistic_ulps, e.logistic_at);
         e.tanh_abs = std::fmax(e.tanh_abs, std::fabs(t[i] - tanh));
         e.logistic_abs = std::fmax(e.logistic_abs, std::fabs(l[i] - logistic));
       }
