@@ -21,6 +21,23 @@ constexpr int kNoveltyTries = 100;
 
 int distinct(const std::vector<int>& genes) { return static_cast<int>(std::set<int>(genes.begin(), genes.end()).size()); }
 
+using Archive = std::map<std::vector<int>, ArchiveCell>;
+
+// Each mapping, in order, into its cell: it fills an empty cell or replaces an elite it beats
+// (one comparison).
+void insert_into(Archive& archive, const std::vector<IntertaskMapping>& mappings, const std::vector<double>& scores, long& comparisons) {
+  for (std::size_t i = 0; i < mappings.size(); ++i) {
+    const std::vector<int> d = mapping_descriptors(mappings[i]);
+    auto it = archive.find(d);
+    if (it == archive.end()) {
+      archive.emplace(d, ArchiveCell{d, mappings[i], scores[i]});
+      continue;
+    }
+    ++comparisons;
+    if (scores[i] > it->second.fitness) it->second = ArchiveCell{d, mappings[i], scores[i]};
+  }
+}
+
 }  // namespace
 
 std::vector<int> mapping_descriptors(const IntertaskMapping& mapping) { return {distinct(mapping.action), distinct(mapping.state)}; }
@@ -67,20 +84,7 @@ SearchResult MapElitesSearch::run(MappingFitness& fitness, long budget_fes, std:
   Rng rng(seed);
   SearchLog log(name(), fitness);
   long& comparisons = log.comparison_counter();
-  std::map<std::vector<int>, ArchiveCell> archive;
-
-  auto insert = [&](const std::vector<IntertaskMapping>& mappings, const std::vector<double>& scores) {
-    for (std::size_t i = 0; i < mappings.size(); ++i) {
-      const std::vector<int> d = mapping_descriptors(mappings[i]);
-      auto it = archive.find(d);
-      if (it == archive.end()) {
-        archive.emplace(d, ArchiveCell{d, mappings[i], scores[i]});
-        continue;
-      }
-      ++comparisons;
-      if (scores[i] > it->second.fitness) it->second = ArchiveCell{d, mappings[i], scores[i]};
-    }
-  };
+  Archive archive;
 
   std::unordered_set<std::string> evaluated;  // ids of the mappings evaluated, when novel
   std::vector<IntertaskMapping> first;
@@ -88,7 +92,7 @@ SearchResult MapElitesSearch::run(MappingFitness& fitness, long budget_fes, std:
     first.push_back(random_mapping(space, rng));
     if (settings_.novel) evaluated.insert(first.back().id());
   }
-  insert(first, log.evaluate_batch(first));
+  insert_into(archive, first, log.evaluate_batch(first), comparisons);
 
   while (log.fes() < budget_fes) {
     std::vector<const ArchiveCell*> elites;
@@ -134,7 +138,7 @@ SearchResult MapElitesSearch::run(MappingFitness& fitness, long budget_fes, std:
       }
     }
     const std::vector<double> scores = log.evaluate_batch(brood, made_at);
-    insert(brood, scores);
+    insert_into(archive, brood, scores, comparisons);
     double best = 0;
     for (const auto& [d, cell] : archive) best = std::max(best, cell.fitness);
     log.log_generation(best);
