@@ -73,15 +73,15 @@ GAME_KERNEL_INLINE vf max_keeping_nan(vf a, vf limit) {
 }
 
 // tanh(x) = x P(x^2) / Q(x^2) on |x| <= c: a 9/8 rational of our own fit (tools/fit_tanh.py: a
-// Lawson-weighted least-squares fit of the error in ulps on [0, 8.3], 0.09 ulp in exact
+// Lawson-weighted least-squares fit of the error in ulps on [0, 8.3], 0.15 ulp in exact
 // arithmetic, then each float coefficient moved by a few ulp to lower the worst error of the
 // float evaluation). Four FMAs a polynomial where Eigen's 13/6 takes six and three, and the
 // input clamped where that rational's output was: 11 vector operations and a division, where
 // it took 14. A true division on every instruction set: on Zen 3 (AVX2) and Zen 4 (AVX-512)
 // it measured faster than a reciprocal estimate and its Newton step (bench_fitness: AVX-512
 // tanh 0.105 against 0.121 ns), the division unit running beside the FMA pipes, and only the
-// true quotient gives exactly 1 at the clamp. Evaluated as x * (P / Q): P(0) = Q(0) = 1, so tiny and denormal x keep their
-// precision. x is clamped at c = 8.140625, the largest float where the float evaluation gives
+// true quotient gives exactly 1 at the clamp. Evaluated as x * (P / Q): P(0) = Q(0) = 1, so
+// tiny and denormal x keep their precision. x is clamped at c = 8.140625, the largest float where the float evaluation gives
 // exactly 1 (with and without FMA) and no smaller x gives more: tanh(+-inf) = +-1 as std::tanh
 // gives it, and between c and 9.01 (where tanh rounds to 1) the result stays 1, a few ulp from
 // tanh. The min and max keep NaN.
@@ -95,14 +95,14 @@ GAME_KERNEL_INLINE vf max_keeping_nan(vf a, vf limit) {
 template <bool kLogistic>
 GAME_KERNEL_INLINE vf rational_tanh(vf a) {
   constexpr float s = kLogistic ? 0.25f : 1.0f;  // x^2 -> (x / 2)^2 = x^2 / 4
-  constexpr float half = kLogistic ? 0.25f : 1.0f;  // 0.5 tanh(x / 2) = x (P / 4) / Q
+  constexpr float p_factor = kLogistic ? 0.25f : 1.0f;  // 0.5 tanh(x / 2) = x (P / 4) / Q
   constexpr float clamp = 8.140625f * (kLogistic ? 2.0f : 1.0f);
   const vf x = max_keeping_nan(min_keeping_nan(a, splat(clamp)), splat(-clamp));
   const vf x2 = x * x;
-  vf p = x2 * (1.45988777e-08f * s * s * s * s * half) + 2.14720385e-05f * s * s * s * half;
-  p = x2 * p + 0.00354690617f * s * s * half;
-  p = x2 * p + 0.134239465f * s * half;
-  p = x2 * p + 1.0f * half;
+  vf p = x2 * (1.45988777e-08f * s * s * s * s * p_factor) + 2.14720385e-05f * s * s * s * p_factor;
+  p = x2 * p + 0.00354690617f * s * s * p_factor;
+  p = x2 * p + 0.134239465f * s * p_factor;
+  p = x2 * p + 1.0f * p_factor;
   vf q = x2 * (8.27467886e-07f * s * s * s * s) + 0.000337028498f * s * s * s;
   q = x2 * q + 0.026071284f * s * s;
   q = x2 * q + 0.467572719f * s;

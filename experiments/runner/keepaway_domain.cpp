@@ -136,7 +136,7 @@ nlohmann::json KeepawayDomain::run_trial(std::size_t a, int trial, std::uint64_t
   const KeeperLearningResult r = learn_keepers(task, keepers, spec, seed);
   const auto [curve_hours, curve_seconds] = sampled_curve(r, config_.threshold_window, config_.curve_step_hours);
   const std::size_t n = r.seconds.size();
-  nlohmann::json results = {{"hours_to_threshold", r.hours_to_threshold ? nlohmann::json(*r.hours_to_threshold) : nlohmann::json(nullptr)},
+  return {{"hours_to_threshold", r.hours_to_threshold ? nlohmann::json(*r.hours_to_threshold) : nlohmann::json(nullptr)},
           // Never reached: all the hours it ran (a lower bound), as Mountain Car counts steps.
           {"hours", r.hours_to_threshold.value_or(r.simulated_hours())},
           {"episodes", n},
@@ -144,8 +144,6 @@ nlohmann::json KeepawayDomain::run_trial(std::size_t a, int trial, std::uint64_t
           {"final_window_seconds", r.mean_seconds(n > static_cast<std::size_t>(config_.threshold_window) ? n - config_.threshold_window : 0, n)},
           {"curve_hours", curve_hours},
           {"curve_seconds", curve_seconds}};
-  if (!agent.trial_mappings.empty()) results["trial_mapping"] = agent.mapping_for(trial)->id();  // which of its trials' mappings
-  return results;
 }
 
 std::string KeepawayDomain::trial_problem(const nlohmann::json& trial) const {

@@ -104,17 +104,14 @@ nlohmann::json transfer_rows(const ExperimentData& data, const std::vector<Trans
       jump.push_back(j["jump_start_seconds"].get<double>());
       final_window.push_back(j["final_window_seconds"].get<double>());
     }
-    nlohmann::json trial_genes = nlohmann::json::array();
-    for (const IntertaskMapping& m : agent.trial_mappings) trial_genes.push_back(m.id());
-    const bool by_trial = !agent.trial_mappings.empty();
     nlohmann::json row = {
         {"agent", agent.name},
         {"method", agent.method},
         {"mapping", agent.mapping ? nlohmann::json(describe(*agent.mapping, source, target)) : nlohmann::json(nullptr)},
         {"genes", agent.mapping ? nlohmann::json(agent.mapping->id()) : nlohmann::json(nullptr)},
-        {"trial_genes", by_trial ? trial_genes : nlohmann::json(nullptr)},  // transfer trial k: trial_genes[k mod size]
+        {"trial_genes", agent.by_trial() ? agent.trial_mapping_ids() : nlohmann::json(nullptr)},  // transfer trial k: trial_genes[k mod size]
         {"distinct_source_actions", agent.mapping ? nlohmann::json(distinct_source_actions(*agent.mapping)) : nlohmann::json(nullptr)},
-        {"offline_fitness", agent.mapping || by_trial ? nlohmann::json(agent.fitness) : nlohmann::json(nullptr)},
+        {"offline_fitness", agent.mapping || agent.by_trial() ? nlohmann::json(agent.fitness) : nlohmann::json(nullptr)},
         {"found_by", agent.found_by},
         {"trials", trials[a].size()},
         {"never_reached", never},
@@ -133,7 +130,7 @@ void add_trial_agent_hypotheses(nlohmann::json& rows, TransferTests& tests, cons
                                 const std::map<std::string, bool>& faster) {
   bool h3 = true, any = false, game = false, rmhc = false;
   for (const TransferAgent& a : agents) {
-    if (a.trial_mappings.empty()) continue;
+    if (!a.by_trial()) continue;
     any = true;
     h3 &= faster.at(a.name);
     game |= a.name == "game-trials";

@@ -30,17 +30,19 @@ namespace game {
 namespace fs = std::filesystem;
 
 const IntertaskMapping* TransferAgent::mapping_for(int trial) const {
-  if (!trial_mappings.empty()) return &trial_mappings[static_cast<std::size_t>(trial) % trial_mappings.size()];
+  if (by_trial()) return &trial_mappings[static_cast<std::size_t>(trial) % trial_mappings.size()];
   return mapping ? &*mapping : nullptr;
+}
+
+nlohmann::json TransferAgent::trial_mapping_ids() const {
+  nlohmann::json ids = nlohmann::json::array();
+  for (const IntertaskMapping& m : trial_mappings) ids.push_back(m.id());
+  return ids;
 }
 
 nlohmann::json TransferAgent::identity() const {
   nlohmann::json j = {{"agent", name}, {"method", method}, {"mapping", mapping ? nlohmann::json(mapping->id()) : nlohmann::json(nullptr)}};
-  if (!trial_mappings.empty()) {
-    nlohmann::json ids = nlohmann::json::array();
-    for (const IntertaskMapping& m : trial_mappings) ids.push_back(m.id());
-    j["trial_mappings"] = ids;
-  }
+  if (by_trial()) j["trial_mappings"] = trial_mapping_ids();
   if (settings.is_object()) j.update(settings);
   return j;
 }
@@ -226,8 +228,10 @@ TrialFiles transfer_stage(Cluster& ranks, const TransferDomain& domain, const st
       [&](std::size_t index) {
         fail_here_for_tests(ranks, "transfer");
         const std::uint64_t seed = domain.trial_seed(trial_of(index));
-        nlohmann::json j = agents[agent_of(index)].identity();
+        const TransferAgent& agent = agents[agent_of(index)];
+        nlohmann::json j = agent.identity();
         j.update({{"trial", trial_of(index)}, {"seed", seed}});
+        if (agent.by_trial()) j["trial_mapping"] = agent.mapping_for(trial_of(index))->id();  // which of its trials' mappings
         j.update(domain.run_trial(agent_of(index), trial_of(index), seed));
         return j.dump();
       },

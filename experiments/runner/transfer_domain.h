@@ -49,8 +49,10 @@ struct TransferAgent {
   // trial_mappings[k mod size], the best mapping of search trial k mod size.
   std::vector<IntertaskMapping> trial_mappings = {};
 
+  bool by_trial() const { return !trial_mappings.empty(); }
   // The mapping transfer trial `trial` uses (nullptr: none).
   const IntertaskMapping* mapping_for(int trial) const;
+  nlohmann::json trial_mapping_ids() const;  // trial_mappings' ids, in order
   // What a trial file must hold to count as this agent's: name, method, mapping(s), settings.
   nlohmann::json identity() const;
 };

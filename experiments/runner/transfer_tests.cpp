@@ -42,7 +42,7 @@ bool TransferTests::claim(const std::string& hypothesis, const std::string& a, c
 nlohmann::json h5_row(const std::vector<TransferAgent>& agents, const TimesByAgent& times, const std::string& method, const std::string& mappings) {
   std::vector<double> fitness_values, mean_times;
   for (const TransferAgent& agent : agents) {
-    if (agent.method != method || !agent.trial_mappings.empty()) continue;  // one mapping each
+    if (agent.method != method || agent.by_trial()) continue;  // one mapping each
     fitness_values.push_back(agent.fitness);
     mean_times.push_back(-summarize(times.at(agent.name)).mean);
   }
