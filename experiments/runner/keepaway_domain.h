@@ -40,7 +40,7 @@ class KeepawayDomain final : public TransferDomain {
   std::string source_task_name() const override { return config_.source_env; }
   std::string target_task_name() const override { return config_.target_env; }
   std::vector<std::string> trial_only_keys() const override {
-    return {"transfer_trials", "threshold_seconds", "threshold_window", "max_hours", "weight_scale", "curve_step_hours"};
+    return {"trial_agents", "transfer_trials", "threshold_seconds", "threshold_window", "max_hours", "weight_scale", "curve_step_hours"};
   }
   ValueTransfer value_transfer() const override { return {keepaway_methods::kCmacWeights, config_.weight_scale}; }
   void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) override;
