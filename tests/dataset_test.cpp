@@ -233,6 +233,34 @@ TEST_F(BadDatasetFile, RefusesDeclaredSizesBeyondWhatTheFileHolds) {
   EXPECT_NE(e.find("swapped.pt: field 'actions' reaches byte 80 of a storage of 40 bytes"), std::string::npos) << e;
 }
 
+// LibTorch's unpickler trusts the pickle's stack and memo: a TUPLE3 where two values lie above
+// the last mark freed memory it never allocated (CI's fuzz finding), a LONG_BINPUT of a huge id
+// padded the memo to gigabytes. Each is refused, naming the file and the opcode's byte.
+TEST_F(BadDatasetFile, RefusesPicklesWhoseStackOrMemoLibTorchWouldOverrun) {
+  const std::string bytes = read_file(dir_.file("good.pt"));
+  // The pickle ends with the meta string, SETITEMS into the dict, BINPUT of the dict, STOP.
+  const std::size_t end = bytes.find("uq", bytes.find("\"version\":"));
+  const std::size_t start = bytes.find(std::string("\x80\x02}(", 4));  // PROTO 2, the dict, the MARK of its items
+  const std::size_t first_put = bytes.find(std::string("statesq\x00", 8), start);  // the first key, memoised
+  ASSERT_NE(end, std::string::npos) << "the pickle's layout changed; find its end again";
+  ASSERT_NE(start, std::string::npos) << "the pickle's layout changed; find its start again";
+  ASSERT_NE(first_put, std::string::npos) << "the pickle's layout changed; find its first BINPUT again";
+  auto refusal = [&](std::size_t at, char opcode) {
+    std::string edited = bytes;
+    edited[at] = opcode;
+    write_file_atomically(dir_.file("stack.pt"), edited, true);
+    return testing::message_of<IoError>([&] { load_dataset(dir_.file("stack.pt")); });
+  };
+  const std::string tuple3 = refusal(end + 1, '\x87');  // BINPUT -> TUPLE3 with only the dict on the stack
+  EXPECT_NE(tuple3.find("stack.pt: not a dataset's pickle (opcode 0x87 at byte "), std::string::npos) << tuple3;
+  EXPECT_NE(tuple3.find(" takes 3 values; the stack holds 1 above its last mark)"), std::string::npos) << tuple3;
+  const std::string memo = refusal(first_put + 7, '\x07');
+  EXPECT_NE(memo.find("memoises at id 7 where the memo holds 0)"), std::string::npos) << memo;
+  const std::string mark = refusal(start + 3, 't');  // MARK -> TUPLE: SETITEMS later finds no mark
+  EXPECT_NE(mark.find("opcode 0x74 at byte "), std::string::npos) << mark;
+  EXPECT_NE(mark.find(" closes a mark that was never made)"), std::string::npos) << mark;
+}
+
 // The task a file describes is one a learner can use, and the registered one where it names one.
 TEST_F(BadDatasetFile, RefusesTasksThatCannotBeOrAreNotTheOnesTheyName) {
   auto with_meta = [&](const std::function<void(nlohmann::json&)>& edit) {

@@ -81,6 +81,8 @@ void check_within_storage(const torch::Tensor& t, const PickledDict& file, const
   const std::int64_t offset = t.storage_offset();
   if (offset < 0) throw IoError(fmt::format("{}: field '{}' has a negative storage offset ({})", path, key, offset));
   long double last = static_cast<long double>(offset);
+  for (std::int64_t d = 0; d < t.dim(); ++d)
+    if (t.size(d) < 0) throw IoError(fmt::format("{}: field '{}' has a negative size ({} in dimension {})", path, key, t.size(d), d));
   for (std::int64_t d = 0; d < t.dim(); ++d) {
     if (t.size(d) == 0) return;  // no element is read
     if (t.stride(d) < 0) throw IoError(fmt::format("{}: field '{}' has a negative stride ({} in dimension {})", path, key, t.stride(d), d));
