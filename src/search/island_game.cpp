@@ -50,15 +50,9 @@ std::vector<nlohmann::json> gather_islands(Cluster& ranks, const nlohmann::json&
   return all;
 }
 
-}  // namespace
-
-nlohmann::json run_island_game(const GameSettings& game, const IslandSettings& settings, const FitnessMaker& make_fitness, long total_fes,
-                               std::uint64_t seed, Cluster& ranks) {
-  const GameSearch check(game);  // validates the GAME settings
-  settings.validate();
-  const int n = settings.islands;
-  if (total_fes < n) throw InputError(fmt::format("islands: the FE budget ({}) must give each of the {} islands at least one FE", total_fes, n));
-
+// The islands this rank runs: island i on rank i mod size, with its share of the budget.
+std::vector<Island> local_islands(const GameSettings& game, const FitnessMaker& make_fitness, int n, long total_fes, std::uint64_t seed,
+                                  const Cluster& ranks) {
   std::vector<Island> local;
   for (int i = ranks.rank(); i < n; i += ranks.size()) {
     Island island;
@@ -70,51 +64,58 @@ nlohmann::json run_island_game(const GameSettings& game, const IslandSettings& s
     island.population = std::make_unique<GamePopulation>(game, *island.log, island.fitness->space(), island.budget, island.seed);
     local.push_back(std::move(island));
   }
+  return local;
+}
 
-  nlohmann::json migrations = nlohmann::json::array();
-  for (int epoch = 1;; ++epoch) {
-    nlohmann::json mine = nlohmann::json::array();
-    for (Island& island : local) {
-      for (int g = 0; g < settings.interval && !island.population->spent(island.budget); ++g, ++island.generations)
-        island.population->generation(island.budget);
-      const auto [best, fitness] = island.population->best();
-      mine.push_back({{"island", island.index},
-                      {"state", best.state},
-                      {"action", best.action},
-                      {"fitness", fitness},
-                      {"worst", island.population->worst_fitness()},
-                      {"active", !island.population->spent(island.budget)},
-                      {"generations", island.generations}});
-    }
-    std::vector<IslandStatus> status;
-    for (const auto& j : gather_islands(ranks, mine, n))
-      status.push_back({IntertaskMapping{j.at("state").get<std::vector<int>>(), j.at("action").get<std::vector<int>>()},
-                        j.at("fitness").get<double>(), j.at("worst").get<double>(), j.at("active").get<bool>(), j.at("generations").get<int>()});
-    bool any_active = false;
-    for (const auto& s : status) any_active = any_active || s.active;
-    if (!any_active) break;
-    if (n == 1) continue;
-    // Synchronous ring migration: every island's migrant is its best before any arrives.
-    for (int to = 0; to < n; ++to) {
-      const IslandStatus& target = status[static_cast<std::size_t>(to)];
-      if (!target.active) continue;  // a spent island evolves no more
-      const int from = (to + n - 1) % n;
-      const IslandStatus& migrant = status[static_cast<std::size_t>(from)];
-      const bool accepted = migrant.fitness > target.worst;
-      for (Island& island : local)
-        if (island.index == to && island.population->immigrate(migrant.best, migrant.fitness) != accepted)
-          throw ProgrammingError("island_game: an island's replacement disagrees with the ring's record");
-      migrations.push_back({{"epoch", epoch},
-                            {"generation", target.generations},
-                            {"from", from},
-                            {"to", to},
-                            {"fitness", migrant.fitness},
-                            {"state", migrant.best.state},
-                            {"action", migrant.best.action},
-                            {"accepted", accepted}});
-    }
+// Each local island evolves `interval` generations (fewer where its budget runs out); every
+// rank then learns every island's status.
+std::vector<IslandStatus> evolve_epoch(std::vector<Island>& local, int interval, int n, Cluster& ranks) {
+  nlohmann::json mine = nlohmann::json::array();
+  for (Island& island : local) {
+    for (int g = 0; g < interval && !island.population->spent(island.budget); ++g, ++island.generations)
+      island.population->generation(island.budget);
+    const auto [best, fitness] = island.population->best();
+    mine.push_back({{"island", island.index},
+                    {"state", best.state},
+                    {"action", best.action},
+                    {"fitness", fitness},
+                    {"worst", island.population->worst_fitness()},
+                    {"active", !island.population->spent(island.budget)},
+                    {"generations", island.generations}});
   }
+  std::vector<IslandStatus> status;
+  for (const auto& j : gather_islands(ranks, mine, n))
+    status.push_back({IntertaskMapping{j.at("state").get<std::vector<int>>(), j.at("action").get<std::vector<int>>()},
+                      j.at("fitness").get<double>(), j.at("worst").get<double>(), j.at("active").get<bool>(), j.at("generations").get<int>()});
+  return status;
+}
 
+// Synchronous ring migration: every island's migrant is its best before any arrives. Every
+// rank records every migration; the rank of the island that receives one applies it.
+void migrate_in_ring(std::vector<Island>& local, const std::vector<IslandStatus>& status, int epoch, nlohmann::json& migrations) {
+  const int n = static_cast<int>(status.size());
+  for (int to = 0; to < n; ++to) {
+    const IslandStatus& target = status[static_cast<std::size_t>(to)];
+    if (!target.active) continue;  // a spent island evolves no more
+    const int from = (to + n - 1) % n;
+    const IslandStatus& migrant = status[static_cast<std::size_t>(from)];
+    const bool accepted = migrant.fitness > target.worst;
+    for (Island& island : local)
+      if (island.index == to && island.population->immigrate(migrant.best, migrant.fitness) != accepted)
+        throw ProgrammingError("island_game: an island's replacement disagrees with the ring's record");
+    migrations.push_back({{"epoch", epoch},
+                          {"generation", target.generations},
+                          {"from", from},
+                          {"to", to},
+                          {"fitness", migrant.fitness},
+                          {"state", migrant.best.state},
+                          {"action", migrant.best.action},
+                          {"accepted", accepted}});
+  }
+}
+
+// Every island's search result, gathered in island order.
+std::vector<nlohmann::json> island_results(std::vector<Island>& local, int n, Cluster& ranks) {
   nlohmann::json mine = nlohmann::json::array();
   for (Island& island : local) {
     const SearchResult r = island.log->finish();
@@ -134,7 +135,27 @@ nlohmann::json run_island_game(const GameSettings& game, const IslandSettings& s
                     {"trace", r.trace},
                     {"generations", r.generations}});
   }
-  const std::vector<nlohmann::json> islands = gather_islands(ranks, mine, n);
+  return gather_islands(ranks, mine, n);
+}
+
+}  // namespace
+
+nlohmann::json run_island_game(const GameSettings& game, const IslandSettings& settings, const FitnessMaker& make_fitness, long total_fes,
+                               std::uint64_t seed, Cluster& ranks) {
+  const GameSearch check(game);  // validates the GAME settings
+  settings.validate();
+  const int n = settings.islands;
+  if (total_fes < n) throw InputError(fmt::format("islands: the FE budget ({}) must give each of the {} islands at least one FE", total_fes, n));
+  std::vector<Island> local = local_islands(game, make_fitness, n, total_fes, seed, ranks);
+  nlohmann::json migrations = nlohmann::json::array();
+  for (int epoch = 1;; ++epoch) {
+    const std::vector<IslandStatus> status = evolve_epoch(local, settings.interval, n, ranks);
+    bool any_active = false;
+    for (const auto& s : status) any_active = any_active || s.active;
+    if (!any_active) break;
+    if (n > 1) migrate_in_ring(local, status, epoch, migrations);
+  }
+  const std::vector<nlohmann::json> islands = island_results(local, n, ranks);
   if (!ranks.is_root()) return nullptr;
   std::size_t best = 0;
   long fes = 0;
