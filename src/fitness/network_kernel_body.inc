@@ -114,10 +114,9 @@ GAME_KERNEL_INLINE void output_errors(const float* const* in, int n_in, const fl
   }
 }
 
-template <int NV, int U>
-GAME_KERNEL_INLINE void errors_body(const KernelNetwork* networks, int m, const std::vector<int>& state, const float* states,
-                                    const float* next_states, std::int64_t n, std::int64_t stride, double* sse, KernelScratch& s) {
-  // The distinct source columns the networks read, ascending.
+// The distinct source columns the networks read, ascending, into s.inputs; s.used[src] becomes
+// the column's index there (-1 where unread). Returns their number.
+GAME_KERNEL_INLINE int gather_source_columns(int m, const std::vector<int>& state, const float* states, std::int64_t stride, KernelScratch& s) {
   int sources = 0;
   for (int k = 0; k < m; ++k) sources = std::max(sources, state[static_cast<std::size_t>(k)] + 1);
   s.inputs.clear();
@@ -129,18 +128,17 @@ GAME_KERNEL_INLINE void errors_body(const KernelNetwork* networks, int m, const 
       used[static_cast<std::size_t>(src)] = static_cast<int>(s.inputs.size());
       s.inputs.push_back(states + static_cast<std::ptrdiff_t>(src) * stride);
     }
-  const int distinct = static_cast<int>(s.inputs.size());
-  // Folded first layers: unit u of network j reads source column S[c] with the sum of its
-  // weights over the target variables k mapped to it (k ascending).
+  return static_cast<int>(s.inputs.size());
+}
+
+// Folded first layers into s.folded: unit u of network j reads source column S[c] with the sum
+// of its weights over the target variables k mapped to it (k ascending).
+GAME_KERNEL_INLINE void fold_first_layers(const KernelNetwork* networks, int m, const std::vector<int>& state, int distinct, KernelScratch& s) {
   std::size_t folded = 0;
-  int widest = 1;
-  for (int j = 0; j < m; ++j) {
-    const KernelNetwork& net = networks[j];
-    folded += static_cast<std::size_t>(net.widths[1]) * static_cast<std::size_t>(distinct);
-    for (int l = 1; l < net.layers(); ++l) widest = std::max(widest, net.widths[static_cast<std::size_t>(l)]);
-  }
+  for (int j = 0; j < m; ++j) folded += static_cast<std::size_t>(networks[j].widths[1]) * static_cast<std::size_t>(distinct);
   s.folded.assign(folded, 0.0f);
   float* f = s.folded.data();
+  const std::vector<int>& used = s.used;
   for (int j = 0; j < m; ++j) {
     const KernelNetwork& net = networks[j];
     const int h = net.widths[1];
@@ -150,6 +148,13 @@ GAME_KERNEL_INLINE void errors_body(const KernelNetwork* networks, int m, const 
             net.weights[static_cast<std::size_t>(u) * static_cast<std::size_t>(m) + static_cast<std::size_t>(k)];
     f += static_cast<std::ptrdiff_t>(h) * distinct;
   }
+}
+
+// Two tiles of hidden units, as wide as the widest hidden layer, and their row pointers.
+GAME_KERNEL_INLINE void size_hidden_tiles(const KernelNetwork* networks, int m, KernelScratch& s) {
+  int widest = 1;
+  for (int j = 0; j < m; ++j)
+    for (int l = 1; l < networks[j].layers(); ++l) widest = std::max(widest, networks[j].widths[static_cast<std::size_t>(l)]);
   const std::size_t hidden_size = static_cast<std::size_t>(widest) * static_cast<std::size_t>(kKernelTile);
   if (s.hidden_a.size() < hidden_size) s.hidden_a.resize(hidden_size);
   if (s.hidden_b.size() < hidden_size) s.hidden_b.resize(hidden_size);
@@ -159,6 +164,14 @@ GAME_KERNEL_INLINE void errors_body(const KernelNetwork* networks, int m, const 
     s.rows_a[static_cast<std::size_t>(u)] = s.hidden_a.data() + static_cast<std::ptrdiff_t>(u) * kKernelTile;
     s.rows_b[static_cast<std::size_t>(u)] = s.hidden_b.data() + static_cast<std::ptrdiff_t>(u) * kKernelTile;
   }
+}
+
+template <int NV, int U>
+GAME_KERNEL_INLINE void errors_body(const KernelNetwork* networks, int m, const std::vector<int>& state, const float* states,
+                                    const float* next_states, std::int64_t n, std::int64_t stride, double* sse, KernelScratch& s) {
+  const int distinct = gather_source_columns(m, state, states, stride, s);
+  fold_first_layers(networks, m, state, distinct, s);
+  size_hidden_tiles(networks, m, s);
   vd lanes[64][2];  // up to 64 networks per call in one pass; more go in rounds
   for (int first = 0; first < m; first += 64) {
     const int count = std::min(64, m - first);
