@@ -5,7 +5,8 @@
 //   errors over every float in [-40, 40] (about a minute), nothing else.
 // Cases: MC3D (20 networks 4-20-1, tanh, and ReLU) at 20,000 and 100,000 source tuples, and a
 // Keepaway-sized task (19 target variables, 4 actions, 76 networks 19-20-1; 13 source
-// variables, 3 actions; 100,000 tuples). Per case:
+// variables, 3 actions; 100,000 tuples), and the same task with the networks the authors' grid
+// picked on the Keepaway main job (42 of 76 are 60-60) on its D_source's 32,000 tuples. Per case:
 //   - the uncached FE (fitness_uncached: the v blocks the mapping needs, network_kernel.h) and,
 //     in the same run, the LibTorch formulation it replaced (block_errors_torch);
 //   - the roofline: the FLOPs and activations one FE needs (counted per mapping: each target
@@ -69,6 +70,38 @@ TransitionBank random_bank(const TaskSpec& task, int hidden, Activation activati
   std::vector<int> rows(static_cast<std::size_t>(outputs));
   for (int k = 0; k < outputs; ++k) rows[static_cast<std::size_t>(k)] = k;
   return TransitionBank(task, {{networks, rows}});
+}
+
+// The networks the authors' grid chose on the Keepaway main job's D_target (docs/results.md,
+// "Today's defaults, end to end": 76 networks, 42 of them (60, 60)), dealt out to the
+// (action, variable) outputs in turn, so that every action has a mix like the whole's.
+struct ArchitectureCount {
+  std::vector<int> hidden;
+  Activation activation;
+  int networks;
+};
+const std::vector<ArchitectureCount> kKeepawayMainJobPicks = {
+    {{60, 60}, Activation::Tanh, 24}, {{60, 60}, Activation::Relu, 18}, {{40, 40}, Activation::Tanh, 11},
+    {{60}, Activation::Relu, 10},     {{40, 40}, Activation::Relu, 5},  {{60}, Activation::Tanh, 4},
+    {{40}, Activation::Tanh, 2},      {{20, 20}, Activation::Logistic, 1}, {{40}, Activation::Relu, 1}};
+
+TransitionBank mixed_bank(const TaskSpec& task, const std::vector<ArchitectureCount>& picks) {
+  const int outputs = task.num_actions() * task.num_state_variables();
+  std::vector<std::vector<int>> rows(picks.size());
+  std::vector<int> left;
+  for (const auto& p : picks) left.push_back(p.networks);
+  for (int k = 0, g = 0; k < outputs; ++k, g = (g + 1) % static_cast<int>(picks.size())) {
+    while (left[static_cast<std::size_t>(g)] == 0) g = (g + 1) % static_cast<int>(picks.size());
+    rows[static_cast<std::size_t>(g)].push_back(k);
+    --left[static_cast<std::size_t>(g)];
+  }
+  std::vector<BankGroup> groups;
+  for (std::size_t g = 0; g < picks.size(); ++g) {
+    StackedMlp networks({task.num_state_variables(), picks[g].hidden, picks[g].activation}, static_cast<std::int64_t>(rows[g].size()));
+    for (std::size_t r = 0; r < rows[g].size(); ++r) networks.initialize(static_cast<std::int64_t>(r), static_cast<std::uint64_t>(rows[g][r]));
+    groups.push_back({networks, rows[g]});
+  }
+  return TransitionBank(task, std::move(groups));
 }
 
 TransitionDataset random_source(const TaskSpec& task, std::size_t n, std::uint64_t seed) {
@@ -143,12 +176,13 @@ MachineRates measure_rates() {
 
 struct Work {
   double flops = 0, activations = 0;  // activations: tanh or logistic evaluations
+  double activation_ms = 0;           // theirs at the machine's fastest rates
 };
 
 // What one FE of `mapping` needs: per target action a, n(b) tuples through a's m networks; the
 // first layer on the distinct source columns (the kernel folds the rest), each later layer
 // dense, the output layer, and the error (subtract, square, add).
-Work fe_work(const MappedFitness& fitness, const TransitionBank& bank, const IntertaskMapping& mapping) {
+Work fe_work(const MappedFitness& fitness, const TransitionBank& bank, const IntertaskMapping& mapping, const MachineRates& rates) {
   const int m = fitness.space().target_variables;
   std::vector<int> used(static_cast<std::size_t>(fitness.space().source_variables), 0);
   for (int g : mapping.state) used[static_cast<std::size_t>(g)] = 1;
@@ -173,14 +207,14 @@ Work fe_work(const MappedFitness& fitness, const TransitionBank& bank, const Int
       }
       w.flops += rows * flops;
       w.activations += rows * acts;
+      w.activation_ms += rows * acts * rates.fastest_ns(arch.activation) * 1e-6;
     }
   }
   return w;
 }
 
-void bench_case(const char* label, const TaskSpec& source, const TaskSpec& target, std::size_t tuples, int reps, const MachineRates& rates,
-                Activation activation = Activation::Tanh) {
-  const TransitionBank bank = random_bank(target, 20, activation);
+void bench_case(const char* label, const TransitionBank& bank, const TaskSpec& source, std::size_t tuples, int reps, const MachineRates& rates) {
+  const TaskSpec& target = bank.task();
   const TransitionDataset data = random_source(source, tuples, 1);
   MappedFitness fitness(bank, data);
   Rng rng(2);
@@ -188,9 +222,10 @@ void bench_case(const char* label, const TaskSpec& source, const TaskSpec& targe
   Work work;
   for (int r = 0; r < reps; ++r) {
     mappings.push_back(random_mapping(fitness.space(), rng));
-    const Work w = fe_work(fitness, bank, mappings.back());
+    const Work w = fe_work(fitness, bank, mappings.back(), rates);
     work.flops += w.flops / reps;
     work.activations += w.activations / reps;
+    work.activation_ms += w.activation_ms / reps;
   }
   const int m = target.num_state_variables();
   auto torch_fe = [&](const IntertaskMapping& mapping) {
@@ -218,7 +253,7 @@ void bench_case(const char* label, const TaskSpec& source, const TaskSpec& targe
     torch_ms = std::min(torch_ms, ms_since(start) / reps);
   }
   const double gemm_ms = work.flops / rates.fma_flops_per_ms;
-  const double act_ms = work.activations * rates.fastest_ns(activation) * 1e-6;
+  const double act_ms = work.activation_ms;
   const double roofline_ms = gemm_ms + act_ms;
 
   // One sample at a time, the way a per-tuple loop calls the networks.
@@ -278,11 +313,12 @@ int main(int argc, char** argv) {
       rates.eigen_code, rates.eigen_ns[0], rates.eigen_ns[1]);
   const TaskSpec mc2d{"mc2d", {{"x", 0, 1}, {"x_dot", 0, 1}}, {"Left", "Neutral", "Right"}};
   const TaskSpec mc3d{"mc3d", {{"x", 0, 1}, {"x_dot", 0, 1}, {"y", 0, 1}, {"y_dot", 0, 1}}, {"Neutral", "West", "East", "South", "North"}};
-  bench_case("MC3D, 20,000 tuples", mc2d, mc3d, 20000, reps, rates);
-  bench_case("MC3D, 20,000 tuples, ReLU networks", mc2d, mc3d, 20000, reps, rates, Activation::Relu);
-  bench_case("MC3D, 100,000 tuples", mc2d, mc3d, 100000, reps, rates);
-  bench_case("Keepaway-sized, 100,000 tuples", synthetic_task("keepaway-3v2", 13, 3), synthetic_task("keepaway-4v3", 19, 4), 100000,
-             std::max(3, reps / 4), rates);
+  bench_case("MC3D, 20,000 tuples", random_bank(mc3d, 20), mc2d, 20000, reps, rates);
+  bench_case("MC3D, 20,000 tuples, ReLU networks", random_bank(mc3d, 20, Activation::Relu), mc2d, 20000, reps, rates);
+  bench_case("MC3D, 100,000 tuples", random_bank(mc3d, 20), mc2d, 100000, reps, rates);
+  const TaskSpec ka_source = synthetic_task("keepaway-3v2", 13, 3), ka_target = synthetic_task("keepaway-4v3", 19, 4);
+  bench_case("Keepaway-sized, 100,000 tuples", random_bank(ka_target, 20), ka_source, 100000, std::max(3, reps / 4), rates);
+  bench_case("Keepaway main job's picks, 32,000", mixed_bank(ka_target, kKeepawayMainJobPicks), ka_source, 32000, std::max(3, reps / 4), rates);
 
   // A whole GAME run with the cache: 240 FEs, paper settings, on one thread and through
   // fitness_batch on `threads` threads.

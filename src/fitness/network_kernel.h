@@ -47,8 +47,12 @@ struct KernelScratch {
   std::vector<int> used;  // source column -> its place among the inputs
 };
 
-// Rows per tile (a multiple of every vector width the kernel uses).
-constexpr std::int64_t kKernelTile = 256;
+// Rows per tile: a multiple of every vector width the kernel uses, and small enough that a
+// 60-unit hidden layer's tile (60 x 64 floats, 15 KB) stays in L1 while the next layer reads it
+// once per pair of output units. At 256 rows it did not: the Keepaway main job's networks
+// (mostly 60-60) ran at 2.09x their roofline on AVX-512 and 1.36x on AVX2, at 64 rows 1.20x
+// and 1.12x (bench_fitness, "Keepaway main job's picks"). The sums do not depend on it.
+constexpr std::int64_t kKernelTile = 64;
 inline std::int64_t kernel_padded(std::int64_t n) { return (n + kKernelTile - 1) / kKernelTile * kKernelTile; }
 
 // For j = 0..m-1: sse[j] = sum over the n tuples of (network j's prediction - label)^2 (networks
