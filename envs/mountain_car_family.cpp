@@ -35,6 +35,7 @@ class MountainCarFamily final : public TaskFamily {
   std::vector<std::string> help_names() const override { return {"mc2d", "mc3d"}; }
   bool has(const std::string& name) const override { return name == "mc2d" || name == "mc3d"; }
   const char* kind() const override { return "mdp"; }
+  const char* default_transfer_method() const override { return "q-value reuse"; }  // as the paper's Mountain Car experiment
 
   TaskSpec spec(const std::string& name) const override { return environment(name, {})->spec(); }
 

@@ -61,6 +61,7 @@ class KeepawayFamily final : public TaskFamily {
   std::vector<std::string> help_names() const override { return {"keepaway-NvM", "keepaway-NvM-LxL"}; }
   bool has(const std::string& name) const override { return is_keepaway_name(name); }
   const char* kind() const override { return "smdp"; }
+  const char* default_transfer_method() const override { return "cmac weights"; }  // as the paper's Keepaway experiment
 
   TaskSpec spec(const std::string& name) const override { return keepaway_task_spec(parse_keepaway_name(name)); }
 

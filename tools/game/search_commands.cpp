@@ -77,7 +77,7 @@ FitnessFactory objective_factory(const EvolveOptions& o, const Problem& p, std::
   if (!o.target.empty()) target = std::make_unique<TransitionDataset>(load_dataset(o.target));
   if (!o.agent.empty()) {
     auto source = std::make_shared<const LoadedAgent>(load_agent(o.agent));
-    const std::string method = !o.method.empty() ? o.method : is_smdp_task(p.source.task.name) ? "cmac weights" : "q-value reuse";
+    const std::string method = !o.method.empty() ? o.method : task_family(p.source.task.name).default_transfer_method();
     transfer = std::make_shared<const TransferredValues>(source, p.models.bank.task(), method, o.weight_scale);
   }
   const ObjectiveInputs inputs{p.models.bank, p.source, target.get(), transfer};
