@@ -53,6 +53,9 @@ struct KernelScratch {
 // (mostly 60-60) ran at 2.09x their roofline on AVX-512 and 1.36x on AVX2, at 64 rows 1.20x
 // and 1.12x (bench_fitness, "Keepaway main job's picks"). The sums do not depend on it.
 constexpr std::int64_t kKernelTile = 64;
+// Rows per call of a fused one-hidden-layer network, which keeps no hidden tile: more rows a
+// call amortise its set-up (Mountain Car's ReLU FE on AVX-512: 4-5% slower at 64).
+constexpr std::int64_t kFusedTile = 4 * kKernelTile;
 inline std::int64_t kernel_padded(std::int64_t n) { return (n + kKernelTile - 1) / kKernelTile * kKernelTile; }
 
 // For j = 0..m-1: sse[j] = sum over the n tuples of (network j's prediction - label)^2 (networks

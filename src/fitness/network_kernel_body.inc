@@ -186,10 +186,15 @@ GAME_KERNEL_INLINE void errors_body(const KernelNetwork* networks, int m, const 
         const float* labels = next_states + static_cast<std::ptrdiff_t>(state[static_cast<std::size_t>(j)]) * stride + t0;
         // Fused when the first layer is short (Mountain Car's 2 source columns: 5% faster);
         // with many columns the paired units of dense() use the FMA ports better (Keepaway).
+        // It keeps no hidden tile, so it takes kFusedTile rows a call, at every kFusedTile-th row;
+        // its lanes still add its columns in ascending order.
         if (net.layers() == 2 && distinct <= 4) {
-          single_hidden_activated<NV>(net.activation, s.inputs.data(), t0, distinct, fj, net.biases.data(), net.widths[1],
-                                      net.weights.data() + net.weight_offset[1], net.biases[net.bias_offset[1]], labels, valid, kKernelTile,
-                                      lanes[jj]);
+          if (t0 % kFusedTile == 0) {
+            const std::int64_t span = std::min<std::int64_t>(kFusedTile, stride - t0);
+            single_hidden_activated<NV>(net.activation, s.inputs.data(), t0, distinct, fj, net.biases.data(), net.widths[1],
+                                        net.weights.data() + net.weight_offset[1], net.biases[net.bias_offset[1]], labels,
+                                        std::min<std::int64_t>(span, n - t0), span, lanes[jj]);
+          }
           fj += static_cast<std::ptrdiff_t>(net.widths[1]) * distinct;
           continue;
         }
