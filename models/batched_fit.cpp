@@ -97,7 +97,6 @@ namespace {
 // its offset and its minibatch order, and per job its pool's slot, target, steps and rate.
 struct FitLayout {
   std::int64_t batch = 0;
-  std::int64_t pools_used = 0;
   torch::Tensor all_inputs, all_targets;
   std::vector<std::int64_t> offsets;
   std::vector<PoolOrder> orders;
@@ -110,8 +109,9 @@ struct FitLayout {
   bool pooled = false;
   std::vector<std::int64_t> rows;  // the current minibatch's rows, pool by pool
 
+  std::int64_t pools_used() const { return static_cast<std::int64_t>(orders.size()); }
   void draw_rows(long step) {
-    for (std::int64_t s = 0; s < pools_used; ++s) orders[static_cast<std::size_t>(s)].rows(step, offsets[static_cast<std::size_t>(s)], rows.data() + s * batch);
+    for (std::size_t s = 0; s < orders.size(); ++s) orders[s].rows(step, offsets[s], rows.data() + static_cast<std::int64_t>(s) * batch);
   }
 };
 
@@ -145,7 +145,6 @@ FitLayout lay_out(const std::vector<SamplePool>& train, const std::vector<FitJob
   }
   layout.all_inputs = torch::cat(inputs);
   layout.all_targets = torch::cat(targets);
-  layout.pools_used = static_cast<std::int64_t>(used.size());
   for (const FitJob& job : jobs) {
     layout.slot.push_back(slot_of_pool[job.pool]);
     layout.target.push_back(job.target);
@@ -154,10 +153,10 @@ FitLayout lay_out(const std::vector<SamplePool>& train, const std::vector<FitJob
   }
   layout.steps = *std::max_element(layout.total_steps.begin(), layout.total_steps.end());
   const auto k_count = static_cast<std::int64_t>(jobs.size());
-  const std::int64_t per_pool = k_count / layout.pools_used;
-  layout.pooled = per_pool * layout.pools_used == k_count;
+  const std::int64_t per_pool = k_count / layout.pools_used();
+  layout.pooled = per_pool * layout.pools_used() == k_count;
   for (std::size_t k = 0; k < jobs.size() && layout.pooled; ++k) layout.pooled = layout.slot[k] == static_cast<std::int64_t>(k) / per_pool;
-  layout.rows.resize(static_cast<std::size_t>(layout.pools_used * layout.batch));
+  layout.rows.resize(static_cast<std::size_t>(layout.pools_used() * layout.batch));
   return layout;
 }
 
@@ -203,13 +202,13 @@ void train_with_kernel(const Architecture& architecture, FitLayout& layout, cons
   const torch::Tensor inputs_rows = layout.all_inputs.to(torch::kFloat32).contiguous(), targets_rows = layout.all_targets.to(torch::kFloat32).contiguous();
   const float* input_values = inputs_rows.data_ptr<float>();
   const float* target_values = targets_rows.data_ptr<float>();
-  std::vector<float> columns(static_cast<std::size_t>(layout.pools_used * m * stride), 0.0f), labels(columns.size(), 0.0f);
+  std::vector<float> columns(static_cast<std::size_t>(layout.pools_used() * m * stride), 0.0f), labels(columns.size(), 0.0f);
   float* weights = result.networks.flat().data_ptr<float>();
   std::vector<float> first(jobs.size() * static_cast<std::size_t>(parameters), 0.0f), second(first.size(), 0.0f);
   TrainScratch scratch;
   for (long step = 0; step < layout.steps; ++step) {
     layout.draw_rows(step);
-    for (std::int64_t s = 0; s < layout.pools_used; ++s)
+    for (std::int64_t s = 0; s < layout.pools_used(); ++s)
       for (std::int64_t b = 0; b < batch; ++b) {
         const std::int64_t row = layout.rows[static_cast<std::size_t>(s * batch + b)];
         for (int i = 0; i < m; ++i) {
@@ -245,10 +244,10 @@ void train_with_torch(const Architecture& architecture, FitLayout& layout, const
   std::vector<std::uint8_t> active(jobs.size(), 1);
   for (long step = 0; step < layout.steps; ++step) {
     layout.draw_rows(step);
-    const torch::Tensor row_tensor = torch::from_blob(layout.rows.data(), {layout.pools_used * batch}, torch::kInt64);
-    const torch::Tensor pool_inputs = layout.all_inputs.index_select(0, row_tensor).view({layout.pools_used, batch, m});
+    const torch::Tensor row_tensor = torch::from_blob(layout.rows.data(), {layout.pools_used() * batch}, torch::kInt64);
+    const torch::Tensor pool_inputs = layout.all_inputs.index_select(0, row_tensor).view({layout.pools_used(), batch, m});
     const torch::Tensor y = layout.all_targets.index_select(0, row_tensor)
-                                .view({layout.pools_used, batch, m})
+                                .view({layout.pools_used(), batch, m})
                                 .index_select(0, slot_index)
                                 .gather(2, target_index)
                                 .squeeze(2);

@@ -81,8 +81,9 @@ GAME_KERNEL_INLINE vf max_keeping_nan(vf a, vf limit) {
 // it measured faster than a reciprocal estimate and its Newton step (bench_fitness: AVX-512
 // tanh 0.105 against 0.121 ns), the division unit running beside the FMA pipes, and only the
 // true quotient gives exactly 1 at the clamp. Evaluated as x * (P / Q): P(0) = Q(0) = 1, so
-// tiny and denormal x keep their precision. x is clamped at c = 8.140625, the largest float where the float evaluation gives
-// exactly 1 (with and without FMA) and no smaller x gives more: tanh(+-inf) = +-1 as std::tanh
+// tiny and denormal x keep their precision. x is clamped at c = 8.140625, the largest float
+// where the float evaluation gives exactly 1 (with and without FMA) and no smaller x gives
+// more: tanh(+-inf) = +-1 as std::tanh
 // gives it, and between c and 9.01 (where tanh rounds to 1) the result stays 1, a few ulp from
 // tanh. The min and max keep NaN.
 // Error against std::tanh over every float in [-40, 40]: at most 5 ulp with FMA (x = 3.971),

@@ -25,10 +25,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <numeric>
 #include <string>
 
 #include <ATen/Parallel.h>
 #include <torch/torch.h>
+
+#include <fmt/format.h>
 
 #include "experiments/bench/activation_ulps.h"
 #include "experiments/bench/bench_options.h"
@@ -38,6 +41,7 @@
 #include "search/game_search.h"
 #include "search/genetic_operators.h"
 #include "util/allocator.h"
+#include "util/errors.h"
 
 namespace {
 
@@ -63,15 +67,6 @@ TaskSpec synthetic_task(const std::string& name, int variables, int actions) {
   return task;
 }
 
-TransitionBank random_bank(const TaskSpec& task, int hidden, Activation activation = Activation::Tanh) {
-  const int outputs = task.num_actions() * task.num_state_variables();
-  StackedMlp networks({task.num_state_variables(), {hidden}, activation}, outputs);
-  for (int k = 0; k < outputs; ++k) networks.initialize(k, static_cast<std::uint64_t>(k));
-  std::vector<int> rows(static_cast<std::size_t>(outputs));
-  for (int k = 0; k < outputs; ++k) rows[static_cast<std::size_t>(k)] = k;
-  return TransitionBank(task, {{networks, rows}});
-}
-
 // The networks the authors' grid chose on the Keepaway main job's D_target (docs/results.md,
 // "Today's defaults, end to end": 76 networks, 42 of them (60, 60)), dealt out to the
 // (action, variable) outputs in turn, so that every action has a mix like the whole's.
@@ -90,6 +85,8 @@ TransitionBank mixed_bank(const TaskSpec& task, const std::vector<ArchitectureCo
   std::vector<std::vector<int>> rows(picks.size());
   std::vector<int> left;
   for (const auto& p : picks) left.push_back(p.networks);
+  if (std::accumulate(left.begin(), left.end(), 0) != outputs)
+    throw ProgrammingError(fmt::format("bench_fitness: the picks hold {} networks, the task {}", std::accumulate(left.begin(), left.end(), 0), outputs));
   for (int k = 0, g = 0; k < outputs; ++k, g = (g + 1) % static_cast<int>(picks.size())) {
     while (left[static_cast<std::size_t>(g)] == 0) g = (g + 1) % static_cast<int>(picks.size());
     rows[static_cast<std::size_t>(g)].push_back(k);
@@ -102,6 +99,11 @@ TransitionBank mixed_bank(const TaskSpec& task, const std::vector<ArchitectureCo
     groups.push_back({networks, rows[g]});
   }
   return TransitionBank(task, std::move(groups));
+}
+
+// One architecture for every network, network k initialised with seed k.
+TransitionBank random_bank(const TaskSpec& task, int hidden, Activation activation = Activation::Tanh) {
+  return mixed_bank(task, {{{hidden}, activation, task.num_actions() * task.num_state_variables()}});
 }
 
 TransitionDataset random_source(const TaskSpec& task, std::size_t n, std::uint64_t seed) {

@@ -16,20 +16,20 @@ namespace {
 // none of this itself: it pops an empty stack, reads a dict's value past the stack's end when
 // a dict has an odd number of items, slices from a mark that lies above the stack, and pads
 // its memo up to any id a BINPUT names; each corrupts memory or allocates gigabytes (fuzz
-// findings: a bad free in ~Unpickler, a LONG_BINPUT of id 2^32 - 1).
-enum class Effect {
-  kPush,        // +1
-  kPopPush,     // needs 1; -1 +1
-  kPop2Push,    // needs 2; -2 +1
-  kPop3Push,    // needs 3; -3 +1
-  kMark,        // opens a frame
-  kToMark,      // closes a frame and pushes what it built
-  kPairsToMark, // the same, its items key-value pairs
-  kIntoBelow,   // closes a frame into the container below its mark (APPENDS)
-  kPairsBelow,  // the same, pairs (SETITEMS)
-  kPut,         // needs 1; memoises it
-  kGet,         // +1 from the memo
-  kStop,
+// findings: a bad free in ~Unpickler, a LONG_BINPUT of id 290,138,112).
+struct Effect {
+  enum Kind {
+    kValues,     // takes `takes` values above the last mark, pushes one
+    kMark,       // opens a frame
+    kClose,      // closes a frame, pushes what it built (TUPLE, LIST, DICT)
+    kCloseInto,  // closes a frame into the container below its mark (APPENDS, SETITEMS)
+    kPut,        // needs one value; memoises it at memo_id
+    kGet,        // pushes the memo's memo_id
+    kStop,
+  } kind;
+  int takes = 0;
+  bool pairs = false;  // a frame of key-value pairs
+  std::uint64_t memo_id = 0;
 };
 
 class PickleScan {
@@ -43,7 +43,7 @@ class PickleScan {
       const std::size_t at = at_;
       const auto opcode = static_cast<unsigned char>(byte());
       const Effect effect = argument(opcode, at);
-      if (effect == Effect::kStop) {
+      if (effect.kind == Effect::kStop) {
         if (frames_.size() != 1 || frames_.back() != 1) fail(fmt::format("its STOP at byte {} leaves {} values and {} marks, not one value", at, frames_.back(), frames_.size() - 1));
         return;
       }
@@ -88,32 +88,32 @@ class PickleScan {
   // Reads the opcode's argument; says what it does to the stack.
   Effect argument(unsigned char opcode, std::size_t at) {
     switch (opcode) {
-      case '.': return Effect::kStop;
-      case 'N': case ')': case ']': case '}': case 0x88: case 0x89: return Effect::kPush;  // NONE, EMPTY_*, NEWTRUE, NEWFALSE
-      case 'K': little(1); return Effect::kPush;                                              // BININT1
-      case 'M': little(2); return Effect::kPush;                                              // BININT2
-      case 'J': little(4); return Effect::kPush;                                              // BININT
-      case 'G': little(8); return Effect::kPush;                                              // BINFLOAT
-      case 0x8a: take(little(1), at); return Effect::kPush;                                   // LONG1
-      case 'X': take(little(4), at); return Effect::kPush;                                    // BINUNICODE
-      case 'c': {                                                                             // GLOBAL module\nname\n
+      case '.': return {Effect::kStop};
+      case 'N': case ')': case ']': case '}': case 0x88: case 0x89: return {Effect::kValues};  // NONE, EMPTY_*, NEWTRUE, NEWFALSE
+      case 'K': little(1); return {Effect::kValues};                                              // BININT1
+      case 'M': little(2); return {Effect::kValues};                                              // BININT2
+      case 'J': little(4); return {Effect::kValues};                                              // BININT
+      case 'G': little(8); return {Effect::kValues};                                              // BINFLOAT
+      case 0x8a: take(little(1), at); return {Effect::kValues};                                   // LONG1
+      case 'X': take(little(4), at); return {Effect::kValues};                                    // BINUNICODE
+      case 'c': {                                                                                 // GLOBAL module\nname\n
         const std::string_view module = line(), name = line();
         global(module, name);
-        return Effect::kPush;
+        return {Effect::kValues};
       }
-      case 'Q': case 0x85: return Effect::kPopPush;             // BINPERSID, TUPLE1
-      case 'R': case 'b': case 0x86: return Effect::kPop2Push;  // REDUCE, BUILD, TUPLE2
-      case 0x81: return Effect::kPop2Push;                      // NEWOBJ (LibTorch's pops one, the spec's two and pushes one: -1 both)
-      case 0x87: return Effect::kPop3Push;                      // TUPLE3
-      case '(': return Effect::kMark;
-      case 't': case 'l': return Effect::kToMark;               // TUPLE, LIST
-      case 'd': return Effect::kPairsToMark;                    // DICT
-      case 'e': return Effect::kIntoBelow;                      // APPENDS
-      case 'u': return Effect::kPairsBelow;                     // SETITEMS
-      case 'q': memo_id_ = little(1); return Effect::kPut;      // BINPUT
-      case 'r': memo_id_ = little(4); return Effect::kPut;      // LONG_BINPUT
-      case 'h': memo_id_ = little(1); return Effect::kGet;      // BINGET
-      case 'j': memo_id_ = little(4); return Effect::kGet;      // LONG_BINGET
+      case 'Q': case 0x85: return {Effect::kValues, 1};             // BINPERSID, TUPLE1
+      case 'R': case 'b': case 0x86: return {Effect::kValues, 2};   // REDUCE, BUILD, TUPLE2
+      case 0x81: return {Effect::kValues, 2};                       // NEWOBJ (LibTorch's pops one, the spec's two and pushes one: -1 both)
+      case 0x87: return {Effect::kValues, 3};                       // TUPLE3
+      case '(': return {Effect::kMark};
+      case 't': case 'l': return {Effect::kClose};                  // TUPLE, LIST
+      case 'd': return {Effect::kClose, 0, true};                   // DICT
+      case 'e': return {Effect::kCloseInto};                        // APPENDS
+      case 'u': return {Effect::kCloseInto, 0, true};               // SETITEMS
+      case 'q': return {Effect::kPut, 0, false, little(1)};         // BINPUT
+      case 'r': return {Effect::kPut, 0, false, little(4)};         // LONG_BINPUT
+      case 'h': return {Effect::kGet, 0, false, little(1)};         // BINGET
+      case 'j': return {Effect::kGet, 0, false, little(4)};         // LONG_BINGET
       default:
         fail(fmt::format("opcode 0x{:02x} at byte {} is not one LibTorch's unpickler reads", opcode, at));
     }
@@ -124,33 +124,32 @@ class PickleScan {
     if (frames_.back() < values)
       fail(fmt::format("opcode 0x{:02x} at byte {} takes {} values; the stack holds {} above its last mark", opcode, at, values, frames_.back()));
   }
-  std::size_t close_frame(unsigned char opcode, std::size_t at, bool pairs) {
+  void close_frame(unsigned char opcode, std::size_t at, bool pairs) {
     if (frames_.size() < 2) fail(fmt::format("opcode 0x{:02x} at byte {} closes a mark that was never made", opcode, at));
-    const std::size_t values = frames_.back();
-    if (pairs && values % 2 != 0) fail(fmt::format("opcode 0x{:02x} at byte {} pairs an odd number of values ({})", opcode, at, values));
+    if (pairs && frames_.back() % 2 != 0)
+      fail(fmt::format("opcode 0x{:02x} at byte {} pairs an odd number of values ({})", opcode, at, frames_.back()));
     frames_.pop_back();
-    return values;
   }
 
-  void apply(Effect effect, unsigned char opcode, std::size_t at) {
-    switch (effect) {
-      case Effect::kPush: ++frames_.back(); return;
-      case Effect::kPopPush: need(1, opcode, at); return;
-      case Effect::kPop2Push: need(2, opcode, at); frames_.back() -= 1; return;
-      case Effect::kPop3Push: need(3, opcode, at); frames_.back() -= 2; return;
+  void apply(const Effect& effect, unsigned char opcode, std::size_t at) {
+    switch (effect.kind) {
+      case Effect::kValues:
+        need(static_cast<std::size_t>(effect.takes), opcode, at);
+        frames_.back() = frames_.back() - static_cast<std::size_t>(effect.takes) + 1;
+        return;
       case Effect::kMark: frames_.push_back(0); return;
-      case Effect::kToMark: case Effect::kPairsToMark: close_frame(opcode, at, effect == Effect::kPairsToMark); ++frames_.back(); return;
-      case Effect::kIntoBelow: case Effect::kPairsBelow:
-        close_frame(opcode, at, effect == Effect::kPairsBelow);
+      case Effect::kClose: close_frame(opcode, at, effect.pairs); ++frames_.back(); return;
+      case Effect::kCloseInto:
+        close_frame(opcode, at, effect.pairs);
         need(1, opcode, at);  // the container the items go into
         return;
       case Effect::kPut:
         need(1, opcode, at);
-        if (memo_id_ > memo_size_) fail(fmt::format("byte {} memoises at id {} where the memo holds {}", at, memo_id_, memo_size_));
-        if (memo_id_ == memo_size_) ++memo_size_;
+        if (effect.memo_id > memo_size_) fail(fmt::format("byte {} memoises at id {} where the memo holds {}", at, effect.memo_id, memo_size_));
+        if (effect.memo_id == memo_size_) ++memo_size_;
         return;
       case Effect::kGet:
-        if (memo_id_ >= memo_size_) fail(fmt::format("byte {} reads memo id {} where the memo holds {}", at, memo_id_, memo_size_));
+        if (effect.memo_id >= memo_size_) fail(fmt::format("byte {} reads memo id {} where the memo holds {}", at, effect.memo_id, memo_size_));
         ++frames_.back();
         return;
       case Effect::kStop: return;
@@ -161,7 +160,7 @@ class PickleScan {
   const std::string& path_;
   std::size_t at_ = 0;
   std::vector<std::size_t> frames_{0};  // values above each mark, the bottom of the stack first
-  std::uint64_t memo_id_ = 0, memo_size_ = 0;
+  std::uint64_t memo_size_ = 0;
 };
 
 }  // namespace
