@@ -58,8 +58,8 @@ target_link_libraries(game_stats PUBLIC game_util fmt::fmt)
 
 # Transfer: Q-value reuse (Mountain Car) and CMAC weight transfer (Keepaway). Plain C++.
 add_library(game_transfer STATIC transfer/q_value_reuse.cpp transfer/blended_q_value_reuse.cpp transfer/target_learning.cpp
-  transfer/cmac_weight_transfer.cpp transfer/keeper_learning.cpp transfer/random_weight_control.cpp transfer/sarsa_tuning.cpp transfer/transferred_values.cpp)
-target_link_libraries(game_transfer PUBLIC game_rl game_mapping fmt::fmt)
+  transfer/cmac_weight_transfer.cpp transfer/keeper_learning.cpp transfer/random_weight_control.cpp transfer/sarsa_tuning.cpp transfer/transfer_method.cpp transfer/transferred_values.cpp)
+target_link_libraries(game_transfer PUBLIC game_rl game_mapping fmt::fmt nlohmann_json::nlohmann_json)
 
 # Offline scores of mappings beside the paper's fitness (the H5 study), each a MappingFitness.
 # Only bank_step_model.cpp includes torch.

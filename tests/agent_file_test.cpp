@@ -119,15 +119,20 @@ TEST_F(AgentFileTest, NonFiniteWeightsAreNeitherSavedNorLoaded) {
 
 // The values a transfer carries are bounded before any search judges them: a weight scale that
 // is not a finite number >= 0, or one that makes the largest weight overflow, is refused (it
-// ended a search with a raw JSON error over a NaN score).
+// ended a search with a raw JSON error over a NaN score), and so is a scale given to a method
+// that has none.
 TEST_F(AgentFileTest, TransferredValuesRefuseAScaleThatOverflows) {
   auto loaded = std::make_shared<const LoadedAgent>(load_agent(path_));
   const TaskSpec mc3d = task_spec("mc3d");
-  EXPECT_NO_THROW(TransferredValues(loaded, mc3d, "q-value reuse", 2.0));
-  for (const double scale : {1e300, std::nan(""), -1.0}) {
-    const std::string e = game::testing::message_of<InputError>([&] { TransferredValues(loaded, mc3d, "q-value reuse", scale); });
-    EXPECT_NE(e.find("transferred values: "), std::string::npos) << scale << ": " << e;
-  }
+  EXPECT_NO_THROW(TransferredValues(loaded, mc3d, "cmac weights", {{"weight_scale", 2.0}}));
+  const auto refusal = [&](const char* method, double scale) {
+    return game::testing::message_of<InputError>([&] { TransferredValues(loaded, mc3d, method, {{"weight_scale", scale}}); });
+  };
+  EXPECT_NE(refusal("cmac weights", 1e300).find("transferred values: source weights up to"), std::string::npos) << refusal("cmac weights", 1e300);
+  for (const double scale : {std::nan(""), -1.0})
+    EXPECT_NE(refusal("cmac weights", scale).find("cmac weights settings: 'weight_scale' must be a finite number >= 0"), std::string::npos)
+        << scale << ": " << refusal("cmac weights", scale);
+  EXPECT_NE(refusal("q-value reuse", 2.0).find("q-value reuse settings: unknown key 'weight_scale'"), std::string::npos) << refusal("q-value reuse", 2.0);
 }
 
 // A name of up to 255 bytes (the file system's limit) is written, its temporary shortening its

@@ -125,10 +125,11 @@ TEST(Transfer, HandCodedMappingBeatsNoTransferEarly) {
                                                          hand_coded_mapping(t.source->spec(), t.target->spec()));
   const auto d = learning_defaults(t.target->spec());
   const TargetLearningSpec spec{d.tile_coding, d.sarsa, 1000, 10, 10, 10};
+  const PriorStart start(QValueReuse::as_prior(reuse));
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     long with = 0, without = 0;
-    for (int s : learn_target(*t.target, spec, QValueReuse::as_prior(reuse), seed).steps) with += s;
-    for (int s : learn_target(*t.target, spec, {}, seed).steps) without += s;
+    for (int s : learn_target(*t.target, spec, &start, seed).steps) with += s;
+    for (int s : learn_target(*t.target, spec, nullptr, seed).steps) without += s;
     // Steps over the first 10 episodes, no transfer over hand-coded transfer: measured
     // 13.8-18.9x over 3 source agents x target seeds 1-10 (about 2,500 steps against 42,000);
     // 8x is well inside it, and a prior that did nothing would give about 1x.
@@ -139,7 +140,7 @@ TEST(Transfer, HandCodedMappingBeatsNoTransferEarly) {
 TEST(TargetLearning, StopsAtTheThresholdAfterTheMinimum) {
   Tasks t;
   const auto d = learning_defaults(t.target->spec());
-  const TargetLearningResult r = learn_target(*t.target, {d.tile_coding, d.sarsa, 1000, 10, 60, 300}, {}, 3);
+  const TargetLearningResult r = learn_target(*t.target, {d.tile_coding, d.sarsa, 1000, 10, 60, 300}, nullptr, 3);
   ASSERT_TRUE(r.episodes_to_threshold.has_value());
   EXPECT_EQ(r.steps.size(), static_cast<std::size_t>(std::max(60, *r.episodes_to_threshold)));
   long before = 0;

@@ -16,7 +16,6 @@
 #include "rl/sarsa_keepers.h"
 #include "transfer/cmac_weight_transfer.h"
 #include "transfer/keeper_learning.h"
-#include "transfer/random_weight_control.h"
 #include "util/errors.h"
 #include "util/seed_streams.h"
 
@@ -87,14 +86,21 @@ std::vector<TransferAgent> KeepawayDomain::prepare_agents(const ExperimentData& 
   const TaskSpec& target_task = data.models.bank.task();
   const IntertaskMapping hand = hand_coded_mapping(source_task, target_task);
   const nlohmann::json settings = agent_settings();
+  const nlohmann::json cmac = method_settings();
   agents_ = {{"no-transfer", "none", std::nullopt, {}, 0, settings}, {"hand-coded", kCmacWeights, hand, {}, data.fitness.fitness(hand), settings}};
+  agents_.back().method_settings = cmac;
   std::vector<std::string> searchers;
   for (const auto& plan : data.plans) searchers.push_back(plan.name);
-  add_search_agents(agents_, 2, data, searchers, kCmacWeights, settings);
-  if (config_.trial_agents) add_trial_mapping_agents(agents_, data, searchers, kCmacWeights, settings);
+  add_search_agents(agents_, 2, data, searchers, kCmacWeights, settings, cmac);
+  if (config_.trial_agents) add_trial_mapping_agents(agents_, data, searchers, kCmacWeights, settings, cmac);
   agents_.push_back({"random-weights", kRandomWeights, std::nullopt, {}, 0, settings});
+  agents_.back().method_settings = cmac;
   load_source(data);
   return agents_;
+}
+
+nlohmann::json KeepawayDomain::method_settings() const {
+  return {{"cmac_transfer", config_.cmac_transfer}, {"weight_scale", config_.weight_scale}};
 }
 
 nlohmann::json KeepawayDomain::agent_settings() const {
@@ -112,6 +118,7 @@ std::vector<TransferAgent> KeepawayDomain::prepare_mapping_agents(const Experime
   for (TransferAgent& agent : candidates) {
     agent.method = kCmacWeights;
     agent.settings = agent_settings();
+    agent.method_settings = method_settings();
   }
   agents_ = candidates;
   load_source(data);
@@ -123,12 +130,7 @@ nlohmann::json KeepawayDomain::run_trial(std::size_t a, int trial, std::uint64_t
   keepaway::KeepawaySmdp task(keepaway::parse_keepaway_name(config_.target_env));
   const LearningDefaults d = learning_defaults(task.spec());
   SarsaKeepers keepers(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, config_.shared_weights, derive_seed(seed, kAgentStream));
-  const CmacTransferRule rule = parse_cmac_transfer(config_.cmac_transfer);
-  if (agent.method == kCmacWeights)
-    transfer_cmac_weights(source_agent_->weight_sets(), *agent.mapping_for(trial), keepers.mutable_weight_sets(), rule, config_.weight_scale);
-  if (agent.method == kRandomWeights)
-    sample_source_weights(source_agent_->weight_sets(), keepers.mutable_weight_sets(), rule, derive_seed(seed, seed_streams::kRandomWeights),
-                          config_.weight_scale);
+  agent.start_for(trial, source_agent_, task.spec())->apply(keepers.mutable_weight_sets(), seed);
   KeeperLearningSpec spec;
   spec.hours = config_.max_hours;
   spec.threshold_seconds = config_.threshold_seconds;

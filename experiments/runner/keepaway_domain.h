@@ -42,7 +42,7 @@ class KeepawayDomain final : public TransferDomain {
   std::vector<std::string> trial_only_keys() const override {
     return {"trial_agents", "transfer_trials", "threshold_seconds", "threshold_window", "max_hours", "weight_scale", "curve_step_hours"};
   }
-  ValueTransfer value_transfer() const override { return {keepaway_methods::kCmacWeights, config_.weight_scale}; }
+  ValueTransfer value_transfer() const override { return {keepaway_methods::kCmacWeights, method_settings()}; }
   void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) override;
   std::optional<TargetExploration> target_exploration() const override;
   TrainerOptions models_options() const override;
@@ -58,6 +58,7 @@ class KeepawayDomain final : public TransferDomain {
 
  private:
   nlohmann::json agent_settings() const;
+  nlohmann::json method_settings() const;  // the CMAC methods' settings (transfer/transfer_method.h)
   void load_source(const ExperimentData& data);
   KeepawayExperimentConfig config_;
   std::vector<TransferAgent> agents_;

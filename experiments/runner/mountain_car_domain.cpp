@@ -23,7 +23,7 @@
 #include "stats/curve_shape.h"
 #include "stats/summary.h"
 #include "transfer/blended_q_value_reuse.h"
-#include "transfer/q_value_reuse.h"
+#include "transfer/transfer_method.h"
 #include "transfer/sarsa_tuning.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -53,13 +53,6 @@ std::vector<std::vector<double>> master_scores(const nlohmann::json& master, con
   if (!trial.contains("action_scores"))
     throw IoError(fmt::format("{}: MASTER's trial has no 'action_scores' (written by an older version; rerun with --force)", file.string()));
   return trial["action_scores"].get<std::vector<std::vector<double>>>();
-}
-
-QPrior prior_of(const TransferAgent& agent, const std::vector<std::vector<double>>& blend, const std::shared_ptr<const SarsaLambda>& source,
-                const TaskSpec& source_task, const TaskSpec& target_task) {
-  if (!agent.mapping) return {};
-  if (blend.empty()) return QValueReuse::as_prior(std::make_shared<const QValueReuse>(source, source_task, target_task, *agent.mapping));
-  return BlendedQValueReuse::as_prior(std::make_shared<const BlendedQValueReuse>(source, source_task, target_task, agent.mapping->state, blend));
 }
 
 // A tuning file's record: its identity, the grid's table of mean steps per setting (and per
@@ -109,7 +102,7 @@ std::optional<std::vector<double>> known_scores(const nlohmann::json& file, cons
 // The grid of one agent, on the tuning seeds, around `base.sarsa` (the agent's untuned settings:
 // an empty epsilon list keeps theirs); read back when a run resumes.
 nlohmann::json tune_agent(const fs::path& file, const nlohmann::json& agent_identity, const std::string& agent_name, const SarsaGrid& grid,
-                          const std::vector<std::uint64_t>& seeds, const TargetLearningSpec& base, const QPrior& prior, int threads,
+                          const std::vector<std::uint64_t>& seeds, const TargetLearningSpec& base, const TargetStart* start, int threads,
                           const ExperimentProgress& report) {
   nlohmann::json identity = agent_identity;
   identity.update({{"seeds", seeds},
@@ -148,7 +141,7 @@ nlohmann::json tune_agent(const fs::path& file, const nlohmann::json& agent_iden
         TargetLearningSpec spec = base;
         spec.sarsa = settings[run / seeds.size()];
         spec.min_episodes = spec.max_episodes = grid.episodes;
-        const TargetLearningResult r = learn_target(*env, spec, prior, seeds[run % seeds.size()]);
+        const TargetLearningResult r = learn_target(*env, spec, start, seeds[run % seeds.size()]);
         double total = 0;
         for (int steps : r.steps) total += steps;
         return nlohmann::json(total / static_cast<double>(r.steps.size())).dump();
@@ -216,31 +209,30 @@ std::vector<TransferAgent> MountainCarDomain::prepare_agents(const ExperimentDat
   const nlohmann::json& master_best = best_trial(data.searches.at("master"));
   const auto weights = inverse_mse_weights(master_scores(data.searches.at("master"), data.out / "search" / "master.json"));
   agents.push_back({"master-blend", "master blend", mapping_of(master_best), {"master"}, master_best["fitness"].get<double>(), {{"blend", weights}}});
+  agents.back().method_settings = {{"blend", weights}};
 
-  const std::shared_ptr<const SarsaLambda> source = load_source(data);
+  const std::shared_ptr<const LoadedAgent> source = load_source(data);
   learners_.clear();
   for (const TransferAgent& agent : agents) {
     const auto blend = agent.settings["blend"].get<std::vector<std::vector<double>>>();
-    learners_.push_back(
-        {blend, agent.mapping ? config_.transfer_sarsa : base_learning_.sarsa, prior_of(agent, blend, source, source_task, target_task)});
+    learners_.push_back({blend, agent.mapping ? config_.transfer_sarsa : base_learning_.sarsa, agent.start_for(0, source, target_task)});
   }
   if (config_.tuning) tune(data, agents, options, progress);
   for (std::size_t a = 0; a < agents.size(); ++a) agents[a].settings["sarsa"] = sarsa_json(learners_[a].sarsa);
   return agents;
 }
 
-std::shared_ptr<const SarsaLambda> MountainCarDomain::load_source(const ExperimentData& data) const {
-  LoadedAgent loaded = load_agent((data.out / source_agent_file()).string());
-  return std::shared_ptr<const SarsaLambda>(std::move(loaded.agent));
+std::shared_ptr<const LoadedAgent> MountainCarDomain::load_source(const ExperimentData& data) const {
+  return std::make_shared<const LoadedAgent>(load_agent((data.out / source_agent_file()).string()));
 }
 
 std::vector<TransferAgent> MountainCarDomain::prepare_mapping_agents(const ExperimentData& data, std::vector<TransferAgent> candidates) {
-  const std::shared_ptr<const SarsaLambda> source = load_source(data);
+  const std::shared_ptr<const LoadedAgent> source = load_source(data);
   learners_.clear();
   for (TransferAgent& agent : candidates) {
-    agent.method = "q-value reuse";
+    agent.method = value_transfer().method;
     agent.settings = {{"blend", nlohmann::json::array()}, {"sarsa", sarsa_json(config_.transfer_sarsa)}};
-    learners_.push_back({{}, config_.transfer_sarsa, prior_of(agent, {}, source, data.source.task, data.models.bank.task())});
+    learners_.push_back({{}, config_.transfer_sarsa, agent.start_for(0, source, data.models.bank.task())});
   }
   return candidates;
 }
@@ -259,7 +251,7 @@ void MountainCarDomain::tune(const ExperimentData& data, const std::vector<Trans
     TargetLearningSpec around = base_learning_;
     around.sarsa = learner.sarsa;
     learner.tuning = tune_agent(data.out / "tuning" / (agents[a].name + ".json"), agents[a].identity(), agents[a].name, *config_.tuning, seeds,
-                                around, learner.prior, options.threads, progress);
+                                around, learner.start.get(), options.threads, progress);
     if (agents[a].mapping) learner.sarsa = settings_from(learner.tuning["best_sarsa"], learner.sarsa);
   }
 }
@@ -268,7 +260,7 @@ nlohmann::json MountainCarDomain::run_trial(std::size_t agent, int, std::uint64_
   TargetLearningSpec learning = base_learning_;
   learning.sarsa = learners_[agent].sarsa;
   auto env = make_environment(kTarget);
-  const TargetLearningResult r = learn_target(*env, learning, learners_[agent].prior, seed);
+  const TargetLearningResult r = learn_target(*env, learning, learners_[agent].start.get(), seed);
   return {{"episodes_to_threshold", r.episodes_to_threshold ? nlohmann::json(*r.episodes_to_threshold) : nlohmann::json(nullptr)},
           {"steps_to_threshold", r.steps_to_threshold},
           {"steps", r.steps}};

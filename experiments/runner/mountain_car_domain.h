@@ -40,7 +40,7 @@ class MountainCarDomain final : public TransferDomain {
   std::vector<std::string> trial_only_keys() const override {
     return {"transfer_trials", "threshold_steps", "threshold_window", "max_episodes", "curve_episodes", "transfer_sarsa", "tuning"};
   }
-  ValueTransfer value_transfer() const override { return {"q-value reuse", 1.0}; }
+  ValueTransfer value_transfer() const override { return {"q-value reuse"}; }
   long double dataset_bytes_bound() const override;
   void make_source(const std::filesystem::path& dataset, const std::filesystem::path& agent, const ExperimentProgress& progress) override;
   std::optional<TargetExploration> target_exploration() const override;
@@ -60,10 +60,10 @@ class MountainCarDomain final : public TransferDomain {
   struct Learner {
     std::vector<std::vector<double>> blend;  // [target action][source action]; empty: plain reuse
     SarsaSettings sarsa;
-    QPrior prior;
+    std::shared_ptr<const TargetStart> start;  // its transfer method's, through its mapping
     nlohmann::json tuning = nullptr;  // its tuning file, when tuned
   };
-  std::shared_ptr<const SarsaLambda> load_source(const ExperimentData& data) const;
+  std::shared_ptr<const LoadedAgent> load_source(const ExperimentData& data) const;
   void tune(const ExperimentData& data, const std::vector<TransferAgent>& agents, const ExperimentOptions& options,
             const ExperimentProgress& progress);
   nlohmann::json transfer_rows(const ExperimentData& data, const std::vector<TransferAgent>& agents, const TrialFiles& trials) const;

@@ -34,6 +34,15 @@ const IntertaskMapping* TransferAgent::mapping_for(int trial) const {
   return mapping ? &*mapping : nullptr;
 }
 
+std::shared_ptr<const TargetStart> TransferAgent::start_for(int trial, const std::shared_ptr<const LoadedAgent>& source,
+                                                            const TaskSpec& target_task) const {
+  const std::unique_ptr<TransferMethod> transfer = make_transfer_method(method, method_settings);
+  const IntertaskMapping* through = mapping_for(trial);
+  if (transfer->uses_mapping() != (through != nullptr))
+    throw ProgrammingError(fmt::format("agent {}: transfer method '{}' {} a mapping", name, method, through ? "takes no" : "needs"));
+  return transfer->prepare(source, target_task, through);
+}
+
 nlohmann::json TransferAgent::trial_mapping_ids() const {
   nlohmann::json ids = nlohmann::json::array();
   for (const IntertaskMapping& m : trial_mappings) ids.push_back(m.id());

@@ -20,7 +20,7 @@ std::shared_ptr<const TransferredValues> domain_transferred_values(const Transfe
                                                                    const TaskSpec& target) {
   const ValueTransfer how = domain.value_transfer();
   auto source = std::make_shared<const LoadedAgent>(load_agent((out / domain.source_agent_file()).string()));
-  return std::make_shared<const TransferredValues>(source, target, how.method, how.scale);
+  return std::make_shared<const TransferredValues>(source, target, how.method, how.settings);
 }
 
 FitnessFactory plan_objective(const SearchPlan& plan, const TransferDomain& domain, const SearchInputs& inputs) {

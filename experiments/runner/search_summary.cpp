@@ -71,7 +71,7 @@ const TransferAgent& agent_of(const std::vector<TransferAgent>& agents, const st
 }
 
 void add_search_agents(std::vector<TransferAgent>& agents, std::size_t first, const ExperimentData& data, const std::vector<std::string>& searchers,
-                       const std::string& method, const nlohmann::json& settings) {
+                       const std::string& method, const nlohmann::json& settings, const nlohmann::json& method_settings) {
   for (const std::string& searcher : searchers) {
     const nlohmann::json& best = best_trial(data.searches.at(searcher));
     const IntertaskMapping mapping = mapping_of(best);
@@ -79,6 +79,7 @@ void add_search_agents(std::vector<TransferAgent>& agents, std::size_t first, co
                              [&](const TransferAgent& a) { return a.mapping && *a.mapping == mapping && a.method == method; });
     if (same == agents.end()) {
       agents.push_back({searcher, method, mapping, {searcher}, paper_fitness(best), settings});
+      agents.back().method_settings = method_settings;
     } else {
       same->found_by.push_back(searcher);
       same->name += "+" + searcher;
@@ -87,9 +88,10 @@ void add_search_agents(std::vector<TransferAgent>& agents, std::size_t first, co
 }
 
 void add_trial_mapping_agents(std::vector<TransferAgent>& agents, const ExperimentData& data, const std::vector<std::string>& searchers,
-                              const std::string& method, const nlohmann::json& settings) {
+                              const std::string& method, const nlohmann::json& settings, const nlohmann::json& method_settings) {
   for (const std::string& searcher : searchers) {
     TransferAgent agent{searcher + "-trials", method, std::nullopt, {searcher}, 0, settings};
+    agent.method_settings = method_settings;
     const nlohmann::json& trials = data.searches.at(searcher)["trials"];
     for (const auto& trial : trials) {
       agent.trial_mappings.push_back(mapping_of(trial));

@@ -33,13 +33,13 @@ const TransferAgent& agent_of(const std::vector<TransferAgent>& agents, const st
 // agent (named "game+rmhc"), as their trials would be identical. Agents before `first` are
 // never merged with (no transfer, the hand-coded mapping).
 void add_search_agents(std::vector<TransferAgent>& agents, std::size_t first, const ExperimentData& data, const std::vector<std::string>& searchers,
-                       const std::string& method, const nlohmann::json& settings);
+                       const std::string& method, const nlohmann::json& settings, const nlohmann::json& method_settings = nlohmann::json::object());
 
 // Adds one agent per searcher over its trials' mappings, named "NAME-trials": transfer trial k
 // uses the best mapping of search trial k mod (its trials), so that a searcher is judged on the
 // mappings it finds, not on its single best (whose lead over the others is often within 1e-4).
 // Its fitness is the mean of those mappings' paper fitness.
 void add_trial_mapping_agents(std::vector<TransferAgent>& agents, const ExperimentData& data, const std::vector<std::string>& searchers,
-                              const std::string& method, const nlohmann::json& settings);
+                              const std::string& method, const nlohmann::json& settings, const nlohmann::json& method_settings = nlohmann::json::object());
 
 }  // namespace game

@@ -34,13 +34,15 @@
 #include "models/bank_file.h"
 #include "models/transition_trainer.h"
 #include "objectives/objective_factory.h"
+#include "rl/agent_file.h"
+#include "transfer/transfer_method.h"
 
 namespace game {
 
 // One target agent of the transfer trials.
 struct TransferAgent {
   std::string name;
-  std::string method;                                  // "none", "q-value reuse", "cmac weights", ...
+  std::string method;                                  // a registered transfer method (transfer/transfer_method.h)
   std::optional<IntertaskMapping> mapping;             // none: the agent uses no mapping
   std::vector<std::string> found_by;                   // searchers whose best mapping it is
   double fitness = 0;                                  // the mapping's offline fitness
@@ -48,10 +50,16 @@ struct TransferAgent {
   // A searcher's agent over its trials (set in place of `mapping`): transfer trial k uses
   // trial_mappings[k mod size], the best mapping of search trial k mod size.
   std::vector<IntertaskMapping> trial_mappings = {};
+  // The method's own settings (make_transfer_method); a domain puts them in `settings` too, so
+  // that they identify the trials.
+  nlohmann::json method_settings = nlohmann::json::object();
 
   bool by_trial() const { return !trial_mappings.empty(); }
   // The mapping transfer trial `trial` uses (nullptr: none).
   const IntertaskMapping* mapping_for(int trial) const;
+  // Its method's start for transfer trial `trial` from `source` (InputError: they do not fit;
+  // ProgrammingError: a mapping given to a method that takes none, or none to one that does).
+  std::shared_ptr<const TargetStart> start_for(int trial, const std::shared_ptr<const LoadedAgent>& source, const TaskSpec& target_task) const;
   nlohmann::json trial_mapping_ids() const;  // trial_mappings' ids, in order
   // What a trial file must hold to count as this agent's: name, method, mapping(s), settings.
   nlohmann::json identity() const;
@@ -68,8 +76,8 @@ struct SearchPlan {
 
 // The domain's transfer method as offline objectives judge it (transfer/transferred_values.h).
 struct ValueTransfer {
-  std::string method;  // "q-value reuse", "cmac weights"
-  double scale = 1.0;  // the transferred weights' factor
+  std::string method;                                  // a registered transfer method
+  nlohmann::json settings = nlohmann::json::object();  // its settings, as the domain's trials use them
 };
 
 // D_target as a random exploration (data/collect.h): episodes that are independent work, which

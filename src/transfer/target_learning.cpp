@@ -9,13 +9,13 @@
 
 namespace game {
 
-TargetLearningResult learn_target(Environment& env, const TargetLearningSpec& spec, const QPrior& prior, std::uint64_t seed) {
+TargetLearningResult learn_target(Environment& env, const TargetLearningSpec& spec, const TargetStart* start, std::uint64_t seed) {
   if (spec.window < 1 || spec.max_episodes < 1 || spec.min_episodes > spec.max_episodes)
     throw InputError(fmt::format("target learning: need 1 <= window, 1 <= max_episodes and min_episodes <= max_episodes (got {}, {}, {})",
                                  spec.window, spec.max_episodes, spec.min_episodes));
   SarsaLambda agent(std::shared_ptr<const TileCoder>(make_tile_coder(spec.tile_coding)), env.num_actions(), spec.sarsa,
                     derive_seed(seed, kAgentStream));
-  if (prior) agent.set_prior(prior);
+  if (start) start->apply({&agent}, seed);
   TargetLearningResult result;
   std::vector<EpisodeResult> episodes;
   for (int i = 0; i < spec.max_episodes; ++i) {

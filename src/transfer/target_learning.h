@@ -1,6 +1,7 @@
 #pragma once
 // One trial of learning the target task, with or without transfer: a fresh Sarsa(lambda)
-// agent (weights zero), optionally acting on reused source values (a QPrior), trained until
+// agent (weights zero), optionally started by a transfer method (transfer_method.h: its
+// initial weights or the reused source values it acts on), trained until
 // the moving average of steps per episode over `window` episodes is at most `threshold`
 // (and for at least `min_episodes`, so learning curves have a common length), or until
 // `max_episodes`.
@@ -12,6 +13,7 @@
 #include "envs/environment.h"
 #include "rl/sarsa_lambda.h"
 #include "rl/tile_coder.h"
+#include "transfer/transfer_method.h"
 
 namespace game {
 
@@ -30,6 +32,7 @@ struct TargetLearningResult {
   long steps_to_threshold = 0;  // environment steps until then (all of them if never)
 };
 
-TargetLearningResult learn_target(Environment& env, const TargetLearningSpec& spec, const QPrior& prior, std::uint64_t seed);
+// `start` (nullptr: no transfer) is applied with the trial's `seed`.
+TargetLearningResult learn_target(Environment& env, const TargetLearningSpec& spec, const TargetStart* start, std::uint64_t seed);
 
 }  // namespace game

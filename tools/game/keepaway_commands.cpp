@@ -19,7 +19,7 @@
 #include "rl/learning_defaults.h"
 #include "rl/sarsa_keepers.h"
 #include "stats/summary.h"
-#include "transfer/cmac_weight_transfer.h"
+#include "transfer/transfer_method.h"
 #include "transfer/keeper_learning.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -57,8 +57,9 @@ std::unique_ptr<SarsaKeepers> keepers_from(LoadedAgent&& loaded, const std::stri
 
 void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions& global) {
   check_file_options({{"--source", o.source}}, {{"--out", o.out}});
-  const CmacTransferRule rule = parse_cmac_transfer(o.rule);
-  LoadedAgent loaded = load_agent(o.source, derive_seed(global.seed, kAgentStream));
+  const std::unique_ptr<TransferMethod> cmac = make_transfer_method("cmac weights", {{"cmac_transfer", o.rule}, {"weight_scale", o.weight_scale}});
+  const auto loaded_ptr = std::make_shared<const LoadedAgent>(load_agent(o.source, derive_seed(global.seed, kAgentStream)));
+  const LoadedAgent& loaded = *loaded_ptr;
   if (!is_keepaway_name(loaded.info.task.name))
     throw InputError(fmt::format("{}: a {} agent; CMAC weight transfer is for Keepaway (Mountain Car transfers by Q-value reuse)", o.source,
                                  loaded.info.task.name));
@@ -69,7 +70,7 @@ void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions
   const bool shared = loaded.others.empty();
   SarsaKeepers keepers(target.spec(), target.config().keepers, d.tile_coding, loaded.agent->settings(), shared,
                        derive_seed(global.seed, kAgentStream));
-  transfer_cmac_weights(loaded.weight_sets(), mapping, keepers.mutable_weight_sets(), rule, o.weight_scale);
+  cmac->prepare(loaded_ptr, target.spec(), &mapping)->apply(keepers.mutable_weight_sets(), global.seed);
   save_agents(o.out, keepers.weight_sets(), {target.spec(), global.seed, 0});
   std::cout << nlohmann::json{{"source", o.source},
                               {"source_env", loaded.info.task.name},

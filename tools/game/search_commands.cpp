@@ -3,8 +3,10 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -22,6 +24,7 @@
 #include "search/game_search.h"
 #include "search/island_game.h"
 #include "search/searcher_factory.h"
+#include "transfer/transfer_method.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/json_text.h"
@@ -63,7 +66,8 @@ struct EvolveOptions {
   std::string settings;  // JSON object over the flags' settings
   std::string objective = "fitness";
   std::string target, agent, method;  // the transferred-value and model-rollout objectives'
-  double weight_scale = 1.0;
+  std::optional<double> weight_scale;  // the CMAC methods' factor
+  std::string transfer_settings;       // JSON object: the method's settings (transfer/transfer_method.h)
   ObjectiveSettings objective_settings;
   IslandSettings islands{0, 5};  // islands 0: one population per trial
 };
@@ -78,7 +82,11 @@ FitnessFactory objective_factory(const EvolveOptions& o, const Problem& p, std::
   if (!o.agent.empty()) {
     auto source = std::make_shared<const LoadedAgent>(load_agent(o.agent));
     const std::string method = !o.method.empty() ? o.method : task_family(p.source.task.name).default_transfer_method();
-    transfer = std::make_shared<const TransferredValues>(source, p.models.bank.task(), method, o.weight_scale);
+    nlohmann::json settings = nlohmann::json::object();
+    if (!o.transfer_settings.empty()) settings = parse_json(o.transfer_settings, "--transfer-settings");
+    if (!settings.is_object()) throw InputError(fmt::format("--transfer-settings must be a JSON object, got '{}'", o.transfer_settings));
+    if (o.weight_scale) settings["weight_scale"] = *o.weight_scale;
+    transfer = std::make_shared<const TransferredValues>(source, p.models.bank.task(), method, settings);
   }
   const ObjectiveInputs inputs{p.models.bank, p.source, target.get(), transfer};
   make_objective(o.objective, inputs, o.objective_settings);  // refuses a bad name or input now, not in a trial
@@ -240,8 +248,11 @@ void register_search_commands(CLI::App& app, const GlobalOptions& global, Comman
       ->capture_default_str();
   evolve->add_option("--target", e->target, "Target task's dataset D_target (transferred-value, model-rollout)");
   evolve->add_option("--agent", e->agent, "Source agent file (transferred-value, model-rollout)");
-  evolve->add_option("--method", e->method, "Transfer method of the values: q-value reuse | cmac weights (default: by the source task)");
-  evolve->add_option("--weight-scale", e->weight_scale, "CMAC weight transfer's factor")->capture_default_str();
+  evolve->add_option("--method", e->method,
+                     fmt::format("Transfer method of the values: {} (default: the source task's)", fmt::join(transfer_method_names(), " | ")));
+  evolve->add_option("--transfer-settings", e->transfer_settings,
+                     "The method's settings as a JSON object, e.g. '{\"cmac_transfer\": \"copy\"}' (transfer/transfer_method.h)");
+  evolve->add_option("--weight-scale", e->weight_scale, "The CMAC methods' factor on the transferred weights (default 1)");
   // Checked as text before the conversion, which would wrap -5 into a huge std::size_t.
   evolve->add_option("--value-tuples", e->objective_settings.value_tuples, "transferred-value: D_target rows used")
       ->capture_default_str()
