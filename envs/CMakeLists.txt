@@ -11,7 +11,7 @@ endforeach()
 configure_file(task_families.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/task_families.cpp @ONLY)
 
 add_library(game_envs STATIC
-  environment.cpp mountain_car.cpp mountain_car_family.cpp registry.cpp task_family.cpp mdp_decision_process.cpp
+  environment.cpp mountain_car.cpp mountain_car_family.cpp registry.cpp task_family.cpp decision_process.cpp mdp_decision_process.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/task_families.cpp
   keepaway/keepaway_config.cpp keepaway/world.cpp keepaway/visual_sensor.cpp keepaway/world_model.cpp keepaway/skills.cpp keepaway/state_features.cpp
   keepaway/referee.cpp keepaway/keepaway_smdp.cpp keepaway/keeper_policy.cpp

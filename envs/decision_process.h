@@ -78,4 +78,15 @@ class DecisionPolicy {
   virtual void end_episode(long time, bool truncated) { (void)time, (void)truncated; }
 };
 
+struct DecisionEpisode {
+  long time = 0;         // base steps
+  double seconds = 0.0;  // simulated time (0 where a base step is not simulated time)
+  long decisions = 0;
+  bool truncated = false;
+};
+
+// One episode from process.reset(seed), every decision by `policy`: the policy's episode begins
+// before the reset and ends with the process's time and whether the time limit cut it off.
+DecisionEpisode run_decision_episode(DecisionProcess& process, DecisionPolicy& policy, std::uint64_t seed);
+
 }  // namespace game

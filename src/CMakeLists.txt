@@ -22,7 +22,7 @@ target_link_libraries(game_distributed PUBLIC game_cluster)
 add_library(game_rl STATIC
   rl/tile_coder.cpp rl/joint_tile_coder.cpp rl/per_variable_tile_coder.cpp
   rl/sarsa_lambda.cpp rl/episode_runner.cpp rl/agent_file.cpp rl/learning_defaults.cpp rl/task_json.cpp rl/learning_curve.cpp
-  rl/sarsa_keepers.cpp)
+  rl/sarsa_deciders.cpp)
 target_link_libraries(game_rl PUBLIC game_envs game_util fmt::fmt nlohmann_json::nlohmann_json)
 
 # Transition datasets: collecting and splitting are plain C++; the file format and the
@@ -58,7 +58,7 @@ target_link_libraries(game_stats PUBLIC game_util fmt::fmt)
 
 # Transfer: Q-value reuse (Mountain Car) and CMAC weight transfer (Keepaway). Plain C++.
 add_library(game_transfer STATIC transfer/q_value_reuse.cpp transfer/blended_q_value_reuse.cpp transfer/target_learning.cpp
-  transfer/cmac_weight_transfer.cpp transfer/keeper_learning.cpp transfer/random_weight_control.cpp transfer/sarsa_tuning.cpp transfer/transfer_method.cpp transfer/transferred_values.cpp)
+  transfer/cmac_weight_transfer.cpp transfer/decider_learning.cpp transfer/random_weight_control.cpp transfer/sarsa_tuning.cpp transfer/transfer_method.cpp transfer/transferred_values.cpp)
 target_link_libraries(game_transfer PUBLIC game_rl game_mapping fmt::fmt nlohmann_json::nlohmann_json)
 
 # Offline scores of mappings beside the paper's fitness (the H5 study), each a MappingFitness.

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "envs/keepaway/keepaway_config.h"
+#include "envs/keepaway/keepaway_decision_process.h"
 #include "envs/keepaway/keeper_policy.h"
 #include "envs/keepaway/referee.h"
 #include "envs/keepaway/skills.h"
@@ -13,7 +14,7 @@
 #include "envs/registry.h"
 #include "rl/agent_file.h"
 #include "rl/learning_defaults.h"
-#include "rl/sarsa_keepers.h"
+#include "rl/sarsa_deciders.h"
 #include "test_support.h"
 #include "util/errors.h"
 
@@ -202,14 +203,15 @@ TEST(KeepawayPolicies, HandCodedKeepsTheBallLongerThanRandomAndRandomThanHold) {
   EXPECT_THROW(make_fixed_policy("greedy", task, 1), InputError);
 }
 
-TEST(KeepawayLearning, SarsaKeepersBeatRandomWithinSixSimulatedHours) {
+TEST(KeepawayLearning, SarsaDecidersBeatRandomWithinSixSimulatedHours) {
   // "full" perception, where the margin below was measured.
-  KeepawaySmdp task(parse_keepaway_name("keepaway-3v2-full"));
+  KeepawayDecisionProcess process(parse_keepaway_name("keepaway-3v2-full"));
+  KeepawaySmdp& task = process.smdp();
   const auto d = learning_defaults(task.spec());
   EXPECT_EQ(d.tile_coding.tilings, 32);
   EXPECT_EQ(d.tile_coding.tiles.front(), 9);  // 17.7 m / 2 m, the framework's width for dist(K1,C)
   EXPECT_EQ(d.tile_coding.tiles.back(), 18);  // 180 degrees / 10
-  SarsaKeepers keepers(task.spec(), 3, d.tile_coding, d.sarsa, /*shared=*/false, 5);
+  SarsaDeciders keepers(process, d.tile_coding, d.sarsa, /*shared=*/false, 5);
   double simulated = 0;
   for (std::uint64_t e = 0; simulated < 6 * 3600; ++e) simulated += run_keepaway_episode(task, keepers, derive_seed(9, 1, e)).seconds;
   keepers.set_learning(false);
@@ -222,9 +224,10 @@ TEST(KeepawayLearning, SarsaKeepersBeatRandomWithinSixSimulatedHours) {
 }
 
 TEST(KeepawayLearning, SharedKeepersUpdateOneSetOfWeights) {
-  KeepawaySmdp task(parse_keepaway_name("keepaway-3v2"));
+  KeepawayDecisionProcess process(parse_keepaway_name("keepaway-3v2"));
+  KeepawaySmdp& task = process.smdp();
   const auto d = learning_defaults(task.spec());
-  SarsaKeepers keepers(task.spec(), 3, d.tile_coding, d.sarsa, /*shared=*/true, 5);
+  SarsaDeciders keepers(process, d.tile_coding, d.sarsa, /*shared=*/true, 5);
   for (std::uint64_t e = 0; e < 20; ++e) run_keepaway_episode(task, keepers, e);
   EXPECT_EQ(&keepers.agent(0).weights(), &keepers.agent(2).weights());
   EXPECT_EQ(keepers.weight_sets().size(), 1u);
@@ -235,9 +238,10 @@ TEST(KeepawayLearning, SharedKeepersUpdateOneSetOfWeights) {
 
 TEST(KeepawayLearning, AgentFileKeepsEveryKeepersWeights) {
   game::testing::ScratchDir dir;
-  KeepawaySmdp task(parse_keepaway_name("keepaway-3v2"));
+  KeepawayDecisionProcess process(parse_keepaway_name("keepaway-3v2"));
+  KeepawaySmdp& task = process.smdp();
   const auto d = learning_defaults(task.spec());
-  SarsaKeepers keepers(task.spec(), 3, d.tile_coding, d.sarsa, /*shared=*/false, 5);
+  SarsaDeciders keepers(process, d.tile_coding, d.sarsa, /*shared=*/false, 5);
   for (std::uint64_t e = 0; e < 30; ++e) run_keepaway_episode(task, keepers, e);
   save_agents(dir.file("team.bin"), keepers.weight_sets(), {task.spec(), 5, 30});
   LoadedAgent loaded = load_agent(dir.file("team.bin"));
@@ -248,7 +252,7 @@ TEST(KeepawayLearning, AgentFileKeepsEveryKeepersWeights) {
   std::vector<std::unique_ptr<SarsaLambda>> two;
   two.push_back(std::move(loaded.agent));
   two.push_back(std::move(loaded.others[0]));
-  EXPECT_THROW(SarsaKeepers(task.spec(), 3, std::move(two), 1), InputError);  // neither 1 nor 3 sets
+  EXPECT_THROW(SarsaDeciders(process, std::move(two), 1), InputError);  // neither 1 nor 3 sets
 }
 
 // The server's start layout (KeepawayRef::resetField), seen by the cycle observer before the
@@ -359,7 +363,8 @@ TEST(KeepawaySmdp, PassKGoesToTheKthNearestTeammate) {
 // not until the next decision of any keeper. Independent learners, lambda 0, gamma 1, zero
 // weights: each update adds alpha x reward to the value of the decision it ends.
 TEST(KeepawayLearning, EachKeepersRewardCountsFromItsOwnLastDecision) {
-  const TaskSpec spec = task_spec("keepaway-3v2");
+  const KeepawayDecisionProcess process(parse_keepaway_name("keepaway-3v2"));
+  const TaskSpec& spec = process.spec();
   const auto d = learning_defaults(spec);
   const double alpha = 0.25;
   auto at = [&](double f) {  // every variable at fraction f of its range
@@ -369,7 +374,7 @@ TEST(KeepawayLearning, EachKeepersRewardCountsFromItsOwnLastDecision) {
   };
   const std::vector<double> s0 = at(0.1), s1 = at(0.5), s2 = at(0.9);
   for (const bool truncated : {false, true}) {
-    SarsaKeepers keepers(spec, 3, d.tile_coding, {alpha, 0.0, 1.0, 0.0, 0.01}, /*shared=*/false, 1);
+    SarsaDeciders keepers(process, d.tile_coding, {alpha, 0.0, 1.0, 0.0, 0.01}, /*shared=*/false, 1);
     keepers.begin_episode();
     const int a0 = keepers.choose(0, s0, 0);   // K0 decides at cycle 0
     const int a1 = keepers.choose(1, s1, 3);   // K1 at cycle 3

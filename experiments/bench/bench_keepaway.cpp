@@ -7,9 +7,10 @@
 #include <benchmark/benchmark.h>
 
 #include "envs/keepaway/keepaway_config.h"
+#include "envs/keepaway/keepaway_decision_process.h"
 #include "envs/keepaway/keeper_policy.h"
 #include "rl/learning_defaults.h"
-#include "rl/sarsa_keepers.h"
+#include "rl/sarsa_deciders.h"
 
 namespace game::keepaway {
 namespace {
@@ -19,12 +20,13 @@ const char* const kPolicies[] = {"random", "hold", "handcoded", "learning"};
 
 // Arguments: task index, policy index ("learning": independent Sarsa keepers, learning on).
 void BM_KeepawayEpisodes(benchmark::State& state) {
-  KeepawaySmdp task(parse_keepaway_name(kTasks[state.range(0)]));
+  KeepawayDecisionProcess process(parse_keepaway_name(kTasks[state.range(0)]));
+  KeepawaySmdp& task = process.smdp();
   const std::string policy_name = kPolicies[state.range(1)];
   std::unique_ptr<KeeperPolicy> policy;
   if (policy_name == "learning") {
     const auto d = learning_defaults(task.spec());
-    policy = std::make_unique<SarsaKeepers>(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, false, 1);
+    policy = std::make_unique<SarsaDeciders>(process, d.tile_coding, d.sarsa, false, 1);
   } else {
     policy = make_fixed_policy(policy_name, task, 1);
   }

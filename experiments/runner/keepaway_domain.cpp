@@ -13,9 +13,9 @@
 #include "experiments/runner/search_summary.h"
 #include "rl/episode_runner.h"
 #include "rl/learning_defaults.h"
-#include "rl/sarsa_keepers.h"
+#include "rl/sarsa_deciders.h"
 #include "transfer/cmac_weight_transfer.h"
-#include "transfer/keeper_learning.h"
+#include "transfer/decider_learning.h"
 #include "util/errors.h"
 #include "util/seed_streams.h"
 
@@ -31,7 +31,7 @@ constexpr std::size_t kJumpStartEpisodes = 100;
 
 // The windowed mean episode (the last `window` episodes, fewer at the start) at every multiple
 // of `step` simulated hours the trial reached: Figure 4's curve of one trial.
-std::pair<std::vector<double>, std::vector<double>> sampled_curve(const KeeperLearningResult& r, int window, double step) {
+std::pair<std::vector<double>, std::vector<double>> sampled_curve(const DeciderLearningResult& r, int window, double step) {
   std::vector<double> hours, seconds;
   double sum = 0;
   double next = step;
@@ -55,8 +55,7 @@ KeepawayDomain::KeepawayDomain(KeepawayExperimentConfig config) : config_(std::m
 void KeepawayDomain::make_source(const fs::path& dataset, const fs::path& agent_file, const ExperimentProgress& progress) {
   auto process = make_decision_process(config_.source_env);
   const auto d = learning_defaults(process->spec());
-  SarsaKeepers keepers(process->spec(), process->num_deciders(), d.tile_coding, d.sarsa, config_.shared_weights,
-                       derive_seed(config_.seed, kAgentStream));
+  SarsaDeciders keepers(*process, d.tile_coding, d.sarsa, config_.shared_weights, derive_seed(config_.seed, kAgentStream));
   const CollectionPlan plan{0, config_.source_hours, config_.seed, parse_transition_kind(config_.transition), "train"};
   const std::string stage =
       fmt::format("source: {} keepers learning for {:g} simulated hours while recorded", config_.source_env, config_.source_hours);
@@ -127,15 +126,15 @@ std::vector<TransferAgent> KeepawayDomain::prepare_mapping_agents(const Experime
 
 nlohmann::json KeepawayDomain::run_trial(std::size_t a, int trial, std::uint64_t seed) const {
   const TransferAgent& agent = agents_[a];
-  keepaway::KeepawaySmdp task(keepaway::parse_keepaway_name(config_.target_env));
-  const LearningDefaults d = learning_defaults(task.spec());
-  SarsaKeepers keepers(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, config_.shared_weights, derive_seed(seed, kAgentStream));
-  agent.start_for(trial, source_agent_, task.spec())->apply(keepers.mutable_weight_sets(), seed);
-  KeeperLearningSpec spec;
+  const std::unique_ptr<DecisionProcess> task = make_decision_process(config_.target_env);
+  const LearningDefaults d = learning_defaults(task->spec());
+  SarsaDeciders keepers(*task, d.tile_coding, d.sarsa, config_.shared_weights, derive_seed(seed, kAgentStream));
+  agent.start_for(trial, source_agent_, task->spec())->apply(keepers.mutable_weight_sets(), seed);
+  DeciderLearningSpec spec;
   spec.hours = config_.max_hours;
   spec.threshold_seconds = config_.threshold_seconds;
   spec.window = config_.threshold_window;
-  const KeeperLearningResult r = learn_keepers(task, keepers, spec, seed);
+  const DeciderLearningResult r = learn_deciders(*task, keepers, spec, seed);
   const auto [curve_hours, curve_seconds] = sampled_curve(r, config_.threshold_window, config_.curve_step_hours);
   const std::size_t n = r.seconds.size();
   return {{"hours_to_threshold", r.hours_to_threshold ? nlohmann::json(*r.hours_to_threshold) : nlohmann::json(nullptr)},

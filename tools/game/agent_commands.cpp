@@ -147,7 +147,7 @@ void register_agent_commands(CLI::App& app, const GlobalOptions& global, Command
   train->add_option("--hours", t->hours, "Keepaway: simulated hours to train (default 4, the paper's source training)");
   train->add_option("--init", t->init, "Keepaway: start from this agent file (e.g. from `agent transfer`) instead of zero weights");
   train->add_flag("--shared-weights", t->shared_weights,
-                  "Keepaway: all keepers read and update one set of weights (default: each keeper its own, as the paper; see rl/sarsa_keepers.h)");
+                  "Keepaway: all keepers read and update one set of weights (default: each keeper its own, as the paper; see rl/sarsa_deciders.h)");
   train->add_option("--alpha", t->alpha, "Step size for the whole (divided by the active tiles; default: per task)");
   train->add_option("--lambda", t->lambda, "Trace decay (default: per task)");
   train->add_option("--gamma", t->gamma, "Discount (default: 1)");

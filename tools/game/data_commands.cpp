@@ -19,7 +19,7 @@
 #include "rl/agent_file.h"
 #include "rl/episode_runner.h"
 #include "rl/learning_defaults.h"
-#include "rl/sarsa_keepers.h"
+#include "rl/sarsa_deciders.h"
 #include "rl/task_json.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
@@ -64,7 +64,7 @@ nlohmann::json dataset_summary(const TransitionDataset& data) {
 // The SMDP path: Keepaway, with random, learning or replayed keepers (any registered task
 // runs through its decision process; Mountain Car's learner keeps its step-based runner).
 TransitionDataset collect_keepaway(const std::string& env, const CollectOptions& o, const GlobalOptions& global, std::optional<LoadedAgent>& loaded,
-                                   std::unique_ptr<SarsaKeepers>& keepers, const EpisodeProgress& on_episode) {
+                                   std::unique_ptr<SarsaDeciders>& keepers, const EpisodeProgress& on_episode) {
   auto process = make_decision_process(env);
   CollectionPlan plan{o.episodes.value_or(0), o.hours.value_or(0.0), global.seed, parse_transition_kind(o.transition), "random"};
   if (!o.episodes && !o.hours) {
@@ -79,13 +79,12 @@ TransitionDataset collect_keepaway(const std::string& env, const CollectOptions&
     random = std::make_unique<RandomDecisions>(process->spec().num_actions(), global.seed);
     policy = random.get();
   } else {
-    const int n = process->num_deciders();
     if (o.train) {
       const auto d = learning_defaults(process->spec());
-      keepers = std::make_unique<SarsaKeepers>(process->spec(), n, d.tile_coding, d.sarsa, o.shared_weights, derive_seed(global.seed, kAgentStream));
+      keepers = std::make_unique<SarsaDeciders>(*process, d.tile_coding, d.sarsa, o.shared_weights, derive_seed(global.seed, kAgentStream));
       plan.collection = "train";
     } else {
-      keepers = keepers_from(std::move(*loaded), o.agent, process->spec(), n, derive_seed(global.seed, kAgentStream));
+      keepers = keepers_from(std::move(*loaded), o.agent, *process, derive_seed(global.seed, kAgentStream));
       keepers->set_learning(false);
       keepers->set_epsilon(0.0);
       plan.collection = "agent";
@@ -121,7 +120,7 @@ void run_collect(const CollectOptions& o, const GlobalOptions& global) {
     progress.update([&] { return fmt::format("episode {}  {} tuples  {:.1f}s", i + 1, tuples, progress.elapsed_seconds()); });
   };
   TransitionDataset data;
-  std::unique_ptr<SarsaKeepers> keepers;
+  std::unique_ptr<SarsaDeciders> keepers;
   std::unique_ptr<SarsaLambda> agent;
   std::unique_ptr<Environment> env;
   if (keepaway) {

@@ -9,18 +9,20 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "envs/keepaway/keepaway_decision_process.h"
 #include "envs/keepaway/keeper_policy.h"
 #include "envs/keepaway/trace_writer.h"
+#include "envs/registry.h"
 #include "game/file_options.h"
 #include "game/progress.h"
 #include "mapping/intertask_mapping.h"
 #include "rl/agent_file.h"
 #include "rl/episode_runner.h"
 #include "rl/learning_defaults.h"
-#include "rl/sarsa_keepers.h"
+#include "rl/sarsa_deciders.h"
 #include "stats/summary.h"
+#include "transfer/decider_learning.h"
 #include "transfer/transfer_method.h"
-#include "transfer/keeper_learning.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/memory_budget.h"
@@ -44,12 +46,13 @@ nlohmann::json seconds_summary(const std::vector<double>& seconds) {
 
 }  // namespace
 
-std::unique_ptr<SarsaKeepers> keepers_from(LoadedAgent&& loaded, const std::string& path, const TaskSpec& task, int keepers, std::uint64_t seed) {
+std::unique_ptr<SarsaDeciders> keepers_from(LoadedAgent&& loaded, const std::string& path, const DecisionProcess& process, std::uint64_t seed) {
+  const TaskSpec& task = process.spec();
   if (loaded.info.task != task)
     throw InputError(
         fmt::format("{}: the agent was trained on {}, not {} ({})", path, loaded.info.task.name, task.name, loaded.info.task.difference(task)));
   try {
-    return std::make_unique<SarsaKeepers>(task, keepers, loaded.release_weight_sets(), seed);
+    return std::make_unique<SarsaDeciders>(process, loaded.release_weight_sets(), seed);
   } catch (const InputError& e) {
     throw InputError(fmt::format("{}: {}", path, e.what()));
   }
@@ -63,19 +66,20 @@ void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions
   if (!is_keepaway_name(loaded.info.task.name))
     throw InputError(fmt::format("{}: a {} agent; CMAC weight transfer is for Keepaway (Mountain Car transfers by Q-value reuse)", o.source,
                                  loaded.info.task.name));
-  KeepawaySmdp target(parse_keepaway_name(o.target_env));
-  const IntertaskMapping mapping = o.mapping == "handcoded" ? hand_coded_mapping(loaded.info.task, target.spec())
-                                                            : parse_mapping(o.mapping, loaded.info.task, target.spec());
-  const LearningDefaults d = learning_defaults(target.spec());
+  parse_keepaway_name(o.target_env);  // refuses a task that is not Keepaway's
+  const std::unique_ptr<DecisionProcess> process = make_decision_process(o.target_env);
+  const TaskSpec& target = process->spec();
+  const IntertaskMapping mapping = o.mapping == "handcoded" ? hand_coded_mapping(loaded.info.task, target)
+                                                            : parse_mapping(o.mapping, loaded.info.task, target);
+  const LearningDefaults d = learning_defaults(target);
   const bool shared = loaded.others.empty();
-  SarsaKeepers keepers(target.spec(), target.config().keepers, d.tile_coding, loaded.agent->settings(), shared,
-                       derive_seed(global.seed, kAgentStream));
-  cmac->prepare(loaded_ptr, target.spec(), &mapping)->apply(keepers.mutable_weight_sets(), global.seed);
-  save_agents(o.out, keepers.weight_sets(), {target.spec(), global.seed, 0});
+  SarsaDeciders keepers(*process, d.tile_coding, loaded.agent->settings(), shared, derive_seed(global.seed, kAgentStream));
+  cmac->prepare(loaded_ptr, target, &mapping)->apply(keepers.mutable_weight_sets(), global.seed);
+  save_agents(o.out, keepers.weight_sets(), {target, global.seed, 0});
   std::cout << nlohmann::json{{"source", o.source},
                               {"source_env", loaded.info.task.name},
-                              {"target_env", target.spec().name},
-                              {"mapping", mapping_names_json(mapping, loaded.info.task, target.spec())},
+                              {"target_env", target.name},
+                              {"mapping", mapping_names_json(mapping, loaded.info.task, target)},
                               {"mapping_id", mapping.id()},
                               {"weight_sets", keepers.weight_sets().size()},
                               {"weight_scale", o.weight_scale},
@@ -99,19 +103,19 @@ void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
   const double hours = o.hours.value_or(4.0);
   check_simulated_hours(hours, "--hours");
   if (o.episodes && *o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", *o.episodes));
-  KeepawaySmdp task(parse_keepaway_name(o.env));
-  const LearningDefaults d = learning_settings(o, task.spec());
-  auto keepers_ptr = o.init.empty() ? std::make_unique<SarsaKeepers>(task.spec(), task.config().keepers, d.tile_coding, d.sarsa, o.shared_weights,
-                                                                     derive_seed(global.seed, kAgentStream))
-                                    : keepers_from(load_agent(o.init, derive_seed(global.seed, kAgentStream)), o.init, task.spec(),
-                                                   task.config().keepers, derive_seed(global.seed, kAgentStream));
-  SarsaKeepers& keepers = *keepers_ptr;
+  const std::unique_ptr<DecisionProcess> process = make_decision_process(o.env);
+  const TaskSpec& task = process->spec();
+  const LearningDefaults d = learning_settings(o, task);
+  auto keepers_ptr = o.init.empty() ? std::make_unique<SarsaDeciders>(*process, d.tile_coding, d.sarsa, o.shared_weights, derive_seed(global.seed, kAgentStream))
+                                    : keepers_from(load_agent(o.init, derive_seed(global.seed, kAgentStream)), o.init, *process,
+                                                   derive_seed(global.seed, kAgentStream));
+  SarsaDeciders& keepers = *keepers_ptr;
 
-  Progress progress("agent train " + task.spec().name);
-  KeeperLearningSpec spec;
+  Progress progress("agent train " + task.name);
+  DeciderLearningSpec spec;
   spec.hours = hours;
   if (o.episodes) spec.max_episodes = *o.episodes;
-  const KeeperLearningResult learned = learn_keepers(task, keepers, spec, global.seed, [&](const KeeperLearningResult& r) {
+  const DeciderLearningResult learned = learn_deciders(*process, keepers, spec, global.seed, [&](const DeciderLearningResult& r) {
     progress.update([&] {
       const std::size_t n = r.seconds.size();
       return fmt::format("{:.2f}/{} sim hours  episode {}  mean(100) {:.2f}s  {:.1f}s", r.simulated_hours(), hours, n,
@@ -125,10 +129,10 @@ void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
   std::string curve = "episode,sim_hours,seconds\n";
   for (std::size_t i = 0; i < n; ++i) curve += fmt::format("{},{:.6f},{:.1f}\n", i + 1, learned.sim_hours[i], learned.seconds[i]);
 
-  if (!o.out.empty()) save_agents(o.out, keepers.weight_sets(), {task.spec(), global.seed, static_cast<long>(n)});
+  if (!o.out.empty()) save_agents(o.out, keepers.weight_sets(), {task, global.seed, static_cast<long>(n)});
   if (!o.curve.empty()) write_file_atomically(o.curve, [&](std::ostream& out) { out << curve; });
 
-  nlohmann::json summary = {{"env", task.spec().name},
+  nlohmann::json summary = {{"env", task.name},
                             {"seed", global.seed},
                             {"sim_hours", learned.simulated_hours()},
                             {"episodes", n},
@@ -147,15 +151,17 @@ void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
 void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& global, LoadedAgent* loaded) {
   if (o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", o.episodes));
   check_file_options({{"--agent", o.agent}}, {{"--trace", o.trace}});
-  KeepawaySmdp task(parse_keepaway_name(o.env));
+  // The decision process's own Keepaway SMDP: the rollout reads its ends and traces its cycles.
+  KeepawayDecisionProcess process(parse_keepaway_name(o.env));
+  KeepawaySmdp& task = process.smdp();
   std::unique_ptr<KeeperPolicy> policy;
   std::string policy_name = o.policy;
   if (!o.agent.empty()) {
     if (!policy_name.empty() && policy_name != "learned")
       throw InputError(fmt::format("--agent gives the policy; it excludes --policy {}", policy_name));
     policy_name = "learned";
-    auto learned = keepers_from(loaded ? std::move(*loaded) : load_agent(o.agent, derive_seed(global.seed, kAgentStream)), o.agent, task.spec(),
-                                task.config().keepers, derive_seed(global.seed, kAgentStream));
+    auto learned = keepers_from(loaded ? std::move(*loaded) : load_agent(o.agent, derive_seed(global.seed, kAgentStream)), o.agent, process,
+                                derive_seed(global.seed, kAgentStream));
     learned->set_learning(false);
     learned->set_epsilon(o.epsilon);
     policy = std::move(learned);

@@ -11,14 +11,15 @@
 #include "rl/agent_file.h"
 
 namespace game {
-class SarsaKeepers;
+class DecisionProcess;
+class SarsaDeciders;
 }
 
 namespace game::cli {
 
-// Keepers from a loaded agent file (`path`, for messages) trained on (or transferred to)
-// `task`, learning on; throws InputError naming the file when its task differs.
-std::unique_ptr<SarsaKeepers> keepers_from(LoadedAgent&& loaded, const std::string& path, const TaskSpec& task, int keepers, std::uint64_t seed);
+// Deciders from a loaded agent file (`path`, for messages) trained on (or transferred to)
+// `process`'s task, learning on; throws InputError naming the file when its task differs.
+std::unique_ptr<SarsaDeciders> keepers_from(LoadedAgent&& loaded, const std::string& path, const DecisionProcess& process, std::uint64_t seed);
 
 // `game agent train --env keepaway-NvM --hours H`: prints a JSON summary; --curve writes
 // episode,sim_hours,seconds.
