@@ -36,6 +36,7 @@ class MountainCarFamily final : public TaskFamily {
   bool has(const std::string& name) const override { return name == "mc2d" || name == "mc3d"; }
   const char* kind() const override { return "mdp"; }
   const char* default_transfer_method() const override { return "q-value reuse"; }  // as the paper's Mountain Car experiment
+  std::pair<std::string, std::string> example_pair() const override { return {"mc2d", "mc3d"}; }
 
   TaskSpec spec(const std::string& name) const override { return environment(name, {})->spec(); }
 

@@ -16,6 +16,12 @@ const std::vector<std::unique_ptr<TaskFamily>>& families() {
 
 }  // namespace
 
+std::vector<const TaskFamily*> task_families() {
+  std::vector<const TaskFamily*> all;
+  for (const auto& family : families()) all.push_back(family.get());
+  return all;
+}
+
 std::vector<std::string> environment_names() {
   std::vector<std::string> names;
   for (const auto& family : families())

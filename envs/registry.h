@@ -29,6 +29,9 @@ std::unique_ptr<Environment> make_environment(const std::string& name, const Env
 // Any registered task as a decision process. Throws InputError for an unknown name.
 std::unique_ptr<DecisionProcess> make_decision_process(const std::string& name, const EnvironmentOptions& options = {});
 
+// Every registered family, in GAME_TASK_FAMILIES order.
+std::vector<const TaskFamily*> task_families();
+
 // The names for help texts: "mc2d", "mc3d", "keepaway-NvM", "keepaway-NvM-LxL".
 std::vector<std::string> environment_names();
 

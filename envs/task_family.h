@@ -13,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -64,9 +65,13 @@ class TaskFamily {
   // The hand-coded mapping from `target` to `source`, two tasks of this family; throws
   // InputError where the family has none between them.
   virtual MappingGenes hand_coded_mapping(const TaskSpec& source, const TaskSpec& target) const = 0;
-  // The transfer method (transfer/transferred_values.h) its agents take a mapping by, where no
-  // method is named: "q-value reuse" or "cmac weights".
+  // The transfer method its agents take a mapping by, where no method is named: a name
+  // registered in transfer/transfer_method.h ("q-value reuse", "cmac weights").
   virtual const char* default_transfer_method() const = 0;
+  // A source and a target task of the family, which its hand-coded mapping pairs (the paper's
+  // pair where there is one): what the conformance suite (tests/conformance_test.cpp) runs
+  // every registered family on.
+  virtual std::pair<std::string, std::string> example_pair() const = 0;
   // The task's terminal states as a test of a raw state, where it declares them in closed form
   // (Mountain Car's goal); empty where it does not (Keepaway's end is the referee's call).
   virtual std::function<bool(const double* raw_state)> terminal_test(const TaskSpec& task) const;

@@ -51,6 +51,7 @@ game_test(transfer_test unit 300 game_transfer)
 game_test(sarsa_tuning_test unit 300 game_transfer)
 game_test(cmac_weight_transfer_test unit 120 game_transfer)
 game_test(transfer_method_test unit 120 game_transfer game_mapping)
+game_test(conformance_test unit 300 game_transfer game_search)
 game_test(decider_learning_test unit 120 game_transfer)
 game_test(h5_benefits_test unit 60 game_experiments)
 game_test(mapped_fitness_test unit 120 game_fitness game_data)
@@ -70,6 +71,8 @@ add_dependencies(cli_test game)
 
 game_test(experiment_config_test unit 120 game_experiments)
 target_compile_definitions(experiment_config_test PRIVATE GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+game_test(conformance_models_test unit 300 game_experiments)
+target_compile_definitions(conformance_models_test PRIVATE GAME_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The command line in-process through run_cli(): argument and error cases without a process
 # (and LibTorch's start-up) per case.

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <exception>
 #include <filesystem>
 #include <memory>
@@ -45,6 +46,14 @@ std::string message_of(F&& f) {
     return e.what();
   }
   return "";
+}
+
+// A registered name ("q-value reuse", "keepaway-3v2") as a parameterised test's name: letters,
+// digits and underscores.
+inline std::string test_name(std::string name) {
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
 }
 
 // A fresh Sarsa(lambda) agent with the task's default tile coding and learning settings.

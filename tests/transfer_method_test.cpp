@@ -25,10 +25,7 @@
 namespace game {
 namespace {
 
-std::unique_ptr<SarsaLambda> fresh_agent(const TaskSpec& task, std::uint64_t seed = 1) {
-  const LearningDefaults d = learning_defaults(task);
-  return std::make_unique<SarsaLambda>(std::shared_ptr<const TileCoder>(make_tile_coder(d.tile_coding)), task.num_actions(), d.sarsa, seed);
-}
+std::unique_ptr<SarsaLambda> fresh_agent(const TaskSpec& task) { return game::testing::agent_from_defaults(task, 1); }
 
 // A source agent file's contents: `sets` weight sets of random weights, a third of them left at
 // zero (tiles never visited, which the jmlr2007 rule fills with the learned average).

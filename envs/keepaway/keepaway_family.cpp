@@ -62,6 +62,7 @@ class KeepawayFamily final : public TaskFamily {
   bool has(const std::string& name) const override { return is_keepaway_name(name); }
   const char* kind() const override { return "smdp"; }
   const char* default_transfer_method() const override { return "cmac weights"; }  // as the paper's Keepaway experiment
+  std::pair<std::string, std::string> example_pair() const override { return {"keepaway-3v2", "keepaway-4v3"}; }
 
   TaskSpec spec(const std::string& name) const override { return keepaway_task_spec(parse_keepaway_name(name)); }
 

@@ -26,6 +26,7 @@ class MasterSearch final : public Searcher {
   // The budget is ignored: MASTER always does its full count.
   SearchResult run(MappingFitness& fitness, long budget_fes, std::uint64_t seed) const override;
   bool deterministic() const override { return true; }
+  bool ranks_by_fitness() const override { return false; }
 
   // n^m x u x v, as a double (it overflows integers for Keepaway).
   static double count(const MappingSpace& space);

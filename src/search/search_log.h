@@ -33,7 +33,9 @@ struct SearchResult {
   long network_tuples = 0;       // network-tuple evaluations, all of the search
   long network_tuples_to_best = 0;
   double seconds = 0;
-  std::vector<double> trace;  // best fitness after FE 1, 2, ...
+  // The fitness of the search's incumbent after FE 1, 2, ...: the best so far for a search that
+  // ranks by the fitness (Searcher::ranks_by_fitness), MASTER's pick by its own score otherwise.
+  std::vector<double> trace;
   // Population searches: (FEs so far, best fitness in the current population) per generation.
   std::vector<std::pair<long, double>> generations;
   // MASTER: the score of every single action mapping (target action a -> source action b) of

@@ -22,6 +22,10 @@ class Searcher {
   virtual SearchResult run(MappingFitness& fitness, long budget_fes, std::uint64_t seed) const = 0;
   // A searcher whose result does not depend on the seed (MASTER) needs one trial.
   virtual bool deterministic() const { return false; }
+  // Whether it keeps the fittest mapping it has evaluated (its trace never falls); MASTER ranks
+  // state mappings by the mean of all their single action scores instead, so the fitness of its
+  // incumbent can fall when another state mapping's mean is higher.
+  virtual bool ranks_by_fitness() const { return true; }
 };
 
 }  // namespace game
