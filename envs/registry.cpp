@@ -9,12 +9,20 @@ namespace game {
 
 namespace {
 
-const std::vector<std::unique_ptr<TaskFamily>>& families() {
-  static const std::vector<std::unique_ptr<TaskFamily>> all = make_task_families();
+std::vector<std::unique_ptr<TaskFamily>>& families() {
+  static std::vector<std::unique_ptr<TaskFamily>> all = make_task_families();
   return all;
 }
 
 }  // namespace
+
+void register_task_family(std::unique_ptr<TaskFamily> family) {
+  const auto [source, target] = family->example_pair();
+  for (const std::string& name : {source, target})
+    if (const TaskFamily* known = find_task_family(name))
+      throw ProgrammingError(fmt::format("task family of '{}' registered twice (its name is already {}'s)", name, known->example_pair().first));
+  families().push_back(std::move(family));
+}
 
 std::vector<const TaskFamily*> task_families() {
   std::vector<const TaskFamily*> all;

@@ -29,8 +29,11 @@ std::unique_ptr<Environment> make_environment(const std::string& name, const Env
 // Any registered task as a decision process. Throws InputError for an unknown name.
 std::unique_ptr<DecisionProcess> make_decision_process(const std::string& name, const EnvironmentOptions& options = {});
 
-// Every registered family, in GAME_TASK_FAMILIES order.
+// Every registered family: GAME_TASK_FAMILIES' order, then any registered.
 std::vector<const TaskFamily*> task_families();
+// Adds a family from outside the library (a test's toy, a plug-in), before any task is made;
+// a family answering to a name another already answers to is a ProgrammingError.
+void register_task_family(std::unique_ptr<TaskFamily> family);
 
 // The names for help texts: "mc2d", "mc3d", "keepaway-NvM", "keepaway-NvM-LxL".
 std::vector<std::string> environment_names();

@@ -52,6 +52,7 @@ game_test(sarsa_tuning_test unit 300 game_transfer)
 game_test(cmac_weight_transfer_test unit 120 game_transfer)
 game_test(transfer_method_test unit 120 game_transfer game_mapping)
 game_test(conformance_test unit 300 game_transfer game_search)
+target_sources(conformance_test PRIVATE relay_family.cpp)  # the third family, registered from outside
 game_test(decider_learning_test unit 120 game_transfer)
 game_test(h5_benefits_test unit 60 game_experiments)
 game_test(mapped_fitness_test unit 120 game_fitness game_data)
@@ -77,6 +78,9 @@ target_compile_definitions(conformance_models_test PRIVATE GAME_SOURCE_DIR="${PR
 # The command line in-process through run_cli(): argument and error cases without a process
 # (and LibTorch's start-up) per case.
 game_test(cli_args_test unit 120 game_cli)
+# A third task family (tests/relay_family.cpp) through the command line, with no edit elsewhere.
+game_test(third_family_test unit 300 game_cli)
+target_sources(third_family_test PRIVATE relay_family.cpp)
 game_test(fuzz_scratch_test unit 60 game_util)
 
 # Reliability under hostile input and faults (issue 15): output files, file clashes, run-folder

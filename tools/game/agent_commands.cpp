@@ -11,6 +11,7 @@
 #include "envs/registry.h"
 #include "game/cli.h"
 #include "game/file_options.h"
+#include "game/decider_commands.h"
 #include "game/keepaway_commands.h"
 #include "game/progress.h"
 #include "game/train_options.h"
@@ -36,7 +37,7 @@ void write_curve(const std::string& path, const std::vector<EpisodeResult>& epis
 
 void run_train(const TrainOptions& o, const GlobalOptions& global) {
   check_file_options({{"--init", o.init}}, {{"--out", o.out}, {"--curve", o.curve}});
-  if (is_smdp_task(o.env)) return run_keepaway_train(o, global);
+  if (is_smdp_task(o.env)) return run_decider_train(o, global);
   if (o.hours) throw InputError("--hours counts simulated time, for Keepaway tasks; Mountain Car trains for --episodes");
   if (o.shared_weights) throw InputError("--shared-weights is for Keepaway's several keepers");
   if (!o.init.empty()) throw InputError("--init is for Keepaway; Mountain Car transfer runs in `game experiment mountain-car`");
@@ -100,14 +101,7 @@ struct EvalOptions {
 void run_eval(const EvalOptions& o, const GlobalOptions& global) {
   if (o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", o.episodes));
   LoadedAgent loaded = load_agent(o.agent, derive_seed(global.seed, kAgentStream));
-  if (is_smdp_task(loaded.info.task.name)) {
-    KeepawayRolloutOptions rollout;
-    rollout.env = loaded.info.task.name;
-    rollout.agent = o.agent;
-    rollout.episodes = o.episodes;
-    rollout.epsilon = o.epsilon;
-    return run_keepaway_rollout(rollout, global, &loaded);
-  }
+  if (is_smdp_task(loaded.info.task.name)) return run_decider_eval(o.agent, std::move(loaded), o.episodes, o.epsilon, global);
   auto env = make_environment(loaded.info.task.name, {o.max_steps});
   if (env->spec() != loaded.info.task)
     throw InputError(fmt::format("{}: the agent's task metadata does not match environment '{}' ({})", o.agent, loaded.info.task.name,

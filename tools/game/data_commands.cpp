@@ -14,7 +14,7 @@
 #include "envs/registry.h"
 #include "game/cli.h"
 #include "game/file_options.h"
-#include "game/keepaway_commands.h"
+#include "game/decider_commands.h"
 #include "game/progress.h"
 #include "rl/agent_file.h"
 #include "rl/episode_runner.h"
@@ -84,7 +84,7 @@ TransitionDataset collect_keepaway(const std::string& env, const CollectOptions&
       keepers = std::make_unique<SarsaDeciders>(*process, d.tile_coding, d.sarsa, o.shared_weights, derive_seed(global.seed, kAgentStream));
       plan.collection = "train";
     } else {
-      keepers = keepers_from(std::move(*loaded), o.agent, *process, derive_seed(global.seed, kAgentStream));
+      keepers = deciders_from(std::move(*loaded), o.agent, *process, derive_seed(global.seed, kAgentStream));
       keepers->set_learning(false);
       keepers->set_epsilon(0.0);
       plan.collection = "agent";

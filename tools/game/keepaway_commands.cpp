@@ -13,6 +13,7 @@
 #include "envs/keepaway/keeper_policy.h"
 #include "envs/keepaway/trace_writer.h"
 #include "envs/registry.h"
+#include "game/decider_commands.h"
 #include "game/file_options.h"
 #include "game/progress.h"
 #include "mapping/intertask_mapping.h"
@@ -30,33 +31,6 @@
 namespace game::cli {
 
 using namespace keepaway;
-
-namespace {
-
-constexpr double kSecondsPerHour = 3600.0;
-
-nlohmann::json seconds_summary(const std::vector<double>& seconds) {
-  const SampleSummary s = summarize(seconds);
-  double squares = 0.0;
-  for (double x : seconds) squares += (x - s.mean) * (x - s.mean);
-  const double n = static_cast<double>(s.n);
-  const double stderr_ = s.n > 1 ? std::sqrt(squares / (n - 1) / n) : 0.0;
-  return {{"episodes", s.n}, {"mean_seconds", s.mean}, {"median_seconds", s.median}, {"stderr_seconds", stderr_}};
-}
-
-}  // namespace
-
-std::unique_ptr<SarsaDeciders> keepers_from(LoadedAgent&& loaded, const std::string& path, const DecisionProcess& process, std::uint64_t seed) {
-  const TaskSpec& task = process.spec();
-  if (loaded.info.task != task)
-    throw InputError(
-        fmt::format("{}: the agent was trained on {}, not {} ({})", path, loaded.info.task.name, task.name, loaded.info.task.difference(task)));
-  try {
-    return std::make_unique<SarsaDeciders>(process, loaded.release_weight_sets(), seed);
-  } catch (const InputError& e) {
-    throw InputError(fmt::format("{}: {}", path, e.what()));
-  }
-}
 
 void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions& global) {
   check_file_options({{"--source", o.source}}, {{"--out", o.out}});
@@ -89,65 +63,6 @@ void run_keepaway_transfer(const KeepawayTransferOptions& o, const GlobalOptions
             << std::endl;
 }
 
-void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global) {
-  if (o.max_steps) throw InputError("--max-steps is for Mountain Car; Keepaway episodes end by the referee");
-  if (o.threshold) throw InputError("--threshold (steps to the goal) is for Mountain Car");
-  if (!o.init.empty() && o.shared_weights) throw InputError("--init keeps the weight sets of its file; it excludes --shared-weights");
-  // The file's agents bring their own tiling and learning settings; a flag for them would be
-  // ignored without a word.
-  if (!o.init.empty())
-    for (const auto& [given, flag] : {std::pair<bool, const char*>{o.alpha.has_value(), "--alpha"}, {o.lambda.has_value(), "--lambda"},
-                                      {o.gamma.has_value(), "--gamma"}, {o.epsilon.has_value(), "--epsilon"},
-                                      {o.trace_cutoff.has_value(), "--trace-cutoff"}, {o.tilings.has_value(), "--tilings"}, {!o.tiles.empty(), "--tiles"}})
-      if (given) throw InputError(fmt::format("{}: with --init the agent file's own tiling and learning settings apply; leave it out", flag));
-  const double hours = o.hours.value_or(4.0);
-  check_simulated_hours(hours, "--hours");
-  if (o.episodes && *o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", *o.episodes));
-  const std::unique_ptr<DecisionProcess> process = make_decision_process(o.env);
-  const TaskSpec& task = process->spec();
-  const LearningDefaults d = learning_settings(o, task);
-  auto keepers_ptr = o.init.empty() ? std::make_unique<SarsaDeciders>(*process, d.tile_coding, d.sarsa, o.shared_weights, derive_seed(global.seed, kAgentStream))
-                                    : keepers_from(load_agent(o.init, derive_seed(global.seed, kAgentStream)), o.init, *process,
-                                                   derive_seed(global.seed, kAgentStream));
-  SarsaDeciders& keepers = *keepers_ptr;
-
-  Progress progress("agent train " + task.name);
-  DeciderLearningSpec spec;
-  spec.hours = hours;
-  if (o.episodes) spec.max_episodes = *o.episodes;
-  const DeciderLearningResult learned = learn_deciders(*process, keepers, spec, global.seed, [&](const DeciderLearningResult& r) {
-    progress.update([&] {
-      const std::size_t n = r.seconds.size();
-      return fmt::format("{:.2f}/{} sim hours  episode {}  mean(100) {:.2f}s  {:.1f}s", r.simulated_hours(), hours, n,
-                         r.mean_seconds(n > 100 ? n - 100 : 0, n), progress.elapsed_seconds());
-    });
-  });
-  const double wall = progress.elapsed_seconds();
-  const std::size_t n = learned.seconds.size();
-  const double first_100 = learned.mean_seconds(0, std::min<std::size_t>(n, 100)), last_100 = learned.mean_seconds(n > 100 ? n - 100 : 0, n);
-  progress.finish(fmt::format("{} episodes, {:.2f} sim hours, mean(100) {:.2f}s, {:.1f}s", n, learned.simulated_hours(), last_100, wall));
-  std::string curve = "episode,sim_hours,seconds\n";
-  for (std::size_t i = 0; i < n; ++i) curve += fmt::format("{},{:.6f},{:.1f}\n", i + 1, learned.sim_hours[i], learned.seconds[i]);
-
-  if (!o.out.empty()) save_agents(o.out, keepers.weight_sets(), {task, global.seed, static_cast<long>(n)});
-  if (!o.curve.empty()) write_file_atomically(o.curve, [&](std::ostream& out) { out << curve; });
-
-  nlohmann::json summary = {{"env", task.name},
-                            {"seed", global.seed},
-                            {"sim_hours", learned.simulated_hours()},
-                            {"episodes", n},
-                            {"decisions", keepers.decisions()},
-                            {"weights", keepers.shared() ? "shared" : "independent"},
-                            {"mean_seconds_first_100", first_100},
-                            {"mean_seconds_last_100", last_100},
-                            {"wall_seconds", wall},
-                            {"sim_seconds_per_wall_second", wall > 0 ? learned.simulated_hours() * kSecondsPerHour / wall : 0.0},
-                            {"agent", o.out.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.out)},
-                            {"curve", o.curve.empty() ? nlohmann::json(nullptr) : nlohmann::json(o.curve)}};
-  summary.update(settings_json(keepers.agent(0).settings(), keepers.agent(0).coder().spec()));
-  std::cout << summary.dump(2) << std::endl;
-}
-
 void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& global, LoadedAgent* loaded) {
   if (o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", o.episodes));
   check_file_options({{"--agent", o.agent}}, {{"--trace", o.trace}});
@@ -160,7 +75,7 @@ void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& 
     if (!policy_name.empty() && policy_name != "learned")
       throw InputError(fmt::format("--agent gives the policy; it excludes --policy {}", policy_name));
     policy_name = "learned";
-    auto learned = keepers_from(loaded ? std::move(*loaded) : load_agent(o.agent, derive_seed(global.seed, kAgentStream)), o.agent, process,
+    auto learned = deciders_from(loaded ? std::move(*loaded) : load_agent(o.agent, derive_seed(global.seed, kAgentStream)), o.agent, process,
                                 derive_seed(global.seed, kAgentStream));
     learned->set_learning(false);
     learned->set_epsilon(o.epsilon);

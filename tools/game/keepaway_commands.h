@@ -1,6 +1,7 @@
 #pragma once
-// The Keepaway side of `game agent train`, `game agent eval` and `game env rollout`: Keepaway
-// runs as a multi-keeper SMDP (envs/keepaway/keepaway_smdp.h), counted in simulated time.
+// Keepaway's own commands: `game env rollout` of Keepaway (its fixed policies, the ends of its
+// episodes, traces) and `game agent transfer` (CMAC weight transfer between Keepaway tasks).
+// Training and evaluating keepers is generic (decider_commands.h).
 
 #include <memory>
 #include <optional>
@@ -10,20 +11,7 @@
 #include "game/train_options.h"
 #include "rl/agent_file.h"
 
-namespace game {
-class DecisionProcess;
-class SarsaDeciders;
-}
-
 namespace game::cli {
-
-// Deciders from a loaded agent file (`path`, for messages) trained on (or transferred to)
-// `process`'s task, learning on; throws InputError naming the file when its task differs.
-std::unique_ptr<SarsaDeciders> keepers_from(LoadedAgent&& loaded, const std::string& path, const DecisionProcess& process, std::uint64_t seed);
-
-// `game agent train --env keepaway-NvM --hours H`: prints a JSON summary; --curve writes
-// episode,sim_hours,seconds.
-void run_keepaway_train(const TrainOptions& o, const GlobalOptions& global);
 
 struct KeepawayTransferOptions {
   std::string source;  // agent file of the source keepers
