@@ -130,7 +130,7 @@ TEST_F(AgentFileTest, TransferredValuesRefuseAScaleThatOverflows) {
   };
   EXPECT_NE(refusal("cmac weights", 1e300).find("transferred values: source weights up to"), std::string::npos) << refusal("cmac weights", 1e300);
   for (const double scale : {std::nan(""), -1.0})
-    EXPECT_NE(refusal("cmac weights", scale).find("cmac weights settings: 'weight_scale' must be a finite number >= 0"), std::string::npos)
+    EXPECT_NE(refusal("cmac weights", scale).find("cmac weights settings: 'weight_scale' must be a number in [0, "), std::string::npos)
         << scale << ": " << refusal("cmac weights", scale);
   EXPECT_NE(refusal("q-value reuse", 2.0).find("q-value reuse settings: unknown key 'weight_scale'"), std::string::npos) << refusal("q-value reuse", 2.0);
 }

@@ -250,7 +250,7 @@ TEST_P(TransferMethodConformance, BadSettingsAreRefusedNamingTheMethod) {
   const std::string unknown = game::testing::message_of<InputError>([&] { make_transfer_method(name, {{"no_such_key", 1}}); });
   EXPECT_NE(unknown.find(name + " settings: unknown key 'no_such_key'"), std::string::npos) << unknown;
   const std::string not_object = game::testing::message_of<InputError>([&] { make_transfer_method(name, nlohmann::json::array()); });
-  EXPECT_NE(not_object.find(name + " settings must be a JSON object"), std::string::npos) << not_object;
+  EXPECT_NE(not_object.find(name + " settings: the config is a JSON object"), std::string::npos) << not_object;
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryTransferMethod, TransferMethodConformance, ::testing::ValuesIn(transfer_method_names()),

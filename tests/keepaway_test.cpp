@@ -23,7 +23,7 @@ namespace {
 
 KeepawayConfig quiet(const std::string& name) { return testing::quiet_keepaway(name); }
 
-double mean_seconds(KeepawaySmdp& task, KeeperPolicy& policy, int episodes, std::uint64_t seed) {
+double mean_seconds(KeepawayDecisionProcess& task, KeeperPolicy& policy, int episodes, std::uint64_t seed) {
   double total = 0.0;
   for (int e = 0; e < episodes; ++e) total += run_keepaway_episode(task, policy, derive_seed(seed, 1, static_cast<std::uint64_t>(e))).seconds;
   return total / episodes;
@@ -142,8 +142,8 @@ TEST(KeepawayPolicies, TheHandCodedKeeperRefusesAStateOfAnotherLength) {
 }
 
 TEST(KeepawaySmdp, SameSeedSameEpisodesOtherSeedOthers) {
-  KeepawaySmdp a(parse_keepaway_name("keepaway-3v2")), b(parse_keepaway_name("keepaway-3v2"));
-  HandCodedKeeper pa(a.layout()), pb(b.layout());
+  KeepawayDecisionProcess a(parse_keepaway_name("keepaway-3v2")), b(parse_keepaway_name("keepaway-3v2"));
+  HandCodedKeeper pa(a.smdp().layout()), pb(b.smdp().layout());
   std::vector<long> first, second, other;
   for (int e = 0; e < 20; ++e) {
     first.push_back(run_keepaway_episode(a, pa, 100 + e).cycles);
@@ -172,8 +172,8 @@ TEST(KeepawaySmdp, DecisionsComeOnlyWithTheBallKickable) {
 TEST(KeepawaySmdp, TheTimeLimitCutsEpisodesOff) {
   KeepawayConfig config = parse_keepaway_name("keepaway-3v2");
   config.max_episode_seconds = 1.0;
-  KeepawaySmdp task(config);
-  HandCodedKeeper policy(task.layout());
+  KeepawayDecisionProcess task(config);
+  HandCodedKeeper policy(task.smdp().layout());
   int cut = 0;
   for (int e = 0; e < 20; ++e) {
     const auto r = run_keepaway_episode(task, policy, static_cast<std::uint64_t>(e));
@@ -187,10 +187,10 @@ TEST(KeepawayPolicies, HandCodedKeepsTheBallLongerThanRandomAndRandomThanHold) {
   // Pinned to "full" perception, where the margins below were measured; the default
   // perception's ordering is KeepawayPerception's test.
   for (const char* name : {"keepaway-3v2-full", "keepaway-3v2-20x20-full", "keepaway-4v3-full"}) {
-    KeepawaySmdp task(parse_keepaway_name(name));
-    auto random = make_fixed_policy("random", task, 1);
-    auto hold = make_fixed_policy("hold", task, 1);
-    auto handcoded = make_fixed_policy("handcoded", task, 1);
+    KeepawayDecisionProcess task(parse_keepaway_name(name));
+    auto random = make_fixed_policy("random", task.smdp(), 1);
+    auto hold = make_fixed_policy("hold", task.smdp(), 1);
+    auto handcoded = make_fixed_policy("handcoded", task.smdp(), 1);
     const double r = mean_seconds(task, *random, 200, 7), h = mean_seconds(task, *hold, 200, 7), c = mean_seconds(task, *handcoded, 200, 7);
     // Measured over 10 seeds of 200 episodes each (policy seeds 1-10, episode seeds 7-16):
     // hand-coded over random 2.57-3.13x in 3v2 on 25 x 25 m, 2.09-2.66x on 20 x 20 m,
@@ -213,11 +213,11 @@ TEST(KeepawayLearning, SarsaDecidersBeatRandomWithinSixSimulatedHours) {
   EXPECT_EQ(d.tile_coding.tiles.back(), 18);  // 180 degrees / 10
   SarsaDeciders keepers(process, d.tile_coding, d.sarsa, /*shared=*/false, 5);
   double simulated = 0;
-  for (std::uint64_t e = 0; simulated < 6 * 3600; ++e) simulated += run_keepaway_episode(task, keepers, derive_seed(9, 1, e)).seconds;
+  for (std::uint64_t e = 0; simulated < 6 * 3600; ++e) simulated += run_keepaway_episode(process, keepers, derive_seed(9, 1, e)).seconds;
   keepers.set_learning(false);
   keepers.set_epsilon(0.0);
   RandomKeeper random(task.spec().num_actions(), 5);
-  const double learned = mean_seconds(task, keepers, 300, 77), baseline = mean_seconds(task, random, 300, 77);
+  const double learned = mean_seconds(process, keepers, 300, 77), baseline = mean_seconds(process, random, 300, 77);
   // Measured: 1.78-2.09x random over seeds 1-10 (game agent train --env keepaway-3v2 --hours 6
   // with per-keeper weights, then 300 greedy episodes); 1.5x is well inside that.
   EXPECT_GT(learned, 1.5 * baseline) << "learned " << learned << " s, random " << baseline << " s";
@@ -228,7 +228,7 @@ TEST(KeepawayLearning, SharedKeepersUpdateOneSetOfWeights) {
   KeepawaySmdp& task = process.smdp();
   const auto d = learning_defaults(task.spec());
   SarsaDeciders keepers(process, d.tile_coding, d.sarsa, /*shared=*/true, 5);
-  for (std::uint64_t e = 0; e < 20; ++e) run_keepaway_episode(task, keepers, e);
+  for (std::uint64_t e = 0; e < 20; ++e) run_keepaway_episode(process, keepers, e);
   EXPECT_EQ(&keepers.agent(0).weights(), &keepers.agent(2).weights());
   EXPECT_EQ(keepers.weight_sets().size(), 1u);
   bool learned = false;
@@ -242,7 +242,7 @@ TEST(KeepawayLearning, AgentFileKeepsEveryKeepersWeights) {
   KeepawaySmdp& task = process.smdp();
   const auto d = learning_defaults(task.spec());
   SarsaDeciders keepers(process, d.tile_coding, d.sarsa, /*shared=*/false, 5);
-  for (std::uint64_t e = 0; e < 30; ++e) run_keepaway_episode(task, keepers, e);
+  for (std::uint64_t e = 0; e < 30; ++e) run_keepaway_episode(process, keepers, e);
   save_agents(dir.file("team.bin"), keepers.weight_sets(), {task.spec(), 5, 30});
   LoadedAgent loaded = load_agent(dir.file("team.bin"));
   ASSERT_EQ(loaded.others.size(), 2u);

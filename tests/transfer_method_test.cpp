@@ -79,13 +79,13 @@ TEST(TransferMethods, RefuseUnknownKeysAndBadValuesNamingThem) {
   const auto refusal = [](const char* method, const nlohmann::json& settings) {
     return game::testing::message_of<InputError>([&] { make_transfer_method(method, settings); });
   };
-  EXPECT_NE(refusal("q-value reuse", {{"weight_scale", 2}}).find("q-value reuse settings: unknown key 'weight_scale' (it takes no settings)"), std::string::npos);
+  EXPECT_NE(refusal("q-value reuse", {{"weight_scale", 2}}).find("q-value reuse settings: unknown key 'weight_scale' (it takes none)"), std::string::npos);
   EXPECT_NE(refusal("cmac weights", {{"scale", 2}}).find("cmac weights settings: unknown key 'scale' (known: cmac_transfer, weight_scale)"), std::string::npos);
-  EXPECT_NE(refusal("none", nlohmann::json::array()).find("none settings must be a JSON object"), std::string::npos);
-  EXPECT_NE(refusal("cmac weights", {{"cmac_transfer", "average"}}).find("unknown CMAC transfer rule 'average' (known: copy, jmlr2007)"),
+  EXPECT_NE(refusal("none", nlohmann::json::array()).find("none settings: the config is a JSON object, got []"), std::string::npos);
+  EXPECT_NE(refusal("cmac weights", {{"cmac_transfer", "average"}}).find("cmac weights settings: 'cmac_transfer' must be one of copy, jmlr2007, got \"average\""),
             std::string::npos);
-  EXPECT_NE(refusal("random weights", {{"weight_scale", "big"}}).find("random weights settings: a value has the wrong type"), std::string::npos);
-  EXPECT_NE(refusal("cmac weights", {{"weight_scale", -0.5}}).find("'weight_scale' must be a finite number >= 0, got -0.5"), std::string::npos);
+  EXPECT_NE(refusal("random weights", {{"weight_scale", "big"}}).find("random weights settings: 'weight_scale' must be a number in [0, "), std::string::npos);
+  EXPECT_NE(refusal("cmac weights", {{"weight_scale", -0.5}}).find("'weight_scale' must be a number in [0, 1.7976931348623157e+308], got -0.5"), std::string::npos);
   EXPECT_NE(refusal("master blend", nlohmann::json::object()).find("master blend settings: 'blend'"), std::string::npos);
   EXPECT_NE(refusal("master blend", {{"blend", "even"}}).find("'blend' must be rows of numbers"), std::string::npos);
 }

@@ -38,19 +38,9 @@ std::unique_ptr<KeeperPolicy> make_fixed_policy(const std::string& name, const K
   throw InputError(fmt::format("unknown keeper policy '{}' (known: {})", name, fmt::join(fixed_policy_names(), ", ")));
 }
 
-KeepawayEpisode run_keepaway_episode(KeepawaySmdp& task, KeeperPolicy& policy, std::uint64_t seed) {
-  KeepawayEpisode result;
-  policy.begin_episode();
-  task.reset(seed);
-  while (!task.done()) {
-    task.act(policy.choose(task.decider(), task.state(), task.cycle()));
-    ++result.decisions;
-  }
-  policy.end_episode(task.cycle(), task.end() == EpisodeEnd::TimeLimit);
-  result.cycles = task.cycle();
-  result.seconds = task.seconds();
-  result.end = task.end();
-  return result;
+KeepawayEpisode run_keepaway_episode(KeepawayDecisionProcess& process, KeeperPolicy& policy, std::uint64_t seed) {
+  const DecisionEpisode episode = run_decision_episode(process, policy, seed);
+  return {episode.time, episode.seconds, episode.decisions, process.smdp().end()};
 }
 
 }  // namespace game::keepaway

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "envs/decision_process.h"
+#include "envs/keepaway/keepaway_decision_process.h"
 #include "envs/keepaway/keepaway_smdp.h"
 #include "util/random.h"
 
@@ -61,7 +62,8 @@ struct KeepawayEpisode {
   EpisodeEnd end = EpisodeEnd::None;
 };
 
-// One episode from task.reset(seed), every decision by `policy`.
-KeepawayEpisode run_keepaway_episode(KeepawaySmdp& task, KeeperPolicy& policy, std::uint64_t seed);
+// One episode of the process (run_decision_episode), every decision by `policy`, with how it
+// ended.
+KeepawayEpisode run_keepaway_episode(KeepawayDecisionProcess& process, KeeperPolicy& policy, std::uint64_t seed);
 
 }  // namespace game::keepaway

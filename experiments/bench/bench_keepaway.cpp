@@ -33,7 +33,7 @@ void BM_KeepawayEpisodes(benchmark::State& state) {
   state.SetLabel(std::string(kTasks[state.range(0)]) + " " + policy_name);
   double simulated = 0;
   std::uint64_t episode = 0;
-  for (auto _ : state) simulated += run_keepaway_episode(task, *policy, ++episode).seconds;
+  for (auto _ : state) simulated += run_keepaway_episode(process, *policy, ++episode).seconds;
   state.counters["x_real_time"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
   state.counters["episode_s"] = benchmark::Counter(simulated / static_cast<double>(episode));
 }

@@ -12,6 +12,7 @@
 #include "search/rmhc_search.h"
 #include "util/errors.h"
 #include "util/json_text.h"
+#include "util/name_registry.h"
 
 namespace game {
 
@@ -57,30 +58,22 @@ std::unique_ptr<Searcher> make_master(const nlohmann::json& settings) {
 }
 
 // The registry, in the order names are listed: the built-in searchers, then any registered.
-std::vector<std::pair<std::string, SearcherFactory>>& registry() {
-  static std::vector<std::pair<std::string, SearcherFactory>> searchers{
+NameRegistry<SearcherFactory>& registry() {
+  static NameRegistry<SearcherFactory> searchers{"algorithm", {
       {"game", make_game},
       {"rmhc", make_rmhc},
       {"master", make_master},
       {"exact-actions", [](const nlohmann::json& s) { return std::make_unique<ExactActionsSearch>(ExactActionsSettings::from_json(s)); }},
       {"map-elites", [](const nlohmann::json& s) { return std::make_unique<MapElitesSearch>(MapElitesSettings::from_json(s)); }},
-  };
+  }};
   return searchers;
 }
 
 }  // namespace
 
-void register_searcher(const std::string& name, SearcherFactory factory) {
-  for (auto& [known, f] : registry())
-    if (known == name) throw ProgrammingError("searcher '" + name + "' is registered twice");
-  registry().emplace_back(name, std::move(factory));
-}
+void register_searcher(const std::string& name, SearcherFactory factory) { registry().add(name, std::move(factory)); }
 
-std::vector<std::string> searcher_names() {
-  std::vector<std::string> names;
-  for (const auto& [name, factory] : registry()) names.push_back(name);
-  return names;
-}
+std::vector<std::string> searcher_names() { return registry().names(); }
 
 std::unique_ptr<Searcher> make_searcher(const std::string& name, const nlohmann::json& settings) {
   // "exact_actions": true on GAME or RMHC is exact-actions with that state search.
@@ -96,9 +89,7 @@ std::unique_ptr<Searcher> make_searcher(const std::string& name, const nlohmann:
     }
     return make_searcher(name, rest);
   }
-  for (const auto& [known, factory] : registry())
-    if (known == name) return factory(settings);
-  throw InputError(fmt::format("unknown algorithm '{}' (known: {})", name, fmt::join(searcher_names(), ", ")));
+  return registry().find(name)(settings);
 }
 
 }  // namespace game

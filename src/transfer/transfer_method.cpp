@@ -12,8 +12,10 @@
 #include "transfer/cmac_weight_transfer.h"
 #include "transfer/q_value_reuse.h"
 #include "transfer/random_weight_control.h"
+#include "util/config_reader.h"
 #include "util/errors.h"
 #include "util/json_text.h"
+#include "util/name_registry.h"
 #include "util/random.h"
 #include "util/seed_streams.h"
 
@@ -34,14 +36,6 @@ QPrior TransferMethod::values(std::shared_ptr<const LoadedAgent> source, const T
 }
 
 namespace {
-
-void refuse_unknown_keys(const nlohmann::json& settings, const std::string& method, const std::vector<std::string>& known) {
-  if (!settings.is_object()) throw InputError(fmt::format("{} settings must be a JSON object, got {}", method, brief_json(settings)));
-  for (const auto& [key, value] : settings.items())
-    if (std::find(known.begin(), known.end(), key) == known.end())
-      throw InputError(known.empty() ? fmt::format("{} settings: unknown key '{}' (it takes no settings)", method, key)
-                                     : fmt::format("{} settings: unknown key '{}' (known: {})", method, key, fmt::join(known, ", ")));
-}
 
 // The source's first weight set, sharing the source's lifetime (an aliasing pointer).
 std::shared_ptr<const SarsaLambda> first_set(const std::shared_ptr<const LoadedAgent>& source) {
@@ -92,16 +86,13 @@ struct CmacSettings {
   double scale = 1.0;
 
   static CmacSettings from_json(const nlohmann::json& settings, const std::string& method) {
-    refuse_unknown_keys(settings, method, {"cmac_transfer", "weight_scale"});
+    ConfigReader r(settings, method + " settings");
+    std::string rule = "jmlr2007";
+    r.read("cmac_transfer", rule, cmac_transfer_names());
     CmacSettings s;
-    try {
-      if (settings.contains("cmac_transfer")) s.rule = parse_cmac_transfer(settings.at("cmac_transfer").get<std::string>());
-      if (settings.contains("weight_scale")) s.scale = settings.at("weight_scale").get<double>();
-    } catch (const nlohmann::json::exception&) {
-      throw InputError(fmt::format("{} settings: a value has the wrong type in {}", method, brief_json(settings)));
-    }
-    if (!std::isfinite(s.scale) || s.scale < 0)
-      throw InputError(fmt::format("{} settings: 'weight_scale' must be a finite number >= 0, got {}", method, s.scale));
+    s.rule = parse_cmac_transfer(rule);
+    r.read("weight_scale", s.scale, 0.0);
+    r.refuse_unknown();
     return s;
   }
 };
@@ -159,19 +150,21 @@ class RandomWeightsMethod final : public TransferMethod {
 };
 
 std::unique_ptr<TransferMethod> make_master_blend(const nlohmann::json& settings) {
-  refuse_unknown_keys(settings, "master blend", {"blend"});
-  if (!settings.contains("blend")) throw InputError("master blend settings: 'blend' (weights [target action][source action]) is required");
+  ConfigReader r(settings, "master blend settings");
+  const nlohmann::json& blend = r.raw("blend");
+  r.refuse_unknown();
+  if (blend.is_null()) r.fail("blend", "(weights [target action][source action]) is required");
   try {
-    return std::make_unique<MasterBlendMethod>(settings.at("blend").get<std::vector<std::vector<double>>>());
+    return std::make_unique<MasterBlendMethod>(blend.get<std::vector<std::vector<double>>>());
   } catch (const nlohmann::json::exception&) {
-    throw InputError(fmt::format("master blend settings: 'blend' must be rows of numbers, got {}", brief_json(settings.at("blend"))));
+    r.fail("blend", fmt::format("must be rows of numbers, got {}", brief_json(blend)));
   }
 }
 
 template <typename Method>
 TransferMethodFactory without_settings(const char* name) {
   return [name](const nlohmann::json& settings) -> std::unique_ptr<TransferMethod> {
-    refuse_unknown_keys(settings, name, {});
+    ConfigReader(settings, std::string(name) + " settings").refuse_unknown();
     return std::make_unique<Method>();
   };
 }
@@ -184,35 +177,25 @@ TransferMethodFactory with_cmac_settings(const char* name) {
 }
 
 // The registry, in the order names are listed: the built-in methods, then any registered.
-std::vector<std::pair<std::string, TransferMethodFactory>>& registry() {
-  static std::vector<std::pair<std::string, TransferMethodFactory>> methods{
+NameRegistry<TransferMethodFactory>& registry() {
+  static NameRegistry<TransferMethodFactory> methods{"transfer method", {
       {"none", without_settings<NoTransfer>("none")},
       {"q-value reuse", without_settings<QValueReuseMethod>("q-value reuse")},
       {"master blend", make_master_blend},
       {"cmac weights", with_cmac_settings<CmacWeightsMethod>("cmac weights")},
       {"random weights", with_cmac_settings<RandomWeightsMethod>("random weights")},
-  };
+  }};
   return methods;
 }
 
 }  // namespace
 
-void register_transfer_method(const std::string& name, TransferMethodFactory factory) {
-  for (auto& [known, f] : registry())
-    if (known == name) throw ProgrammingError("transfer method '" + name + "' is registered twice");
-  registry().emplace_back(name, std::move(factory));
-}
+void register_transfer_method(const std::string& name, TransferMethodFactory factory) { registry().add(name, std::move(factory)); }
 
-std::vector<std::string> transfer_method_names() {
-  std::vector<std::string> names;
-  for (const auto& [name, factory] : registry()) names.push_back(name);
-  return names;
-}
+std::vector<std::string> transfer_method_names() { return registry().names(); }
 
 std::unique_ptr<TransferMethod> make_transfer_method(const std::string& name, const nlohmann::json& settings) {
-  for (const auto& [known, factory] : registry())
-    if (known == name) return factory(settings);
-  throw InputError(fmt::format("unknown transfer method '{}' (known: {})", name, fmt::join(transfer_method_names(), ", ")));
+  return registry().find(name)(settings);
 }
 
 }  // namespace game

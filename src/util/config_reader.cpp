@@ -49,7 +49,9 @@ void ConfigReader::read(const std::string& key, std::vector<double>& out, double
 
 void ConfigReader::refuse_unknown() const {
   for (const auto& [key, value] : config_.items())
-    if (!known_.count(key)) throw InputError(fmt::format("{}: unknown key '{}{}' (known: {})", origin_, prefix_, key, fmt::join(known_, ", ")));
+    if (!known_.count(key))
+      throw InputError(known_.empty() ? fmt::format("{}: unknown key '{}{}' (it takes none)", origin_, prefix_, key)
+                                      : fmt::format("{}: unknown key '{}{}' (known: {})", origin_, prefix_, key, fmt::join(known_, ", ")));
 }
 
 void ConfigReader::fail(const std::string& key, const std::string& what) const {

@@ -92,7 +92,7 @@ void run_keepaway_rollout(const KeepawayRolloutOptions& o, const GlobalOptions& 
   auto run_all = [&](KeeperPolicy& p, TraceWriter* trace) {
     for (int e = 0; e < o.episodes; ++e) {
       if (trace) trace->begin_episode(e);
-      const auto r = run_keepaway_episode(task, p, derive_seed(global.seed, kEpisodeStream, static_cast<std::uint64_t>(e)));
+      const auto r = run_keepaway_episode(process, p, derive_seed(global.seed, kEpisodeStream, static_cast<std::uint64_t>(e)));
       if (trace) trace->end_episode(task);
       seconds.push_back(r.seconds);
       ++ends[episode_end_name(r.end)];
