@@ -81,6 +81,8 @@ game_test(cli_args_test unit 120 game_cli)
 # A third task family (tests/relay_family.cpp) through the command line, with no edit elsewhere.
 game_test(third_family_test unit 300 game_cli)
 target_sources(third_family_test PRIVATE relay_family.cpp)
+game_test(third_family_experiment_test unit 300 game_experiments)
+target_sources(third_family_experiment_test PRIVATE relay_family.cpp)
 game_test(fuzz_scratch_test unit 60 game_util)
 
 # Reliability under hostile input and faults (issue 15): output files, file clashes, run-folder
