@@ -19,6 +19,7 @@
 #include "rl/agent_file.h"
 #include "rl/learning_defaults.h"
 #include "rl/sarsa_deciders.h"
+#include "small_mountain_car_problem.h"
 #include "test_support.h"
 #include "transfer/decider_learning.h"
 #include "util/random.h"
@@ -52,13 +53,7 @@ class RelayDomain final : public TransferDomain {
     return TargetExploration{[] { return make_decision_process("relay-3"); }, plan, "target: exploring relay-3"};
   }
   TrainerOptions models_options() const override {
-    GridSpec grid;
-    grid.hidden_layers = {{4}};
-    grid.activations = {Activation::Tanh};
-    grid.learning_rates = {0.01};
-    grid.epochs = {2};
-    grid.refit_restarts = 1;
-    return {grid, 0, 0.2, derive_seed(seed(), seed_streams::kModels), true};
+    return {testing::SmallMountainCarProblem::tiny_grid(), 0, 0.2, derive_seed(seed(), seed_streams::kModels), true};
   }
   std::vector<SearchPlan> searches() const override { return {{"rmhc", "rmhc", "fitness", nlohmann::json::object(), 2, 30}}; }
 
