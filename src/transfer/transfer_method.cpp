@@ -1,10 +1,6 @@
 #include "transfer/transfer_method.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "rl/learning_defaults.h"
 #include "rl/tile_coder.h"
@@ -50,12 +46,18 @@ class NoTransfer final : public TransferMethod {
   }
 };
 
-class QValueReuseMethod final : public TransferMethod {
+// A method whose start is its values as a prior on the target agent (whose own weights start at
+// zero): the Q-value reuse family.
+class PriorMethod : public TransferMethod {
  public:
   std::shared_ptr<const TargetStart> prepare(std::shared_ptr<const LoadedAgent> source, const TaskSpec& target_task,
-                                             const IntertaskMapping* mapping) const override {
+                                             const IntertaskMapping* mapping) const final {
     return std::make_shared<const PriorStart>(values(std::move(source), target_task, *mapping));
   }
+};
+
+class QValueReuseMethod final : public PriorMethod {
+ public:
   // The reused values themselves: the target agent's own weights start at zero.
   QPrior values(std::shared_ptr<const LoadedAgent> source, const TaskSpec& target_task, const IntertaskMapping& mapping) const override {
     const TaskSpec& source_task = source->info.task;
@@ -63,13 +65,9 @@ class QValueReuseMethod final : public TransferMethod {
   }
 };
 
-class MasterBlendMethod final : public TransferMethod {
+class MasterBlendMethod final : public PriorMethod {
  public:
   explicit MasterBlendMethod(std::vector<std::vector<double>> blend) : blend_(std::move(blend)) {}
-  std::shared_ptr<const TargetStart> prepare(std::shared_ptr<const LoadedAgent> source, const TaskSpec& target_task,
-                                             const IntertaskMapping* mapping) const override {
-    return std::make_shared<const PriorStart>(values(std::move(source), target_task, *mapping));
-  }
   // The blend of the mapping's state genes; its action genes play no part.
   QPrior values(std::shared_ptr<const LoadedAgent> source, const TaskSpec& target_task, const IntertaskMapping& mapping) const override {
     const TaskSpec& source_task = source->info.task;
@@ -116,8 +114,7 @@ class CmacWeightsMethod final : public TransferMethod {
   explicit CmacWeightsMethod(CmacSettings settings) : settings_(settings) {}
   std::shared_ptr<const TargetStart> prepare(std::shared_ptr<const LoadedAgent> source, const TaskSpec& target_task,
                                              const IntertaskMapping* mapping) const override {
-    mapping->validate({target_task.num_state_variables(), source->info.task.num_state_variables(), target_task.num_actions(),
-                       source->info.task.num_actions()});
+    mapping->validate(MappingSpace::between(source->info.task, target_task));
     return std::make_shared<const CmacWeightsStart>(std::move(source), *mapping, settings_);
   }
 

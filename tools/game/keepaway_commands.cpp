@@ -1,7 +1,6 @@
 #include "game/keepaway_commands.h"
 
 #include <algorithm>
-#include <cmath>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -21,8 +20,6 @@
 #include "rl/episode_runner.h"
 #include "rl/learning_defaults.h"
 #include "rl/sarsa_deciders.h"
-#include "stats/summary.h"
-#include "transfer/decider_learning.h"
 #include "transfer/transfer_method.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
