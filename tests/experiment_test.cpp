@@ -465,19 +465,19 @@ TEST(Experiment, MpiFailingRankStopsTheRunWithOneErrorAndItsTrialsResume) {
   ScratchDir dir;
   const fs::path out = dir.file("failing");
   std::string err;
-  // Rank 1 throws in its third transfer trial (every rank gets its first jobs of a stage before
-  // the root's own threads start, so rank 1 gets more than two of the 16).
+  // Rank 1 throws in its first transfer trial. The root hands every rank its first job before
+  // its own threads start, so rank 1 gets one whatever the timing (a test that needed it to get
+  // three of the 16 failed on a slower machine, where the root took nearly all of them).
   EXPECT_NE(run_capturing(mpirun(2, "experiment mountain-car --threads 1 --config " + tiny_config() + " --out " + out.string()), dir.file("err"), &err,
-                          {{"GAME_TEST_RANK_FAILS", "transfer:2"}}),
+                          {{"GAME_TEST_RANK_FAILS", "transfer:0"}}),
             0);
   std::size_t errors = 0;
   for (std::size_t at = err.find("game: error:"); at != std::string::npos; at = err.find("game: error:", at + 1)) ++errors;
   EXPECT_EQ(errors, 1u) << err;
-  EXPECT_NE(err.find("game: error: rank 1: failing as GAME_TEST_RANK_FAILS=transfer:2 asks"), std::string::npos) << err;
+  EXPECT_NE(err.find("game: error: rank 1: failing as GAME_TEST_RANK_FAILS=transfer:0 asks"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
-  std::size_t finished = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(out / "transfer")) finished += entry.is_regular_file() ? 1 : 0;
-  EXPECT_GE(finished, 2u);  // rank 1's first two trials at least are on disk ...
+  for (const char* algorithm : {"game", "rmhc", "master", "exact-actions", "map-elites"})  // the stages before stay on disk ...
+    EXPECT_TRUE(fs::exists(out / "search" / (std::string(algorithm) + ".json"))) << algorithm;
   ASSERT_EQ(run("experiment mountain-car --threads 2 --resume --config " + tiny_config() + " --out " + out.string()), 0);
   EXPECT_EQ(results_of(out), results_of(tiny_out()));  // ... and the run goes on from them in one process
 #endif
