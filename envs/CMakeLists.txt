@@ -15,6 +15,6 @@ add_library(game_envs STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/task_families.cpp
   keepaway/keepaway_config.cpp keepaway/world.cpp keepaway/visual_sensor.cpp keepaway/world_model.cpp keepaway/skills.cpp keepaway/state_features.cpp
   keepaway/referee.cpp keepaway/keepaway_smdp.cpp keepaway/keeper_policy.cpp
-  keepaway/trace_writer.cpp keepaway/keepaway_decision_process.cpp keepaway/keepaway_family.cpp)
+  keepaway/trace_writer.cpp keepaway/keepaway_decision_process.cpp keepaway/keepaway_rollout.cpp keepaway/keepaway_family.cpp)
 target_include_directories(game_envs PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(game_envs PUBLIC game_util fmt::fmt box2d::box2d)

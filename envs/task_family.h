@@ -10,7 +10,9 @@
 // the registry's list (task_families.cpp in the build folder): a new family is its own files,
 // a `make_NAME_family()` and one word in that list.
 
+#include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <string>
 #include <utility>
@@ -20,6 +22,7 @@
 
 #include "envs/decision_process.h"
 #include "envs/environment.h"
+#include "envs/rollout_recorder.h"
 
 namespace game {
 
@@ -77,6 +80,17 @@ class TaskFamily {
   virtual std::function<bool(const double* raw_state)> terminal_test(const TaskSpec& task) const;
   // What `game env info` adds to the spec: "kind" and how the task runs.
   virtual nlohmann::json info(const std::string& name) const = 0;
+
+  // The fixed policies `game env rollout --policy` runs on the family's decision processes,
+  // the default first; every family has "random" (UniformRandomPolicy).
+  virtual std::vector<std::string> fixed_policies() const { return {"random"}; }
+  // Policy `name` for `process` (made by decision_process()), drawing from `seed`; throws
+  // InputError for a name not in fixed_policies().
+  virtual std::unique_ptr<DecisionPolicy> fixed_policy(const std::string& name, DecisionProcess& process, std::uint64_t seed) const;
+  // The rollout's recorder for `process` (made by decision_process()); `trace`: where to write
+  // every decision and base step, nullptr for none. The default records nothing and throws
+  // InputError for a trace, which the family does not write.
+  virtual std::unique_ptr<RolloutRecorder> rollout_recorder(DecisionProcess& process, std::ostream* trace) const;
 };
 
 // Every registered family, in GAME_TASK_FAMILIES order (generated: task_families.cpp.in).

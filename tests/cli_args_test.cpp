@@ -63,13 +63,13 @@ TEST(RunCli, KeepawayBadInputGivesOneLineAndExitTwo) {
   expect_error("env info --env keepaway-9v2", "keepers <= 7");
   expect_error("env rollout --env keepaway-3v2-5x5", "field size must be in [10, 60] m, got 5");
   expect_error("env rollout --env keepaway-3v2 --policy greedy", "unknown keeper policy 'greedy'");
-  expect_error("env rollout --env keepaway-3v2 --steps 4", "--steps is for Mountain Car");
-  expect_error("env rollout --env mc2d --trace " + dir.file("t.jsonl"), "--trace is for Keepaway");
+  expect_error("env rollout --env keepaway-3v2 --steps 4", "--steps is for MDP tasks");
+  expect_error("env rollout --env mc2d --trace " + dir.file("t.jsonl"), "--trace is for SMDP tasks");
   expect_error("agent train --env keepaway-3v2 --hours 0", "--hours must be a number of simulated hours in (0, 100000], got 0");
   expect_error("agent train --env mc2d --hours 1", "--hours counts simulated time");
-  expect_error("data collect --env keepaway-3v2 --random --max-steps 10 --out " + dir.file("d.pt"), "--max-steps is for Mountain Car");
+  expect_error("data collect --env keepaway-3v2 --random --max-steps 10 --out " + dir.file("d.pt"), "--max-steps is for MDP tasks");
   expect_error("data collect --env keepaway-3v2 --random --transition step --out " + dir.file("d.pt"), "'decision' or 'cycle'");
-  expect_error("data collect --env mc2d --random --hours 1 --out " + dir.file("d.pt"), "--hours and --shared-weights are for Keepaway");
+  expect_error("data collect --env mc2d --random --hours 1 --out " + dir.file("d.pt"), "--hours and --shared-weights are for SMDP tasks");
   const std::string garbage = dir.file("garbage.bin");
   game::write_file_atomically(garbage, std::string("not an agent"), true);
   expect_error("env rollout --env keepaway-3v2 --agent " + garbage, "not a GAME agent file");

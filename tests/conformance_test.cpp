@@ -9,8 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -189,6 +191,48 @@ TEST_P(FamilyConformance, ItsHandCodedMappingAndDefaultMethodCarryASourceAgentOv
     any |= q != 0;
   }
   EXPECT_TRUE(any) << "the transferred values are all zero";
+}
+
+// `game env rollout`'s seam: every fixed policy of the family (the default first, "random"
+// among them) plays the example target task to the end with the family's recorder, which adds
+// an object's fields or none; a trace is written or refused, never half-made; an unknown
+// policy is refused by name.
+TEST_P(FamilyConformance, ItsFixedPoliciesPlayItsTaskToTheEndThroughItsRecorder) {
+  const TaskFamily& family = *GetParam();
+  const std::string task = family.example_pair().second;
+  const std::vector<std::string> policies = family.fixed_policies();
+  ASSERT_FALSE(policies.empty());
+  EXPECT_NE(std::find(policies.begin(), policies.end(), "random"), policies.end());
+  const std::unique_ptr<DecisionProcess> process = make_decision_process(task);
+  for (const std::string& name : policies) {
+    SCOPED_TRACE(name);
+    const std::unique_ptr<DecisionPolicy> policy = family.fixed_policy(name, *process, 3);
+    const std::unique_ptr<RolloutRecorder> recorder = family.rollout_recorder(*process, nullptr);
+    DecisionPolicy& acting = recorder->policy(*policy);
+    for (int e = 0; e < 2; ++e) {
+      recorder->begin_episode(e);
+      const DecisionEpisode r = run_decision_episode(*process, acting, derive_seed(4, static_cast<std::uint64_t>(e)));
+      recorder->end_episode();
+      EXPECT_TRUE(process->done());
+      EXPECT_GT(r.decisions, 0);
+      EXPECT_GT(r.time, 0);
+    }
+    nlohmann::json summary = nlohmann::json::object();
+    recorder->add_summary(summary);
+    EXPECT_TRUE(summary.is_object());
+  }
+  std::ostringstream trace;
+  try {
+    const std::unique_ptr<RolloutRecorder> recorder = family.rollout_recorder(*process, &trace);
+    const std::unique_ptr<DecisionPolicy> policy = family.fixed_policy("random", *process, 3);
+    recorder->begin_episode(0);
+    run_decision_episode(*process, recorder->policy(*policy), 5);
+    recorder->end_episode();
+    EXPECT_FALSE(trace.str().empty()) << "a family that takes a trace writes one";
+  } catch (const InputError&) {
+    EXPECT_TRUE(trace.str().empty()) << "a trace refused is not begun";
+  }
+  EXPECT_THROW(family.fixed_policy("no-such-policy", *process, 3), InputError);
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryFamily, FamilyConformance, ::testing::ValuesIn(task_families()),

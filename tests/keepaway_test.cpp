@@ -156,7 +156,7 @@ TEST(KeepawaySmdp, SameSeedSameEpisodesOtherSeedOthers) {
 
 TEST(KeepawaySmdp, DecisionsComeOnlyWithTheBallKickable) {
   KeepawaySmdp task(parse_keepaway_name("keepaway-4v3"));
-  RandomKeeper policy(task.spec().num_actions(), 3);
+  UniformRandomPolicy policy(task.spec().num_actions(), 3);
   for (int e = 0; e < 10; ++e) {
     task.reset(static_cast<std::uint64_t>(e));
     while (!task.done()) {
@@ -216,7 +216,7 @@ TEST(KeepawayLearning, SarsaDecidersBeatRandomWithinSixSimulatedHours) {
   for (std::uint64_t e = 0; simulated < 6 * 3600; ++e) simulated += run_keepaway_episode(process, keepers, derive_seed(9, 1, e)).seconds;
   keepers.set_learning(false);
   keepers.set_epsilon(0.0);
-  RandomKeeper random(task.spec().num_actions(), 5);
+  UniformRandomPolicy random(task.spec().num_actions(), 5);
   const double learned = mean_seconds(process, keepers, 300, 77), baseline = mean_seconds(process, random, 300, 77);
   // Measured: 1.78-2.09x random over seeds 1-10 (game agent train --env keepaway-3v2 --hours 6
   // with per-keeper weights, then 300 greedy episodes); 1.5x is well inside that.

@@ -1,8 +1,11 @@
 // A third task family from outside the library (tests/relay_family.cpp, registered by one
 // call) runs through the command line with no edit anywhere else: env info, agent train with
 // per-runner and shared weights, data collect by training, by a saved agent and at random, models
-// train, evolve on the networks, and agent eval of the trained runners. The conformance suite
+// train, evolve on the networks, agent eval of the trained runners, env rollout and agent
+// transfer. The conformance suite
 // (conformance_test.cpp, linked with the same family) checks its dynamics and seams.
+
+#include <filesystem>
 
 #include <gtest/gtest.h>
 
@@ -65,6 +68,46 @@ TEST(ThirdFamily, TrainsCollectsFitsModelsAndSearchesThroughTheCommandLine) {
 
   // agent eval of the trained runners.
   EXPECT_EQ(game("agent eval --agent " + agent + " --episodes 5").status, 0);
+}
+
+TEST(ThirdFamily, RollsOutAndTransfersThroughTheCommandLine) {
+  game::testing::ScratchDir dir;
+  const std::string agent = dir.file("relay2.agent"), transferred = dir.file("relay3.agent");
+  // env rollout: the family's one fixed policy (the default every family has), then the agent's
+  // runners; the family writes no traces.
+  nlohmann::json random = json_of(game("--seed 2 env rollout --env relay-3 --episodes 7"));
+  EXPECT_EQ(random.at("policy"), "random");
+  EXPECT_EQ(random.at("episodes"), 7);
+  EXPECT_GT(random.at("mean_decisions").get<double>(), 0.0);
+  EXPECT_EQ(random.count("ends"), 0u);
+  nlohmann::json again = json_of(game("--seed 2 env rollout --env relay-3 --episodes 7"));
+  for (nlohmann::json* j : {&random, &again}) j->erase("wall_seconds"), j->erase("sim_seconds_per_wall_second");
+  EXPECT_EQ(again, random);  // the seed decides the episodes
+  expect_error("env rollout --env relay-3 --policy hold", "unknown policy 'hold' for relay-3 (known: random)");
+  expect_error("env rollout --env relay-3 --trace " + dir.file("t.jsonl"), "--trace: relay-3 writes no traces");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("t.jsonl")));
+
+  // agent transfer by the family's default method (CMAC weights) through its hand-coded
+  // mapping, then learning on from the transferred weights and a rollout of them.
+  json_of(game("--seed 2 agent train --env relay-2 --hours 0.1 --out " + agent));
+  const nlohmann::json t = json_of(game("agent transfer --source " + agent + " --target-env relay-3 --mapping handcoded --out " + transferred));
+  EXPECT_EQ(t.at("method"), "cmac weights");
+  EXPECT_EQ(t.at("weight_sets"), 3);
+  EXPECT_EQ(t.at("cmac_transfer"), "jmlr2007");
+  EXPECT_EQ(load_agent(transferred).info.task.name, "relay-3");
+  EXPECT_EQ(game("agent train --env relay-3 --hours 0.02 --init " + transferred + " --out " + dir.file("trained.agent")).status, 0);
+  EXPECT_EQ(json_of(game("env rollout --env relay-3 --agent " + transferred + " --episodes 3")).at("policy"), "learned");
+  // The random-weights control takes no mapping; a prior cannot go into an agent file.
+  EXPECT_EQ(json_of(game("agent transfer --source " + agent + " --target-env relay-3 --method 'random weights' --out " + dir.file("r.agent")))
+                .at("method"),
+            "random weights");
+  expect_error("agent transfer --source " + agent + " --target-env relay-3 --method 'random weights' --mapping handcoded --out " + dir.file("x"),
+               "takes no mapping");
+  expect_error("agent transfer --source " + agent + " --target-env relay-3 --method 'q-value reuse' --mapping handcoded --out " + dir.file("x"),
+               "from a prior");
+  expect_error("agent transfer --source " + agent + " --target-env relay-3 --out " + dir.file("x"), "give --mapping");
+  expect_error("agent transfer --source " + agent + " --target-env mc2d --mapping handcoded --out " + dir.file("x"), "of another task family");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x")));
 }
 
 }  // namespace

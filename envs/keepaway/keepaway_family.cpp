@@ -23,6 +23,8 @@
 
 #include "envs/keepaway/keepaway_config.h"
 #include "envs/keepaway/keepaway_decision_process.h"
+#include "envs/keepaway/keepaway_rollout.h"
+#include "envs/keepaway/keeper_policy.h"
 #include "envs/keepaway/server_constants.h"
 #include "envs/keepaway/state_features.h"
 #include "envs/keepaway/visual_sensor.h"
@@ -54,6 +56,13 @@ int index_of_variable(const TaskSpec& task, const std::string& name) {
   for (int j = 0; j < task.num_state_variables(); ++j)
     if (task.state_variables[static_cast<std::size_t>(j)].name == name) return j;
   return -1;
+}
+
+// A process of this family, as decision_process() made it.
+KeepawayDecisionProcess& keepaway_process(DecisionProcess& process) {
+  auto* keepaway = dynamic_cast<KeepawayDecisionProcess*>(&process);
+  if (!keepaway) throw ProgrammingError(fmt::format("{} is not a Keepaway decision process", process.spec().name));
+  return *keepaway;
 }
 
 class KeepawayFamily final : public TaskFamily {
@@ -99,6 +108,15 @@ class KeepawayFamily final : public TaskFamily {
     }
     for (int a = 0; a < target.num_actions(); ++a) genes.action.push_back(std::min(a, source.num_actions() - 1));
     return genes;
+  }
+
+  // The literature's fixed keepers (keeper_policy.h), the framework's hand-coded one first.
+  std::vector<std::string> fixed_policies() const override { return {"handcoded", "random", "hold"}; }
+  std::unique_ptr<DecisionPolicy> fixed_policy(const std::string& name, DecisionProcess& process, std::uint64_t seed) const override {
+    return make_fixed_policy(name, keepaway_process(process).smdp(), seed);
+  }
+  std::unique_ptr<RolloutRecorder> rollout_recorder(DecisionProcess& process, std::ostream* trace) const override {
+    return std::make_unique<KeepawayRolloutRecorder>(keepaway_process(process), trace);
   }
 
   nlohmann::json info(const std::string& name) const override {

@@ -32,7 +32,7 @@ int HandCodedKeeper::choose(int, const std::vector<double>& state, long) {
 std::vector<std::string> fixed_policy_names() { return {"random", "hold", "handcoded"}; }
 
 std::unique_ptr<KeeperPolicy> make_fixed_policy(const std::string& name, const KeepawaySmdp& task, std::uint64_t seed) {
-  if (name == "random") return std::make_unique<RandomKeeper>(task.spec().num_actions(), seed);
+  if (name == "random") return std::make_unique<UniformRandomPolicy>(task.spec().num_actions(), seed);
   if (name == "hold") return std::make_unique<AlwaysHoldKeeper>();
   if (name == "handcoded") return std::make_unique<HandCodedKeeper>(task.layout());
   throw InputError(fmt::format("unknown keeper policy '{}' (known: {})", name, fmt::join(fixed_policy_names(), ", ")));

@@ -13,6 +13,7 @@
 #include "envs/decision_process.h"
 #include "envs/keepaway/keepaway_decision_process.h"
 #include "envs/keepaway/keepaway_smdp.h"
+#include "envs/rollout_recorder.h"
 #include "util/random.h"
 
 namespace game::keepaway {
@@ -21,16 +22,6 @@ namespace game::keepaway {
 // `keeper` can kick at `cycle` returns an action index (0 = Hold, i - 1 = Pass i), and
 // end_episode(cycle, truncated) is told whether the time limit cut the episode off.
 using KeeperPolicy = DecisionPolicy;
-
-class RandomKeeper final : public KeeperPolicy {
- public:
-  RandomKeeper(int num_actions, std::uint64_t seed) : num_actions_(num_actions), rng_(seed) {}
-  int choose(int, const std::vector<double>&, long) override { return static_cast<int>(rng_.below(static_cast<std::uint64_t>(num_actions_))); }
-
- private:
-  int num_actions_;
-  Rng rng_;
-};
 
 class AlwaysHoldKeeper final : public KeeperPolicy {
  public:
@@ -51,7 +42,7 @@ class HandCodedKeeper final : public KeeperPolicy {
   StateLayout layout_;
 };
 
-// "random", "hold" or "handcoded"; throws InputError for any other name.
+// "random" (UniformRandomPolicy), "hold" or "handcoded"; throws InputError for any other name.
 std::unique_ptr<KeeperPolicy> make_fixed_policy(const std::string& name, const KeepawaySmdp& task, std::uint64_t seed);
 std::vector<std::string> fixed_policy_names();
 

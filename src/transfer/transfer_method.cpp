@@ -50,6 +50,7 @@ class NoTransfer final : public TransferMethod {
 // zero): the Q-value reuse family.
 class PriorMethod : public TransferMethod {
  public:
+  bool gives_prior() const final { return true; }
   std::shared_ptr<const TargetStart> prepare(std::shared_ptr<const LoadedAgent> source, const TaskSpec& target_task,
                                              const IntertaskMapping* mapping) const final {
     return std::make_shared<const PriorStart>(values(std::move(source), target_task, *mapping));
@@ -68,6 +69,7 @@ class QValueReuseMethod final : public PriorMethod {
 class MasterBlendMethod final : public PriorMethod {
  public:
   explicit MasterBlendMethod(std::vector<std::vector<double>> blend) : blend_(std::move(blend)) {}
+  nlohmann::json settings_json() const override { return {{"blend", blend_}}; }
   // The blend of the mapping's state genes; its action genes play no part.
   QPrior values(std::shared_ptr<const LoadedAgent> source, const TaskSpec& target_task, const IntertaskMapping& mapping) const override {
     const TaskSpec& source_task = source->info.task;
@@ -80,15 +82,17 @@ class MasterBlendMethod final : public PriorMethod {
 
 // The CMAC methods' settings: the rule of cmac_weight_transfer.h and the weights' factor.
 struct CmacSettings {
+  std::string rule_name = "jmlr2007";
   CmacTransferRule rule = CmacTransferRule::Jmlr2007;
   double scale = 1.0;
 
+  nlohmann::json to_json() const { return {{"cmac_transfer", rule_name}, {"weight_scale", scale}}; }
+
   static CmacSettings from_json(const nlohmann::json& settings, const std::string& method) {
     ConfigReader r(settings, method + " settings");
-    std::string rule = "jmlr2007";
-    r.read("cmac_transfer", rule, cmac_transfer_names());
     CmacSettings s;
-    s.rule = parse_cmac_transfer(rule);
+    r.read("cmac_transfer", s.rule_name, cmac_transfer_names());
+    s.rule = parse_cmac_transfer(s.rule_name);
     r.read("weight_scale", s.scale, 0.0);
     r.refuse_unknown();
     return s;
@@ -112,6 +116,7 @@ class CmacWeightsStart final : public TargetStart {
 class CmacWeightsMethod final : public TransferMethod {
  public:
   explicit CmacWeightsMethod(CmacSettings settings) : settings_(settings) {}
+  nlohmann::json settings_json() const override { return settings_.to_json(); }
   std::shared_ptr<const TargetStart> prepare(std::shared_ptr<const LoadedAgent> source, const TaskSpec& target_task,
                                              const IntertaskMapping* mapping) const override {
     mapping->validate(MappingSpace::between(source->info.task, target_task));
@@ -137,6 +142,7 @@ class RandomWeightsStart final : public TargetStart {
 class RandomWeightsMethod final : public TransferMethod {
  public:
   explicit RandomWeightsMethod(CmacSettings settings) : settings_(settings) {}
+  nlohmann::json settings_json() const override { return settings_.to_json(); }
   bool uses_mapping() const override { return false; }
   std::shared_ptr<const TargetStart> prepare(std::shared_ptr<const LoadedAgent> source, const TaskSpec&, const IntertaskMapping*) const override {
     return std::make_shared<const RandomWeightsStart>(std::move(source), settings_);

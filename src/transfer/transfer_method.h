@@ -56,6 +56,11 @@ class TransferMethod {
   virtual ~TransferMethod() = default;
   // Whether it transfers through a mapping ("none" and the random-weights control do not).
   virtual bool uses_mapping() const { return true; }
+  // Its settings, defaults filled in, as make_transfer_method reads them.
+  virtual nlohmann::json settings_json() const { return nlohmann::json::object(); }
+  // Whether its start is a prior the target agent acts on (Q-value reuse, MASTER's blend)
+  // rather than weights, which an agent file does not hold.
+  virtual bool gives_prior() const { return false; }
   // The start for `target_task`'s agent from `source` through `mapping` (nullptr exactly when
   // !uses_mapping()). Throws InputError when the source, the mapping and the target do not fit.
   virtual std::shared_ptr<const TargetStart> prepare(std::shared_ptr<const LoadedAgent> source, const TaskSpec& target_task,

@@ -1,7 +1,7 @@
 # The `game` command line, in two binaries (front.h says why):
 # - game: the front, torch-free; runs env, agent and stats, and execs game-torch for the rest.
 # - game-torch: every command. Only the commands that handle tensors include torch.
-add_library(game_cli_core STATIC cli.cpp progress.cpp training_progress.cpp env_commands.cpp agent_commands.cpp train_options.cpp file_options.cpp decider_commands.cpp keepaway_commands.cpp stats_commands.cpp
+add_library(game_cli_core STATIC cli.cpp progress.cpp training_progress.cpp env_commands.cpp agent_commands.cpp train_options.cpp file_options.cpp decider_commands.cpp agent_transfer_command.cpp stats_commands.cpp
   thread_count.cpp)
 target_link_libraries(game_cli_core PUBLIC game_stats game_transfer game_mapping game_rl game_envs game_cluster CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_include_directories(game_cli_core PUBLIC ${PROJECT_SOURCE_DIR}/tools)

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -12,13 +13,14 @@
 #include "game/cli.h"
 #include "game/file_options.h"
 #include "game/decider_commands.h"
-#include "game/keepaway_commands.h"
+#include "game/agent_transfer_command.h"
 #include "game/progress.h"
 #include "game/train_options.h"
 #include "rl/agent_file.h"
 #include "rl/episode_runner.h"
 #include "rl/learning_curve.h"
 #include "rl/learning_defaults.h"
+#include "transfer/transfer_method.h"
 #include "util/atomic_file.h"
 #include "util/errors.h"
 #include "util/memory_budget.h"
@@ -38,9 +40,9 @@ void write_curve(const std::string& path, const std::vector<EpisodeResult>& epis
 void run_train(const TrainOptions& o, const GlobalOptions& global) {
   check_file_options({{"--init", o.init}}, {{"--out", o.out}, {"--curve", o.curve}});
   if (is_smdp_task(o.env)) return run_decider_train(o, global);
-  if (o.hours) throw InputError("--hours counts simulated time, for Keepaway tasks; Mountain Car trains for --episodes");
-  if (o.shared_weights) throw InputError("--shared-weights is for Keepaway's several keepers");
-  if (!o.init.empty()) throw InputError("--init is for Keepaway; Mountain Car transfer runs in `game experiment mountain-car`");
+  if (o.hours) throw InputError(fmt::format("--hours counts simulated time, for SMDP tasks; {} trains for --episodes", o.env));
+  if (o.shared_weights) throw InputError("--shared-weights is for SMDP tasks' several deciders");
+  if (!o.init.empty()) throw InputError(fmt::format("--init is for SMDP tasks; {}'s transfer runs in `game experiment`", o.env));
   const int episodes_to_train = o.episodes.value_or(100);
   const int max_steps = o.max_steps.value_or(5000);
   if (episodes_to_train < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", episodes_to_train));
@@ -136,42 +138,40 @@ void register_agent_commands(CLI::App& app, const GlobalOptions& global, Command
 
   auto t = std::make_shared<TrainOptions>();
   auto* train = agent->add_subcommand("train", "Train Sarsa(lambda) with CMAC tile coding; prints a JSON summary on stdout");
-  train->add_option("--env", t->env, "Environment name (mc2d, mc3d, keepaway-NvM[-LxL])")->required();
-  train->add_option("--episodes", t->episodes, "Episodes to train (Mountain Car, default 100; Keepaway: a cap besides --hours)");
-  train->add_option("--hours", t->hours, "Keepaway: simulated hours to train (default 4, the paper's source training)");
-  train->add_option("--init", t->init, "Keepaway: start from this agent file (e.g. from `agent transfer`) instead of zero weights");
+  train->add_option("--env", t->env, "Environment name (" + fmt::format("{}", fmt::join(environment_names(), ", ")) + ")")->required();
+  train->add_option("--episodes", t->episodes, "Episodes to train (MDP tasks, default 100; SMDP tasks: a cap besides --hours)");
+  train->add_option("--hours", t->hours, "SMDP tasks: simulated hours to train (default 4, the paper's source training)");
+  train->add_option("--init", t->init, "SMDP tasks: start from this agent file (e.g. from `agent transfer`) instead of zero weights");
   train->add_flag("--shared-weights", t->shared_weights,
-                  "Keepaway: all keepers read and update one set of weights (default: each keeper its own, as the paper; see rl/sarsa_deciders.h)");
+                  "SMDP tasks: all deciders read and update one set of weights (default: each its own, as the paper; see rl/sarsa_deciders.h)");
   train->add_option("--alpha", t->alpha, "Step size for the whole (divided by the active tiles; default: per task)");
   train->add_option("--lambda", t->lambda, "Trace decay (default: per task)");
   train->add_option("--gamma", t->gamma, "Discount (default: 1)");
   train->add_option("--epsilon", t->epsilon, "Exploration rate (default: per task)");
   train->add_option("--trace-cutoff", t->trace_cutoff, "Drop traces below this (default: 0.01)");
-  train->add_option("--tilings", t->tilings, "Number of tilings (default: 8; Keepaway 32 per variable)");
-  train->add_option("--tiles", t->tiles, "Tiles per variable: one value for all, or one per variable (default: 8; Keepaway ~3 m / 10 deg wide)");
-  train->add_option("--threshold", t->threshold, "Moving average of steps (window 10) reported as learned (default: mc2d 200, mc3d 1000)");
-  train->add_option("--max-steps", t->max_steps, "Mountain Car episode cap (default 5000)");
+  train->add_option("--tilings", t->tilings, "Number of tilings (default: the task family's, `game env info`)");
+  train->add_option("--tiles", t->tiles, "Tiles per variable: one value for all, or one per variable (default: the task family's)");
+  train->add_option("--threshold", t->threshold, "MDP tasks: moving average of steps (window 10) reported as learned (default: the task's)");
+  train->add_option("--max-steps", t->max_steps, "MDP tasks: episode cap (default 5000)");
   train->add_option("--out", t->out, "Write the trained agent here");
-  train->add_option("--curve", t->curve, "Write the learning curve CSV here (episode,steps,return; Keepaway: episode,sim_hours,seconds)");
+  train->add_option("--curve", t->curve, "Write the learning curve CSV here (episode,steps,return; SMDP tasks: episode,sim_hours,seconds)");
   table.add(train, [t, &global] { run_train(*t, global); });
 
-  auto x = std::make_shared<KeepawayTransferOptions>();
-  auto* transfer = agent->add_subcommand("transfer", "Keepaway: CMAC weight transfer of an agent file through an intertask mapping");
-  transfer->add_option("--source", x->source, "Source agent file (e.g. 3v2 keepers from `agent train --out`)")->required();
-  transfer->add_option("--target-env", x->target_env, "Target task, e.g. keepaway-4v3")->required();
-  transfer
-      ->add_option("--mapping", x->mapping,
-                   "'handcoded' (K4 -> K3, T3 -> T2, Pass4 -> Pass3, ...), or 'state genes|action genes' by index or source name")
-      ->required();
+  auto x = std::make_shared<AgentTransferOptions>();
+  auto* transfer = agent->add_subcommand("transfer", "Start a target task's agent file from a source agent file by a transfer method (weights, not priors)");
+  transfer->add_option("--source", x->source, "Source agent file (from `agent train --out`)")->required();
+  transfer->add_option("--target-env", x->target_env, "Target task, of the source's family")->required();
+  transfer->add_option("--mapping", x->mapping, "'handcoded' (the family's), or 'state genes|action genes' by index or source name");
   transfer->add_option("--out", x->out, "Write the target agent file here")->required();
-  transfer->add_option("--weight-scale", x->weight_scale, "Multiply the transferred weights (see transfer/cmac_weight_transfer.h)")
-      ->capture_default_str();
-  transfer->add_option("--rule", x->rule, "'jmlr2007' (Taylor, Stone & Liu's rho_CMAC) or 'copy' (see transfer/cmac_weight_transfer.h)")
-      ->capture_default_str();
-  table.add(transfer, [x, &global] { run_keepaway_transfer(*x, global); });
+  transfer->add_option("--method", x->method,
+                       "Transfer method: " + fmt::format("{}", fmt::join(transfer_method_names(), ", ")) + " (default: the target family's)");
+  transfer->add_option("--transfer-settings", x->settings, "The method's settings as a JSON object (transfer/transfer_method.h)");
+  transfer->add_option("--weight-scale", x->weight_scale, "The CMAC methods' factor on the transferred weights (default 1)");
+  transfer->add_option("--rule", x->rule, "The CMAC methods' rule: 'jmlr2007' (Taylor, Stone & Liu's rho_CMAC, the default) or 'copy'");
+  table.add(transfer, [x, &global] { run_agent_transfer(*x, global); });
 
   auto e = std::make_shared<EvalOptions>();
-  auto* eval = agent->add_subcommand("eval", "Run a saved agent without learning; prints JSON of steps per episode (Keepaway: as env rollout)");
+  auto* eval = agent->add_subcommand("eval", "Run a saved agent without learning; prints JSON of steps per episode (SMDP tasks: their seconds too)");
   eval->add_option("--agent", e->agent, "Agent file from `game agent train --out`")->required();
   eval->add_option("--episodes", e->episodes, "Episodes to run")->capture_default_str();
   eval->add_option("--epsilon", e->epsilon, "Exploration rate while evaluating")->capture_default_str();

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -46,7 +47,7 @@ struct CollectOptions {
 };
 
 constexpr int kDefaultEpisodes = 50;
-constexpr double kDefaultKeepawayTrainHours = 4.0;  // the paper's 3v2 source keepers
+constexpr double kDefaultTrainHours = 4.0;  // SMDP tasks: the paper's 3v2 source keepers
 
 nlohmann::json dataset_summary(const TransitionDataset& data) {
   nlohmann::json per_action = nlohmann::json::object();
@@ -61,15 +62,15 @@ nlohmann::json dataset_summary(const TransitionDataset& data) {
           {"base_steps", steps}};
 }
 
-// The SMDP path: Keepaway, with random, learning or replayed keepers (any registered task
-// runs through its decision process; Mountain Car's learner keeps its step-based runner).
-TransitionDataset collect_keepaway(const std::string& env, const CollectOptions& o, const GlobalOptions& global, std::optional<LoadedAgent>& loaded,
-                                   std::unique_ptr<SarsaDeciders>& keepers, const EpisodeProgress& on_episode) {
+// The SMDP path, with random, learning or replayed deciders (any registered task runs through
+// its decision process; the MDP learner keeps its step-based runner).
+TransitionDataset collect_smdp(const std::string& env, const CollectOptions& o, const GlobalOptions& global, std::optional<LoadedAgent>& loaded,
+                                   std::unique_ptr<SarsaDeciders>& deciders, const EpisodeProgress& on_episode) {
   auto process = make_decision_process(env);
   CollectionPlan plan{o.episodes.value_or(0), o.hours.value_or(0.0), global.seed, parse_transition_kind(o.transition), "random"};
   if (!o.episodes && !o.hours) {
     if (o.train)
-      plan.simulated_hours = kDefaultKeepawayTrainHours;
+      plan.simulated_hours = kDefaultTrainHours;
     else
       plan.episodes = kDefaultEpisodes;
   }
@@ -81,15 +82,15 @@ TransitionDataset collect_keepaway(const std::string& env, const CollectOptions&
   } else {
     if (o.train) {
       const auto d = learning_defaults(process->spec());
-      keepers = std::make_unique<SarsaDeciders>(*process, d.tile_coding, d.sarsa, o.shared_weights, derive_seed(global.seed, kAgentStream));
+      deciders = std::make_unique<SarsaDeciders>(*process, d.tile_coding, d.sarsa, o.shared_weights, derive_seed(global.seed, kAgentStream));
       plan.collection = "train";
     } else {
-      keepers = deciders_from(std::move(*loaded), o.agent, *process, derive_seed(global.seed, kAgentStream));
-      keepers->set_learning(false);
-      keepers->set_epsilon(0.0);
+      deciders = deciders_from(std::move(*loaded), o.agent, *process, derive_seed(global.seed, kAgentStream));
+      deciders->set_learning(false);
+      deciders->set_epsilon(0.0);
       plan.collection = "agent";
     }
-    policy = keepers.get();
+    policy = deciders.get();
   }
   return collect(*process, *policy, plan, on_episode);
 }
@@ -110,9 +111,9 @@ void run_collect(const CollectOptions& o, const GlobalOptions& global) {
     env_name = loaded->info.task.name;
   }
   if (env_name.empty()) throw InputError("--env is required with --random or --train");
-  const bool keepaway = is_smdp_task(env_name);
-  if (keepaway && o.max_steps != 5000) throw InputError("--max-steps is for Mountain Car; Keepaway episodes end by the referee");
-  if (!keepaway && (o.hours || o.shared_weights)) throw InputError("--hours and --shared-weights are for Keepaway");
+  const bool smdp = is_smdp_task(env_name);
+  if (smdp && o.max_steps != 5000) throw InputError(fmt::format("--max-steps is for MDP tasks; {}'s episodes end as its family ends them", env_name));
+  if (!smdp && (o.hours || o.shared_weights)) throw InputError("--hours and --shared-weights are for SMDP tasks");
   parse_transition_kind(o.transition);
 
   Progress progress("data collect " + env_name);
@@ -120,11 +121,11 @@ void run_collect(const CollectOptions& o, const GlobalOptions& global) {
     progress.update([&] { return fmt::format("episode {}  {} tuples  {:.1f}s", i + 1, tuples, progress.elapsed_seconds()); });
   };
   TransitionDataset data;
-  std::unique_ptr<SarsaDeciders> keepers;
+  std::unique_ptr<SarsaDeciders> deciders;
   std::unique_ptr<SarsaLambda> agent;
   std::unique_ptr<Environment> env;
-  if (keepaway) {
-    data = collect_keepaway(env_name, o, global, loaded, keepers, on_episode);
+  if (smdp) {
+    data = collect_smdp(env_name, o, global, loaded, deciders, on_episode);
   } else {
     env = make_environment(env_name, {o.max_steps});
     const int episodes = o.episodes.value_or(kDefaultEpisodes);
@@ -147,8 +148,8 @@ void run_collect(const CollectOptions& o, const GlobalOptions& global) {
   progress.finish(fmt::format("{} episodes, {} tuples, {:.2f}s", data.episodes, data.size(), progress.elapsed_seconds()));
   save_dataset(o.out, data);
   if (!o.save_agent.empty()) {
-    if (keepers)
-      save_agents(o.save_agent, keepers->weight_sets(), {data.task, global.seed, data.episodes});
+    if (deciders)
+      save_agents(o.save_agent, deciders->weight_sets(), {data.task, global.seed, data.episodes});
     else
       save_agent(o.save_agent, *agent, {data.task, global.seed, data.episodes});
   }
@@ -194,15 +195,15 @@ void register_data_commands(CLI::App& app, const GlobalOptions& global, CommandT
 
   auto o = std::make_shared<CollectOptions>();
   auto* collect = data->add_subcommand("collect", "Record (s, a, r, s', terminated) tuples in raw units to a torch.load-able file");
-  collect->add_option("--env", o->env, "Environment name (implied by --agent): mc2d, mc3d, keepaway-NvM[-LxL]");
-  collect->add_option("--episodes", o->episodes, "Episodes to record (default 50; Keepaway --train: --hours 4 instead)");
-  collect->add_option("--hours", o->hours, "Keepaway: simulated hours to record (the paper's source keepers: 4)");
+  collect->add_option("--env", o->env, "Environment name (implied by --agent): " + fmt::format("{}", fmt::join(environment_names(), ", ")));
+  collect->add_option("--episodes", o->episodes, "Episodes to record (default 50; SMDP tasks with --train: --hours 4 instead)");
+  collect->add_option("--hours", o->hours, "SMDP tasks: simulated hours to record (the paper's source deciders: 4)");
   collect
       ->add_option("--transition", o->transition,
-                   "cycle: one tuple per cycle a keeper acts on the ball (the authors' miner); decision: from a decision to that "
-                   "keeper's next, with its duration (Mountain Car: the same)")
+                   "cycle: one tuple per base step a decider is in control (the authors' Keepaway miner); decision: from a decision "
+                   "to that decider's next, with its duration (MDP tasks: the same)")
       ->capture_default_str();
-  collect->add_flag("--shared-weights", o->shared_weights, "Keepaway --train: all keepers one set of weights (default: every keeper its own, as the paper)");
+  collect->add_flag("--shared-weights", o->shared_weights, "SMDP tasks with --train: all deciders one set of weights (default: every decider its own, as the paper)");
   collect->add_flag("--random", o->random, "Uniformly random actions (the paper's target exploration)");
   collect->add_flag("--train", o->train, "Learn with Sarsa(lambda) at the task's defaults while recording (the paper's source data)");
   collect->add_option("--agent", o->agent, "Replay this saved agent, learning off");

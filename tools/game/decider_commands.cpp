@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "envs/registry.h"
+#include "game/file_options.h"
 #include "game/progress.h"
 #include "rl/agent_file.h"
 #include "rl/episode_runner.h"
@@ -126,6 +127,69 @@ void run_decider_eval(const std::string& path, LoadedAgent&& loaded, int episode
   result["mean_decisions"] = static_cast<double>(decisions) / episodes;
   result["truncated"] = truncated;
   result[std::string(process->time_unit()) + "s"] = steps;
+  std::cout << result.dump(2) << std::endl;
+}
+
+namespace {
+
+// The policy of a rollout and its name: the agent file's deciders (learning off), or a fixed
+// policy of the task's family.
+std::pair<std::unique_ptr<DecisionPolicy>, std::string> rollout_policy(const DeciderRolloutOptions& o, DecisionProcess& process,
+                                                                       const GlobalOptions& global) {
+  const std::uint64_t seed = derive_seed(global.seed, kAgentStream);
+  if (o.agent.empty()) {
+    const TaskFamily& family = task_family(o.env);
+    const std::string name = o.policy.empty() ? family.fixed_policies().front() : o.policy;
+    return {family.fixed_policy(name, process, seed), name};
+  }
+  if (!o.policy.empty() && o.policy != "learned") throw InputError(fmt::format("--agent gives the policy; it excludes --policy {}", o.policy));
+  auto learned = deciders_from(load_agent(o.agent, seed), o.agent, process, seed);
+  learned->set_learning(false);
+  learned->set_epsilon(o.epsilon);
+  return {std::move(learned), "learned"};
+}
+
+}  // namespace
+
+void run_decider_rollout(const DeciderRolloutOptions& o, const GlobalOptions& global) {
+  if (o.episodes < 1) throw InputError(fmt::format("--episodes must be >= 1, got {}", o.episodes));
+  check_file_options({{"--agent", o.agent}}, {{"--trace", o.trace}});
+  const std::unique_ptr<DecisionProcess> process = make_decision_process(o.env);
+  auto [policy, policy_name] = rollout_policy(o, *process, global);
+  std::vector<double> seconds;
+  long decisions = 0;
+  nlohmann::json recorded = nlohmann::json::object();
+  Progress progress("env rollout " + process->spec().name);
+  auto run_all = [&](std::ostream* trace) {
+    const std::unique_ptr<RolloutRecorder> recorder = task_family(o.env).rollout_recorder(*process, trace);
+    DecisionPolicy& acting = recorder->policy(*policy);
+    for (int e = 0; e < o.episodes; ++e) {
+      recorder->begin_episode(e);
+      const DecisionEpisode r = run_decision_episode(*process, acting, derive_seed(global.seed, kEpisodeStream, static_cast<std::uint64_t>(e)));
+      recorder->end_episode();
+      seconds.push_back(r.seconds);
+      decisions += r.decisions;
+      progress.update([&] { return fmt::format("episode {}/{}", e + 1, o.episodes); });
+    }
+    recorder->add_summary(recorded);
+  };
+  if (o.trace.empty())
+    run_all(nullptr);
+  else
+    write_file_atomically(o.trace, [&](std::ostream& out) { run_all(&out); });
+  const double wall = progress.elapsed_seconds();
+  progress.finish(fmt::format("{} episodes, {:.1f}s", o.episodes, wall));
+
+  double simulated = 0.0;
+  for (double s : seconds) simulated += s;
+  nlohmann::json result = {{"env", process->spec().name}, {"policy", policy_name}, {"seed", global.seed}};
+  result.update(seconds_summary(seconds));
+  result.update(recorded);
+  result["mean_decisions"] = static_cast<double>(decisions) / o.episodes;
+  result["wall_seconds"] = wall;
+  result["sim_seconds_per_wall_second"] = wall > 0 ? simulated / wall : 0.0;
+  if (!o.agent.empty()) result["agent"] = o.agent;
+  if (!o.trace.empty()) result["trace"] = o.trace;
   std::cout << result.dump(2) << std::endl;
 }
 

@@ -2,7 +2,7 @@
 // The command line's tasks of one or many deciders in simulated time (every SMDP task family:
 // Keepaway, a plug-in's), through their decision process and the generic learner
 // (rl/sarsa_deciders.h, transfer/decider_learning.h): `game agent train`, `game agent eval`,
-// and the deciders `data collect` replays or trains.
+// `game env rollout`, and the deciders `data collect` replays or trains.
 
 #include <memory>
 #include <string>
@@ -35,5 +35,21 @@ void run_decider_train(const TrainOptions& o, const GlobalOptions& global);
 // `game agent eval` of an agent file of such a task: `episodes` episodes, learning off, at
 // `epsilon`; prints the episode lengths' summary, decisions and each episode's base steps.
 void run_decider_eval(const std::string& path, LoadedAgent&& loaded, int episodes, double epsilon, const GlobalOptions& global);
+
+struct DeciderRolloutOptions {
+  std::string env;
+  std::string policy;  // one of the family's fixed policies; empty: its default, or the agent's with --agent
+  std::string agent;
+  int episodes = 100;
+  double epsilon = 0.0;
+  std::string trace;
+};
+
+// `game env rollout` of such a task: `episodes` episodes of a fixed policy of its family
+// (TaskFamily::fixed_policies) or of an agent file's deciders, learning off; prints
+// {"env", "policy", "seed", "episodes", "mean_seconds", "median_seconds", "stderr_seconds",
+// "mean_decisions", "wall_seconds", "sim_seconds_per_wall_second", ...} and what the family's
+// recorder adds (TaskFamily::rollout_recorder); --trace writes the family's trace.
+void run_decider_rollout(const DeciderRolloutOptions& o, const GlobalOptions& global);
 
 }  // namespace game::cli

@@ -11,7 +11,7 @@
 
 #include "envs/registry.h"
 #include "game/cli.h"
-#include "game/keepaway_commands.h"
+#include "game/decider_commands.h"
 #include "rl/task_json.h"
 #include "util/comma_list.h"
 #include "util/errors.h"
@@ -29,17 +29,18 @@ struct RolloutOptions {
   std::string policy;
   int steps = -1;
   int max_steps = 5000;
-  // Keepaway only.
+  // Tasks of several deciders (SMDPs) only.
   std::string agent;
   int episodes = 100;
   double epsilon = 0.0;
   std::string trace;
 };
 
-void run_keepaway(const RolloutOptions& o, CLI::App& command, const GlobalOptions& global) {
-  for (const char* mc_only : {"--start", "--actions", "--steps", "--max-steps"})
-    if (command.count(mc_only) > 0) throw InputError(fmt::format("{} is for Mountain Car; Keepaway runs whole episodes", mc_only));
-  run_keepaway_rollout({o.env, o.policy, o.agent, o.episodes, o.epsilon, o.trace}, global);
+// An SMDP task runs whole episodes of a policy (decider_commands.h).
+void run_smdp_rollout(const RolloutOptions& o, CLI::App& command, const GlobalOptions& global) {
+  for (const char* mdp_only : {"--start", "--actions", "--steps", "--max-steps"})
+    if (command.count(mdp_only) > 0) throw InputError(fmt::format("{} is for MDP tasks; {} runs whole episodes", mdp_only, o.env));
+  run_decider_rollout({o.env, o.policy, o.agent, o.episodes, o.epsilon, o.trace}, global);
 }
 
 // Actions given by index or by name ("Right", "North").
@@ -67,6 +68,14 @@ void write_row(std::ostream& out, int step, const std::vector<double>& state, co
   out << ',' << action << ',' << reward << ',' << (terminated ? 1 : 0) << ',' << (truncated ? 1 : 0) << '\n';
 }
 
+// "mc2d, mc3d: random; keepaway-NvM, keepaway-NvM-LxL: handcoded, random, hold".
+std::string fixed_policies_help() {
+  std::vector<std::string> parts;
+  for (const TaskFamily* family : task_families())
+    parts.push_back(fmt::format("{}: {}", fmt::join(family->help_names(), ", "), fmt::join(family->fixed_policies(), ", ")));
+  return fmt::format("{}", fmt::join(parts, "; "));
+}
+
 // The task as JSON, with what its family says of how it runs (an MDP in steps, an SMDP in
 // simulated seconds, ...).
 nlohmann::json task_info_json(const std::string& name) {
@@ -76,9 +85,9 @@ nlohmann::json task_info_json(const std::string& name) {
 }
 
 void run_rollout(const RolloutOptions& o, CLI::App& command, const GlobalOptions& global) {
-  if (is_smdp_task(o.env)) return run_keepaway(o, command, global);
-  for (const char* keepaway_only : {"--agent", "--episodes", "--epsilon", "--trace"})
-    if (command.count(keepaway_only) > 0) throw InputError(fmt::format("{} is for Keepaway tasks", keepaway_only));
+  if (is_smdp_task(o.env)) return run_smdp_rollout(o, command, global);
+  for (const char* smdp_only : {"--agent", "--episodes", "--epsilon", "--trace"})
+    if (command.count(smdp_only) > 0) throw InputError(fmt::format("{} is for SMDP tasks", smdp_only));
   if (!o.actions.empty() && !o.policy.empty()) throw InputError("--actions and --policy exclude each other");
   if (!o.policy.empty() && o.policy != "random") throw InputError(fmt::format("--policy: unknown policy '{}' (known: random)", o.policy));
   if (o.max_steps < 1) throw InputError(fmt::format("--max-steps must be >= 1, got {}", o.max_steps));
@@ -124,17 +133,16 @@ void register_env_commands(CLI::App& app, const GlobalOptions& global, CommandTa
 
   auto options = std::make_shared<RolloutOptions>();
   auto* rollout = env->add_subcommand("rollout",
-                                      "Mountain Car: run one episode and write it as CSV on stdout (%.17g values). Keepaway: run "
+                                      "MDP tasks: run one episode and write it as CSV on stdout (%.17g values). SMDP tasks: run "
                                       "--episodes episodes and print JSON of episode seconds");
   rollout->add_option("--env", options->env, "Environment name")->required();
   rollout->add_option("--start", options->start, "Start state, comma-separated raw values (default: the env's start distribution, from --seed)");
   rollout->add_option("--actions", options->actions, "Actions to take, by index or name, comma-separated; stops at the end of the list");
-  rollout->add_option("--policy", options->policy,
-                      "Mountain Car, when no --actions: random (the default). Keepaway: random, hold or handcoded (the default)");
-  rollout->add_option("--agent", options->agent, "Keepaway: keepers from this agent file (`game agent train --out`), greedy");
-  rollout->add_option("--episodes", options->episodes, "Keepaway: episodes to run")->capture_default_str();
-  rollout->add_option("--epsilon", options->epsilon, "Keepaway with --agent: exploration rate")->capture_default_str();
-  rollout->add_option("--trace", options->trace, "Keepaway: write every cycle as JSON lines here (view with tools/keepaway_viewer.py)");
+  rollout->add_option("--policy", options->policy, "The family's fixed policy: " + fixed_policies_help() + " (the first is the default)");
+  rollout->add_option("--agent", options->agent, "SMDP tasks: deciders from this agent file (`game agent train --out`), greedy");
+  rollout->add_option("--episodes", options->episodes, "SMDP tasks: episodes to run")->capture_default_str();
+  rollout->add_option("--epsilon", options->epsilon, "SMDP tasks with --agent: exploration rate")->capture_default_str();
+  rollout->add_option("--trace", options->trace, "SMDP tasks whose family writes traces: every base step as JSON lines here (envs/<family>/)");
   rollout->add_option("--steps", options->steps, "Stop after this many steps (default: at termination or the episode cap)");
   rollout->add_option("--max-steps", options->max_steps, "Episode cap: the step at which the episode is truncated")->capture_default_str();
   table.add(rollout, [options, rollout, &global] { run_rollout(*options, *rollout, global); });

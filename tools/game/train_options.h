@@ -1,5 +1,5 @@
 #pragma once
-// `game agent train`'s options, shared by the Mountain Car and Keepaway trainers: options
+// `game agent train`'s options, shared by the MDP and the SMDP trainers: options
 // left unset take the task's learning defaults (rl/learning_defaults.h).
 
 #include <optional>
@@ -14,10 +14,10 @@ namespace game::cli {
 
 struct TrainOptions {
   std::string env;
-  std::optional<int> episodes;  // Mountain Car: default 100; Keepaway: an optional cap
-  std::optional<double> hours;  // Keepaway: simulated hours to train (default 4)
-  bool shared_weights = false;  // Keepaway: one set of weights for all keepers (default: one per keeper, as the paper)
-  std::string init;             // Keepaway: start from this agent file (e.g. from `agent transfer`)
+  std::optional<int> episodes;  // MDP tasks: default 100; SMDP tasks: an optional cap
+  std::optional<double> hours;  // SMDP tasks: simulated hours to train (default 4)
+  bool shared_weights = false;  // SMDP tasks: one set of weights for all deciders (default: one per decider, as the paper)
+  std::string init;             // SMDP tasks: start from this agent file (e.g. from `agent transfer`)
   std::optional<double> alpha, lambda, gamma, epsilon, trace_cutoff, threshold;
   std::optional<int> tilings;
   std::string tiles;
