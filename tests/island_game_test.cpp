@@ -58,7 +58,7 @@ TEST(IslandGame, TwoIslandsSpendTheTotalBudgetAndMigrateInARing) {
 }
 
 TEST(IslandGame, OneIslandIsPlainGameFromItsSeed) {
-  const GameSettings game = GameSettings::mountain_car();
+  const GameSettings game = GameSettings{};
   LocalCluster one;
   const nlohmann::json r = run_island_game(game, {1, 2}, hash_fitness(), 240, 11, one);
   EXPECT_TRUE(r["migrations"].empty());
@@ -71,9 +71,9 @@ TEST(IslandGame, OneIslandIsPlainGameFromItsSeed) {
 
 TEST(IslandGame, RefusesBadSettingsByName) {
   LocalCluster one;
-  EXPECT_THROW(run_island_game(GameSettings::mountain_car(), {0, 2}, hash_fitness(), 240, 1, one), InputError);
-  EXPECT_THROW(run_island_game(GameSettings::mountain_car(), {2, 0}, hash_fitness(), 240, 1, one), InputError);
-  EXPECT_THROW(run_island_game(GameSettings::mountain_car(), {4, 2}, hash_fitness(), 3, 1, one), InputError);
+  EXPECT_THROW(run_island_game(GameSettings{}, {0, 2}, hash_fitness(), 240, 1, one), InputError);
+  EXPECT_THROW(run_island_game(GameSettings{}, {2, 0}, hash_fitness(), 240, 1, one), InputError);
+  EXPECT_THROW(run_island_game(GameSettings{}, {4, 2}, hash_fitness(), 3, 1, one), InputError);
 }
 
 }  // namespace

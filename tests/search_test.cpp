@@ -120,7 +120,7 @@ TEST(Master, RefusesKeepawayUnlessForced) {
 
 TEST(Game, FindsTheToyOptimumAndIsReproducible) {
   ToyFitness fitness(kMountainCar, kOptimum);
-  const GameSearch search(GameSettings::mountain_car());
+  const GameSearch search(GameSettings{});
   int found = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const SearchResult r = search.run(fitness, 240, seed);
@@ -299,7 +299,7 @@ TEST(Game, GenerationsTraceAndBestFollowTheEvaluations) {
   HashFitness hash(kMountainCar);
   for (std::uint64_t seed = 1; seed <= 5; ++seed) {
     MappingRecorder recorder(hash);
-    const SearchResult r = GameSearch(GameSettings::mountain_car()).run(recorder, 240, seed);
+    const SearchResult r = GameSearch(GameSettings{}).run(recorder, 240, seed);
     ASSERT_EQ(recorder.seen.size(), 240u);
     ASSERT_EQ(r.generations.size(), 26u);  // 10 + 25 x 9 = 235, then 5 of a 26th
     for (std::size_t g = 0; g < 25; ++g) EXPECT_EQ(r.generations[g].first, static_cast<long>(10 + 9 * (g + 1)));

@@ -61,7 +61,7 @@ void KeepawaySmdp::reset(std::uint64_t seed) {
     }
   }
   for (int j = 0; j < config().takers; ++j) players.push_back({spread(), side - spread()});
-  reset_to(players, {kStartBallFromCorner, kStartBallFromCorner}, derive_seed(seed, seed_streams::kKeepawayNoise));
+  reset_to(players, {kStartBallFromCorner, kStartBallFromCorner}, derive_seed(seed, seed_streams::kMovementNoise));
 }
 
 void KeepawaySmdp::reset_to(const std::vector<Point>& players, Point ball, std::uint64_t seed) {
@@ -70,7 +70,7 @@ void KeepawaySmdp::reset_to(const std::vector<Point>& players, Point ball, std::
   world_.place(players, ball);
   referee_.reset();
   rng_.reseed(seed);
-  sight_rng_.reseed(derive_seed(seed, seed_streams::kKeepawaySight));
+  sight_rng_.reseed(derive_seed(seed, seed_streams::kSensorDraws));
   end_ = EpisodeEnd::None;
   last_pass_ = {};
   cycle_keeper_ = -1;

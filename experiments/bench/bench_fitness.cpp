@@ -333,7 +333,7 @@ int main(int argc, char** argv) {
       MappedFitness fitness(bank, data);
       fitness.set_threads(t);
       const auto start = Clock::now();
-      GameSearch(GameSettings::mountain_car()).run(fitness, 240, static_cast<std::uint64_t>(r));
+      GameSearch(GameSettings{}).run(fitness, 240, static_cast<std::uint64_t>(r));
       total += ms_since(start);
     }
     std::printf("GAME, 240 FEs, MC3D, 20,000 tuples, cached, fitness on %d thread(s): %.1f ms per run (mean of %d)\n", t, total / runs, runs);
@@ -351,7 +351,7 @@ int main(int argc, char** argv) {
       MappedFitness fitness(ka_bank, ka_data);
       fitness.set_threads(t);
       const auto start = Clock::now();
-      const SearchResult r = GameSearch(GameSettings::keepaway()).run(fitness, 2000, 1);
+      const SearchResult r = GameSearch(GameSettings{100, 0.8, 0.04, CrossoverKind::Fusion, 10, 5}).run(fitness, 2000, 1);
       const double ms = ms_since(start);
       if (t == 1) first_fitness = r.fitness;
       std::printf(

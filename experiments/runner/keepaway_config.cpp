@@ -44,7 +44,7 @@ KeepawayExperimentConfig::KeepawayExperimentConfig()
       // GAME at the paper's settings and GAME-RMHC; exact-actions at about GAME-RMHC's
       // network-tuple cost (667 state mappings, 3 source actions each, against 2000 FEs:
       // measured 2.69e9 against 2.74e9 tuples), and MAP-Elites at the same FEs.
-      searchers{{"game", GameSettings::keepaway().to_json()},
+      searchers{{"game", GameSettings{100, 0.8, 0.04, CrossoverKind::Fusion, 10, 5}.to_json()},  // the paper's Keepaway GAME
                 {"rmhc", nlohmann::json::object()},
                 {"exact-actions", {{"search", "rmhc"}, {"fes", 667}}},
                 {"map-elites", nlohmann::json::object()}} {}

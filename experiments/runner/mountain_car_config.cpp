@@ -43,7 +43,7 @@ SarsaGrid read_tuning(const nlohmann::json& value, const std::string& origin) {
 
 // The paper's searchers (Table I, H1-H4), then the two beyond it (issue 12).
 SearcherSettings default_searchers() {
-  return {{"game", GameSettings::mountain_car().to_json()},
+  return {{"game", GameSettings{}.to_json()},
           {"rmhc", nlohmann::json::object()},
           {"master", nlohmann::json::object()},
           {"exact-actions", nlohmann::json::object()},

@@ -205,7 +205,7 @@ ExactActionsSettings ExactActionsSettings::from_json(const nlohmann::json& j) {
       game[key] = v;
     }
   }
-  s.game = GameSettings::from_json(game, "exact-actions settings", GameSettings::mountain_car());
+  s.game = GameSettings::from_json(game, "exact-actions settings", GameSettings{});
   return s;
 }
 

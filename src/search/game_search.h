@@ -12,8 +12,8 @@
 //     generation may be cut short).
 // Comparisons: k - 1 per tournament, one per distinct-parent check, one per crossover, one
 // per mutated child, and every comparison of the elitist sort.
-// Paper settings: Mountain Car pop 10, p_c 0.8, p_m 0.14, fusion, k 4, top-1 (the defaults);
-// Keepaway pop 100, p_c 0.8, p_m 0.04, fusion, k 10, top-5 (GameSettings::keepaway()).
+// The defaults are the paper's settings of its first experiment (pop 10, p_c 0.8, p_m 0.14,
+// fusion, k 4, top-1); a domain's config gives its own (experiments/runner/*_config.cpp).
 
 #include "search/searcher.h"
 
@@ -35,14 +35,12 @@ struct GameSettings {
   int tournament = 4;
   int elite = 1;
 
-  static GameSettings mountain_car() { return {}; }
   // The keys population, crossover_rate, mutation_rate, crossover ("fusion" | "one-point"),
   // tournament and elite over `base`; an unknown key is refused naming `origin` and the key
   // ('game.KEY'); a value of the wrong type throws nlohmann::json's type error for the caller
   // to name. The values are checked by GameSearch's constructor.
   static GameSettings from_json(const nlohmann::json& j, const std::string& origin, GameSettings base);
   nlohmann::json to_json() const;
-  static GameSettings keepaway() { return {100, 0.8, 0.04, CrossoverKind::Fusion, 10, 5}; }
 };
 
 class GameSearch final : public Searcher {

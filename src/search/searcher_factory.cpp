@@ -38,7 +38,7 @@ void refuse_unknown_keys(const nlohmann::json& settings, const std::string& sear
 
 std::unique_ptr<Searcher> make_game(const nlohmann::json& settings) {
   try {
-    return std::make_unique<GameSearch>(GameSettings::from_json(settings, "game settings", GameSettings::mountain_car()));
+    return std::make_unique<GameSearch>(GameSettings::from_json(settings, "game settings", GameSettings{}));
   } catch (const nlohmann::json::exception&) {
     throw InputError(fmt::format("game settings: a value has the wrong type in {}", brief_json(settings)));
   }

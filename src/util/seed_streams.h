@@ -11,9 +11,9 @@ namespace game::seed_streams {
 inline constexpr std::uint64_t kEpisode = 1;        // episode i starts from derive_seed(seed, kEpisode, i)
 inline constexpr std::uint64_t kAgent = 2;          // an agent's action selection
 inline constexpr std::uint64_t kRandomAction = 3;   // uniformly random actions (collection)
-inline constexpr std::uint64_t kRolloutPolicy = 1;  // `game env rollout --policy random` on Mountain Car
-inline constexpr std::uint64_t kKeepawayNoise = 1;  // a Keepaway episode's movement noise, under its start seed
-inline constexpr std::uint64_t kKeepawaySight = 2;  // the visual sensors' far-object draws, under the episode's noise seed
+inline constexpr std::uint64_t kRolloutPolicy = 1;  // `game env rollout --policy random` of an MDP task
+inline constexpr std::uint64_t kMovementNoise = 1;  // an SMDP episode's movement noise, under its start seed
+inline constexpr std::uint64_t kSensorDraws = 2;    // its players' sensors' draws (far objects), under the episode's noise seed
 
 // Datasets and models.
 inline constexpr std::uint64_t kSplitShuffle = 10;  // the per-action shuffle of split_by_action
@@ -32,7 +32,7 @@ inline constexpr std::uint64_t kModels = 71;             // the experiment's tra
 inline constexpr std::uint64_t kSearch = 72;             // the experiment's searches
 inline constexpr std::uint64_t kSearchObjective = 73;    // a search's objective other than the fitness (its samples of D_target)
 inline constexpr std::uint64_t kTuning = 80;             // transfer agents' tuning seeds
-inline constexpr std::uint64_t kRandomWeights = 81;      // the random-weights control of a Keepaway trial
+inline constexpr std::uint64_t kRandomWeights = 81;      // the random-weights control of a CMAC transfer trial
 
 // The H5 study (experiments/runner/h5_study.h).
 inline constexpr std::uint64_t kH5Candidates = 90;  // perturbed and random candidates

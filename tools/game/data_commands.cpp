@@ -200,7 +200,7 @@ void register_data_commands(CLI::App& app, const GlobalOptions& global, CommandT
   collect->add_option("--hours", o->hours, "SMDP tasks: simulated hours to record (the paper's source deciders: 4)");
   collect
       ->add_option("--transition", o->transition,
-                   "cycle: one tuple per base step a decider is in control (the authors' Keepaway miner); decision: from a decision "
+                   "cycle: one tuple per base step a decider is in control (the authors' data miner); decision: from a decision "
                    "to that decider's next, with its duration (MDP tasks: the same)")
       ->capture_default_str();
   collect->add_flag("--shared-weights", o->shared_weights, "SMDP tasks with --train: all deciders one set of weights (default: every decider its own, as the paper)");

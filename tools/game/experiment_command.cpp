@@ -174,7 +174,7 @@ void add_h5(CLI::App* experiment, const GlobalOptions& global, CommandTable& tab
   command->add_option("--trials", o->run.trials, "Transfer trials per candidate (overrides the config's trials)");
   command->add_option("--out", o->run.out, "Output folder (default results/h5-DOMAIN)");
   command->add_option("--rerank", o->rerank, "Online re-ranking: look at each score's top K in the target (overrides the config's rerank.k)");
-  command->add_option("--rerank-episodes", o->rerank_episodes, "Episodes of each look (Mountain Car; overrides rerank.episodes)");
+  command->add_option("--rerank-episodes", o->rerank_episodes, "Episodes of each look (domains that rerank; overrides rerank.episodes)");
   command->add_flag("--resume", o->run.resume, "Go on with a run that stopped: finished stages and trials are kept");
   command->add_flag("--force", o->run.force, "Replace what the output folder holds");
   table.add(command, [o, &global] {
