@@ -1,6 +1,6 @@
 // gamerl._envs: the environments for Python, without LibTorch (so `import gamerl` is quick).
-// Mountain Car steps through the Environment interface; Keepaway is the multi-keeper SMDP, in
-// which only a keeper with the ball decides. The Python package (gamerl/*.py) wraps these in
+// An MDP task steps through the Environment interface (StepEnv); any task runs as its decision
+// process (DecisionTask), Keepaway's with its rendering and ends beside (Keepaway). The Python package (gamerl/*.py) wraps these in
 // Gymnasium's and PettingZoo's conventions. Observations come back as float64 NumPy arrays.
 
 #include <pybind11/numpy.h>
@@ -13,8 +13,7 @@
 #include <fmt/format.h>
 
 #include "envs/keepaway/keepaway_config.h"
-#include "envs/keepaway/keeper_policy.h"
-#include "envs/keepaway/state_features.h"
+#include "envs/keepaway/keepaway_decision_process.h"
 #include "envs/registry.h"
 #include "python/errors.h"
 #include "python/one_thread_at_a_time.h"
@@ -127,64 +126,94 @@ class StepEnv {
   std::unique_ptr<Environment> env_;
   StepResult result_;
   bool ever_reset_ = false, running_ = false;
-  OneThreadAtATime in_use_{not_thread_safe("Mountain Car")};
+  OneThreadAtATime in_use_{not_thread_safe("step")};
 };
 
-// Keepaway as the SMDP: decider(), state() from its view, act(action).
-class Keepaway {
+// Any registered task as its decision process (envs/decision_process.h): decider(), state()
+// from its view, act(action), for the AEC env of every SMDP family (gamerl/smdp_env.py).
+class DecisionTask {
  public:
-  Keepaway(const std::string& name, bool noise, double max_episode_seconds) : task_(config(name, noise, max_episode_seconds)) {}
+  explicit DecisionTask(const std::string& name) : DecisionTask(make_decision_process(name), "decision") {}
+  virtual ~DecisionTask() = default;
 
-  py::dict spec() const { return task_dict(task_.spec()); }
-  int keepers() const { return task_.config().keepers; }
-  int takers() const { return task_.config().takers; }
-  double field_size() const { return task_.config().field_size; }
+  py::dict spec() const { return task_dict(process_->spec()); }
+  std::string kind() const { return process_->kind(); }
+  int deciders() const { return process_->num_deciders(); }
+  double reward_per_step() const { return process_->reward_per_step(); }
+  double seconds_per_step() const { return process_->seconds_per_step(); }
   void reset(std::uint64_t seed) {
     const auto claim = in_use_.claim();
-    task_.reset(seed);
+    process_->reset(seed);
     ever_reset_ = true;
   }
   void act(int action) {
     const auto claim = in_use_.claim();
-    check_running(!task_.done(), ever_reset_);
+    check_running(!process_->done(), ever_reset_);
     py::gil_scoped_release release;
-    task_.act(action);
+    process_->act(action);
   }
   bool done() const {
     const auto claim = in_use_.claim();
-    return task_.done();
+    return process_->done();
   }
+  bool truncated() const {
+    const auto claim = in_use_.claim();
+    return process_->done() && process_->truncated();
+  }
+  int decider() const {
+    const auto claim = in_use_.claim();
+    return process_->decider();
+  }
+  long time() const {
+    const auto claim = in_use_.claim();
+    return process_->time();
+  }
+  py::array_t<double> state() const {
+    const auto claim = in_use_.claim();
+    return to_array(process_->state());
+  }
+  // The state from decider `decider`'s view now, as if it decided: what PettingZoo's
+  // observe(agent) gives any agent at any time, and each one's final observation once the
+  // episode is over. For the decider it is state().
+  py::array_t<double> state_of(int decider) const {
+    const auto claim = in_use_.claim();
+    if (!ever_reset_) throw std::runtime_error("observe() called before reset(): call env.reset() to start an episode");
+    if (decider < 0 || decider >= process_->num_deciders())
+      throw InputError(fmt::format("{}: decider {} out of range 0..{}", process_->spec().name, decider, process_->num_deciders() - 1));
+    std::vector<double> view;
+    process_->observe(decider, view);
+    return to_array(view);
+  }
+  std::vector<std::string> fixed_policies() const { return task_family(process_->spec().name).fixed_policies(); }
+  DecisionProcess& process() const { return *process_; }
+  const OneThreadAtATime& in_use() const { return in_use_; }
+
+ protected:
+  DecisionTask(std::unique_ptr<DecisionProcess> process, const std::string& what) : process_(std::move(process)), in_use_(not_thread_safe(what)) {}
+
+  std::unique_ptr<DecisionProcess> process_;
+  bool ever_reset_ = false;
+  OneThreadAtATime in_use_;
+};
+
+// Keepaway's decision process with what its env shows beside: the field, the players and the
+// ball for rendering, how the episode ended, and the noise and time limit as make() sets them.
+class Keepaway final : public DecisionTask {
+ public:
+  Keepaway(const std::string& name, bool noise, double max_episode_seconds)
+      : DecisionTask(std::make_unique<keepaway::KeepawayDecisionProcess>(config(name, noise, max_episode_seconds)), "Keepaway"),
+        task_(static_cast<keepaway::KeepawayDecisionProcess&>(*process_).smdp()) {}
+
+  int keepers() const { return task_.config().keepers; }
+  int takers() const { return task_.config().takers; }
+  double field_size() const { return task_.config().field_size; }
   std::string end() const {
     const auto claim = in_use_.claim();
     return episode_end_name(task_.end());
   }
-  int decider() const {
-    const auto claim = in_use_.claim();
-    return task_.decider();
-  }
-  py::array_t<double> state() const {
-    const auto claim = in_use_.claim();
-    return to_array(task_.state());
-  }
-  // The state from keeper `keeper`'s view now, as if it had the ball: what PettingZoo's
-  // observe(agent) gives any keeper at any time, and each keeper's final observation once the
-  // episode is over. For the decider it is state().
-  py::array_t<double> state_of(int keeper) const {
-    const auto claim = in_use_.claim();
-    if (!ever_reset_) throw std::runtime_error("observe() called before reset(): call env.reset() to start an episode");
-    if (keeper < 0 || keeper >= task_.config().keepers)
-      throw InputError(fmt::format("{}: keeper {} out of range 0..{}", task_.spec().name, keeper, task_.config().keepers - 1));
-    std::vector<double> view;
-    keepaway::compute_state(task_.view_of(keeper), keeper, view);
-    return to_array(view);
-  }
   std::vector<int> teammates() const {
     const auto claim = in_use_.claim();
     return task_.teammates();
-  }
-  long cycle() const {
-    const auto claim = in_use_.claim();
-    return task_.cycle();
   }
   double seconds() const {
     const auto claim = in_use_.claim();
@@ -208,8 +237,6 @@ class Keepaway {
     p(players, 1) = w.ball().position.y;
     return py::make_tuple(positions, facings);
   }
-  const keepaway::KeepawaySmdp& task() const { return task_; }
-  const OneThreadAtATime& in_use() const { return in_use_; }
 
  private:
   static keepaway::KeepawayConfig config(const std::string& name, bool noise, double max_episode_seconds) {
@@ -219,25 +246,25 @@ class Keepaway {
     c.validate();
     return c;
   }
-  keepaway::KeepawaySmdp task_;
-  bool ever_reset_ = false;
-  OneThreadAtATime in_use_{not_thread_safe("Keepaway")};
+  keepaway::KeepawaySmdp& task_;
 };
 
-// The CLI's fixed keepers ("random", "hold", "handcoded"), seeded as `game env rollout` seeds them.
-class FixedKeeper {
+// A fixed policy of the task's family (TaskFamily::fixed_policies), seeded as `game env
+// rollout` seeds it.
+class FixedDecider {
  public:
-  FixedKeeper(const std::string& name, const Keepaway& task, std::uint64_t seed)
-      : task_(task), policy_(keepaway::make_fixed_policy(name, task.task(), seed)) {}
-  // The hand-coded keepers read the env's world, so a choice claims the env as its methods do.
-  int choose(int keeper, const std::vector<double>& state, long cycle) {
+  FixedDecider(const std::string& name, const DecisionTask& task, std::uint64_t seed)
+      : task_(task), policy_(task_family(task.process().spec().name).fixed_policy(name, task.process(), seed)) {}
+  // A policy may read the env's world (the hand-coded keepers do), so a choice claims the env
+  // as its methods do.
+  int choose(int decider, const std::vector<double>& state, long time) {
     const auto claim = task_.in_use().claim();
-    return policy_->choose(keeper, state, cycle);
+    return policy_->choose(decider, state, time);
   }
 
  private:
-  const Keepaway& task_;  // kept alive by the binding (py::keep_alive)
-  std::unique_ptr<keepaway::KeeperPolicy> policy_;
+  const DecisionTask& task_;  // kept alive by the binding (py::keep_alive)
+  std::unique_ptr<DecisionPolicy> policy_;
 };
 
 }  // namespace
@@ -246,7 +273,7 @@ class FixedKeeper {
 
 PYBIND11_MODULE(_envs, m) {
   using namespace game::python;
-  m.doc() = "GAME's environments (Mountain Car, Keepaway) for the gamerl package";
+  m.doc() = "GAME's environments, every registered task family's, for the gamerl package";
   register_error_translators();
 
   py::class_<StepEnv>(m, "StepEnv")
@@ -257,28 +284,41 @@ PYBIND11_MODULE(_envs, m) {
       .def("step", &StepEnv::step, py::arg("action"))
       .def("step_many", &StepEnv::step_many, py::arg("actions"), py::arg("autoreset") = false, py::arg("reset_seed") = 0, py::arg("episode") = 0);
 
-  py::class_<Keepaway>(m, "Keepaway")
+  py::class_<DecisionTask>(m, "DecisionTask")
+      .def(py::init<const std::string&>(), py::arg("name"))
+      .def("spec", &DecisionTask::spec)
+      .def_property_readonly("kind", &DecisionTask::kind)
+      .def_property_readonly("deciders", &DecisionTask::deciders)
+      .def_property_readonly("reward_per_step", &DecisionTask::reward_per_step)
+      .def_property_readonly("seconds_per_step", &DecisionTask::seconds_per_step)
+      .def("reset", &DecisionTask::reset, py::arg("seed"))
+      .def("act", &DecisionTask::act, py::arg("action"))
+      .def_property_readonly("done", &DecisionTask::done)
+      .def_property_readonly("truncated", &DecisionTask::truncated)
+      .def_property_readonly("decider", &DecisionTask::decider)
+      .def_property_readonly("time", &DecisionTask::time)
+      .def("state", &DecisionTask::state)
+      .def("state_of", &DecisionTask::state_of, py::arg("decider"))
+      .def("fixed_policies", &DecisionTask::fixed_policies);
+
+  py::class_<Keepaway, DecisionTask>(m, "Keepaway")
       .def(py::init<const std::string&, bool, double>(), py::arg("name"), py::arg("noise") = true, py::arg("max_episode_seconds") = 600.0)
-      .def("spec", &Keepaway::spec)
       .def_property_readonly("keepers", &Keepaway::keepers)
       .def_property_readonly("takers", &Keepaway::takers)
       .def_property_readonly("field_size", &Keepaway::field_size)
-      .def("reset", &Keepaway::reset, py::arg("seed"))
-      .def("act", &Keepaway::act, py::arg("action"))
-      .def_property_readonly("done", &Keepaway::done)
       .def_property_readonly("end", &Keepaway::end)
-      .def_property_readonly("decider", &Keepaway::decider)
-      .def("state", &Keepaway::state)
-      .def("state_of", &Keepaway::state_of, py::arg("keeper"))
       .def("teammates", &Keepaway::teammates)
-      .def_property_readonly("cycle", &Keepaway::cycle)
       .def_property_readonly("seconds", &Keepaway::seconds)
       .def("snapshot", &Keepaway::snapshot);
 
-  py::class_<FixedKeeper>(m, "FixedKeeper")
-      .def(py::init<const std::string&, const Keepaway&, std::uint64_t>(), py::arg("name"), py::arg("task"), py::arg("seed"), py::keep_alive<1, 3>())
-      .def("choose", &FixedKeeper::choose, py::arg("keeper"), py::arg("state"), py::arg("cycle"));
+  py::class_<FixedDecider>(m, "FixedDecider")
+      .def(py::init<const std::string&, const DecisionTask&, std::uint64_t>(), py::arg("name"), py::arg("task"), py::arg("seed"), py::keep_alive<1, 3>())
+      .def("choose", &FixedDecider::choose, py::arg("decider"), py::arg("state"), py::arg("time"));
 
+  m.def("task_kind", [](const std::string& name) { return std::string(game::task_family(name).kind()); }, py::arg("name"),
+        "'mdp' or 'smdp': whether gamerl.make gives a Gymnasium or a PettingZoo AEC env");
+  m.def("family_of", [](const std::string& name) { return game::task_family(name).help_names().front(); }, py::arg("name"),
+        "The task's family, by its first name pattern ('mc2d', 'keepaway-NvM'): what a family's own env class registers under");
   m.def("derive_seed", &game::derive_seed, py::arg("base"), py::arg("stream"), py::arg("index") = 0,
         "The project's seed derivation, as the CLI derives episode and agent seeds");
   m.attr("EPISODE_STREAM") = game::kEpisodeStream;

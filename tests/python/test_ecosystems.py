@@ -79,6 +79,13 @@ class GymnasiumChecker(unittest.TestCase):
             with no_warnings(self):
                 check_env(env)
                 check_env(gymnasium.make(gamerl.GYMNASIUM_IDS[name]).unwrapped)
+        # The generic MDP env, what make gives an MDP family without a class of its own: the
+        # checker passes it, warning only that an env made outside gymnasium.make has no spec
+        # to remake its render modes from.
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            check_env(gamerl.MdpEnv("mc3d"))
+        self.assertEqual([w for w in caught if "not having a spec" not in str(w.message)], [])
 
     def test_gymnasium_make_gives_the_env_gamerl_make_gives(self):
         made = gymnasium.make("gamerl/MountainCar3D-v0", max_episode_steps=300)
@@ -161,6 +168,28 @@ class PettingZooChecker(unittest.TestCase):
                 render_test(lambda render_mode=None: gamerl.make(name, render_mode=render_mode))
             self.assertIn("Passed API test", printed.getvalue())
             self.assertRegex(printed.getvalue(), rf"{name}  \d+\.\d s  keeper_\d decides\n[.0-9T*o]{{25}}\n")  # human mode printed the field
+
+    def test_the_generic_smdp_env_of_any_family_passes_them_and_plays_as_the_familys_own(self):
+        # gamerl.SmdpEnv is what make gives an SMDP family without a class of its own; run on a
+        # Keepaway task it must pass PettingZoo's tests and play the same episodes as KeepawayEnv
+        # (its rewards in base steps where Keepaway's are in seconds).
+        with no_warnings(self), contextlib.redirect_stdout(io.StringIO()) as printed:
+            api_test(gamerl.SmdpEnv("keepaway-3v2"), num_cycles=1000)
+            seed_test(lambda: gamerl.SmdpEnv("keepaway-3v2"))
+            parallel_api_test(gamerl.smdp_env.as_parallel(gamerl.SmdpEnv("keepaway-3v2")), num_cycles=300)
+        self.assertIn("Passed API test", printed.getvalue())
+        generic, own = gamerl.SmdpEnv("keepaway-3v2"), gamerl.make("keepaway-3v2")
+        self.assertEqual(generic.possible_agents, ["decider_0", "decider_1", "decider_2"])
+        self.assertEqual(generic.fixed_policies(), ["handcoded", "random", "hold"])
+        for seed in (1, 2):
+            a, b = aec_transcript(generic, seed), aec_transcript(own, seed)
+            self.assertEqual(len(a), len(b))
+            for x, y in zip(a[::2], b[::2]):  # each agent's last(): the same observation and ends, the reward x 10
+                self.assertEqual(x[0].split("_")[1], y[0].split("_")[1])
+                self.assertEqual((x[1], x[3], x[4]), (y[1], y[3], y[4]))
+                self.assertAlmostEqual(x[2], 10 * y[2], places=9)
+        with self.assertRaisesRegex(ValueError, "render_mode must be None or one of"):
+            gamerl.SmdpEnv("keepaway-3v2", render_mode="ansi")
 
     def test_the_turn_based_parallel_form_passes_the_parallel_tests(self):
         for name in KEEPAWAY:

@@ -14,9 +14,12 @@ Any pair of tasks (these load LibTorch on first use; `import gamerl` alone does 
 """
 from . import _envs, arguments
 from .ecosystem import Box, Discrete
-from .keepaway import KeepawayEnv, parallel_env
+from .env_classes import env_class
+from .keepaway import KeepawayEnv, parallel_env  # the families' own env classes register on import
+from .mdp_env import MdpEnv
 from .mountain_car import MountainCarEnv
 from .registration import GYMNASIUM_IDS, with_spec
+from .smdp_env import SmdpEnv
 from .task import Task
 
 
@@ -34,7 +37,7 @@ AGENT_STREAM = _envs.AGENT_STREAM
 _LAZY = {"Dataset": "dataset", "collect": "collection", "ModelBundle": "models", "train_models": "models", "load_models": "models",
          "MappingProblem": "mapping"}
 
-__all__ = ["make", "MountainCarEnv", "KeepawayEnv", "parallel_env", "Box", "Discrete", "Task", "load_mapping_problem", "derive_seed",
+__all__ = ["make", "MdpEnv", "SmdpEnv", "MountainCarEnv", "KeepawayEnv", "parallel_env", "Box", "Discrete", "Task", "load_mapping_problem", "derive_seed",
            "EPISODE_STREAM", "AGENT_STREAM", "environment_names", "GYMNASIUM_IDS", *_LAZY]
 
 
@@ -51,10 +54,10 @@ def environment_names():
 
 
 def make(name, **kwargs):
-    """mc2d / mc3d: a Gymnasium env; keepaway-NvM[-LxL][-server-90|-full]: a PettingZoo AEC env."""
-    if arguments.name(name, "name", "make").startswith("keepaway-"):
-        return KeepawayEnv(name, **kwargs)
-    return with_spec(MountainCarEnv(name, **kwargs), kwargs)
+    """Any registered task (environment_names()): an MDP task as a Gymnasium env, an SMDP task as
+    a PettingZoo AEC env; its family's own class where it has one (env_classes.py)."""
+    env = env_class(arguments.name(name, "name", "make"))(name, **kwargs)
+    return with_spec(env, kwargs)
 
 
 def load_mapping_problem(models, source):

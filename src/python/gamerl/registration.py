@@ -1,19 +1,22 @@
-"""The Mountain Car envs in Gymnasium's registry, where Gymnasium is importable:
-gymnasium.make("gamerl/MountainCar3D-v0") after `import gamerl`. An env made by gamerl.make
-carries the spec gymnasium.make would give it, so Gymnasium's checker and tools that remake an
-env from its spec (check_env, env.spec.make()) treat both alike."""
+"""Tasks in Gymnasium's registry, where Gymnasium is importable: a family's module registers its
+ids (mountain_car.py: gymnasium.make("gamerl/MountainCar3D-v0") after `import gamerl`). An env
+made by gamerl.make carries the spec gymnasium.make would give it, so Gymnasium's checker and
+tools that remake an env from its spec (check_env, env.spec.make()) treat both alike."""
 import dataclasses
 
 from .ecosystem import GYMNASIUM
 
-GYMNASIUM_IDS = {"mc2d": "gamerl/MountainCar2D-v0", "mc3d": "gamerl/MountainCar3D-v0"}
-_ENTRY_POINT = "gamerl.mountain_car:MountainCarEnv"
+GYMNASIUM_IDS = {}  # task name -> Gymnasium id, as the families register them
 
 
-def _register():
-    for task, env_id in GYMNASIUM_IDS.items():
+def register_gymnasium(ids, entry_point):
+    """Registers each task name -> id of `ids`, made by `entry_point` ("module:Class") with name=task."""
+    GYMNASIUM_IDS.update(ids)
+    if GYMNASIUM is None:
+        return
+    for task, env_id in ids.items():
         if env_id not in GYMNASIUM.registry:
-            GYMNASIUM.register(id=env_id, entry_point=_ENTRY_POINT, kwargs={"name": task})
+            GYMNASIUM.register(id=env_id, entry_point=entry_point, kwargs={"name": task})
 
 
 def with_spec(env, kwargs):
@@ -22,7 +25,3 @@ def with_spec(env, kwargs):
         registered = GYMNASIUM.spec(GYMNASIUM_IDS[env.name])
         env.spec = dataclasses.replace(registered, kwargs={**registered.kwargs, **kwargs})
     return env
-
-
-if GYMNASIUM is not None:
-    _register()
