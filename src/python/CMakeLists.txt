@@ -3,7 +3,7 @@
 # Debian's /usr/bin/python3 (where python3-torch lives), not whichever python3 is first on PATH.
 set(GAMERL_DIR ${PROJECT_BINARY_DIR}/gamerl)
 
-pybind11_add_module(gamerl_envs MODULE envs_module.cpp)
+pybind11_add_module(gamerl_envs MODULE envs_module.cpp keepaway_binding.cpp)
 target_link_libraries(gamerl_envs PRIVATE game_envs game_rl game_util fmt::fmt)
 set_target_properties(gamerl_envs PROPERTIES OUTPUT_NAME _envs LIBRARY_OUTPUT_DIRECTORY ${GAMERL_DIR})
 

@@ -1,7 +1,7 @@
 // gamerl._envs: the environments for Python, without LibTorch (so `import gamerl` is quick).
 // An MDP task steps through the Environment interface (StepEnv); any task runs as its decision
-// process (DecisionTask), Keepaway's with its rendering and ends beside (Keepaway). The Python package (gamerl/*.py) wraps these in
-// Gymnasium's and PettingZoo's conventions. Observations come back as float64 NumPy arrays.
+// process (DecisionTask, decision_task.h), a family's own class beside where its Python env shows
+// more. The Python package (gamerl/*.py) wraps these in Gymnasium's and PettingZoo's conventions. Observations come back as float64 NumPy arrays.
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -12,10 +12,10 @@
 
 #include <fmt/format.h>
 
-#include "envs/keepaway/keepaway_config.h"
-#include "envs/keepaway/keepaway_decision_process.h"
 #include "envs/registry.h"
+#include "python/decision_task.h"
 #include "python/errors.h"
+#include "python/keepaway_binding.h"
 #include "python/one_thread_at_a_time.h"
 #include "python/task_dict.h"
 #include "rl/episode_runner.h"
@@ -28,22 +28,7 @@ namespace game::python {
 
 namespace {
 
-py::array_t<double> to_array(const std::vector<double>& values) {
-  return py::array_t<double>(static_cast<py::ssize_t>(values.size()), values.data());
-}
-
-std::string not_thread_safe(const std::string& env) {
-  return "this " + env + " env is being stepped by another thread; an env is not thread-safe: give each thread its own";
-}
-
-// Gymnasium's order of calls: step only inside an episode that reset started and that has not
-// ended (stepping on would run from a terminal state).
-void check_running(bool running, bool ever_reset) {
-  if (!ever_reset) throw std::runtime_error("step() called before reset(): call env.reset() to start an episode");
-  if (!running) throw std::runtime_error("step() called after the episode ended (terminated or truncated): call env.reset() to start another");
-}
-
-// One step-based environment (Mountain Car).
+// One step-based environment (any MDP task).
 class StepEnv {
  public:
   StepEnv(const std::string& name, int max_steps) : env_(make_environment(name, EnvironmentOptions{max_steps})) {}
@@ -129,126 +114,6 @@ class StepEnv {
   OneThreadAtATime in_use_{not_thread_safe("step")};
 };
 
-// Any registered task as its decision process (envs/decision_process.h): decider(), state()
-// from its view, act(action), for the AEC env of every SMDP family (gamerl/smdp_env.py).
-class DecisionTask {
- public:
-  explicit DecisionTask(const std::string& name) : DecisionTask(make_decision_process(name), "decision") {}
-  virtual ~DecisionTask() = default;
-
-  py::dict spec() const { return task_dict(process_->spec()); }
-  std::string kind() const { return process_->kind(); }
-  int deciders() const { return process_->num_deciders(); }
-  double reward_per_step() const { return process_->reward_per_step(); }
-  double seconds_per_step() const { return process_->seconds_per_step(); }
-  void reset(std::uint64_t seed) {
-    const auto claim = in_use_.claim();
-    process_->reset(seed);
-    ever_reset_ = true;
-  }
-  void act(int action) {
-    const auto claim = in_use_.claim();
-    check_running(!process_->done(), ever_reset_);
-    py::gil_scoped_release release;
-    process_->act(action);
-  }
-  bool done() const {
-    const auto claim = in_use_.claim();
-    return process_->done();
-  }
-  bool truncated() const {
-    const auto claim = in_use_.claim();
-    return process_->done() && process_->truncated();
-  }
-  int decider() const {
-    const auto claim = in_use_.claim();
-    return process_->decider();
-  }
-  long time() const {
-    const auto claim = in_use_.claim();
-    return process_->time();
-  }
-  py::array_t<double> state() const {
-    const auto claim = in_use_.claim();
-    return to_array(process_->state());
-  }
-  // The state from decider `decider`'s view now, as if it decided: what PettingZoo's
-  // observe(agent) gives any agent at any time, and each one's final observation once the
-  // episode is over. For the decider it is state().
-  py::array_t<double> state_of(int decider) const {
-    const auto claim = in_use_.claim();
-    if (!ever_reset_) throw std::runtime_error("observe() called before reset(): call env.reset() to start an episode");
-    if (decider < 0 || decider >= process_->num_deciders())
-      throw InputError(fmt::format("{}: decider {} out of range 0..{}", process_->spec().name, decider, process_->num_deciders() - 1));
-    std::vector<double> view;
-    process_->observe(decider, view);
-    return to_array(view);
-  }
-  std::vector<std::string> fixed_policies() const { return task_family(process_->spec().name).fixed_policies(); }
-  DecisionProcess& process() const { return *process_; }
-  const OneThreadAtATime& in_use() const { return in_use_; }
-
- protected:
-  DecisionTask(std::unique_ptr<DecisionProcess> process, const std::string& what) : process_(std::move(process)), in_use_(not_thread_safe(what)) {}
-
-  std::unique_ptr<DecisionProcess> process_;
-  bool ever_reset_ = false;
-  OneThreadAtATime in_use_;
-};
-
-// Keepaway's decision process with what its env shows beside: the field, the players and the
-// ball for rendering, how the episode ended, and the noise and time limit as make() sets them.
-class Keepaway final : public DecisionTask {
- public:
-  Keepaway(const std::string& name, bool noise, double max_episode_seconds)
-      : DecisionTask(std::make_unique<keepaway::KeepawayDecisionProcess>(config(name, noise, max_episode_seconds)), "Keepaway"),
-        task_(static_cast<keepaway::KeepawayDecisionProcess&>(*process_).smdp()) {}
-
-  int keepers() const { return task_.config().keepers; }
-  int takers() const { return task_.config().takers; }
-  double field_size() const { return task_.config().field_size; }
-  std::string end() const {
-    const auto claim = in_use_.claim();
-    return episode_end_name(task_.end());
-  }
-  std::vector<int> teammates() const {
-    const auto claim = in_use_.claim();
-    return task_.teammates();
-  }
-  double seconds() const {
-    const auto claim = in_use_.claim();
-    return task_.seconds();
-  }
-  // Positions [N + M + 1, 2] (keepers, takers, the ball) and facings [N + M], for rendering.
-  py::tuple snapshot() const {
-    const auto claim = in_use_.claim();
-    const auto& w = task_.world();
-    const auto players = static_cast<py::ssize_t>(w.num_players());
-    py::array_t<double> positions({players + 1, static_cast<py::ssize_t>(2)});
-    py::array_t<double> facings(players);
-    auto p = positions.mutable_unchecked<2>();
-    auto f = facings.mutable_unchecked<1>();
-    for (py::ssize_t i = 0; i < players; ++i) {
-      p(i, 0) = w.player(static_cast<int>(i)).position.x;
-      p(i, 1) = w.player(static_cast<int>(i)).position.y;
-      f(i) = w.player(static_cast<int>(i)).facing;
-    }
-    p(players, 0) = w.ball().position.x;
-    p(players, 1) = w.ball().position.y;
-    return py::make_tuple(positions, facings);
-  }
-
- private:
-  static keepaway::KeepawayConfig config(const std::string& name, bool noise, double max_episode_seconds) {
-    keepaway::KeepawayConfig c = keepaway::parse_keepaway_name(name);
-    c.noise = noise;
-    c.max_episode_seconds = max_episode_seconds;
-    c.validate();
-    return c;
-  }
-  keepaway::KeepawaySmdp& task_;
-};
-
 // A fixed policy of the task's family (TaskFamily::fixed_policies), seeded as `game env
 // rollout` seeds it.
 class FixedDecider {
@@ -301,15 +166,7 @@ PYBIND11_MODULE(_envs, m) {
       .def("state_of", &DecisionTask::state_of, py::arg("decider"))
       .def("fixed_policies", &DecisionTask::fixed_policies);
 
-  py::class_<Keepaway, DecisionTask>(m, "Keepaway")
-      .def(py::init<const std::string&, bool, double>(), py::arg("name"), py::arg("noise") = true, py::arg("max_episode_seconds") = 600.0)
-      .def_property_readonly("keepers", &Keepaway::keepers)
-      .def_property_readonly("takers", &Keepaway::takers)
-      .def_property_readonly("field_size", &Keepaway::field_size)
-      .def_property_readonly("end", &Keepaway::end)
-      .def("teammates", &Keepaway::teammates)
-      .def_property_readonly("seconds", &Keepaway::seconds)
-      .def("snapshot", &Keepaway::snapshot);
+  bind_keepaway(m);  // a family's own class, for its own env (gamerl/keepaway.py)
 
   py::class_<FixedDecider>(m, "FixedDecider")
       .def(py::init<const std::string&, const DecisionTask&, std::uint64_t>(), py::arg("name"), py::arg("task"), py::arg("seed"), py::keep_alive<1, 3>())
@@ -318,7 +175,7 @@ PYBIND11_MODULE(_envs, m) {
   m.def("task_kind", [](const std::string& name) { return std::string(game::task_family(name).kind()); }, py::arg("name"),
         "'mdp' or 'smdp': whether gamerl.make gives a Gymnasium or a PettingZoo AEC env");
   m.def("family_of", [](const std::string& name) { return game::task_family(name).help_names().front(); }, py::arg("name"),
-        "The task's family, by its first name pattern ('mc2d', 'keepaway-NvM'): what a family's own env class registers under");
+        "The task's family, by its first name pattern (`game env info`'s families): what a family's own env class registers under");
   m.def("derive_seed", &game::derive_seed, py::arg("base"), py::arg("stream"), py::arg("index") = 0,
         "The project's seed derivation, as the CLI derives episode and agent seeds");
   m.attr("EPISODE_STREAM") = game::kEpisodeStream;
