@@ -7,6 +7,7 @@ KeepawayDecisionProcess::KeepawayDecisionProcess(const KeepawayConfig& config) :
 }
 
 void KeepawayDecisionProcess::after_cycle() {
+  if (cycle_observer_) cycle_observer_(task_);
   const int keeper = task_.cycle_keeper();
   if (!observer_ || keeper < 0) return;
   // A decision starts from the decision's state; a repeated pass from where the same keeper's

@@ -7,6 +7,8 @@
 // The view is the keeper's world model with the default perception (the state its decisions
 // read); the authors' miner reads the game log's true positions, which "full" perception gives.
 
+#include <functional>
+
 #include "envs/decision_process.h"
 #include "envs/keepaway/keepaway_smdp.h"
 
@@ -32,6 +34,9 @@ class KeepawayDecisionProcess final : public DecisionProcess {
   void act(int action) override { task_.act(action); }
   long time() const override { return task_.cycle(); }
   void set_base_step_observer(BaseStepObserver observer) override { observer_ = std::move(observer); }
+  // Called after every cycle with the simulation, before the base-step observer (a rollout's
+  // trace). The process keeps the simulation's own cycle observer for itself.
+  void set_cycle_observer(std::function<void(const KeepawaySmdp&)> observer) { cycle_observer_ = std::move(observer); }
 
   KeepawaySmdp& smdp() { return task_; }
 
@@ -40,6 +45,7 @@ class KeepawayDecisionProcess final : public DecisionProcess {
 
   KeepawaySmdp task_;
   BaseStepObserver observer_;
+  std::function<void(const KeepawaySmdp&)> cycle_observer_;
   std::vector<double> before_, after_;  // the acting keeper's view at the start and end of the cycle
 };
 

@@ -111,7 +111,7 @@ class KeepawayFamily final : public TaskFamily {
   }
 
   // The literature's fixed keepers (keeper_policy.h), the framework's hand-coded one first.
-  std::vector<std::string> fixed_policies() const override { return {"handcoded", "random", "hold"}; }
+  std::vector<std::string> fixed_policies() const override { return fixed_policy_names(); }
   std::unique_ptr<DecisionPolicy> fixed_policy(const std::string& name, DecisionProcess& process, std::uint64_t seed) const override {
     return make_fixed_policy(name, keepaway_process(process).smdp(), seed);
   }

@@ -4,14 +4,15 @@
 
 namespace game::keepaway {
 
-KeepawayRolloutRecorder::KeepawayRolloutRecorder(KeepawayDecisionProcess& process, std::ostream* trace) : task_(process.smdp()) {
+KeepawayRolloutRecorder::KeepawayRolloutRecorder(KeepawayDecisionProcess& process, std::ostream* trace)
+    : process_(process), task_(process.smdp()) {
   if (!trace) return;
   trace_.emplace(*trace, task_);
-  task_.set_cycle_observer([this](const KeepawaySmdp& t) { trace_->cycle(t); });
+  process_.set_cycle_observer([this](const KeepawaySmdp& t) { trace_->cycle(t); });
 }
 
 KeepawayRolloutRecorder::~KeepawayRolloutRecorder() {
-  if (trace_) task_.set_cycle_observer({});
+  if (trace_) process_.set_cycle_observer({});
 }
 
 DecisionPolicy& KeepawayRolloutRecorder::policy(DecisionPolicy& inner) {

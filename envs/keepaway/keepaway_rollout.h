@@ -18,7 +18,7 @@ namespace game::keepaway {
 class KeepawayRolloutRecorder final : public RolloutRecorder {
  public:
   // `trace`: where the trace goes (nullptr: none); the recorder watches the process's cycles
-  // while it lives.
+  // while it lives (KeepawayDecisionProcess::set_cycle_observer).
   KeepawayRolloutRecorder(KeepawayDecisionProcess& process, std::ostream* trace);
   ~KeepawayRolloutRecorder() override;
   KeepawayRolloutRecorder(const KeepawayRolloutRecorder&) = delete;
@@ -30,6 +30,7 @@ class KeepawayRolloutRecorder final : public RolloutRecorder {
   void add_summary(nlohmann::json& summary) const override;
 
  private:
+  KeepawayDecisionProcess& process_;
   KeepawaySmdp& task_;
   std::optional<TraceWriter> trace_;
   std::unique_ptr<TracedPolicy> traced_;

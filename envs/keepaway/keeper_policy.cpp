@@ -29,7 +29,7 @@ int HandCodedKeeper::choose(int, const std::vector<double>& state, long) {
   return best;
 }
 
-std::vector<std::string> fixed_policy_names() { return {"random", "hold", "handcoded"}; }
+std::vector<std::string> fixed_policy_names() { return {"handcoded", "random", "hold"}; }
 
 std::unique_ptr<KeeperPolicy> make_fixed_policy(const std::string& name, const KeepawaySmdp& task, std::uint64_t seed) {
   if (name == "random") return std::make_unique<UniformRandomPolicy>(task.spec().num_actions(), seed);

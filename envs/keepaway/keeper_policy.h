@@ -44,6 +44,7 @@ class HandCodedKeeper final : public KeeperPolicy {
 
 // "random" (UniformRandomPolicy), "hold" or "handcoded"; throws InputError for any other name.
 std::unique_ptr<KeeperPolicy> make_fixed_policy(const std::string& name, const KeepawaySmdp& task, std::uint64_t seed);
+// The names, the framework's hand-coded keeper (the default) first.
 std::vector<std::string> fixed_policy_names();
 
 struct KeepawayEpisode {

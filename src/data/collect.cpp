@@ -76,15 +76,16 @@ TransitionDataset collect(DecisionProcess& process, DecisionPolicy& policy, cons
   std::vector<Pending> pending(static_cast<std::size_t>(process.num_deciders()));
   for (long i = 0; plan.episodes <= 0 || i < plan.episodes; ++i) {
     if (budget_steps > 0 && steps >= budget_steps) break;
-    policy.begin_episode();
-    process.reset(derive_seed(plan.seed, kEpisodeStream, static_cast<std::uint64_t>(plan.first_episode + i)));
+    const std::uint64_t seed = derive_seed(plan.seed, kEpisodeStream, static_cast<std::uint64_t>(plan.first_episode + i));
     if (plan.transition == TransitionKind::Decision) {
+      policy.begin_episode();
+      process.reset(seed);
       for (auto& p : pending) p.open = false;
       record_decisions(process, policy, data, pending);
+      policy.end_episode(process.time(), process.truncated());
     } else {
-      while (!process.done()) process.act(policy.choose(process.decider(), process.state(), process.time()));
+      run_decision_episode(process, policy, seed);  // the base-step observer records the cycles
     }
-    policy.end_episode(process.time(), process.truncated());
     steps += static_cast<double>(process.time());
     data.episodes = i + 1;
     if (progress) progress(static_cast<int>(i), static_cast<long>(data.size()));

@@ -45,10 +45,8 @@ class DecisionTask {
   virtual ~DecisionTask() = default;
 
   py::dict spec() const { return task_dict(process_->spec()); }
-  std::string kind() const { return process_->kind(); }
   int deciders() const { return process_->num_deciders(); }
   double reward_per_step() const { return process_->reward_per_step(); }
-  double seconds_per_step() const { return process_->seconds_per_step(); }
   void reset(std::uint64_t seed) {
     const auto claim = in_use_.claim();
     process_->reset(seed);
@@ -76,13 +74,9 @@ class DecisionTask {
     const auto claim = in_use_.claim();
     return process_->time();
   }
-  py::array_t<double> state() const {
-    const auto claim = in_use_.claim();
-    return to_array(process_->state());
-  }
   // The state from decider `decider`'s view now, as if it decided: what PettingZoo's
   // observe(agent) gives any agent at any time, and each one's final observation once the
-  // episode is over. For the decider it is state().
+  // episode is over. For the decider it is the state it decides on.
   py::array_t<double> state_of(int decider) const {
     const auto claim = in_use_.claim();
     if (!ever_reset_) throw std::runtime_error("observe() called before reset(): call env.reset() to start an episode");

@@ -152,17 +152,14 @@ PYBIND11_MODULE(_envs, m) {
   py::class_<DecisionTask>(m, "DecisionTask")
       .def(py::init<const std::string&>(), py::arg("name"))
       .def("spec", &DecisionTask::spec)
-      .def_property_readonly("kind", &DecisionTask::kind)
       .def_property_readonly("deciders", &DecisionTask::deciders)
       .def_property_readonly("reward_per_step", &DecisionTask::reward_per_step)
-      .def_property_readonly("seconds_per_step", &DecisionTask::seconds_per_step)
       .def("reset", &DecisionTask::reset, py::arg("seed"))
       .def("act", &DecisionTask::act, py::arg("action"))
       .def_property_readonly("done", &DecisionTask::done)
       .def_property_readonly("truncated", &DecisionTask::truncated)
       .def_property_readonly("decider", &DecisionTask::decider)
       .def_property_readonly("time", &DecisionTask::time)
-      .def("state", &DecisionTask::state)
       .def("state_of", &DecisionTask::state_of, py::arg("decider"))
       .def("fixed_policies", &DecisionTask::fixed_policies);
 

@@ -26,10 +26,6 @@ class Keepaway final : public DecisionTask {
     const auto claim = in_use_.claim();
     return episode_end_name(task_.end());
   }
-  std::vector<int> teammates() const {
-    const auto claim = in_use_.claim();
-    return task_.teammates();
-  }
   double seconds() const {
     const auto claim = in_use_.claim();
     return task_.seconds();
@@ -73,7 +69,6 @@ void bind_keepaway(py::module_& m) {
       .def_property_readonly("takers", &Keepaway::takers)
       .def_property_readonly("field_size", &Keepaway::field_size)
       .def_property_readonly("end", &Keepaway::end)
-      .def("teammates", &Keepaway::teammates)
       .def_property_readonly("seconds", &Keepaway::seconds)
       .def("snapshot", &Keepaway::snapshot);
 }

@@ -40,7 +40,6 @@ class SarsaDeciders final : public DecisionPolicy {
   void end_episode(long time, bool truncated) override;
 
   bool shared() const { return shared_; }
-  int deciders() const { return static_cast<int>(agents_.size()); }
   const SarsaLambda& agent(int decider) const { return *agents_[static_cast<std::size_t>(decider)]; }
   // What an agent file stores: the shared agent, or every keeper's.
   std::vector<const SarsaLambda*> weight_sets() const;

@@ -8,10 +8,6 @@
 
 namespace game {
 
-namespace {
-constexpr double kSecondsPerHour = 3600.0;
-}
-
 double DeciderLearningResult::mean_seconds(std::size_t first, std::size_t last) const {
   if (last <= first) return 0.0;
   double sum = 0.0;

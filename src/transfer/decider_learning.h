@@ -16,6 +16,8 @@
 
 namespace game {
 
+inline constexpr double kSecondsPerHour = 3600.0;
+
 struct DeciderLearningSpec {
   double hours = 4.0;                       // simulated hours at most
   std::optional<long> max_episodes;         // and at most this many episodes

@@ -85,9 +85,7 @@ TransitionDataset collect_smdp(const std::string& env, const CollectOptions& o, 
       deciders = std::make_unique<SarsaDeciders>(*process, d.tile_coding, d.sarsa, o.shared_weights, derive_seed(global.seed, kAgentStream));
       plan.collection = "train";
     } else {
-      deciders = deciders_from(std::move(*loaded), o.agent, *process, derive_seed(global.seed, kAgentStream));
-      deciders->set_learning(false);
-      deciders->set_epsilon(0.0);
+      deciders = acting_deciders_from(std::move(*loaded), o.agent, *process, derive_seed(global.seed, kAgentStream), 0.0);
       plan.collection = "agent";
     }
     policy = deciders.get();

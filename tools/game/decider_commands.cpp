@@ -22,10 +22,6 @@
 
 namespace game::cli {
 
-namespace {
-constexpr double kSecondsPerHour = 3600.0;
-}  // namespace
-
 nlohmann::json seconds_summary(const std::vector<double>& seconds) {
   const SampleSummary s = summarize(seconds);
   double squares = 0.0;
@@ -48,6 +44,14 @@ std::unique_ptr<SarsaDeciders> deciders_from(LoadedAgent&& loaded, const std::st
   }
 }
 
+std::unique_ptr<SarsaDeciders> acting_deciders_from(LoadedAgent&& loaded, const std::string& path, const DecisionProcess& process,
+                                                    std::uint64_t seed, double epsilon) {
+  auto deciders = deciders_from(std::move(loaded), path, process, seed);
+  deciders->set_learning(false);
+  deciders->set_epsilon(epsilon);
+  return deciders;
+}
+
 void run_decider_train(const TrainOptions& o, const GlobalOptions& global) {
   if (o.max_steps) throw InputError(fmt::format("--max-steps is for step-based tasks; {}'s episodes end by its own rules", o.env));
   if (o.threshold) throw InputError(fmt::format("--threshold (steps to the goal) is for step-based tasks, not {}", o.env));
@@ -65,9 +69,9 @@ void run_decider_train(const TrainOptions& o, const GlobalOptions& global) {
   const std::unique_ptr<DecisionProcess> process = make_decision_process(o.env);
   const TaskSpec& task = process->spec();
   const LearningDefaults d = learning_settings(o, task);
-  auto deciders_ptr = o.init.empty() ? std::make_unique<SarsaDeciders>(*process, d.tile_coding, d.sarsa, o.shared_weights, derive_seed(global.seed, kAgentStream))
-                                    : deciders_from(load_agent(o.init, derive_seed(global.seed, kAgentStream)), o.init, *process,
-                                                   derive_seed(global.seed, kAgentStream));
+  const std::uint64_t agent_seed = derive_seed(global.seed, kAgentStream);
+  auto deciders_ptr = o.init.empty() ? std::make_unique<SarsaDeciders>(*process, d.tile_coding, d.sarsa, o.shared_weights, agent_seed)
+                                    : deciders_from(load_agent(o.init, agent_seed), o.init, *process, agent_seed);
   SarsaDeciders& deciders = *deciders_ptr;
 
   Progress progress("agent train " + task.name);
@@ -109,9 +113,8 @@ void run_decider_train(const TrainOptions& o, const GlobalOptions& global) {
 
 void run_decider_eval(const std::string& path, LoadedAgent&& loaded, int episodes, double epsilon, const GlobalOptions& global) {
   const std::unique_ptr<DecisionProcess> process = make_decision_process(loaded.info.task.name);
-  const std::unique_ptr<SarsaDeciders> deciders = deciders_from(std::move(loaded), path, *process, derive_seed(global.seed, kAgentStream));
-  deciders->set_learning(false);
-  deciders->set_epsilon(epsilon);
+  const std::unique_ptr<SarsaDeciders> deciders =
+      acting_deciders_from(std::move(loaded), path, *process, derive_seed(global.seed, kAgentStream), epsilon);
   std::vector<double> seconds;
   nlohmann::json steps = nlohmann::json::array();
   long decisions = 0, truncated = 0;
@@ -143,10 +146,7 @@ std::pair<std::unique_ptr<DecisionPolicy>, std::string> rollout_policy(const Dec
     return {family.fixed_policy(name, process, seed), name};
   }
   if (!o.policy.empty() && o.policy != "learned") throw InputError(fmt::format("--agent gives the policy; it excludes --policy {}", o.policy));
-  auto learned = deciders_from(load_agent(o.agent, seed), o.agent, process, seed);
-  learned->set_learning(false);
-  learned->set_epsilon(o.epsilon);
-  return {std::move(learned), "learned"};
+  return {acting_deciders_from(load_agent(o.agent, seed), o.agent, process, seed, o.epsilon), "learned"};
 }
 
 }  // namespace

@@ -24,6 +24,9 @@ namespace game::cli {
 // Deciders from a loaded agent file (`path`, for messages) trained on (or transferred to)
 // `process`'s task, learning on; throws InputError naming the file when its task differs.
 std::unique_ptr<SarsaDeciders> deciders_from(LoadedAgent&& loaded, const std::string& path, const DecisionProcess& process, std::uint64_t seed);
+// The same deciders acting only: learning off, exploring at `epsilon` (eval, rollout, replay).
+std::unique_ptr<SarsaDeciders> acting_deciders_from(LoadedAgent&& loaded, const std::string& path, const DecisionProcess& process,
+                                                    std::uint64_t seed, double epsilon);
 
 // {"episodes", "mean_seconds", "median_seconds", "stderr_seconds"} of episode lengths.
 nlohmann::json seconds_summary(const std::vector<double>& seconds);
